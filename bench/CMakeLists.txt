@@ -1,0 +1,1 @@
+# Benchmarks: lands with the modules they measure.

@@ -1,0 +1,1 @@
+# rescueplan::heuristics: lands with its own issue.

@@ -1,0 +1,1 @@
+# rescueplan::smoothing: lands with its own issue.

@@ -1,0 +1,1 @@
+# rescueplan::validation: lands with its own issue.
