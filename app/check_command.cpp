@@ -1,0 +1,78 @@
+// `rescueplan check`: what a planner wants to know about a scenario before planning.
+
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+#include <numeric>
+
+#include "app/commands.h"
+#include "app/scenario_input.h"
+#include "formulation/constructive_check.h"
+
+namespace rescueplan::app {
+namespace {
+
+std::string limit(double v, const char* unit) {
+  return std::isfinite(v) ? fmt::format("{:g} {}", v, unit) : std::string("unlimited");
+}
+
+void print_report(const Instance& instance, DistanceModel model, std::ostream& out) {
+  const TravelMatrices travel = travel_matrices(instance, model);
+  const double total_demand = std::accumulate(instance.tasks().begin(), instance.tasks().end(), 0.0,
+                                              [](double s, const Task& t) { return s + t.demand_kg; });
+  int blocks_all = 0, blocks_ground = 0;
+  for (const Obstacle& o : instance.obstacles()) (o.blocks == Blocks::all ? blocks_all : blocks_ground)++;
+
+  out << fmt::format("scenario {}\n", instance.name());
+  out << fmt::format("  map        [{:g}, {:g}] x [{:g}, {:g}] m, base ({:g}, {:g}), safety distance {:g} m\n",
+                     instance.bounds().min.x, instance.bounds().max.x, instance.bounds().min.y,
+                     instance.bounds().max.y, instance.base().x, instance.base().y, instance.safety_distance_m());
+  if (instance.fixed_distances())
+    out << fmt::format("  distances  fixed by the file ({})\n", instance.fixed_distances()->convention);
+  out << fmt::format("  tasks      {}, total demand {:g} kg\n", instance.num_tasks(), total_demand);
+  out << fmt::format("  obstacles  {} ({} block all, {} block ground only)\n", instance.obstacles().size(),
+                     blocks_all, blocks_ground);
+  out << "  fleet\n";
+  for (const VehicleType& t : instance.vehicle_types())
+    out << fmt::format("    {:<10} {:>3} x {:<6} {:7.2f} km/h  range {:<10} payload {}\n", t.name, t.count,
+                       to_string(t.kind), t.speed_mps * 3.6, limit(t.range_m, "m"), limit(t.payload_kg, "kg"));
+
+  const auto servable = servable_types(instance, travel);
+  out << fmt::format("  who can serve each task alone (payload, and the {} round trip within range):\n",
+                     model == DistanceModel::geodesic ? "geodesic" : "straight-line");
+  int unservable = 0;
+  for (std::size_t k = 0; k < instance.num_tasks(); ++k) {
+    const Task& t = instance.tasks()[k];
+    std::string types;
+    for (std::size_t ti : servable[k]) types += (types.empty() ? "" : ", ") + instance.vehicle_types()[ti].name;
+    if (types.empty()) {
+      types = "NONE";
+      ++unservable;
+    }
+    const double d = travel.ground(0, k + 1);
+    out << fmt::format("    {:<6} demand {:6.1f} kg  at {:7.0f} m  -> {}\n", t.id, t.demand_kg, d, types);
+  }
+  const ConstructiveResult c = constructive_assignment(instance, travel);
+  out << fmt::format("  constructive assignment: {}\n",
+                     c.feasible ? "serves every task (the scenario is feasible)" : "fails: " + c.reason);
+  if (unservable > 0) out << fmt::format("  warning: {} task(s) no vehicle type can serve alone\n", unservable);
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, Action& run) {
+  auto input = std::make_shared<ScenarioInput>();
+  auto distances = std::make_shared<std::string>("geodesic");
+  CLI::App* cmd = app.add_subcommand("check", "load and validate a scenario, and summarise it");
+  input->add_to(*cmd);
+  cmd->add_option("--distances", *distances, "geodesic or euclidean")->check(CLI::IsMember({"geodesic", "euclidean"}));
+  cmd->callback([&run, input, distances] {
+    run = [input, distances] {
+      const Instance instance = input->load();
+      print_report(instance, *distances == "euclidean" ? DistanceModel::euclidean : DistanceModel::geodesic, std::cout);
+      return 0;
+    };
+  });
+}
+
+}  // namespace rescueplan::app

@@ -1,0 +1,16 @@
+#pragma once
+// Each subcommand registers itself on the top-level app and sets `run` to the work to do after parsing.
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace rescueplan::app {
+
+// Returns the process exit code: 0 done, 1 done but the result is negative (e.g. violations), 2 bad input.
+using Action = std::function<int()>;
+
+void add_generate_command(CLI::App& app, Action& run);
+void add_check_command(CLI::App& app, Action& run);
+
+}  // namespace rescueplan::app

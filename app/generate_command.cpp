@@ -1,0 +1,34 @@
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "formulation/atomic_file.h"
+#include "formulation/scenario_generator.h"
+#include "formulation/scenario_io.h"
+
+namespace rescueplan::app {
+
+void add_generate_command(CLI::App& app, Action& run) {
+  auto options = std::make_shared<GeneratorOptions>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("generate", "draw a random scenario of the paper's setup (docs/scenarios.md)");
+  cmd->add_option("--tasks", options->tasks, "number of tasks")->capture_default_str();
+  cmd->add_option("--uavs", options->uavs, "number of UAVs (60 km/h, 15 km, 5 kg)")->capture_default_str();
+  cmd->add_option("--ugvs", options->ugvs, "number of UGVs (30 km/h, 25 km, 50 kg)")->capture_default_str();
+  cmd->add_option("--obstacles", options->obstacles, "number of circular obstacles")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  cmd->add_option("--name", options->name, "scenario name (default generated-<tasks>-s<seed>)");
+  cmd->add_option("--out", *out, "output file (default: standard output)");
+  cmd->callback([&run, options, out] {
+    run = [options, out] {
+      const std::string json = scenario_to_json(generate_scenario(*options));
+      if (out->empty())
+        std::cout << json;
+      else
+        write_file_atomically(*out, json);
+      return 0;
+    };
+  });
+}
+
+}  // namespace rescueplan::app

@@ -1,0 +1,37 @@
+// rescueplan: plan medical-rescue missions for a mixed fleet of UAVs and UGVs.
+
+#include <iostream>
+
+#include "app/commands.h"
+#include "formulation/input_error.h"
+
+int main(int argc, char** argv) {
+  using namespace rescueplan;
+  CLI::App app{"rescueplan: task allocation, exact bounds and safe paths for UAV/UGV rescue missions"};
+  app.require_subcommand(1);
+  app::Action run;
+  app::add_generate_command(app, run);
+  app::add_check_command(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // every command-line mistake is bad input
+  }
+  try {
+    return run();
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}

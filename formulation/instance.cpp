@@ -1,0 +1,144 @@
+#include "formulation/instance.h"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <set>
+
+namespace rescueplan {
+namespace {
+
+std::string at(const char* list, std::size_t i, const char* field) {
+  return fmt::format("{}[{}].{}", list, i, field);
+}
+
+void require_finite(double value, const std::string& field) {
+  if (!std::isfinite(value)) throw InvalidInstance(field, "must be a finite number");
+}
+
+void require_positive(double value, const std::string& field) {
+  if (std::isnan(value) || value <= 0.0) throw InvalidInstance(field, fmt::format("must be > 0, got {}", value));
+}
+
+void require_non_negative(double value, const std::string& field) {
+  require_finite(value, field);
+  if (value < 0.0) throw InvalidInstance(field, fmt::format("must be >= 0, got {}", value));
+}
+
+void require_finite(Point p, const std::string& field) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InvalidInstance(field, "coordinates must be finite");
+}
+
+// A location must lie in the map and outside every inflated obstacle (on its boundary is allowed: a path
+// may touch the inflated circle, which is exactly the safety distance).
+void require_free(const Instance::Data& d, Point p, const std::string& field) {
+  if (!d.bounds.contains(p))
+    throw InvalidInstance(field, fmt::format("({}, {}) is outside bounds [[{}, {}], [{}, {}]]", p.x, p.y,
+                                             d.bounds.min.x, d.bounds.min.y, d.bounds.max.x, d.bounds.max.y));
+  for (std::size_t k = 0; k < d.obstacles.size(); ++k) {
+    const Obstacle& o = d.obstacles[k];
+    const double inflated = o.radius_m + d.safety_distance_m;
+    if (geometry::distance(p, o.center) < inflated)
+      throw InvalidInstance(field, fmt::format("inside obstacle {} (inflated radius {} m)", k, inflated));
+  }
+}
+
+}  // namespace
+
+Instance::Instance(Data data) : data_(std::move(data)) {
+  const Data& d = data_;
+  require_finite(d.bounds.min, "bounds");
+  require_finite(d.bounds.max, "bounds");
+  if (!(d.bounds.min.x < d.bounds.max.x && d.bounds.min.y < d.bounds.max.y))
+    throw InvalidInstance("bounds", "must be [[xmin, ymin], [xmax, ymax]] with xmin < xmax and ymin < ymax");
+  require_non_negative(d.safety_distance_m, "safety_distance");
+
+  for (std::size_t k = 0; k < d.obstacles.size(); ++k) {
+    require_finite(d.obstacles[k].center, at("obstacles", k, "center"));
+    require_finite(d.obstacles[k].radius_m, at("obstacles", k, "radius"));
+    require_positive(d.obstacles[k].radius_m, at("obstacles", k, "radius"));
+  }
+  require_finite(d.base, "base");
+  require_free(d, d.base, "base");
+
+  if (d.vehicle_types.empty()) throw InvalidInstance("vehicle_types", "no vehicle types: the fleet is empty");
+  std::set<std::string> type_names;
+  int fleet = 0;
+  for (std::size_t k = 0; k < d.vehicle_types.size(); ++k) {
+    const VehicleType& t = d.vehicle_types[k];
+    if (t.name.empty()) throw InvalidInstance(at("vehicle_types", k, "name"), "must not be empty");
+    if (!type_names.insert(t.name).second)
+      throw InvalidInstance(at("vehicle_types", k, "name"), fmt::format("duplicate type name \"{}\"", t.name));
+    if (t.count < 0) throw InvalidInstance(at("vehicle_types", k, "count"), fmt::format("must be >= 0, got {}", t.count));
+    require_finite(t.speed_mps, at("vehicle_types", k, "speed"));
+    require_positive(t.speed_mps, at("vehicle_types", k, "speed"));
+    require_positive(t.range_m, at("vehicle_types", k, "range"));  // +infinity allowed: unlimited
+    if (!(t.payload_kg >= 0.0))  // +infinity allowed: unlimited (TSP files)
+      throw InvalidInstance(at("vehicle_types", k, "payload"), fmt::format("must be >= 0, got {}", t.payload_kg));
+    require_non_negative(t.energy_per_meter, at("vehicle_types", k, "energy_per_meter"));
+    require_non_negative(t.min_turn_radius_m, at("vehicle_types", k, "min_turn_radius"));
+    fleet += t.count;
+  }
+  if (fleet == 0) throw InvalidInstance("vehicle_types", "no vehicles at all: every count is 0");
+
+  std::set<std::string> ids;
+  for (std::size_t k = 0; k < d.tasks.size(); ++k) {
+    const Task& t = d.tasks[k];
+    if (t.id.empty()) throw InvalidInstance(at("tasks", k, "id"), "must not be empty");
+    if (!ids.insert(t.id).second) throw InvalidInstance(at("tasks", k, "id"), fmt::format("duplicate task id \"{}\"", t.id));
+    require_finite(t.position, at("tasks", k, "position"));
+    require_free(d, t.position, at("tasks", k, "position"));
+    require_non_negative(t.demand_kg, at("tasks", k, "demand"));
+    require_non_negative(t.service_time_s, at("tasks", k, "service_time"));
+    bool carried = false;
+    for (const VehicleType& v : d.vehicle_types) carried = carried || (v.count > 0 && t.demand_kg <= v.payload_kg);
+    if (!carried)
+      throw InvalidInstance(at("tasks", k, "demand"),
+                            fmt::format("{} kg exceeds the payload of every vehicle type", t.demand_kg));
+  }
+
+  if (d.fixed_distances) {
+    if (!d.obstacles.empty()) throw InvalidInstance("obstacles", "an instance with fixed distances has no obstacles");
+    const std::size_t n = d.tasks.size() + 1;
+    if (d.fixed_distances->matrix.size() != n)
+      throw InvalidInstance("distances", fmt::format("matrix is {0}x{0}, expected {1}x{1}",
+                                                     d.fixed_distances->matrix.size(), n));
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        if (!(d.fixed_distances->matrix(i, j) >= 0.0))
+          throw InvalidInstance("distances", fmt::format("entry ({}, {}) is negative or not a number", i, j));
+  }
+
+  for (std::size_t k = 0; k < d.vehicle_types.size(); ++k)
+    for (int i = 1; i <= d.vehicle_types[k].count; ++i)
+      vehicles_.push_back({fmt::format("{}-{}", d.vehicle_types[k].name, i), k});
+}
+
+std::optional<std::size_t> Instance::task_index(const std::string& id) const {
+  for (std::size_t k = 0; k < data_.tasks.size(); ++k)
+    if (data_.tasks[k].id == id) return k;
+  return std::nullopt;
+}
+
+std::optional<std::size_t> Instance::vehicle_index(const std::string& name) const {
+  for (std::size_t k = 0; k < vehicles_.size(); ++k)
+    if (vehicles_[k].name == name) return k;
+  return std::nullopt;
+}
+
+std::optional<std::size_t> Instance::type_index(const std::string& name) const {
+  for (std::size_t k = 0; k < data_.vehicle_types.size(); ++k)
+    if (data_.vehicle_types[k].name == name) return k;
+  return std::nullopt;
+}
+
+std::vector<geometry::Disc> Instance::blocking_discs(VehicleKind kind) const {
+  std::vector<geometry::Disc> discs;
+  for (const Obstacle& o : data_.obstacles)
+    if (o.blocks_kind(kind)) discs.push_back({o.center, o.radius_m + data_.safety_distance_m});
+  return discs;
+}
+
+const char* to_string(Blocks blocks) { return blocks == Blocks::all ? "all" : "ground"; }
+const char* to_string(VehicleKind kind) { return kind == VehicleKind::air ? "air" : "ground"; }
+
+}  // namespace rescueplan

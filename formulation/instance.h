@@ -1,0 +1,120 @@
+#pragma once
+// The mission scenario: immutable once built, validated in its constructor. Nothing downstream re-checks it.
+
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "formulation/distance_matrix.h"
+#include "geometry/point.h"
+#include "geometry/vehicle_kind.h"
+
+namespace rescueplan {
+
+using geometry::Point;
+using geometry::VehicleKind;
+
+// Which vehicle kinds an obstacle stops. Air vehicles fly over "ground" obstacles (rubble, flooding).
+enum class Blocks { all, ground };
+
+struct Obstacle {
+  Point center;
+  double radius_m = 0.0;
+  Blocks blocks = Blocks::all;
+
+  bool blocks_kind(VehicleKind kind) const { return blocks == Blocks::all || kind == VehicleKind::ground; }
+};
+
+struct Task {
+  std::string id;
+  Point position;
+  double demand_kg = 0.0;
+  double service_time_s = 0.0;
+};
+
+struct VehicleType {
+  std::string name;
+  VehicleKind kind = VehicleKind::air;
+  int count = 0;
+  double speed_mps = 0.0;
+  double range_m = 0.0;  // +infinity for benchmark instances with unlimited range
+  double payload_kg = 0.0;
+  double energy_per_meter = 1.0;
+  double min_turn_radius_m = 0.0;  // 0: no limit
+};
+
+// One vehicle of the fleet, named "<type>-<k>", k = 1..count.
+struct Vehicle {
+  std::string name;
+  std::size_t type = 0;  // index into vehicle_types()
+};
+
+// Thrown when a scenario breaks the contract of FORMATS.md. `field()` is the JSON path of the offending
+// value (for example "tasks[3].position"); `what()` is "<field>: <problem>".
+class InvalidInstance : public std::invalid_argument {
+ public:
+  InvalidInstance(std::string field, const std::string& problem)
+      : std::invalid_argument(field + ": " + problem), field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+// Travel distances fixed by the instance itself rather than by geometry: benchmark files (CVRPLIB, TSPLIB)
+// with rounded, GEO or explicit distances. When present, both vehicle kinds use this matrix and the
+// instance has no obstacles. Index 0 is the base, 1..n the tasks in order.
+struct FixedDistances {
+  std::string convention;  // "rounded", "real", "geo", "explicit"
+  DistanceMatrix matrix;
+};
+
+class Instance {
+ public:
+  struct Data {
+    std::string name;
+    geometry::Box bounds;
+    Point base;
+    double safety_distance_m = 0.0;
+    std::vector<Obstacle> obstacles;
+    std::vector<Task> tasks;
+    std::vector<VehicleType> vehicle_types;
+    std::optional<FixedDistances> fixed_distances;
+  };
+
+  // Validates everything FORMATS.md requires; throws InvalidInstance naming the field.
+  explicit Instance(Data data);
+
+  const std::string& name() const { return data_.name; }
+  const geometry::Box& bounds() const { return data_.bounds; }
+  Point base() const { return data_.base; }
+  double safety_distance_m() const { return data_.safety_distance_m; }
+  const std::vector<Obstacle>& obstacles() const { return data_.obstacles; }
+  const std::vector<Task>& tasks() const { return data_.tasks; }
+  const std::vector<VehicleType>& vehicle_types() const { return data_.vehicle_types; }
+  const std::vector<Vehicle>& vehicles() const { return vehicles_; }
+  const std::optional<FixedDistances>& fixed_distances() const { return data_.fixed_distances; }
+  const Data& data() const { return data_; }
+
+  std::size_t num_tasks() const { return data_.tasks.size(); }
+  // The point of location index i: 0 the base, 1..n the tasks.
+  Point location(std::size_t i) const { return i == 0 ? data_.base : data_.tasks[i - 1].position; }
+
+  std::optional<std::size_t> task_index(const std::string& id) const;      // 0-based task index
+  std::optional<std::size_t> vehicle_index(const std::string& name) const;  // index into vehicles()
+  std::optional<std::size_t> type_index(const std::string& name) const;
+
+  // The obstacles that block `kind`, inflated by the safety distance.
+  std::vector<geometry::Disc> blocking_discs(VehicleKind kind) const;
+
+ private:
+  Data data_;
+  std::vector<Vehicle> vehicles_;
+};
+
+const char* to_string(Blocks blocks);
+const char* to_string(VehicleKind kind);
+
+}  // namespace rescueplan

@@ -1,0 +1,144 @@
+#include "formulation/plan_io.h"
+
+#include "formulation/atomic_file.h"
+#include "formulation/input_error.h"
+#include "formulation/json_fields.h"
+
+namespace rescueplan {
+namespace {
+
+using namespace json_fields;
+using ojson = nlohmann::ordered_json;
+
+MethodValue read_method_value(const json& j, const std::string& field) {
+  if (j.is_string()) return j.get<std::string>();
+  if (j.is_boolean()) return j.get<bool>();
+  if (j.is_number_integer()) return j.get<std::int64_t>();
+  if (j.is_number()) return as_number(j, field);
+  // Nested values are kept as their JSON text so that nothing a foreign tool recorded is lost.
+  return j.dump();
+}
+
+std::vector<std::string> read_task_ids(const json& route, const std::string& path) {
+  const json& tasks = array(route, path, "tasks");
+  std::vector<std::string> ids;
+  for (std::size_t i = 0; i < tasks.size(); ++i) ids.push_back(as_string(tasks[i], index(join(path, "tasks"), i)));
+  return ids;
+}
+
+Route read_route(const json& r, const std::string& path) {
+  require_object(r, path);
+  Route route;
+  route.vehicle = string(r, path, "vehicle");
+  route.tasks = read_task_ids(r, path);
+  route.distance_m = number(r, path, "distance_m");
+  route.duration_s = number(r, path, "duration_s");
+  route.load_kg = number(r, path, "load_kg");
+  const json& points = array(r, path, "path");
+  for (std::size_t i = 0; i < points.size(); ++i) route.path.push_back(as_point(points[i], index(join(path, "path"), i)));
+  if (member(r, "times")) {
+    const json& times = array(r, path, "times");
+    std::vector<double> t;
+    for (std::size_t i = 0; i < times.size(); ++i) t.push_back(as_number(times[i], index(join(path, "times"), i)));
+    route.times = std::move(t);
+  }
+  return route;
+}
+
+Plan read_plan_json(const json& root) {
+  require_object(root, "");
+  Plan plan;
+  plan.scenario = member(root, "scenario") ? string(root, "", "scenario") : "";
+  if (const json* m = member(root, "method")) {
+    require_object(*m, "method");
+    for (auto it = m->begin(); it != m->end(); ++it)
+      plan.method.emplace_back(it.key(), read_method_value(it.value(), "method." + it.key()));
+  }
+  const std::string status = string(root, "", "status");
+  const auto parsed = plan_status_from_string(status);
+  if (!parsed)
+    throw InvalidInstance("status", "unknown value \"" + status + "\" (expected optimal, feasible, infeasible or timeout)");
+  plan.status = *parsed;
+  if (member(root, "reason")) plan.reason = string(root, "", "reason");
+  const json& summary = required(root, "", "summary");
+  require_object(summary, "summary");
+  plan.summary = {number(summary, "summary", "makespan_s"), number(summary, "summary", "total_distance_m"),
+                  number(summary, "summary", "energy_j")};
+  const json& routes = array(root, "", "routes");
+  for (std::size_t k = 0; k < routes.size(); ++k) plan.routes.push_back(read_route(routes[k], index("routes", k)));
+  if (member(root, "violations")) {
+    const json& vs = array(root, "", "violations");
+    for (std::size_t k = 0; k < vs.size(); ++k) {
+      const std::string path = index("violations", k);
+      require_object(vs[k], path);
+      Violation v;
+      v.code = string(vs[k], path, "code");
+      if (member(vs[k], "vehicle")) v.vehicle = string(vs[k], path, "vehicle");
+      if (member(vs[k], "where")) v.where = string(vs[k], path, "where");
+      v.amount = number_or(vs[k], path, "amount", 0.0);
+      if (member(vs[k], "message")) v.message = string(vs[k], path, "message");
+      plan.violations.push_back(std::move(v));
+    }
+  }
+  return plan;
+}
+
+ojson method_value_json(const MethodValue& v) {
+  return std::visit([](const auto& x) { return ojson(x); }, v);
+}
+
+}  // namespace
+
+Plan parse_plan(const std::string& text, const std::string& source) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(source + ": malformed JSON: " + e.what());
+  }
+  try {
+    return read_plan_json(root);
+  } catch (const InvalidInstance& e) {
+    throw InputError(source + ": " + e.what());
+  }
+}
+
+Plan read_plan(const std::filesystem::path& path) { return parse_plan(read_file(path), path.string()); }
+
+std::string plan_to_json(const Plan& plan) {
+  ojson root = ojson::object();
+  root["scenario"] = plan.scenario;
+  ojson method = ojson::object();
+  for (const auto& [k, v] : plan.method) method[k] = method_value_json(v);
+  root["method"] = method;
+  root["status"] = to_string(plan.status);
+  if (!plan.reason.empty()) root["reason"] = plan.reason;
+  root["summary"] = ojson{{"makespan_s", plan.summary.makespan_s},
+                          {"total_distance_m", plan.summary.total_distance_m},
+                          {"energy_j", plan.summary.energy_j}};
+  ojson routes = ojson::array();
+  for (const Route& r : plan.routes) {
+    ojson route = ojson::object();
+    route["vehicle"] = r.vehicle;
+    route["tasks"] = r.tasks;
+    route["distance_m"] = r.distance_m;
+    route["duration_s"] = r.duration_s;
+    route["load_kg"] = r.load_kg;
+    ojson path = ojson::array();
+    for (const auto& p : r.path) path.push_back(ojson::array({p.x, p.y}));
+    route["path"] = path;
+    if (r.times) route["times"] = *r.times;
+    routes.push_back(route);
+  }
+  root["routes"] = routes;
+  if (!plan.violations.empty()) {
+    ojson vs = ojson::array();
+    for (const Violation& v : plan.violations)
+      vs.push_back(ojson{{"code", v.code}, {"vehicle", v.vehicle}, {"where", v.where}, {"amount", v.amount},
+                         {"message", v.message}});
+    root["violations"] = vs;
+  }
+  return root.dump(2) + "\n";
+}
+
+}  // namespace rescueplan

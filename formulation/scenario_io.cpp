@@ -1,0 +1,128 @@
+#include "formulation/scenario_io.h"
+
+#include "formulation/atomic_file.h"
+#include "formulation/input_error.h"
+#include "formulation/json_fields.h"
+
+namespace rescueplan {
+namespace {
+
+using namespace json_fields;
+
+geometry::Box read_bounds(const json& root) {
+  const json& b = required(root, "", "bounds");
+  if (!b.is_array() || b.size() != 2) throw InvalidInstance("bounds", "expected [[xmin, ymin], [xmax, ymax]]");
+  return {as_point(b[0], "bounds[0]"), as_point(b[1], "bounds[1]")};
+}
+
+Blocks read_blocks(const json& o, const std::string& path) {
+  const json* m = member(o, "blocks");
+  if (!m) return Blocks::all;
+  const std::string s = as_string(*m, join(path, "blocks"));
+  if (s == "all") return Blocks::all;
+  if (s == "ground") return Blocks::ground;
+  throw InvalidInstance(join(path, "blocks"), "unknown value \"" + s + "\" (expected \"all\" or \"ground\")");
+}
+
+VehicleKind read_kind(const json& v, const std::string& path) {
+  const std::string s = string(v, path, "kind");
+  if (s == "air") return VehicleKind::air;
+  if (s == "ground") return VehicleKind::ground;
+  throw InvalidInstance(join(path, "kind"), "unknown value \"" + s + "\" (expected \"air\" or \"ground\")");
+}
+
+Instance::Data read_data(const json& root, const std::string& default_name) {
+  require_object(root, "");
+  Instance::Data d;
+  d.name = member(root, "name") ? string(root, "", "name") : default_name;
+  d.bounds = read_bounds(root);
+  d.base = point(root, "", "base");
+  d.safety_distance_m = number_or(root, "", "safety_distance", 0.0);
+
+  if (member(root, "obstacles")) {
+    const json& obstacles = array(root, "", "obstacles");
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      const std::string path = index("obstacles", k);
+      require_object(obstacles[k], path);
+      d.obstacles.push_back(
+          {point(obstacles[k], path, "center"), number(obstacles[k], path, "radius"), read_blocks(obstacles[k], path)});
+    }
+  }
+
+  const json& tasks = array(root, "", "tasks");
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    const std::string path = index("tasks", k);
+    require_object(tasks[k], path);
+    d.tasks.push_back({string(tasks[k], path, "id"), point(tasks[k], path, "position"),
+                       number_or(tasks[k], path, "demand", 0.0), number_or(tasks[k], path, "service_time", 0.0)});
+  }
+
+  const json& types = array(root, "", "vehicle_types");
+  for (std::size_t k = 0; k < types.size(); ++k) {
+    const std::string path = index("vehicle_types", k);
+    const json& v = types[k];
+    require_object(v, path);
+    VehicleType t;
+    t.name = string(v, path, "name");
+    t.kind = read_kind(v, path);
+    const long long count = integer(v, path, "count");
+    if (count < 0 || count > 100000) throw InvalidInstance(join(path, "count"), "must be between 0 and 100000");
+    t.count = static_cast<int>(count);
+    t.speed_mps = number(v, path, "speed");
+    t.range_m = number(v, path, "range");
+    t.payload_kg = number(v, path, "payload");
+    t.energy_per_meter = number_or(v, path, "energy_per_meter", 1.0);
+    t.min_turn_radius_m = number_or(v, path, "min_turn_radius", 0.0);
+    d.vehicle_types.push_back(std::move(t));
+  }
+  return d;
+}
+
+using ojson = nlohmann::ordered_json;
+
+ojson point_json(Point p) { return ojson::array({p.x, p.y}); }
+
+}  // namespace
+
+Instance parse_scenario(const std::string& text, const std::string& source) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(source + ": malformed JSON: " + e.what());
+  }
+  try {
+    const std::string stem = std::filesystem::path(source).stem().string();
+    return Instance(read_data(root, stem));
+  } catch (const InvalidInstance& e) {
+    throw InputError(source + ": " + e.what());
+  }
+}
+
+Instance read_scenario(const std::filesystem::path& path) { return parse_scenario(read_file(path), path.string()); }
+
+std::string scenario_to_json(const Instance& instance) {
+  ojson root = ojson::object();
+  root["name"] = instance.name();
+  root["bounds"] = ojson::array({point_json(instance.bounds().min), point_json(instance.bounds().max)});
+  root["base"] = point_json(instance.base());
+  root["safety_distance"] = instance.safety_distance_m();
+  ojson obstacles = ojson::array();
+  for (const Obstacle& o : instance.obstacles())
+    obstacles.push_back(ojson{{"center", point_json(o.center)}, {"radius", o.radius_m}, {"blocks", to_string(o.blocks)}});
+  root["obstacles"] = obstacles;
+  ojson tasks = ojson::array();
+  for (const Task& t : instance.tasks())
+    tasks.push_back(ojson{{"id", t.id}, {"position", point_json(t.position)}, {"demand", t.demand_kg},
+                     {"service_time", t.service_time_s}});
+  root["tasks"] = tasks;
+  ojson types = ojson::array();
+  for (const VehicleType& v : instance.vehicle_types())
+    types.push_back(ojson{{"name", v.name}, {"kind", to_string(v.kind)}, {"count", v.count}, {"speed", v.speed_mps},
+                     {"range", v.range_m}, {"payload", v.payload_kg}, {"energy_per_meter", v.energy_per_meter},
+                     {"min_turn_radius", v.min_turn_radius_m}});
+  root["vehicle_types"] = types;
+  return root.dump(2) + "\n";
+}
+
+}  // namespace rescueplan
