@@ -1,1 +1,11 @@
-# rescueplan::validation: lands with its own issue.
+# rescueplan::validation: the independent plan validator.
+add_library(rescueplan_validation STATIC
+  clearance_check.cpp
+  curvature.cpp
+  separation.cpp
+  validate.cpp
+)
+add_library(rescueplan::validation ALIAS rescueplan_validation)
+target_include_directories(rescueplan_validation PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(rescueplan_validation PUBLIC rescueplan::formulation rescueplan::geometry PRIVATE fmt::fmt)
+rescueplan_warnings(rescueplan_validation)

@@ -1,0 +1,224 @@
+#include "validation/validate.h"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+
+#include "formulation/evaluate.h"
+#include "validation/clearance_check.h"
+#include "validation/curvature.h"
+#include "validation/separation.h"
+
+namespace rescueplan::validation {
+namespace {
+
+class Reporter {
+ public:
+  explicit Reporter(ValidationReport& report) : report_(report) {}
+  void violation(std::string code, std::string vehicle, std::string where, double amount, std::string message) {
+    report_.violations.push_back({std::move(code), std::move(vehicle), std::move(where), amount, std::move(message)});
+  }
+  void warning(std::string code, std::string vehicle, std::string where, double amount, std::string message) {
+    report_.warnings.push_back({std::move(code), std::move(vehicle), std::move(where), amount, std::move(message)});
+  }
+
+ private:
+  ValidationReport& report_;
+};
+
+bool differs(double reported, double actual, const ValidationOptions& o) {
+  return !(std::abs(reported - actual) <= o.relative_tolerance * std::abs(actual) + o.absolute_tolerance);
+}
+
+double point_segment_distance(geometry::Point p, geometry::Point a, geometry::Point b) {
+  const geometry::Point ab = b - a;
+  const double len2 = geometry::dot(ab, ab);
+  const double s = len2 > 0.0 ? std::clamp(geometry::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return geometry::distance(p, a + s * ab);
+}
+
+// The route's tasks must be met in order along the path: each at a point of a segment at or after where the
+// previous task was met.
+void check_tasks_on_path(const Instance& instance, const Route& route, const ValidationOptions& o, Reporter& out) {
+  std::size_t segment = 0;
+  for (const std::string& id : route.tasks) {
+    const auto k = instance.task_index(id);
+    if (!k) continue;  // reported as task-unknown
+    const geometry::Point p = instance.tasks()[*k].position;
+    bool met = false;
+    for (std::size_t s = segment; s + 1 < route.path.size() && !met; ++s)
+      if (point_segment_distance(p, route.path[s], route.path[s + 1]) <= o.position_tolerance_m) {
+        segment = s;
+        met = true;
+      }
+    if (!met && route.path.size() == 1 && geometry::distance(p, route.path[0]) <= o.position_tolerance_m) met = true;
+    if (!met)
+      out.violation("task-not-on-path", route.vehicle, id, 0.0,
+                    fmt::format("the path does not pass through {} at ({:g}, {:g}) after the previous task", id, p.x, p.y));
+  }
+}
+
+void check_route_geometry(const Instance& instance, const Route& route, const VehicleType& type,
+                          const ValidationOptions& o, Reporter& out) {
+  if (route.path.empty()) {
+    if (!route.tasks.empty()) out.violation("path-not-at-base", route.vehicle, "path", 0.0, "the path is empty");
+    return;
+  }
+  const geometry::Point base = instance.base();
+  const double start_gap = geometry::distance(route.path.front(), base);
+  const double end_gap = geometry::distance(route.path.back(), base);
+  if (start_gap > o.position_tolerance_m)
+    out.violation("path-not-at-base", route.vehicle, "start", start_gap, fmt::format("the path starts {:.3f} m from the base", start_gap));
+  if (end_gap > o.position_tolerance_m)
+    out.violation("path-not-at-base", route.vehicle, "end", end_gap, fmt::format("the path ends {:.3f} m from the base", end_gap));
+  check_tasks_on_path(instance, route, o, out);
+
+  const geometry::Box& box = instance.bounds();
+  for (std::size_t i = 0; i < route.path.size(); ++i) {
+    const geometry::Point p = route.path[i];
+    const double outside = std::max({box.min.x - p.x, p.x - box.max.x, box.min.y - p.y, p.y - box.max.y, 0.0});
+    if (outside > o.position_tolerance_m)
+      out.violation("out-of-bounds", route.vehicle, fmt::format("path[{}]", i), outside,
+                    fmt::format("path point ({:g}, {:g}) is {:.3f} m outside the map", p.x, p.y, outside));
+  }
+
+  for (const ClearanceBreach& b : clearance_breaches(instance, type.kind, route.path, o.clearance_tolerance_m))
+    out.violation("clearance", route.vehicle, fmt::format("segment {}", b.segment), b.shortfall_m,
+                  fmt::format("segment {} comes {:.3f} m from obstacle {}, {:.3f} m inside its safety distance",
+                              b.segment, b.distance_to_obstacle_m, b.obstacle, b.shortfall_m));
+
+  if (type.kind == VehicleKind::ground && type.min_turn_radius_m > 0.0)
+    for (const TightSegment& s : admissible_radii(route.path))
+      if (s.radius_m < type.min_turn_radius_m * (1.0 - 1e-9) - o.position_tolerance_m)
+        out.violation("curvature", route.vehicle, fmt::format("segment {}", s.segment), type.min_turn_radius_m - s.radius_m,
+                      fmt::format("segment {} admits a turning radius of {:.3f} m, below the minimum {:g} m", s.segment,
+                                  s.radius_m, type.min_turn_radius_m));
+}
+
+void check_times(const Route& route, const VehicleType& type, const ValidationOptions& o, Reporter& out) {
+  if (!route.times) return;
+  const auto& times = *route.times;
+  if (times.size() != route.path.size()) {
+    out.violation("times-invalid", route.vehicle, "times", 0.0,
+                  fmt::format("{} times for {} path points", times.size(), route.path.size()));
+    return;
+  }
+  if (!times.empty() && times.front() < 0.0)
+    out.violation("times-invalid", route.vehicle, "times[0]", -times.front(), "the first time is negative");
+  for (std::size_t i = 1; i < times.size(); ++i) {
+    const double dt = times[i] - times[i - 1];
+    const double length = geometry::distance(route.path[i - 1], route.path[i]);
+    if (dt < 0.0 || (dt == 0.0 && length > o.position_tolerance_m)) {
+      out.violation("times-invalid", route.vehicle, fmt::format("times[{}]", i), -dt,
+                    fmt::format("times[{}] = {:g} s does not increase after {:g} s", i, times[i], times[i - 1]));
+      continue;
+    }
+    if (dt > 0.0 && length / dt > type.speed_mps * (1.0 + o.relative_tolerance) + 1e-9)
+      out.violation("times-invalid", route.vehicle, fmt::format("segment {}", i - 1), length / dt - type.speed_mps,
+                    fmt::format("segment {} implies {:.3f} m/s, above the speed {:g} m/s", i - 1, length / dt, type.speed_mps));
+  }
+}
+
+}  // namespace
+
+ValidationReport validate_plan(const Instance& instance, const Plan& plan, const ValidationOptions& o) {
+  ValidationReport report;
+  Reporter out(report);
+  std::map<std::string, int> served;
+  std::map<std::string, int> routes_of_vehicle;
+  PlanSummary actual;
+  bool summary_computable = true;
+
+  for (const Route& route : plan.routes) {
+    const auto v = instance.vehicle_index(route.vehicle);
+    if (!v) {
+      out.violation("vehicle-unknown", route.vehicle, "", 0.0, fmt::format("no vehicle \"{}\" in the scenario", route.vehicle));
+      summary_computable = false;
+      continue;
+    }
+    if (++routes_of_vehicle[route.vehicle] == 2)
+      out.violation("vehicle-reused", route.vehicle, "", 0.0, fmt::format("{} has more than one route", route.vehicle));
+    const VehicleType& type = instance.vehicle_types()[instance.vehicles()[*v].type];
+
+    bool tasks_known = true;
+    for (const std::string& id : route.tasks) {
+      if (!instance.task_index(id)) {
+        out.violation("task-unknown", route.vehicle, id, 0.0, fmt::format("no task \"{}\" in the scenario", id));
+        tasks_known = false;
+        continue;
+      }
+      if (++served[id] == 2)
+        out.violation("task-duplicated", route.vehicle, id, 0.0, fmt::format("{} is served more than once", id));
+    }
+    check_route_geometry(instance, route, type, o, out);
+    check_times(route, type, o, out);
+    if (!tasks_known) {
+      summary_computable = false;
+      continue;
+    }
+
+    const RouteMetrics m = evaluate_route(instance, route);
+    if (m.load_kg > type.payload_kg * (1.0 + o.relative_tolerance))
+      out.violation("payload-exceeded", route.vehicle, "", m.load_kg - type.payload_kg,
+                    fmt::format("load {:g} kg exceeds payload {:g} kg", m.load_kg, type.payload_kg));
+    if (m.distance_m > type.range_m * (1.0 + o.relative_tolerance))
+      out.violation("range-exceeded", route.vehicle, "path", m.distance_m - type.range_m,
+                    fmt::format("path {:.1f} m exceeds range {:g} m", m.distance_m, type.range_m));
+    const std::pair<const char*, std::pair<double, double>> claims[] = {
+        {"distance_m", {route.distance_m, m.distance_m}},
+        {"duration_s", {route.duration_s, m.duration_s}},
+        {"load_kg", {route.load_kg, m.load_kg}}};
+    for (const auto& [field, values] : claims)
+      if (differs(values.first, values.second, o))
+        out.violation("summary-mismatch", route.vehicle, field, values.first - values.second,
+                      fmt::format("{} reports {} = {:g}, recomputed {:g}", route.vehicle, field, values.first, values.second));
+    actual.makespan_s = std::max(actual.makespan_s, m.duration_s);
+    actual.total_distance_m += m.distance_m;
+    actual.energy_j += m.energy_j;
+  }
+
+  for (const Task& t : instance.tasks())
+    if (served.find(t.id) == served.end())
+      out.violation("task-missing", "", t.id, 0.0, fmt::format("{} is not served by any route", t.id));
+
+  if (summary_computable) {
+    const std::pair<const char*, std::pair<double, double>> claims[] = {
+        {"makespan_s", {plan.summary.makespan_s, actual.makespan_s}},
+        {"total_distance_m", {plan.summary.total_distance_m, actual.total_distance_m}},
+        {"energy_j", {plan.summary.energy_j, actual.energy_j}}};
+    for (const auto& [field, values] : claims)
+      if (differs(values.first, values.second, o))
+        out.violation("summary-mismatch", "", std::string("summary.") + field, values.first - values.second,
+                      fmt::format("summary reports {} = {:g}, recomputed {:g}", field, values.first, values.second));
+  }
+
+  // Separation: warnings only.
+  const double zone = o.base_zone_m >= 0.0 ? o.base_zone_m : 10.0 * instance.safety_distance_m();
+  if (instance.safety_distance_m() > 0.0) {
+    std::vector<std::pair<const Route*, TimedPath>> timed;
+    for (const Route& r : plan.routes)
+      if (instance.vehicle_index(r.vehicle)) timed.emplace_back(&r, timed_path(instance, r));
+    for (std::size_t i = 0; i < timed.size(); ++i)
+      for (std::size_t j = i + 1; j < timed.size(); ++j) {
+        const auto kind = [&](const Route* r) {
+          return instance.vehicle_types()[instance.vehicles()[*instance.vehicle_index(r->vehicle)].type].kind;
+        };
+        if (kind(timed[i].first) != kind(timed[j].first)) continue;
+        for (const Approach& a : close_approaches(timed[i].second, timed[j].second, instance.base(), zone,
+                                                  instance.safety_distance_m()))
+          out.warning("separation", timed[i].first->vehicle + "," + timed[j].first->vehicle, fmt::format("t={:.1f}s", a.time_s),
+                      instance.safety_distance_m() - a.distance_m,
+                      fmt::format("{} and {} come {:.1f} m apart at t = {:.1f} s", timed[i].first->vehicle,
+                                  timed[j].first->vehicle, a.distance_m, a.time_s));
+      }
+  }
+  return report;
+}
+
+std::string format_violation(const Violation& v) {
+  std::string who = v.vehicle.empty() ? "" : " " + v.vehicle;
+  std::string where = v.where.empty() ? "" : " " + v.where;
+  return fmt::format("{}{}{}: {}", v.code, who, where, v.message);
+}
+
+}  // namespace rescueplan::validation
