@@ -1,9 +1,15 @@
 # The `rescueplan` command: one file per subcommand.
 add_executable(rescueplan
   check_command.cpp
+  distances_command.cpp
   generate_command.cpp
   main.cpp
+  methods.cpp
+  plan_summary.cpp
   scenario_input.cpp
+  solve_command.cpp
+  validate_command.cpp
 )
-target_link_libraries(rescueplan PRIVATE rescueplan::formulation CLI11::CLI11 fmt::fmt)
+target_link_libraries(rescueplan PRIVATE
+  rescueplan::formulation rescueplan::validation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 rescueplan_warnings(rescueplan)

@@ -12,5 +12,8 @@ using Action = std::function<int()>;
 
 void add_generate_command(CLI::App& app, Action& run);
 void add_check_command(CLI::App& app, Action& run);
+void add_distances_command(CLI::App& app, Action& run);
+void add_solve_command(CLI::App& app, Action& run);
+void add_validate_command(CLI::App& app, Action& run);
 
 }  // namespace rescueplan::app

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
   app::Action run;
   app::add_generate_command(app, run);
   app::add_check_command(app, run);
+  app::add_distances_command(app, run);
+  app::add_solve_command(app, run);
+  app::add_validate_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,8 +6,10 @@ add_library(rescueplan_formulation STATIC
   constructive_check.cpp
   evaluate.cpp
   instance.cpp
+  leg_paths.cpp
   load_instance.cpp
   plan.cpp
+  plan_builder.cpp
   plan_io.cpp
   scenario_generator.cpp
   scenario_io.cpp

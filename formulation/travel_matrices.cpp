@@ -1,6 +1,6 @@
 #include "formulation/travel_matrices.h"
 
-#include <stdexcept>
+#include "geometry/shortest_paths.h"
 
 namespace rescueplan {
 namespace {
@@ -21,7 +21,16 @@ TravelMatrices travel_matrices(const Instance& instance, DistanceModel model) {
     DistanceMatrix m = euclidean_matrix(instance);
     return {m, m};
   }
-  throw std::logic_error("geodesic distances: geometry module not linked yet");
+  std::vector<geometry::Point> points;
+  for (std::size_t i = 0; i <= instance.num_tasks(); ++i) points.push_back(instance.location(i));
+  auto geodesic = [&](VehicleKind kind) {
+    const geometry::DistanceMatrix g = geometry::ShortestPaths(instance.blocking_discs(kind)).distance_matrix(points);
+    DistanceMatrix m(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for (std::size_t j = 0; j < points.size(); ++j) m(i, j) = g(i, j);
+    return m;
+  };
+  return {geodesic(VehicleKind::air), geodesic(VehicleKind::ground)};
 }
 
 }  // namespace rescueplan

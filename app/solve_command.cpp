@@ -1,0 +1,52 @@
+// `rescueplan solve`: allocate, sequence, build paths, validate, write the plan, print a summary.
+
+#include <chrono>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/methods.h"
+#include "app/plan_summary.h"
+#include "app/scenario_input.h"
+#include "formulation/atomic_file.h"
+#include "formulation/leg_paths.h"
+#include "formulation/plan_builder.h"
+#include "formulation/plan_io.h"
+#include "validation/validate.h"
+
+namespace rescueplan::app {
+
+void add_solve_command(CLI::App& app, Action& run) {
+  auto input = std::make_shared<ScenarioInput>();
+  auto opt = std::make_shared<MethodChoice>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("solve", "plan a mission: allocate, sequence, build paths, validate, write");
+  input->add_to(*cmd);
+  opt->add_to(*cmd);
+  cmd->add_option("--out", *out, "plan file to write (FORMATS.md)");
+  cmd->callback([&run, input, opt, out] {
+    run = [input, opt, out] {
+      const Instance instance = input->load();
+      const auto started = std::chrono::steady_clock::now();
+      const TravelMatrices travel = travel_matrices(instance, opt->distance_model());
+      SolveResult result = solve_with(instance, travel, *opt);
+      const auto legs = geodesic_legs(instance);
+      Plan plan = build_plan(instance, result, *legs);
+      const validation::ValidationReport report = validation::validate_plan(instance, plan);
+      plan.violations = report.violations;
+      if (!report.valid() && (plan.status == PlanStatus::optimal || plan.status == PlanStatus::feasible)) {
+        plan.status = PlanStatus::infeasible;
+        plan.reason = fmt::format("the validator found {} violation(s): {}", report.violations.size(),
+                                  validation::format_violation(report.violations.front()));
+      }
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (!out->empty()) write_file_atomically(*out, plan_to_json(plan));
+      print_plan_summary(instance, plan, seconds, std::cout);
+      if (!out->empty()) std::cout << "plan written to " << *out << "\n";
+      return plan.status == PlanStatus::optimal || plan.status == PlanStatus::feasible ? 0 : 1;
+    };
+  });
+}
+
+}  // namespace rescueplan::app
