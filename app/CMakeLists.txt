@@ -5,11 +5,12 @@ add_executable(rescueplan
   generate_command.cpp
   main.cpp
   methods.cpp
+  plan_picture.cpp
   plan_summary.cpp
   scenario_input.cpp
   solve_command.cpp
   validate_command.cpp
 )
 target_link_libraries(rescueplan PRIVATE
-  rescueplan::formulation rescueplan::validation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+  rescueplan::formulation rescueplan::validation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 rescueplan_warnings(rescueplan)

@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/methods.h"
+#include "app/plan_picture.h"
 #include "app/plan_summary.h"
 #include "app/scenario_input.h"
 #include "formulation/atomic_file.h"
@@ -21,12 +22,16 @@ void add_solve_command(CLI::App& app, Action& run) {
   auto input = std::make_shared<ScenarioInput>();
   auto opt = std::make_shared<MethodChoice>();
   auto out = std::make_shared<std::string>();
+  auto picture = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a mission: allocate, sequence, build paths, validate, write");
   input->add_to(*cmd);
   opt->add_to(*cmd);
   cmd->add_option("--out", *out, "plan file to write (FORMATS.md)");
-  cmd->callback([&run, input, opt, out] {
-    run = [input, opt, out] {
+  cmd->add_option("--picture", *picture, "map of the plan, .png or .svg");
+  cmd->callback([&run, input, opt, out, picture] {
+    run = [input, opt, out, picture] {
+      if (!picture->empty() && !picture->ends_with(".png") && !picture->ends_with(".svg"))
+        throw std::invalid_argument("--picture " + *picture + ": must end in .png or .svg");
       const Instance instance = input->load();
       const auto started = std::chrono::steady_clock::now();
       const TravelMatrices travel = travel_matrices(instance, opt->distance_model());
@@ -42,6 +47,7 @@ void add_solve_command(CLI::App& app, Action& run) {
       }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       if (!out->empty()) write_file_atomically(*out, plan_to_json(plan));
+      if (!picture->empty()) draw_plan(instance, plan, *picture);
       print_plan_summary(instance, plan, seconds, std::cout);
       if (!out->empty()) std::cout << "plan written to " << *out << "\n";
       return plan.status == PlanStatus::optimal || plan.status == PlanStatus::feasible ? 0 : 1;
