@@ -1,5 +1,23 @@
-# rescueplan::geometry: planar types, and (inside its sources only) CGAL's exact predicates.
-add_library(rescueplan_geometry INTERFACE)
+# rescueplan::geometry: planar types, obstacle sets per vehicle kind, the validity checker, and exact
+# geodesics among discs. CGAL's exact predicates are used inside the sources only: the public headers speak
+# Point / Disc / Path, and CGAL is linked PRIVATE so it never reaches users' include paths.
+add_library(rescueplan_geometry STATIC
+  obstacles.cpp
+  path.cpp
+  exact_predicates.cpp
+  disc_index.cpp
+  clearance.cpp
+  obstacle_field.cpp
+  tangents.cpp
+  boundary_arcs.cpp
+  visibility_graph.cpp
+  geodesic_search.cpp
+  shortest_paths.cpp
+  distance_matrix.cpp
+  sampling.cpp
+)
 add_library(rescueplan::geometry ALIAS rescueplan_geometry)
-target_include_directories(rescueplan_geometry INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_compile_features(rescueplan_geometry INTERFACE cxx_std_20)
+target_include_directories(rescueplan_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_compile_features(rescueplan_geometry PUBLIC cxx_std_20)
+target_link_libraries(rescueplan_geometry PRIVATE CGAL::CGAL)
+rescueplan_warnings(rescueplan_geometry)

@@ -1,0 +1,58 @@
+#include "geometry/obstacle_field.h"
+
+#include <limits>
+
+#include "geometry/clearance.h"
+#include "geometry/disc_index.h"
+#include "geometry/exact_predicates.h"
+
+namespace rescueplan::geometry {
+
+ObstacleField::ObstacleField() : index_(std::make_shared<const detail::DiscIndex>()) {}
+
+ObstacleField::ObstacleField(std::vector<Disc> discs)
+    : index_(std::make_shared<const detail::DiscIndex>(std::move(discs))) {}
+
+const std::vector<Disc>& ObstacleField::discs() const { return index_->discs(); }
+
+bool ObstacleField::is_clear(Point p) const { return is_clear(p, p); }
+
+bool ObstacleField::is_clear(Point a, Point b) const {
+  const auto& discs = index_->discs();
+  return !index_->any_along(a, b, [&](int k) { return exact::segment_enters(a, b, discs[k]); });
+}
+
+bool ObstacleField::is_clear(std::span<const Point> polyline) const {
+  if (polyline.size() == 1) return is_clear(polyline[0]);
+  for (std::size_t i = 1; i < polyline.size(); ++i)
+    if (!is_clear(polyline[i - 1], polyline[i])) return false;
+  return true;
+}
+
+double ObstacleField::clearance(Point p) const { return clearance(p, p); }
+
+double ObstacleField::clearance(Point a, Point b) const {
+  const auto& discs = index_->discs();
+  if (discs.empty()) return std::numeric_limits<double>::infinity();
+  // Grow a search margin around the segment until the nearest boundary found lies within it: every disc
+  // whose boundary is within `margin` of the segment has its bounding box inside the enlarged box.
+  const Box bounds{{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}};
+  for (double margin = std::max(index_->max_radius(), 1.0);; margin *= 2.0) {
+    double best = std::numeric_limits<double>::infinity();
+    const Box box{{bounds.min.x - margin, bounds.min.y - margin}, {bounds.max.x + margin, bounds.max.y + margin}};
+    index_->for_each_near(box, [&](int k) {
+      best = std::min(best, distance_to_segment(discs[k].center, a, b) - discs[k].radius);
+    });
+    if (best <= margin) return best;
+    if (margin > 1e12) return segment_clearance(a, b, discs);
+  }
+}
+
+double ObstacleField::clearance(std::span<const Point> polyline) const {
+  if (polyline.size() == 1) return clearance(polyline[0]);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < polyline.size(); ++i) best = std::min(best, clearance(polyline[i - 1], polyline[i]));
+  return best;
+}
+
+}  // namespace rescueplan::geometry
