@@ -1,8 +1,8 @@
 #pragma once
+// The two ways of moving. Each kind has its own obstacle set and therefore its own geodesic matrix.
 
 namespace rescueplan::geometry {
 
-// How a vehicle moves: air vehicles fly over obstacles that block only the ground.
 enum class VehicleKind { air, ground };
 
 }  // namespace rescueplan::geometry
