@@ -1,5 +1,6 @@
 #include "validation/validate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
