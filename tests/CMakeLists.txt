@@ -1,1 +1,2 @@
-# lands with the foundation issue
+include(GoogleTest)
+add_subdirectory(validation)

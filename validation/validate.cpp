@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 #include <map>
+#include <numbers>
 
 #include "formulation/evaluate.h"
 #include "validation/clearance_check.h"
@@ -39,8 +41,10 @@ double point_segment_distance(geometry::Point p, geometry::Point a, geometry::Po
 }
 
 // The route's tasks must be met in order along the path: each at a point of a segment at or after where the
-// previous task was met.
-void check_tasks_on_path(const Instance& instance, const Route& route, const ValidationOptions& o, Reporter& out) {
+// previous task was met. Returns, per task met at a path vertex, that vertex's index (for the turn test).
+std::vector<std::size_t> check_tasks_on_path(const Instance& instance, const Route& route, const ValidationOptions& o,
+                                             Reporter& out) {
+  std::vector<std::size_t> vertices;
   std::size_t segment = 0;
   for (const std::string& id : route.tasks) {
     const auto k = instance.task_index(id);
@@ -51,11 +55,32 @@ void check_tasks_on_path(const Instance& instance, const Route& route, const Val
       if (point_segment_distance(p, route.path[s], route.path[s + 1]) <= o.position_tolerance_m) {
         segment = s;
         met = true;
+        if (geometry::distance(p, route.path[s]) <= o.position_tolerance_m) vertices.push_back(s);
+        else if (geometry::distance(p, route.path[s + 1]) <= o.position_tolerance_m) vertices.push_back(s + 1);
       }
     if (!met && route.path.size() == 1 && geometry::distance(p, route.path[0]) <= o.position_tolerance_m) met = true;
     if (!met)
       out.violation("task-not-on-path", route.vehicle, id, 0.0,
                     fmt::format("the path does not pass through {} at ({:g}, {:g}) after the previous task", id, p.x, p.y));
+  }
+  return vertices;
+}
+
+// A vehicle that turns by theta at a vertex with radius R cuts the corner and passes R (1 / cos(theta/2) - 1)
+// from it; at a task that gap must stay within the tolerance, or the vehicle misses the task.
+void check_turns_at_tasks(const Route& route, const std::vector<std::size_t>& vertices, double radius,
+                          const ValidationOptions& o, Reporter& out) {
+  for (std::size_t v : vertices) {
+    if (v == 0 || v + 1 >= route.path.size()) continue;
+    const geometry::Point u = route.path[v] - route.path[v - 1], w = route.path[v + 1] - route.path[v];
+    const double theta = std::atan2(std::abs(geometry::cross(u, w)), geometry::dot(u, w));
+    const double miss = theta >= std::numbers::pi - 1e-12 ? std::numeric_limits<double>::infinity()
+                                                          : radius * (1.0 / std::cos(theta / 2.0) - 1.0);
+    if (miss > o.task_pass_tolerance_m)
+      out.violation("curvature", route.vehicle, fmt::format("path[{}]", v), miss,
+                    fmt::format("the path turns by {:.1f} deg at a task point: with turning radius {:g} m the vehicle "
+                                "passes {:.2f} m from it (tolerance {:g} m)",
+                                theta * 180.0 / std::numbers::pi, radius, miss, o.task_pass_tolerance_m));
   }
 }
 
@@ -72,7 +97,7 @@ void check_route_geometry(const Instance& instance, const Route& route, const Ve
     out.violation("path-not-at-base", route.vehicle, "start", start_gap, fmt::format("the path starts {:.3f} m from the base", start_gap));
   if (end_gap > o.position_tolerance_m)
     out.violation("path-not-at-base", route.vehicle, "end", end_gap, fmt::format("the path ends {:.3f} m from the base", end_gap));
-  check_tasks_on_path(instance, route, o, out);
+  const std::vector<std::size_t> task_vertices = check_tasks_on_path(instance, route, o, out);
 
   const geometry::Box& box = instance.bounds();
   for (std::size_t i = 0; i < route.path.size(); ++i) {
@@ -88,12 +113,14 @@ void check_route_geometry(const Instance& instance, const Route& route, const Ve
                   fmt::format("segment {} comes {:.3f} m from obstacle {}, {:.3f} m inside its safety distance",
                               b.segment, b.distance_to_obstacle_m, b.obstacle, b.shortfall_m));
 
-  if (type.kind == VehicleKind::ground && type.min_turn_radius_m > 0.0)
+  if (type.kind == VehicleKind::ground && type.min_turn_radius_m > 0.0) {
+    check_turns_at_tasks(route, task_vertices, type.min_turn_radius_m, o, out);
     for (const TightSegment& s : admissible_radii(route.path))
       if (s.radius_m < type.min_turn_radius_m * (1.0 - 1e-9) - o.position_tolerance_m)
         out.violation("curvature", route.vehicle, fmt::format("segment {}", s.segment), type.min_turn_radius_m - s.radius_m,
                       fmt::format("segment {} admits a turning radius of {:.3f} m, below the minimum {:g} m", s.segment,
                                   s.radius_m, type.min_turn_radius_m));
+  }
 }
 
 void check_times(const Route& route, const VehicleType& type, const ValidationOptions& o, Reporter& out) {

@@ -15,6 +15,7 @@ struct ValidationOptions {
   double relative_tolerance = 1e-6;     // reported vs recomputed numbers ...
   double absolute_tolerance = 1e-3;     // ... differ by more than rel * |x| + abs
   double clearance_tolerance_m = 1e-6;  // rounding allowed below the safety distance
+  double task_pass_tolerance_m = 1.0;   // how far a turning vehicle may pass from a task point
   double base_zone_m = -1.0;            // separation warnings skip vehicles nearer the base; < 0: 10 x safety
 };
 
