@@ -1,0 +1,60 @@
+#include "geometry/distance_matrix.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "geometry/shortest_paths.h"
+
+namespace rescueplan::geometry {
+namespace {
+
+TEST(DistanceMatrix, MatchesSingleQueriesAndMarksUnreachablePairs) {
+  std::vector<Disc> discs = {{{0, 0}, 1}, {{4, 0}, 1}};
+  // A closed ring of overlapping discs around (20, 0) makes its centre unreachable from outside.
+  for (int k = 0; k < 8; ++k)
+    discs.push_back({{20 + 3 * std::cos(k * std::numbers::pi / 4), 3 * std::sin(k * std::numbers::pi / 4)}, 1.5});
+  const ShortestPaths paths(discs);
+  const std::vector<Point> points = {{-3, 0}, {7, 0}, {3, 0}, {20, 0}, {0, 0.5}, {20.5, 0.5}, {2, 3}};
+  const DistanceMatrix matrix = paths.distance_matrix(points);
+  ASSERT_EQ(matrix.size(), points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      const auto single = paths.distance(points[i], points[j]);
+      ASSERT_EQ(single.has_value(), matrix.is_reachable(i, j)) << i << "," << j;
+      if (single) {
+        EXPECT_NEAR(*single, matrix(i, j), 1e-9) << i << "," << j;
+      }
+      EXPECT_EQ(matrix(i, j), matrix(j, i));
+      const auto path = matrix.path(i, j);
+      ASSERT_EQ(path.has_value(), matrix.is_reachable(i, j));
+      if (path) {
+        EXPECT_NEAR(length(*path), matrix(i, j), 1e-9) << i << "," << j;
+        EXPECT_EQ(path->from, points[i]);
+        EXPECT_EQ(path->to, points[j]);
+      }
+    }
+  }
+  // (0, 0.5) is inside the first disc: it reaches nothing, not even itself.
+  EXPECT_FALSE(matrix.is_reachable(4, 4));
+  EXPECT_FALSE(matrix.is_reachable(0, 4));
+  EXPECT_EQ(matrix(0, 4), std::numeric_limits<double>::infinity());
+  // The ring's centre reaches the other pocket point, and nothing outside.
+  EXPECT_NEAR(matrix(3, 5), std::sqrt(0.5), 1e-12);
+  EXPECT_FALSE(matrix.is_reachable(0, 3));
+  EXPECT_DOUBLE_EQ(matrix(0, 0), 0.0);
+}
+
+TEST(DistanceMatrix, EmptyAndSinglePointMatrices) {
+  const ShortestPaths paths({{{0, 0}, 1}});
+  EXPECT_EQ(paths.distance_matrix({}).size(), 0u);
+  const std::vector<Point> one = {{5, 5}};
+  const DistanceMatrix matrix = paths.distance_matrix(one);
+  EXPECT_DOUBLE_EQ(matrix(0, 0), 0.0);
+  EXPECT_THROW(matrix(0, 1), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace rescueplan::geometry
