@@ -1,1 +1,4 @@
-# Benchmarks: lands with the modules they measure.
+# Google Benchmark programs, one per module; protocol and results in docs/BENCHMARKS.md.
+add_executable(geometry_bench geometry/geometry_bench.cpp)
+target_link_libraries(geometry_bench PRIVATE rescueplan::geometry benchmark::benchmark)
+rescueplan_warnings(geometry_bench)
