@@ -19,5 +19,6 @@ rescueplan_add_test(geometry_tests
   geometry/distance_matrix_test.cpp
   geometry/sampling_test.cpp
   geometry/random_scene_properties_test.cpp
+  geometry/independent_reference_test.cpp
   LIBS rescueplan::geometry
 )
