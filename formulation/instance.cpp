@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 #include <set>
 
+#include "geometry/obstacles.h"
+
 namespace rescueplan {
 namespace {
 
@@ -132,10 +134,9 @@ std::optional<std::size_t> Instance::type_index(const std::string& name) const {
 }
 
 std::vector<geometry::Disc> Instance::blocking_discs(VehicleKind kind) const {
-  std::vector<geometry::Disc> discs;
-  for (const Obstacle& o : data_.obstacles)
-    if (o.blocks_kind(kind)) discs.push_back({o.center, o.radius_m + data_.safety_distance_m});
-  return discs;
+  std::vector<geometry::Obstacle> raw;
+  for (const Obstacle& o : data_.obstacles) raw.push_back({{o.center, o.radius_m}, o.blocks == Blocks::all});
+  return geometry::blocking_discs(raw, data_.safety_distance_m, kind);
 }
 
 const char* to_string(Blocks blocks) { return blocks == Blocks::all ? "all" : "ground"; }
