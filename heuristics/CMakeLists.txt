@@ -1,6 +1,22 @@
 # rescueplan::heuristics: allocation (Random, K-Means, GA, EGA) and sequencing (CMA-ES over random keys).
 add_library(rescueplan_heuristics STATIC
+  chromosome.cpp
   cmaes.cpp
+  fitness.cpp
+  genetic_algorithm.cpp
+  genetic_options.cpp
+  kmeans.cpp
+  kmeans_allocation.cpp
+  pmx.cpp
+  random_allocation.cpp
+  random_keys.cpp
+  relocate_task.cpp
+  repair.cpp
+  reverse_within_route.cpp
+  routes.cpp
+  sequencing.cpp
+  solve_result.cpp
+  swap_between_vehicles.cpp
 )
 add_library(rescueplan::heuristics ALIAS rescueplan_heuristics)
 target_include_directories(rescueplan_heuristics PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -1,0 +1,57 @@
+#include "heuristics/fitness.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "formulation/route_cost.h"
+
+namespace rescueplan::heuristics {
+
+const char* to_string(Objective objective) {
+  return objective == Objective::makespan ? "makespan" : "total_distance";
+}
+
+std::string Penalties::invalid_reason() const {
+  if (!(per_violation >= 0.0) || !(per_kg >= 0.0) || !(per_m >= 0.0)) return "penalty weights must be >= 0";
+  if (!std::isfinite(per_violation) || !std::isfinite(per_kg) || !std::isfinite(per_m))
+    return "penalty weights must be finite";
+  return "";
+}
+
+void Penalties::record(MethodRecord& method, const std::string& prefix) const {
+  set_method(method, prefix + "penalty_per_violation", per_violation);
+  set_method(method, prefix + "penalty_per_kg", per_kg);
+  set_method(method, prefix + "penalty_per_m", per_m);
+}
+
+double objective_value(const Instance& instance, const TravelMatrices& travel, const Routes& routes, Objective objective) {
+  double total = 0.0;
+  double makespan = 0.0;
+  for (std::size_t v = 0; v < routes.size(); ++v) {
+    const DistanceMatrix& m = matrix_of(instance, travel, v);
+    if (objective == Objective::total_distance) {
+      total += route_length(m, routes[v]);
+    } else {
+      makespan = std::max(makespan, route_duration(instance, type_of(instance, v), m, routes[v]));
+    }
+  }
+  return objective == Objective::total_distance ? total : makespan;
+}
+
+double penalised_fitness(const Instance& instance, const TravelMatrices& travel, const Routes& routes,
+                         Objective objective, const Penalties& penalties) {
+  double penalty = 0.0;
+  for (std::size_t v = 0; v < routes.size(); ++v) {
+    const VehicleType& type = type_of(instance, v);
+    const double load = route_load(instance, routes[v]);
+    if (load > type.payload_kg) penalty += penalties.per_violation + penalties.per_kg * (load - type.payload_kg);
+    const double length = route_length(matrix_of(instance, travel, v), routes[v]);
+    if (!(length <= type.range_m)) {
+      penalty += penalties.per_violation;
+      if (penalties.per_m > 0.0) penalty += penalties.per_m * (length - type.range_m);  // +inf when unreachable
+    }
+  }
+  return objective_value(instance, travel, routes, objective) + penalty;
+}
+
+}  // namespace rescueplan::heuristics

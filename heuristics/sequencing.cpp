@@ -1,0 +1,128 @@
+#include "heuristics/sequencing.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "formulation/route_cost.h"
+#include "heuristics/random_keys.h"
+#include "heuristics/routes.h"
+#include "heuristics/solve_result.h"
+
+namespace rescueplan::heuristics {
+namespace {
+
+std::vector<std::size_t> apply_order(std::span<const std::size_t> route, const std::vector<std::size_t>& order) {
+  std::vector<std::size_t> tasks(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) tasks[k] = route[order[k]];
+  return tasks;
+}
+
+}  // namespace
+
+std::string SequencingOptions::invalid_reason() const {
+  if (!(sigma0 > 0.0) || !std::isfinite(sigma0)) return "sigma0 must be finite and > 0";
+  if (restarts < 0) return fmt::format("restarts must be >= 0, got {}", restarts);
+  if (evaluations_per_task2 < 1) return "evaluations_per_task2 must be >= 1";
+  return cmaes.invalid_reason();
+}
+
+void SequencingOptions::record(MethodRecord& method, const std::string& prefix) const {
+  if (seed >= 0) set_method(method, "seed", seed);
+  set_method(method, prefix + "sigma0", sigma0);
+  set_method(method, prefix + "restarts", std::int64_t{restarts});
+  set_method(method, prefix + "evaluations_per_task2", evaluations_per_task2);
+  set_method(method, prefix + "lambda", std::int64_t{cmaes.lambda});
+  set_method(method, prefix + "mu", std::int64_t{cmaes.mu});
+  set_method(method, prefix + "tolfun", cmaes.tolfun);
+  set_method(method, prefix + "tolx", cmaes.tolx);
+  set_method(method, prefix + "max_condition", cmaes.max_condition);
+  set_method(method, prefix + "flat_fitness_escape", cmaes.flat_fitness_escape);
+}
+
+RouteSequence sequence_route(const DistanceMatrix& m, std::span<const std::size_t> route,
+                             const SequencingOptions& options, Rng& rng) {
+  RouteSequence out;
+  out.tasks.assign(route.begin(), route.end());
+  out.length_before = out.length_after = route_length(m, route);
+  const std::size_t n = route.size();
+  if (n < 2) return out;
+
+  const auto nd = static_cast<std::int64_t>(n);
+  std::int64_t budget = options.evaluations_per_task2 * nd * nd;
+  double best_length = out.length_before;
+  std::vector<std::size_t> best_order;
+  const std::vector<double> start = identity_keys(n);
+  int lambda = options.cmaes.lambda;
+  for (int run = 0; run <= options.restarts && budget > 0; ++run) {
+    Eigen::VectorXd x0(static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) x0[static_cast<Eigen::Index>(i)] = run == 0 ? start[i] : rng.uniform();
+    CmaesOptions cmaes = options.cmaes;
+    cmaes.lambda = lambda;
+    cmaes.max_evaluations = budget;
+    CmaEs es(x0, options.sigma0, cmaes, rng);
+    std::vector<double> fitness;
+    while (!es.stopped()) {
+      const auto& xs = es.ask();
+      fitness.clear();
+      for (const auto& x : xs) {
+        const std::vector<std::size_t> order = decode_random_keys(std::span<const double>(x.data(), n));
+        const double length = route_length(m, apply_order(route, order));
+        if (length < best_length) {
+          best_length = length;
+          best_order = order;
+        }
+        fitness.push_back(length);
+      }
+      es.tell(fitness);
+    }
+    budget -= es.evaluations();
+    out.evaluations += es.evaluations();
+    lambda = 2 * es.lambda();
+  }
+  if (!best_order.empty() && best_length < out.length_before) {
+    out.tasks = apply_order(route, best_order);
+    out.length_after = route_length(m, out.tasks);
+  }
+  return out;
+}
+
+SequencingResult sequence_with_cmaes(const Instance& instance, const TravelMatrices& travel, const Assignment& assignment,
+                                     const SequencingOptions& options, Rng& rng) {
+  if (const std::string why = options.invalid_reason(); !why.empty()) throw std::invalid_argument("sequencing: " + why);
+  if (assignment.routes.size() != instance.vehicles().size())
+    throw std::invalid_argument(fmt::format("sequencing: {} routes for {} vehicles", assignment.routes.size(),
+                                            instance.vehicles().size()));
+  const auto start = std::chrono::steady_clock::now();
+  SequencingResult out;
+  out.assignment.routes.resize(assignment.routes.size());
+  for (std::size_t v = 0; v < assignment.routes.size(); ++v) {
+    Rng route_rng(rng.next());
+    out.routes.push_back(sequence_route(matrix_of(instance, travel, v), assignment.routes[v], options, route_rng));
+    out.assignment.routes[v] = out.routes.back().tasks;
+    out.evaluations += out.routes.back().evaluations;
+  }
+  out.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+SolveResult sequence_solution(const Instance& instance, const TravelMatrices& travel, const SolveResult& result,
+                              const SequencingOptions& options, Rng& rng) {
+  SequencingResult sequenced = sequence_with_cmaes(instance, travel, result.assignment, options, rng);
+  MethodRecord method = result.method;
+  set_method(method, "sequencing", std::string("cmaes"));
+  options.record(method, "cmaes.");
+  set_method(method, "cmaes.evaluations_run", sequenced.evaluations);
+  SolveResult out = make_solve_result(instance, travel, std::move(sequenced.assignment.routes), std::move(method),
+                                      result.runtime_s + sequenced.runtime_s);
+  if (result.status == PlanStatus::timeout && out.status == PlanStatus::infeasible) {
+    out.status = result.status;
+    out.reason = result.reason;
+  }
+  return out;
+}
+
+}  // namespace rescueplan::heuristics

@@ -1,0 +1,59 @@
+#pragma once
+// Sequencing (the paper's Section 3.3): CMA-ES over random keys reorders each vehicle's tasks to shorten its
+// route. The allocation is kept; only visiting orders change, and a route is never made longer.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "formulation/assignment.h"
+#include "formulation/random.h"
+#include "heuristics/cmaes.h"
+
+namespace rescueplan::heuristics {
+
+struct SequencingOptions {
+  double sigma0 = 0.3;  // initial step in key space; keys of the input order are (i + 0.5) / n
+  int restarts = 6;     // further CMA-ES runs after the first, each from uniform random keys, population
+                        // doubled each time (IPOP)
+  std::int64_t evaluations_per_task2 = 200;  // route budget: this * n^2 evaluations over all runs (n >= 2)
+  CmaesOptions cmaes;   // lambda 0: 4 + floor(3 ln n); max_evaluations is set per run from the budget
+  std::int64_t seed = -1;  // recorded only (the Rng passed in must come from it); -1: not recorded
+
+  std::string invalid_reason() const;
+  void record(MethodRecord& method, const std::string& prefix) const;
+};
+
+struct RouteSequence {
+  std::vector<std::size_t> tasks;  // the new visiting order (the input one when nothing shorter was found)
+  double length_before = 0.0;
+  double length_after = 0.0;
+  std::int64_t evaluations = 0;
+};
+
+// Reorders one route (0-based task indices) under matrix m. The first run starts from the input order; the
+// result is the shortest decoded order seen, accepted only when strictly shorter than the input.
+// Deterministic for a given generator state.
+RouteSequence sequence_route(const DistanceMatrix& m, std::span<const std::size_t> route,
+                             const SequencingOptions& options, Rng& rng);
+
+struct SequencingResult {
+  Assignment assignment;  // same tasks per vehicle, new orders
+  std::vector<RouteSequence> routes;  // per vehicle
+  std::int64_t evaluations = 0;
+  double runtime_s = 0.0;
+};
+
+// Every vehicle's route by its kind's matrix. One number is drawn from `rng` per vehicle (empty routes
+// included) to seed that route's run, so routes do not depend on one another's run lengths. Throws
+// std::invalid_argument for invalid options or an assignment of the wrong size.
+SequencingResult sequence_with_cmaes(const Instance& instance, const TravelMatrices& travel, const Assignment& assignment,
+                                     const SequencingOptions& options, Rng& rng);
+
+// The same applied to a method's result: routes reordered, cost recomputed, "sequencing": "cmaes" and
+// every option added to the method record, runtime added.
+SolveResult sequence_solution(const Instance& instance, const TravelMatrices& travel, const SolveResult& result,
+                              const SequencingOptions& options, Rng& rng);
+
+}  // namespace rescueplan::heuristics

@@ -1,0 +1,19 @@
+#pragma once
+// Turning a heuristic's routes into the SolveResult contract, and reporting it (Ceres' BriefReport habit).
+
+#include <string>
+
+#include "formulation/assignment.h"
+#include "heuristics/routes.h"
+
+namespace rescueplan::heuristics {
+
+// Costs `routes` with assignment_cost(); status feasible, or infeasible with the first violation as reason
+// (prefixed by `context` when given, for example why a method could not respect a constraint).
+SolveResult make_solve_result(const Instance& instance, const TravelMatrices& travel, Routes routes,
+                              MethodRecord method, double runtime_s, const std::string& context = "");
+
+// One line: status, total distance, makespan, runtime, and the reason when not feasible.
+std::string brief_report(const SolveResult& result);
+
+}  // namespace rescueplan::heuristics
