@@ -26,6 +26,7 @@ std::vector<std::size_t> apply_order(std::span<const std::size_t> route, const s
 std::string SequencingOptions::invalid_reason() const {
   if (!(sigma0 > 0.0) || !std::isfinite(sigma0)) return "sigma0 must be finite and > 0";
   if (restarts < 0) return fmt::format("restarts must be >= 0, got {}", restarts);
+  if (population_growth < 1 || population_growth > 16) return "population_growth must be in [1, 16]";
   if (evaluations_per_task2 < 1) return "evaluations_per_task2 must be >= 1";
   return cmaes.invalid_reason();
 }
@@ -34,6 +35,7 @@ void SequencingOptions::record(MethodRecord& method, const std::string& prefix) 
   if (seed >= 0) set_method(method, "seed", seed);
   set_method(method, prefix + "sigma0", sigma0);
   set_method(method, prefix + "restarts", std::int64_t{restarts});
+  set_method(method, prefix + "population_growth", std::int64_t{population_growth});
   set_method(method, prefix + "evaluations_per_task2", evaluations_per_task2);
   set_method(method, prefix + "lambda", std::int64_t{cmaes.lambda});
   set_method(method, prefix + "mu", std::int64_t{cmaes.mu});
@@ -81,7 +83,7 @@ RouteSequence sequence_route(const DistanceMatrix& m, std::span<const std::size_
     }
     budget -= es.evaluations();
     out.evaluations += es.evaluations();
-    lambda = 2 * es.lambda();
+    lambda = options.population_growth * es.lambda();
   }
   if (!best_order.empty() && best_length < out.length_before) {
     out.tasks = apply_order(route, best_order);

@@ -15,10 +15,18 @@ namespace rescueplan::heuristics {
 
 struct SequencingOptions {
   double sigma0 = 0.3;  // initial step in key space; keys of the input order are (i + 0.5) / n
-  int restarts = 6;     // further CMA-ES runs after the first, each from uniform random keys, population
-                        // doubled each time (IPOP)
+  int restarts = 1000;  // further CMA-ES runs after the first, each from uniform random keys, while the
+                        // budget lasts (in practice the budget ends the restarts)
+  int population_growth = 1;  // lambda multiplied by this at each restart (2: IPOP-CMA-ES; 1: same lambda)
   std::int64_t evaluations_per_task2 = 200;  // route budget: this * n^2 evaluations over all runs (n >= 2)
-  CmaesOptions cmaes;   // lambda 0: 4 + floor(3 ln n); max_evaluations is set per run from the budget
+  // lambda 0: 4 + floor(3 ln n); max_evaluations is set per run from the budget left. The flat-fitness
+  // escape is off: a random-key fitness is piecewise constant, ties are the rule, and many short restarts
+  // find optimal orders more often than enlarging sigma (docs/heuristics.md, "Sequencing").
+  CmaesOptions cmaes = [] {
+    CmaesOptions c;
+    c.flat_fitness_escape = false;
+    return c;
+  }();
   std::int64_t seed = -1;  // recorded only (the Rng passed in must come from it); -1: not recorded
 
   std::string invalid_reason() const;
