@@ -237,3 +237,49 @@ TEST(Repair, FixesPayloadAndRangeWhenPossible) {
 
 }  // namespace
 }  // namespace rescueplan::heuristics
+
+namespace rescueplan::heuristics {
+namespace {
+
+TEST(Allocation, AGenerousTimeLimitChangesNothing) {
+  // The clock may end a run but never alter it: a limit that is not hit gives the same run bit for bit.
+  const Instance instance = paper_instance(7);
+  const TravelMatrices travel = euclidean(instance);
+  EgaOptions limited = quick_ega();
+  limited.ga.stop.time_limit_s = 1e6;
+  Rng r1(3), r2(3);
+  const EvolutionResult a = allocate_ega(instance, travel, quick_ega(), r1);
+  const EvolutionResult b = allocate_ega(instance, travel, limited, r2);
+  EXPECT_EQ(a.convergence, b.convergence);
+  EXPECT_EQ(a.result.assignment.routes, b.result.assignment.routes);
+  EXPECT_EQ(b.stop_reason, "max_generations");
+}
+
+TEST(Allocation, UnreachableTasksGoToTheKindThatCanReachThem) {
+  // Task T2 cannot be reached on the ground (+infinity in the ground matrix): every method puts it on the UAV.
+  Instance::Data d;
+  d.name = "unreachable";
+  d.bounds = {{-5000, -5000}, {5000, 5000}};
+  d.tasks = {{"T1", {1000, 0}, 1.0, 0.0}, {"T2", {0, 1000}, 1.0, 0.0}, {"T3", {-1000, 0}, 20.0, 0.0}};
+  d.vehicle_types = {{"uav", VehicleKind::air, 1, 16.667, 15000.0, 5.0, 1.0, 0.0},
+                     {"ugv", VehicleKind::ground, 1, 8.333, 25000.0, 50.0, 1.0, 0.0}};
+  const Instance instance(d);
+  TravelMatrices travel = euclidean(instance);
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (i == 2) continue;
+    travel.ground(i, 2) = travel.ground(2, i) = DistanceMatrix::unreachable;
+  }
+  Rng rng(1);
+  const std::vector<SolveResult> results{allocate_random(instance, travel, {}, rng),
+                                         allocate_kmeans(instance, travel, {}, rng),
+                                         allocate_ga(instance, travel, quick_ga(), rng).result,
+                                         allocate_ega(instance, travel, quick_ega(), rng).result};
+  for (const SolveResult& r : results) {
+    EXPECT_EQ(r.status, PlanStatus::feasible) << r.reason;
+    EXPECT_NE(std::find(r.assignment.routes[0].begin(), r.assignment.routes[0].end(), 1u), r.assignment.routes[0].end());
+    EXPECT_TRUE(std::isfinite(r.cost.total_distance_m));
+  }
+}
+
+}  // namespace
+}  // namespace rescueplan::heuristics
