@@ -2,3 +2,7 @@
 add_executable(geometry_bench geometry/geometry_bench.cpp)
 target_link_libraries(geometry_bench PRIVATE rescueplan::geometry benchmark::benchmark)
 rescueplan_warnings(geometry_bench)
+
+add_executable(heuristics_bench heuristics/heuristics_bench.cpp)
+target_link_libraries(heuristics_bench PRIVATE rescueplan::heuristics benchmark::benchmark)
+rescueplan_warnings(heuristics_bench)

@@ -15,3 +15,4 @@ endfunction()
 
 add_subdirectory(geometry)
 add_subdirectory(validation)
+add_subdirectory(heuristics)

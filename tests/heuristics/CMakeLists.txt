@@ -1,0 +1,8 @@
+rescueplan_add_test(heuristics_tests
+  allocation_test.cpp
+  chromosome_test.cpp
+  cmaes_test.cpp
+  mutation_test.cpp
+  sequencing_test.cpp
+  LIBS rescueplan::heuristics
+)
