@@ -90,12 +90,7 @@ ojson method_value_json(const MethodValue& v) {
 }  // namespace
 
 Plan parse_plan(const std::string& text, const std::string& source) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(source + ": malformed JSON: " + e.what());
-  }
+  const json root = parse_text(text, source);
   try {
     return read_plan_json(root);
   } catch (const InvalidInstance& e) {

@@ -85,12 +85,7 @@ ojson point_json(Point p) { return ojson::array({p.x, p.y}); }
 }  // namespace
 
 Instance parse_scenario(const std::string& text, const std::string& source) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(source + ": malformed JSON: " + e.what());
-  }
+  const json root = parse_text(text, source);
   try {
     const std::string stem = std::filesystem::path(source).stem().string();
     return Instance(read_data(root, stem));
