@@ -74,6 +74,8 @@ std::string GeneratorOptions::invalid_reason() const {
   if (tasks < 0) return "--tasks must be >= 0";
   if (uavs < 0 || ugvs < 0) return "--uavs and --ugvs must be >= 0";
   if (uavs + ugvs == 0) return "the fleet is empty: give --uavs or --ugvs";
+  // draw() makes at least one task heavier than a UAV's 5 kg from three tasks on: only a UGV can carry it.
+  if (ugvs == 0 && tasks >= 3) return "--ugvs must be >= 1: from 3 tasks on, a task is heavier than a UAV can carry";
   if (obstacles < 0) return "--obstacles must be >= 0";
   if (obstacles > 200) return "--obstacles must be at most 200";
   if (tasks > 5000) return "--tasks must be at most 5000";
