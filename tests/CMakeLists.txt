@@ -14,5 +14,7 @@ function(rescueplan_add_test name)
 endfunction()
 
 add_subdirectory(geometry)
+add_subdirectory(formulation)
 add_subdirectory(validation)
 add_subdirectory(heuristics)
+add_subdirectory(app)
