@@ -1,0 +1,193 @@
+#include "smoothing/waypoint_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include <ceres/ceres.h>
+
+#include "smoothing/cost_terms.h"
+#include "smoothing/turn_loops.h"
+
+namespace rescueplan::smoothing::detail {
+namespace {
+
+using geometry::Point;
+
+double curvature_g(std::span<const Point> w, std::size_t i, double radius) {
+  // Segment i..i+1; its ends turn unless they are the path's ends.
+  const std::size_t n = w.size();
+  const double pa[2] = {i > 0 ? w[i - 1].x : 0.0, i > 0 ? w[i - 1].y : 0.0};
+  const double pb[2] = {w[i].x, w[i].y}, pc[2] = {w[i + 1].x, w[i + 1].y};
+  const double pd[2] = {i + 2 < n ? w[i + 2].x : 0.0, i + 2 < n ? w[i + 2].y : 0.0};
+  double need = 0.0;
+  if (i > 0) need += terms::half_turn_tangent(pa, pb, pc);
+  if (i + 2 < n) need += terms::half_turn_tangent(pb, pc, pd);
+  return radius * need - terms::segment_length(pb, pc);
+}
+
+}  // namespace
+
+WaypointProblem prepare_problem(const SmoothingInput& input, const SmoothingOptions& options) {
+  WaypointProblem problem;
+  problem.smoothness_weight = options.smoothness_weight;
+  problem.length_weight = options.length_weight;
+  problem.reference_weight = options.reference_weight;
+  problem.curvature_radius = input.min_turn_radius_m > 0.0 ? input.min_turn_radius_m * (1.0 + options.curvature_slack) : 0.0;
+
+  // Keep every input vertex and split each segment into equal pieces no longer than spacing_m, so the
+  // initial waypoints are exactly the input path (as clear as it is).
+  std::vector<Point>& w = problem.reference;
+  std::vector<char> is_fixed_input(input.path.size(), 0);
+  for (std::size_t f : input.fixed_indices) is_fixed_input[f] = 1;
+  for (std::size_t i = 0; i < input.path.size(); ++i) {
+    if (i > 0) {
+      const Point a = input.path[i - 1], b = input.path[i];
+      const int pieces = std::max(1, static_cast<int>(std::ceil(geometry::distance(a, b) / options.spacing_m)));
+      for (int k = 1; k < pieces; ++k) {
+        w.push_back(a + (static_cast<double>(k) / pieces) * (b - a));
+        problem.fixed.push_back(0);
+      }
+    }
+    if (is_fixed_input[i]) problem.fixed_positions.push_back(w.size());
+    w.push_back(input.path[i]);
+    problem.fixed.push_back(is_fixed_input[i]);
+  }
+  problem.loop_seeded.assign(input.fixed_indices.size() - 1, 0);
+  if (options.seed_turn_loops && input.min_turn_radius_m > 0.0) seed_turn_loops(problem, input, options);
+  return problem;
+}
+
+double base_objective(const WaypointProblem& problem, std::span<const Point> w) {
+  double total = 0.0;
+  for (std::size_t i = 1; i + 1 < w.size(); ++i) {
+    const Point d = w[i - 1] - 2.0 * w[i] + w[i + 1];
+    total += problem.smoothness_weight * geometry::dot(d, d);
+  }
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const Point d = w[i] - w[i - 1];
+    total += problem.length_weight * geometry::dot(d, d);
+  }
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (problem.fixed[i]) continue;
+    const Point d = w[i] - problem.reference[i];
+    total += problem.reference_weight * geometry::dot(d, d);
+  }
+  return 0.5 * total;
+}
+
+void select_clearance_terms(WaypointProblem& problem, std::span<const Point> w, std::span<const geometry::Disc> discs,
+                            double margin, double search) {
+  problem.point_terms.clear();
+  problem.midpoint_terms.clear();
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    for (const geometry::Disc& d : discs) {
+      const double target = d.radius + margin;
+      if (!problem.fixed[i] && geometry::distance(w[i], d.center) < target + search)
+        problem.point_terms.push_back({i, d.center, target});
+      if (i + 1 < w.size() && !(problem.fixed[i] && problem.fixed[i + 1]) &&
+          geometry::distance(0.5 * (w[i] + w[i + 1]), d.center) < target + search)
+        problem.midpoint_terms.push_back({i, d.center, target});
+    }
+  }
+}
+
+Violations measure_violations(const WaypointProblem& problem, std::span<const Point> w,
+                              std::span<const geometry::Disc> discs, double margin) {
+  Violations v;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (problem.fixed[i] && (i + 1 == w.size() || problem.fixed[i + 1])) continue;
+    for (const geometry::Disc& d : discs) {
+      const double target = d.radius + margin;
+      if (!problem.fixed[i]) v.clearance_m = std::max(v.clearance_m, target - geometry::distance(w[i], d.center));
+      if (i + 1 < w.size())
+        v.clearance_m = std::max(v.clearance_m, target - geometry::distance(0.5 * (w[i] + w[i + 1]), d.center));
+    }
+  }
+  if (problem.curvature_radius > 0.0)
+    for (std::size_t i = 0; i + 1 < w.size(); ++i)
+      v.curvature_m = std::max(v.curvature_m, curvature_g(w, i, problem.curvature_radius));
+  return v;
+}
+
+CeresRun solve_with_ceres(WaypointProblem& problem, std::vector<Point>& w, std::span<const geometry::Disc> discs,
+                          double margin, const SmoothingOptions& options) {
+  CeresRun run;
+  run.clearance_weight = options.initial_penalty_weight;
+  run.curvature_weight = options.initial_penalty_weight;
+  const std::size_t n = w.size();
+  // Point is two contiguous doubles, but copy to plain arrays rather than rely on its layout.
+  std::vector<double> xy(2 * n);
+  for (int round = 0; round < options.max_continuation_rounds; ++round) {
+    for (std::size_t i = 0; i < n; ++i) {
+      xy[2 * i] = w[i].x;
+      xy[2 * i + 1] = w[i].y;
+    }
+    select_clearance_terms(problem, w, discs, margin, options.obstacle_search_m);
+    ceres::Problem::Options problem_options;
+    ceres::Problem cp(problem_options);
+    auto block = [&](std::size_t i) { return &xy[2 * i]; };
+    auto all_fixed = [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t i = lo; i <= hi; ++i)
+        if (!problem.fixed[i]) return false;
+      return true;
+    };
+    for (std::size_t i = 0; i < n; ++i) cp.AddParameterBlock(block(i), 2);
+    for (std::size_t i = 1; i + 1 < n; ++i)
+      if (!all_fixed(i - 1, i + 1))
+        cp.AddResidualBlock(terms::SecondDifference::Create(problem.smoothness_weight), nullptr, block(i - 1), block(i), block(i + 1));
+    for (std::size_t i = 1; i < n; ++i)
+      if (!all_fixed(i - 1, i)) cp.AddResidualBlock(terms::SegmentVector::Create(problem.length_weight), nullptr, block(i - 1), block(i));
+    for (std::size_t i = 0; i < n; ++i)
+      if (!problem.fixed[i]) cp.AddResidualBlock(terms::ReferencePull::Create(problem.reference[i], problem.reference_weight), nullptr, block(i));
+    for (const ClearanceTerm& t : problem.point_terms)
+      cp.AddResidualBlock(terms::PointClearance::Create(t.center, t.target, run.clearance_weight, true), nullptr, block(t.index));
+    for (const ClearanceTerm& t : problem.midpoint_terms)
+      cp.AddResidualBlock(terms::MidpointClearance::Create(t.center, t.target, run.clearance_weight, true), nullptr,
+                          block(t.index), block(t.index + 1));
+    if (problem.curvature_radius > 0.0 && n >= 3) {
+      const double r = problem.curvature_radius, wc = run.curvature_weight;
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        const bool head = i == 0, tail = i + 2 == n;
+        if (head && tail) continue;
+        if (head) {
+          if (!all_fixed(0, 2)) cp.AddResidualBlock(terms::EndSegmentCurvature::Create(r, wc, true), nullptr, block(2), block(1), block(0));
+        } else if (tail) {
+          if (!all_fixed(i - 1, i + 1))
+            cp.AddResidualBlock(terms::EndSegmentCurvature::Create(r, wc, true), nullptr, block(i - 1), block(i), block(i + 1));
+        } else if (!all_fixed(i - 1, i + 2)) {
+          cp.AddResidualBlock(terms::SegmentCurvature::Create(r, wc, true), nullptr, block(i - 1), block(i), block(i + 1), block(i + 2));
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (problem.fixed[i]) cp.SetParameterBlockConstant(block(i));
+
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    so.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+    so.max_num_iterations = options.max_iterations_per_round;
+    so.num_threads = 1;  // deterministic
+    so.logging_type = ceres::SILENT;
+    so.minimizer_progress_to_stdout = false;
+    so.function_tolerance = 1e-14;
+    so.gradient_tolerance = 1e-14;
+    so.parameter_tolerance = 1e-12;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &cp, &summary);
+    run.iterations += static_cast<int>(summary.iterations.size());
+    run.rounds = round + 1;
+    for (std::size_t i = 0; i < n; ++i) w[i] = {xy[2 * i], xy[2 * i + 1]};
+
+    run.violations = measure_violations(problem, w, discs, margin);
+    const bool clear_ok = run.violations.clearance_m <= options.violation_tolerance_m;
+    const bool curv_ok = run.violations.curvature_m <= options.violation_tolerance_m;
+    if (clear_ok && curv_ok) break;
+    if (!clear_ok) run.clearance_weight *= options.penalty_growth;
+    if (!curv_ok) run.curvature_weight *= options.penalty_growth;
+  }
+  select_clearance_terms(problem, w, discs, margin, options.obstacle_search_m);
+  return run;
+}
+
+}  // namespace rescueplan::smoothing::detail
