@@ -1,1 +1,3 @@
 # lands with the foundation issue
+include(GoogleTest)
+add_subdirectory(smoothing)
