@@ -126,3 +126,38 @@ TEST(Smoother, RejectsInvalidInputAndOptions) {
 
 }  // namespace
 }  // namespace rescueplan::smoothing
+
+namespace rescueplan::smoothing {
+namespace {
+
+TEST(Smoother, DoubledBackTaskGetsTurningLoop) {
+  // Out to a task and straight back the same way: a reversal no ground vehicle with a 10 m turning radius
+  // can drive. The seeded teardrop loop passes through the task and keeps the radius.
+  SmoothingInput input;
+  input.path = {{0, 0}, {100, 0}, {0, 0}};
+  input.fixed_indices = {0, 1, 2};
+  input.min_turn_radius_m = 10.0;
+  const SmoothingResult result = smooth_path(input, SmoothingOptions{});
+  EXPECT_TRUE(result.legs[0].loop_seeded);
+  EXPECT_TRUE(result.legs[1].loop_seeded);
+  EXPECT_GE(result.min_radius_after_m, 10.0) << result.BriefReport();
+  EXPECT_TRUE(result.curvature_met);
+  expect_fixed_points_exact(input, result);
+}
+
+TEST(Smoother, DoubledBackTaskLoopIsPushedOffADisc) {
+  // The disc at (90, 12) sits on the seeded loop: the optimiser must move the loop off it and keep the radius.
+  SmoothingInput input;
+  input.path = {{0, 0}, {100, 0}, {0, 0}};
+  input.fixed_indices = {0, 1, 2};
+  input.min_turn_radius_m = 10.0;
+  input.blocking_discs = {{{90, 12}, 2.5}, {{50, -6}, 3.0}};
+  const SmoothingResult result = smooth_path(input, SmoothingOptions{});
+  EXPECT_GE(result.min_clearance_after_m, -1e-9) << result.BriefReport();
+  EXPECT_GE(result.min_radius_after_m, 10.0) << result.BriefReport();
+  for (const LegReport& leg : result.legs) EXPECT_EQ(leg.status, LegStatus::kSmoothed);
+  expect_fixed_points_exact(input, result);
+}
+
+}  // namespace
+}  // namespace rescueplan::smoothing
