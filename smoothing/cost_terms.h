@@ -28,7 +28,9 @@ T half_turn_tangent(const T* a, const T* b, const T* c) {
   using std::atan2;
   using std::cos;
   using std::tan;
-  const T theta = atan2(abs(ux * vy - uy * vx), ux * vx + uy * vy);
+  const T cross = ux * vy - uy * vx, dot = ux * vx + uy * vy;
+  if (cross == T(0.0) && dot == T(0.0)) return T(0.0);  // a repeated point does not turn (atan2(0, 0))
+  const T theta = atan2(abs(cross), dot);
   if (theta < T(kTurnCap)) return tan(theta / T(2.0));
   const double c2 = std::cos(kTurnCap / 2.0);
   return T(std::tan(kTurnCap / 2.0)) + (theta - T(kTurnCap)) * T(0.5 / (c2 * c2));

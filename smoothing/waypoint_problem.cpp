@@ -49,6 +49,15 @@ WaypointProblem prepare_problem(const SmoothingInput& input, const SmoothingOpti
         problem.fixed.push_back(0);
       }
     }
+    // A repeated point would make a zero-length segment: drop it if free, or let a fixed one replace a
+    // free predecessor.
+    if (!w.empty() && w.back() == input.path[i]) {
+      if (!is_fixed_input[i]) continue;
+      if (!problem.fixed.back()) {
+        w.pop_back();
+        problem.fixed.pop_back();
+      }
+    }
     if (is_fixed_input[i]) problem.fixed_positions.push_back(w.size());
     w.push_back(input.path[i]);
     problem.fixed.push_back(is_fixed_input[i]);

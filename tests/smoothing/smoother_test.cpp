@@ -161,3 +161,34 @@ TEST(Smoother, DoubledBackTaskLoopIsPushedOffADisc) {
 
 }  // namespace
 }  // namespace rescueplan::smoothing
+
+namespace rescueplan::smoothing {
+namespace {
+
+TEST(Smoother, LengthLimitGivesBackTheLegsThatGrew) {
+  // The turning loop makes the route longer than 205 m: both legs get their input back.
+  SmoothingInput input;
+  input.path = {{0, 0}, {100, 0}, {0, 0}};
+  input.fixed_indices = {0, 1, 2};
+  input.min_turn_radius_m = 10.0;
+  input.max_length_m = 205.0;
+  const SmoothingResult result = smooth_path(input, SmoothingOptions{});
+  for (const LegReport& leg : result.legs) EXPECT_EQ(leg.status, LegStatus::kKeptLength);
+  EXPECT_EQ(result.path, input.path);
+  EXPECT_TRUE(result.length_within_limit);
+  EXPECT_FALSE(result.curvature_met);
+}
+
+TEST(Smoother, RepeatedPointsDoNotBreakTheSolve) {
+  SmoothingInput input;
+  input.path = {{0, 0}, {50, 0}, {50, 0}, {80, 30}, {80, 30}, {120, 30}};
+  input.fixed_indices = {0, 4, 5};
+  input.min_turn_radius_m = 8.0;
+  const SmoothingResult result = smooth_path(input, SmoothingOptions{});
+  for (const Point& p : result.path) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+  EXPECT_GE(result.min_radius_after_m, 8.0) << result.BriefReport();
+  expect_fixed_points_exact(input, result);
+}
+
+}  // namespace
+}  // namespace rescueplan::smoothing
