@@ -35,5 +35,17 @@ TEST(CrossCheck, AgreesWithActiveClearance) {
   expect_agreement(cross_check_with_ipopt(input, options));
 }
 
+TEST(CrossCheck, AgreesWithActiveCurvature) {
+  // A right-angle corner with 30 m legs and a 40 m turning radius: curvature is active at the optimum.
+  SmoothingInput input;
+  input.path = {{0, 0}, {30, 0}, {30, 30}};
+  input.fixed_indices = {0, 2};
+  input.min_turn_radius_m = 40.0;
+  SmoothingOptions options;
+  options.violation_tolerance_m = 1e-6;
+  options.max_continuation_rounds = 16;
+  expect_agreement(cross_check_with_ipopt(input, options));
+}
+
 }  // namespace
 }  // namespace rescueplan::smoothing
