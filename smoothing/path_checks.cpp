@@ -26,12 +26,20 @@ double segment_point_distance(geometry::Point a, geometry::Point b, geometry::Po
   return geometry::distance(a + t * ab, c);
 }
 
-double min_clearance(std::span<const geometry::Point> path, std::span<const geometry::Disc> discs) {
+double DiscClearance::segment_clearance(geometry::Point a, geometry::Point b) const {
   double best = kInfinity;
-  for (std::size_t i = 1; i < path.size(); ++i)
-    for (const geometry::Disc& d : discs)
-      best = std::min(best, segment_point_distance(path[i - 1], path[i], d.center) - d.radius);
+  for (const geometry::Disc& d : discs_) best = std::min(best, segment_point_distance(a, b, d.center) - d.radius);
   return best;
+}
+
+double DiscClearance::path_clearance(std::span<const geometry::Point> path) const {
+  double best = kInfinity;
+  for (std::size_t i = 1; i < path.size(); ++i) best = std::min(best, segment_clearance(path[i - 1], path[i]));
+  return best;
+}
+
+double min_clearance(std::span<const geometry::Point> path, std::span<const geometry::Disc> discs) {
+  return DiscClearance(discs).path_clearance(path);
 }
 
 std::vector<double> admissible_radii(std::span<const geometry::Point> path) {

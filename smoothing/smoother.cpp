@@ -15,7 +15,6 @@ namespace {
 using geometry::Point;
 using geometry::Polyline;
 
-constexpr double kClearTolerance = 1e-9;
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
 
@@ -131,15 +130,15 @@ SmoothingResult smooth_path(const SmoothingInput& input, const SmoothingOptions&
   const Polyline original_path = assemble(original, original_starts);
   const std::vector<double> radius_before = leg_radii(original_path, original_starts);
 
+  const DiscClearance clearance(input.blocking_discs);
   result.legs.resize(leg_count);
   for (std::size_t k = 0; k < leg_count; ++k) {
     LegReport& leg = result.legs[k];
     leg.loop_seeded = problem.loop_seeded[k] != 0;
-    leg.min_clearance_before_m = min_clearance(original[k], input.blocking_discs);
+    leg.min_clearance_before_m = clearance.path_clearance(original[k]);
     leg.min_radius_before_m = radius_before[k];
-    const double after = min_clearance(smoothed[k], input.blocking_discs);
     // Never less safe than the input: clear, or at least as clear as the input leg was.
-    const bool safe = after >= -kClearTolerance || after >= leg.min_clearance_before_m;
+    const bool safe = clearance.is_path_clear(smoothed[k]) || clearance.path_clearance(smoothed[k]) >= leg.min_clearance_before_m;
     leg.status = safe ? LegStatus::kSmoothed : LegStatus::kKeptUnsafe;
     chosen[k] = safe ? smoothed[k] : original[k];
   }
@@ -180,14 +179,14 @@ SmoothingResult smooth_path(const SmoothingInput& input, const SmoothingOptions&
   const std::vector<double> radius_final = leg_radii(path, starts);
   for (std::size_t k = 0; k < leg_count; ++k) {
     result.legs[k].min_radius_after_m = radius_final[k];
-    result.legs[k].min_clearance_after_m = min_clearance(chosen[k], input.blocking_discs);
+    result.legs[k].min_clearance_after_m = clearance.path_clearance(chosen[k]);
   }
   result.path = std::move(path);
   result.fixed_indices = starts;
   result.min_radius_before_m = min_admissible_radius(input.path);
   result.min_radius_after_m = min_admissible_radius(result.path);
-  result.min_clearance_before_m = min_clearance(input.path, input.blocking_discs);
-  result.min_clearance_after_m = min_clearance(result.path, input.blocking_discs);
+  result.min_clearance_before_m = clearance.path_clearance(input.path);
+  result.min_clearance_after_m = clearance.path_clearance(result.path);
   result.length_before_m = geometry::length(input.path);
   result.length_after_m = geometry::length(result.path);
   result.length_within_limit = result.length_after_m <= input.max_length_m;

@@ -21,6 +21,15 @@ TEST(PathChecks, ClearanceIsSmallestGapOverSegmentsAndDiscs) {
   EXPECT_NEAR(min_clearance(path, discs), 0.5, 1e-12);
 }
 
+TEST(PathChecks, TangentSegmentIsClearAndCrossingOneIsNot) {
+  const std::vector<geometry::Disc> discs = {{{5, 2}, 2.0}};
+  const DiscClearance clearance(discs);
+  EXPECT_TRUE(clearance.is_segment_clear({0, 0}, {10, 0}));   // touches the disc at (5, 0)
+  EXPECT_FALSE(clearance.is_segment_clear({0, 0.01}, {10, 0.01}));
+  EXPECT_TRUE(clearance.is_segment_clear({0, 0.01}, {2, 0.01}));  // stops short of it
+  EXPECT_TRUE(DiscClearance({}).is_path_clear(std::vector<Point>{{0, 0}, {1, 1}}));
+}
+
 TEST(PathChecks, AdmissibleRadiusOfRightAngleCorner) {
   // One 90 degree turn, tan(45 deg) = 1: each adjacent segment of length 10 admits radius 10.
   const std::vector<Point> path = {{0, 0}, {10, 0}, {10, 10}};
