@@ -6,3 +6,7 @@ rescueplan_warnings(geometry_bench)
 add_executable(heuristics_bench heuristics/heuristics_bench.cpp)
 target_link_libraries(heuristics_bench PRIVATE rescueplan::heuristics benchmark::benchmark)
 rescueplan_warnings(heuristics_bench)
+
+add_executable(smoothing_bench smoothing/smoothing_bench.cpp)
+target_link_libraries(smoothing_bench PRIVATE rescueplan::smoothing benchmark::benchmark)
+rescueplan_warnings(smoothing_bench)
