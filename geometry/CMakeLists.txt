@@ -15,6 +15,7 @@ add_library(rescueplan_geometry STATIC
   shortest_paths.cpp
   distance_matrix.cpp
   sampling.cpp
+  turning_radius.cpp
 )
 add_library(rescueplan::geometry ALIAS rescueplan_geometry)
 target_include_directories(rescueplan_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -1,11 +1,12 @@
 #pragma once
-// Exact, solver-free checks on a polyline: clearance from blocking discs and the discrete turning-radius
-// measure the validator uses. Kept here until geometry's ObstacleField lands; the smoother asks only these.
+// Solver-free checks on a polyline: clearance from blocking discs (closed form, with the 1e-9 m tolerance the
+// smoother's exact end check uses) and the discrete turning-radius measure the validator uses.
 
 #include <span>
 #include <vector>
 
 #include "geometry/point.h"
+#include "geometry/turning_radius.h"
 
 namespace rescueplan::smoothing {
 
@@ -35,12 +36,8 @@ class DiscClearance {
 // there are no discs or fewer than two points. A path is clear when this is >= -1e-9.
 double min_clearance(std::span<const geometry::Point> path, std::span<const geometry::Disc> discs);
 
-// Per segment (from point i to i + 1) the largest fillet radius its two end turns admit (+infinity where
-// neither end turns): length / (tan(theta_a / 2) + tan(theta_b / 2)). First and last points do not turn;
-// repeated points are skipped, and a segment of zero length gets the radius of the segment it repeats.
-std::vector<double> admissible_radii(std::span<const geometry::Point> path);
-
-// The smallest of admissible_radii (+infinity for a straight path).
-double min_admissible_radius(std::span<const geometry::Point> path);
+// The validator's turning-radius measure, defined once in geometry.
+using geometry::admissible_radii;
+using geometry::min_admissible_radius;
 
 }  // namespace rescueplan::smoothing

@@ -1,7 +1,6 @@
 # rescueplan::validation: the independent plan validator.
 add_library(rescueplan_validation STATIC
   clearance_check.cpp
-  curvature.cpp
   separation.cpp
   validate.cpp
 )

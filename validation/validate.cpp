@@ -9,7 +9,7 @@
 
 #include "formulation/evaluate.h"
 #include "validation/clearance_check.h"
-#include "validation/curvature.h"
+#include "geometry/turning_radius.h"
 #include "validation/separation.h"
 
 namespace rescueplan::validation {
@@ -115,11 +115,12 @@ void check_route_geometry(const Instance& instance, const Route& route, const Ve
 
   if (type.kind == VehicleKind::ground && type.min_turn_radius_m > 0.0) {
     check_turns_at_tasks(route, task_vertices, type.min_turn_radius_m, o, out);
-    for (const TightSegment& s : admissible_radii(route.path))
-      if (s.radius_m < type.min_turn_radius_m * (1.0 - 1e-9) - o.position_tolerance_m)
-        out.violation("curvature", route.vehicle, fmt::format("segment {}", s.segment), type.min_turn_radius_m - s.radius_m,
-                      fmt::format("segment {} admits a turning radius of {:.3f} m, below the minimum {:g} m", s.segment,
-                                  s.radius_m, type.min_turn_radius_m));
+    const std::vector<double> radii = geometry::admissible_radii(route.path);
+    for (std::size_t s = 0; s < radii.size(); ++s)
+      if (radii[s] < type.min_turn_radius_m * (1.0 - 1e-9) - o.position_tolerance_m)
+        out.violation("curvature", route.vehicle, fmt::format("segment {}", s), type.min_turn_radius_m - radii[s],
+                      fmt::format("segment {} admits a turning radius of {:.3f} m, below the minimum {:g} m", s,
+                                  radii[s], type.min_turn_radius_m));
   }
 }
 

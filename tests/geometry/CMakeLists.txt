@@ -6,5 +6,6 @@ rescueplan_add_test(geometry_tests
   sampling_test.cpp
   random_scene_properties_test.cpp
   independent_reference_test.cpp
+  turning_radius_test.cpp
   LIBS rescueplan::geometry
 )

@@ -1,5 +1,4 @@
 rescueplan_add_test(validation_tests
-  curvature_test.cpp
   fault_injection_test.cpp
   fixture_test.cpp
   separation_test.cpp
