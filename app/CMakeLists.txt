@@ -12,5 +12,5 @@ add_executable(rescueplan
   validate_command.cpp
 )
 target_link_libraries(rescueplan PRIVATE
-  rescueplan::formulation rescueplan::validation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  rescueplan::formulation rescueplan::heuristics rescueplan::smoothing rescueplan::validation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 rescueplan_warnings(rescueplan)

@@ -3,6 +3,9 @@
 #include <chrono>
 
 #include "formulation/constructive_check.h"
+#include "formulation/random.h"
+#include "heuristics/genetic_algorithm.h"
+#include "heuristics/random_allocation.h"
 
 namespace rescueplan::app {
 namespace {
@@ -13,17 +16,51 @@ SolveResult constructive(const Instance& instance, const TravelMatrices& travel)
   r.assignment.routes = c.routes;
   r.status = c.feasible ? PlanStatus::feasible : PlanStatus::infeasible;
   r.reason = c.reason;
+  r.cost = assignment_cost(instance, travel, r.assignment);
+  set_method(r.method, "allocation", std::string("constructive"));
   return r;
+}
+
+heuristics::Objective objective_of(const MethodChoice& c) {
+  return c.objective == "distance" ? heuristics::Objective::total_distance : heuristics::Objective::makespan;
+}
+
+MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const MethodChoice& c, Rng& rng) {
+  const auto seed = static_cast<std::int64_t>(c.seed);
+  if (c.allocation == "constructive") return {constructive(instance, travel), {}};
+  if (c.allocation == "random") {
+    heuristics::RandomOptions o;
+    o.seed = seed;
+    return {heuristics::allocate_random(instance, travel, o, rng), {}};
+  }
+  if (c.allocation == "kmeans") {
+    heuristics::KMeansOptions o = c.kmeans;
+    o.seed = seed;
+    return {heuristics::allocate_kmeans(instance, travel, o, rng), {}};
+  }
+  heuristics::EgaOptions o = c.ega;
+  o.ga.objective = objective_of(c);
+  o.ga.seed = seed;
+  if (c.time_limit_s > 0) o.ga.stop.time_limit_s = c.time_limit_s;
+  heuristics::EvolutionResult e = c.allocation == "ga" ? heuristics::allocate_ga(instance, travel, o.ga, rng)
+                                                       : heuristics::allocate_ega(instance, travel, o, rng);
+  return {std::move(e.result), std::move(e.convergence)};
 }
 
 }  // namespace
 
+const std::vector<std::string>& allocation_names() {
+  static const std::vector<std::string> names{"constructive", "random", "kmeans", "ga", "ega"};
+  return names;
+}
+
 void MethodChoice::add_to(CLI::App& command) {
-  command.add_option("--allocation", allocation, "constructive")
-      ->check(CLI::IsMember({"constructive"}))
+  command.add_option("--allocation", allocation, "task allocation method")
+      ->check(CLI::IsMember(allocation_names()))
       ->capture_default_str();
-  command.add_option("--sequencing", sequencing, "none")->check(CLI::IsMember({"none"}))->capture_default_str();
-  command.add_option("--paths", paths, "geodesic")->check(CLI::IsMember({"geodesic"}))->capture_default_str();
+  command.add_option("--sequencing", sequencing, "none, or cmaes (random-key CMA-ES per vehicle)")
+      ->check(CLI::IsMember({"none", "cmaes"}))
+      ->capture_default_str();
   command.add_option("--objective", objective, "makespan or distance")
       ->check(CLI::IsMember({"makespan", "distance"}))
       ->capture_default_str();
@@ -31,20 +68,37 @@ void MethodChoice::add_to(CLI::App& command) {
       ->check(CLI::IsMember({"geodesic", "euclidean"}))
       ->capture_default_str();
   command.add_option("--seed", seed, "random seed")->capture_default_str();
-  command.add_option("--time-limit", time_limit_s, "seconds, 0 for none")->check(CLI::NonNegativeNumber);
+  command.add_option("--time-limit", time_limit_s, "GA/EGA seconds, 0 for none (a run it stops is not reproducible)")
+      ->check(CLI::NonNegativeNumber);
+  heuristics::GaOptions& ga = ega.ga;
+  command.add_option("--population", ga.population, "GA/EGA population size")->capture_default_str();
+  command.add_option("--generations", ga.stop.max_generations, "GA/EGA generations (G)")->capture_default_str();
+  command.add_option("--tournament", ga.tournament_size, "GA/EGA tournament size")->capture_default_str();
+  command.add_option("--crossover-rate", ga.crossover_rate, "GA/EGA PMX crossover probability")->capture_default_str();
+  command.add_option("--mutation-rate", ga.mutation_rate, "GA mutation probability; EGA: mu0")->capture_default_str();
+  command.add_option("--alpha", ega.alpha, "EGA mutation decay: mu(g) = mu0 exp(-alpha g / G)")->capture_default_str();
+  command.add_option("--elite", ega.elite_percent, "EGA elite share E, percent")->capture_default_str();
+  command.add_option("--cmaes-sigma", cmaes.sigma0, "CMA-ES initial step in key space")->capture_default_str();
 }
 
-SolveResult solve_with(const Instance& instance, const TravelMatrices& travel, const MethodChoice& choice) {
+MethodRun solve_with(const Instance& instance, const TravelMatrices& travel, const MethodChoice& choice) {
   const auto started = std::chrono::steady_clock::now();
-  SolveResult result = constructive(instance, travel);
-  result.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  result.cost = assignment_cost(instance, travel, result.assignment);
-  MethodRecord record{{"allocation", choice.allocation}, {"sequencing", choice.sequencing}, {"paths", choice.paths},
-                      {"smoothing", std::string("none")}, {"objective", choice.objective},
-                      {"distances", choice.distances}, {"seed", static_cast<std::int64_t>(choice.seed)}};
-  for (auto& [k, v] : result.method) set_method(record, k, v);
-  result.method = std::move(record);
-  return result;
+  Rng rng(choice.seed);
+  MethodRun run = allocate(instance, travel, choice, rng);
+  if (choice.sequencing == "cmaes") {
+    heuristics::SequencingOptions o = choice.cmaes;
+    o.seed = static_cast<std::int64_t>(choice.seed);
+    run.result = heuristics::sequence_solution(instance, travel, run.result, o, rng);
+  }
+  run.result.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  MethodRecord record{{"allocation", choice.allocation}, {"sequencing", choice.sequencing},
+                      {"paths", std::string("geodesic")}, {"smoothing", std::string("none")},
+                      {"objective", choice.objective}, {"distances", choice.distances},
+                      {"seed", static_cast<std::int64_t>(choice.seed)}};
+  if (choice.time_limit_s > 0) set_method(record, "time_limit_s", choice.time_limit_s);
+  for (auto& [k, v] : run.result.method) set_method(record, k, v);
+  run.result.method = std::move(record);
+  return run;
 }
 
 }  // namespace rescueplan::app

@@ -1,24 +1,32 @@
 #pragma once
-// The methods `solve` (and `gap`) can run, chosen by name on the command line.
+// The methods `solve` (and `gap`) can run, chosen by name on the command line, with every option of the
+// paper's heuristics exposed and recorded.
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "formulation/assignment.h"
 #include "formulation/travel_matrices.h"
+#include "heuristics/genetic_options.h"
+#include "heuristics/kmeans_allocation.h"
+#include "heuristics/sequencing.h"
 
 namespace rescueplan::app {
 
 struct MethodChoice {
-  std::string allocation = "constructive";
-  std::string sequencing = "none";
-  std::string paths = "geodesic";
+  std::string allocation = "ega";
+  std::string sequencing = "cmaes";
   std::string objective = "makespan";
   std::string distances = "geodesic";
   std::uint64_t seed = 1;
   double time_limit_s = 0.0;  // 0: the method's own stopping rule only
+
+  heuristics::EgaOptions ega;  // ega.ga: the standard GA's options too
+  heuristics::KMeansOptions kmeans;
+  heuristics::SequencingOptions cmaes;
 
   void add_to(CLI::App& command);
   DistanceModel distance_model() const {
@@ -26,7 +34,15 @@ struct MethodChoice {
   }
 };
 
-// Runs the chosen allocation and sequencing; records every option and the seed in result.method.
-SolveResult solve_with(const Instance& instance, const TravelMatrices& travel, const MethodChoice& choice);
+struct MethodRun {
+  SolveResult result;
+  std::vector<double> convergence;  // GA/EGA: best fitness so far per generation (the paper's Fig. 4)
+};
+
+// Runs the chosen allocation, then the sequencing, with one generator seeded by `choice.seed`; records
+// every option and the seed in result.method. Throws std::invalid_argument on invalid options.
+MethodRun solve_with(const Instance& instance, const TravelMatrices& travel, const MethodChoice& choice);
+
+const std::vector<std::string>& allocation_names();
 
 }  // namespace rescueplan::app

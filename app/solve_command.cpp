@@ -35,9 +35,9 @@ void add_solve_command(CLI::App& app, Action& run) {
       const Instance instance = input->load();
       const auto started = std::chrono::steady_clock::now();
       const TravelMatrices travel = travel_matrices(instance, opt->distance_model());
-      SolveResult result = solve_with(instance, travel, *opt);
+      const MethodRun run = solve_with(instance, travel, *opt);
       const auto legs = geodesic_legs(instance);
-      Plan plan = build_plan(instance, result, *legs);
+      Plan plan = build_plan(instance, run.result, *legs);
       const validation::ValidationReport report = validation::validate_plan(instance, plan);
       plan.violations = report.violations;
       if (!report.valid() && (plan.status == PlanStatus::optimal || plan.status == PlanStatus::feasible)) {
