@@ -5,6 +5,9 @@ add_library(rescueplan_formulation STATIC
   benchmark_io.cpp
   constructive_check.cpp
   evaluate.cpp
+  exact/exact_dp.cpp
+  exact/held_karp.cpp
+  exact/route_table.cpp
   instance.cpp
   load_instance.cpp
   plan.cpp
@@ -17,5 +20,5 @@ add_library(rescueplan::formulation ALIAS rescueplan_formulation)
 target_include_directories(rescueplan_formulation PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(rescueplan_formulation
   PUBLIC rescueplan::geometry fmt::fmt
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::CBC PkgConfig::IPOPT)
 rescueplan_warnings(rescueplan_formulation)

@@ -1,1 +1,3 @@
+include(GoogleTest)
 # lands with the foundation issue
+add_subdirectory(exact)

@@ -1,0 +1,253 @@
+#include "formulation/exact/exact_dp.h"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cstdint>
+#include <fmt/format.h>
+#include <limits>
+#include <stdexcept>
+
+#include "formulation/exact/held_karp.h"
+#include "formulation/exact/route_table.h"
+
+namespace rescueplan::exact {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr std::uint8_t no_cover = 0xff;
+
+// The lexicographic key of a partial solution: (total distance, makespan). Joining two disjoint parts adds
+// distances and takes the larger makespan; that join is monotone in the key, so the DP is exact for it.
+struct Key {
+  double distance = inf;
+  double makespan = inf;
+};
+bool operator<(const Key& a, const Key& b) {
+  return a.distance < b.distance || (a.distance == b.distance && a.makespan < b.makespan);
+}
+Key join(const Key& a, const Key& b) { return {a.distance + b.distance, std::max(a.makespan, b.makespan)}; }
+
+// routes[c * full + s]: the best way to serve exactly s with at most c routes of one type, each of duration
+// at most `limit`; choice: the route that holds the lowest task of s.
+struct TypeTable {
+  std::vector<Key> best;
+  std::vector<TaskMask> choice;
+};
+
+TypeTable best_partitions(const TypeRoutes& type, std::size_t full, double limit) {
+  const std::size_t levels = static_cast<std::size_t>(type.max_routes) + 1;
+  TypeTable table{std::vector<Key>(levels * full), std::vector<TaskMask>(levels * full, 0)};
+  for (std::size_t c = 0; c < levels; ++c) table.best[c * full] = {0.0, 0.0};
+  for (std::size_t c = 1; c < levels; ++c) {
+    const Key* prev = &table.best[(c - 1) * full];
+    Key* cur = &table.best[c * full];
+    TaskMask* choice = &table.choice[c * full];
+    for (std::size_t s = 1; s < full; ++s) {
+      const std::size_t low = s & (~s + 1);
+      const std::size_t rest = s ^ low;
+      // Every subset r of s that contains its lowest task: each partition is met once, in one order.
+      for (std::size_t sub = rest;; sub = (sub - 1) & rest) {
+        const std::size_t r = sub | low;
+        if (type.duration_s[r] <= limit && prev[s ^ r].distance < inf) {
+          const Key k = join({type.length_m[r], type.duration_s[r]}, prev[s ^ r]);
+          if (k < cur[s]) {
+            cur[s] = k;
+            choice[s] = static_cast<TaskMask>(r);
+          }
+        }
+        if (sub == 0) break;
+      }
+    }
+  }
+  return table;
+}
+
+// The fewest routes of one type, each of duration at most `limit`, that partition each subset.
+std::vector<std::uint8_t> fewest_routes(const TypeRoutes& type, std::size_t full, double limit) {
+  std::vector<std::uint8_t> fewest(full, no_cover);
+  fewest[0] = 0;
+  for (std::size_t s = 1; s < full; ++s) {
+    const std::size_t low = s & (~s + 1);
+    const std::size_t rest = s ^ low;
+    std::uint8_t best = no_cover;
+    for (std::size_t sub = rest;; sub = (sub - 1) & rest) {
+      const std::size_t r = sub | low;
+      if (type.duration_s[r] <= limit && fewest[s ^ r] < best - 1) best = static_cast<std::uint8_t>(fewest[s ^ r] + 1);
+      if (sub == 0) break;
+    }
+    fewest[s] = best;
+  }
+  return fewest;
+}
+
+// Can the fleet serve every task with routes of duration at most `limit`?
+bool coverable(const RouteTable& table, double limit) {
+  const std::size_t full = std::size_t{1} << table.num_tasks();
+  const std::size_t all = full - 1;
+  const auto& types = table.types();
+  // ok[s]: the types seen so far can serve exactly s within their counts.
+  std::vector<char> ok(full, 0);
+  for (std::size_t k = 0; k < types.size(); ++k) {
+    const auto fewest = fewest_routes(types[k], full, limit);
+    const auto fits = [&](std::size_t s) { return fewest[s] <= types[k].max_routes; };
+    if (k == 0) {
+      for (std::size_t s = 0; s < full; ++s) ok[s] = fits(s);
+      continue;
+    }
+    const bool last = k + 1 == types.size();
+    std::vector<char> next(full, 0);
+    for (std::size_t s = last ? all : 0; s < full; ++s)
+      for (std::size_t sub = s;; sub = (sub - 1) & s) {
+        if (ok[sub] && fits(s ^ sub)) {
+          next[s] = 1;
+          break;
+        }
+        if (sub == 0) break;
+      }
+    ok.swap(next);
+  }
+  return !types.empty() && ok[all];
+}
+
+struct Partition {
+  Key key;
+  std::vector<std::vector<TaskMask>> routes;  // by type slot
+};
+
+// The lexicographically least (distance, makespan) partition with route durations at most `limit`.
+Partition best_partition(const RouteTable& table, double limit) {
+  const std::size_t full = std::size_t{1} << table.num_tasks();
+  const std::size_t all = full - 1;
+  const auto& types = table.types();
+  std::vector<TypeTable> tables;
+  std::vector<Key> best;                    // best[s]: types 0..k serve exactly s
+  std::vector<std::vector<TaskMask>> split;  // split[k][s]: the part of s left to types before k
+  for (std::size_t k = 0; k < types.size(); ++k) {
+    tables.push_back(best_partitions(types[k], full, limit));
+    const Key* mine = &tables[k].best[static_cast<std::size_t>(types[k].max_routes) * full];
+    split.emplace_back();
+    if (k == 0) {
+      best.assign(mine, mine + full);
+      continue;
+    }
+    const bool last = k + 1 == types.size();
+    std::vector<Key> next(full);
+    split[k].assign(full, 0);
+    for (std::size_t s = last ? all : 0; s < full; ++s)
+      for (std::size_t sub = s;; sub = (sub - 1) & s) {
+        if (best[sub].distance < inf && mine[s ^ sub].distance < inf) {
+          const Key key = join(best[sub], mine[s ^ sub]);
+          if (key < next[s]) {
+            next[s] = key;
+            split[k][s] = static_cast<TaskMask>(sub);
+          }
+        }
+        if (sub == 0) break;
+      }
+    best.swap(next);
+  }
+  Partition result;
+  result.key = types.empty() ? Key{} : best[all];
+  if (result.key.distance == inf) return result;
+  result.routes.resize(types.size());
+  std::size_t s = all;
+  for (std::size_t k = types.size(); k-- > 0;) {
+    std::size_t mine = k == 0 ? s : s ^ split[k][s];
+    if (k > 0) s = split[k][s];
+    for (std::size_t c = static_cast<std::size_t>(types[k].max_routes); mine != 0; --c) {
+      const TaskMask r = tables[k].choice[c * full + mine];
+      result.routes[k].push_back(r);
+      mine ^= r;
+    }
+  }
+  return result;
+}
+
+std::string infeasibility_reason(const Instance& instance, const RouteTable& table) {
+  for (std::size_t t = 0; t < instance.num_tasks(); ++t) {
+    if (table.servable() >> t & 1) continue;
+    // Instance already refuses a demand beyond every payload: what is left is range (or unreachability).
+    return fmt::format("no vehicle can serve {}: no route through it within payload and range",
+                       instance.tasks()[t].id);
+  }
+  std::string fleet;
+  for (const TypeRoutes& type : table.types())
+    fleet += fmt::format("{}{} {}", fleet.empty() ? "" : " and ", instance.vehicle_types()[type.type].count,
+                         instance.vehicle_types()[type.type].name);
+  return fmt::format("the fleet ({}) cannot serve every task: no partition into its routes respects payload and range",
+                     fleet.empty() ? "no vehicles" : fleet);
+}
+
+}  // namespace
+
+std::string ExactDpOptions::invalid_reason() const {
+  if (max_tasks > held_karp_max_tasks)
+    return fmt::format("max_tasks {} exceeds {}, the largest subset table the DP builds", max_tasks, held_karp_max_tasks);
+  return {};
+}
+
+SolveResult solve_exact_dp(const Instance& instance, const TravelMatrices& travel, const ExactDpOptions& options) {
+  if (const std::string why = options.invalid_reason(); !why.empty()) throw std::invalid_argument("exact DP: " + why);
+  const std::size_t n = instance.num_tasks();
+  if (n > options.max_tasks)
+    throw std::invalid_argument(fmt::format(
+        "exact DP: {} tasks exceed the limit of {} (ExactDpOptions::max_tasks, at most {}; time grows as 3^n)", n,
+        options.max_tasks, held_karp_max_tasks));
+  const auto start = std::chrono::steady_clock::now();
+  SolveResult result;
+  set_method(result.method, "allocation", std::string("exact-dp"));
+  set_method(result.method, "objective", std::string(to_string(options.objective)));
+  set_method(result.method, "max_tasks", static_cast<std::int64_t>(options.max_tasks));
+  result.assignment.routes.assign(instance.vehicles().size(), {});
+  const auto finish = [&](PlanStatus status, std::string reason) {
+    result.status = status;
+    result.reason = std::move(reason);
+    result.cost = assignment_cost(instance, travel, result.assignment);
+    if (status == PlanStatus::infeasible) {
+      result.cost.feasible = false;
+      result.cost.reason = result.reason;
+    }
+    result.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  };
+
+  const RouteTable table(instance, travel);
+  if (table.servable() != table.all_tasks()) return finish(PlanStatus::infeasible, infeasibility_reason(instance, table));
+
+  double limit = inf;
+  if (options.objective == Objective::makespan && n > 0) {
+    // The optimal makespan is the duration of some feasible route: bisect over the distinct values.
+    std::vector<double> candidates;
+    for (const TypeRoutes& type : table.types())
+      for (std::size_t s = 1; s < type.duration_s.size(); ++s)
+        if (type.duration_s[s] < inf) candidates.push_back(type.duration_s[s]);
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    if (!coverable(table, candidates.back())) return finish(PlanStatus::infeasible, infeasibility_reason(instance, table));
+    std::size_t lo = 0, hi = candidates.size() - 1;  // invariant: coverable at candidates[hi]
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (coverable(table, candidates[mid]))
+        hi = mid;
+      else
+        lo = mid + 1;
+    }
+    limit = candidates[hi];
+  }
+  const Partition best = best_partition(table, limit);
+  if (best.key.distance == inf) return finish(PlanStatus::infeasible, infeasibility_reason(instance, table));
+
+  for (std::size_t slot = 0; slot < table.types().size(); ++slot) {
+    std::size_t next = 0;
+    for (TaskMask r : best.routes[slot]) {
+      while (instance.vehicles()[next].type != table.types()[slot].type) ++next;
+      result.assignment.routes[next++] = table.order(slot, r);
+    }
+  }
+  result = finish(PlanStatus::optimal, {});
+  if (!result.cost.feasible) throw std::logic_error("exact DP: built an infeasible assignment: " + result.cost.reason);
+  return result;
+}
+
+}  // namespace rescueplan::exact

@@ -1,0 +1,33 @@
+#pragma once
+// Test fixtures for the exact methods: small random scenarios whose payload and range bind, and a brute
+// force that enumerates every assignment of tasks to vehicles and every visiting order.
+
+#include <cstdint>
+#include <optional>
+
+#include "formulation/exact/objective.h"
+#include "formulation/instance.h"
+#include "formulation/travel_matrices.h"
+
+namespace rescueplan::exact::testing {
+
+struct Case {
+  Instance instance;
+  TravelMatrices travel;
+};
+
+// `tasks` tasks in a 2 km square, 1-3 UAVs (light payload, short range) and 1-2 UGVs (heavy, slow).
+// perturb = false: Euclidean distances for both kinds. perturb = true: the ground matrix is the Euclidean one
+// stretched by a random symmetric factor per pair (1 to 1.6), with some task-task pairs unreachable.
+Case random_case(std::uint64_t seed, std::size_t tasks, bool perturb);
+
+struct BruteValue {
+  double makespan_s = 0.0;
+  double distance_m = 0.0;
+};
+
+// The lexicographic optimum (objective first, the other as tie-break) over all assignments and orders;
+// nullopt when no assignment respects payload and range.
+std::optional<BruteValue> brute_force(const Instance& instance, const TravelMatrices& travel, Objective objective);
+
+}  // namespace rescueplan::exact::testing
