@@ -7,6 +7,8 @@ add_library(rescueplan_formulation STATIC
   evaluate.cpp
   exact/exact_dp.cpp
   exact/held_karp.cpp
+  exact/lower_bounds.cpp
+  exact/milp.cpp
   exact/route_table.cpp
   instance.cpp
   load_instance.cpp

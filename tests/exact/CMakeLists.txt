@@ -2,6 +2,8 @@
 add_executable(exact_tests
   brute_force.cpp
   held_karp_test.cpp
+  lower_bounds_test.cpp
+  milp_test.cpp
   exact_dp_test.cpp
 )
 target_link_libraries(exact_tests PRIVATE rescueplan::formulation GTest::gtest_main fmt::fmt)

@@ -1,0 +1,308 @@
+#include "formulation/exact/lower_bounds.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "formulation/exact/held_karp.h"
+#include "formulation/exact/route_table.h"
+
+namespace rescueplan::exact {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// min c'x s.t. row_lo <= A x <= row_hi, 0 <= x <= 1, A given by columns (each a list of rows, coefficient 1),
+// solved by Ipopt's interior point. Only the constraint multipliers are used, in a Lagrangian bound.
+struct ColumnLp {
+  std::vector<double> cost;
+  std::vector<std::vector<int>> rows_of;  // by column
+  std::vector<double> row_lo, row_hi;
+};
+
+class IpoptLp : public Ipopt::TNLP {
+ public:
+  explicit IpoptLp(const ColumnLp& lp) : lp_(lp) {
+    for (const auto& rows : lp_.rows_of) nnz_ += static_cast<int>(rows.size());
+  }
+  std::vector<double> multipliers;  // Ipopt's lambda, one per row
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = static_cast<Ipopt::Index>(lp_.cost.size());
+    m = static_cast<Ipopt::Index>(lp_.row_lo.size());
+    nnz_jac = nnz_;
+    nnz_h = 0;
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override {
+    std::fill(x_l, x_l + n, 0.0);
+    std::fill(x_u, x_u + n, 1.0);
+    for (Ipopt::Index r = 0; r < m; ++r) {
+      g_l[r] = std::isfinite(lp_.row_lo[r]) ? lp_.row_lo[r] : -1e19;
+      g_u[r] = std::isfinite(lp_.row_hi[r]) ? lp_.row_hi[r] : 1e19;
+    }
+    return true;
+  }
+  bool get_starting_point(Ipopt::Index n, bool, Ipopt::Number* x, bool, Ipopt::Number*, Ipopt::Number*, Ipopt::Index,
+                          bool, Ipopt::Number*) override {
+    std::fill(x, x + n, 0.5);
+    return true;
+  }
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
+    f = 0.0;
+    for (Ipopt::Index c = 0; c < n; ++c) f += lp_.cost[c] * x[c];
+    return true;
+  }
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number*, bool, Ipopt::Number* g) override {
+    std::copy(lp_.cost.begin(), lp_.cost.begin() + n, g);
+    return true;
+  }
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m, Ipopt::Number* g) override {
+    std::fill(g, g + m, 0.0);
+    for (Ipopt::Index c = 0; c < n; ++c)
+      for (int r : lp_.rows_of[c]) g[r] += x[c];
+    return true;
+  }
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number*, bool, Ipopt::Index, Ipopt::Index, Ipopt::Index* i_row,
+                  Ipopt::Index* j_col, Ipopt::Number* values) override {
+    Ipopt::Index k = 0;
+    for (Ipopt::Index c = 0; c < n; ++c)
+      for (int r : lp_.rows_of[c]) {
+        if (values == nullptr) {
+          i_row[k] = r;
+          j_col[k] = c;
+        } else {
+          values[k] = 1.0;
+        }
+        ++k;
+      }
+    return true;
+  }
+  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number, Ipopt::Index, const Ipopt::Number*, bool,
+              Ipopt::Index, Ipopt::Index*, Ipopt::Index*, Ipopt::Number*) override {
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
+                         const Ipopt::Number*, Ipopt::Index m, const Ipopt::Number*, const Ipopt::Number* lambda,
+                         Ipopt::Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    multipliers.assign(lambda, lambda + m);
+  }
+
+ private:
+  const ColumnLp& lp_;
+  Ipopt::Index nnz_ = 0;
+};
+
+// The Lagrangian dual value L(y) = sum_r min(y_r lo_r, y_r hi_r) + sum_c min(0, c_c - sum_{r in c} y_r) over
+// x in [0, 1]: a valid lower bound on the LP (hence on the integer optimum) for every y with y_r <= 0 on rows
+// without a finite lower side and y_r >= 0 on rows without a finite upper side. Ipopt's multipliers, with
+// either sign convention and clipped to those signs, are just two choices of y; the larger value is kept.
+// Rounding: the sums are widened by 1e-12 of the absolute sum of their terms.
+double lagrangian_bound(const ColumnLp& lp, const std::vector<double>& lambda) {
+  double best = -inf;
+  for (double sign : {1.0, -1.0}) {
+    std::vector<double> y(lambda.size());
+    double value = 0.0, magnitude = 0.0;
+    for (std::size_t r = 0; r < y.size(); ++r) {
+      y[r] = sign * lambda[r];
+      if (!std::isfinite(lp.row_lo[r])) y[r] = std::min(y[r], 0.0);
+      if (!std::isfinite(lp.row_hi[r])) y[r] = std::max(y[r], 0.0);
+      const double term = y[r] >= 0.0 ? y[r] * lp.row_lo[r] : y[r] * lp.row_hi[r];
+      if (y[r] != 0.0) {
+        value += term;
+        magnitude += std::abs(term);
+      }
+    }
+    for (std::size_t c = 0; c < lp.cost.size(); ++c) {
+      double reduced = lp.cost[c];
+      for (int r : lp.rows_of[c]) reduced -= y[static_cast<std::size_t>(r)];
+      magnitude += std::abs(lp.cost[c]) + std::abs(reduced);
+      value += std::min(0.0, reduced);
+    }
+    best = std::max(best, value - 1e-12 * magnitude);
+  }
+  return best;
+}
+
+double solve_lagrangian(const ColumnLp& lp) {
+  Ipopt::SmartPtr<IpoptLp> nlp = new IpoptLp(lp);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("hessian_constant", "yes");
+  app->Options()->SetStringValue("jac_c_constant", "yes");
+  app->Options()->SetStringValue("jac_d_constant", "yes");
+  app->Options()->SetStringValue("mehrotra_algorithm", "yes");
+  app->Options()->SetNumericValue("tol", 1e-9);
+  app->Options()->SetIntegerValue("max_iter", 500);
+  if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
+  app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
+  if (nlp->multipliers.size() != lp.row_lo.size()) return -inf;
+  return lagrangian_bound(lp, nlp->multipliers);
+}
+
+// Set-partitioning rows: task i covered once (rows 0..n-1), at most max_routes routes of each type.
+ColumnLp partition_rows(const RouteTable& table) {
+  ColumnLp lp;
+  lp.row_lo.assign(table.num_tasks(), 1.0);
+  lp.row_hi.assign(table.num_tasks(), 1.0);
+  for (const TypeRoutes& type : table.types()) {
+    lp.row_lo.push_back(-inf);
+    lp.row_hi.push_back(type.max_routes);
+  }
+  return lp;
+}
+
+void add_routes(ColumnLp& lp, const RouteTable& table, double limit, bool with_cost) {
+  const std::size_t n = table.num_tasks();
+  for (std::size_t slot = 0; slot < table.types().size(); ++slot) {
+    const TypeRoutes& type = table.types()[slot];
+    for (std::size_t s = 1; s < type.duration_s.size(); ++s) {
+      if (!(type.duration_s[s] <= limit)) continue;
+      std::vector<int> rows;
+      for (std::size_t t = 0; t < n; ++t)
+        if (s >> t & 1) rows.push_back(static_cast<int>(t));
+      rows.push_back(static_cast<int>(n + slot));
+      lp.rows_of.push_back(std::move(rows));
+      lp.cost.push_back(with_cost ? type.length_m[s] : 0.0);
+    }
+  }
+}
+
+// Is the LP relaxation with only routes of duration <= limit certainly infeasible? Phase one: a slack of
+// cost 1 per task row; a Lagrangian bound > 0 on its optimum is a certificate.
+bool certainly_infeasible(const RouteTable& table, double limit) {
+  ColumnLp lp = partition_rows(table);
+  add_routes(lp, table, limit, false);
+  for (std::size_t t = 0; t < table.num_tasks(); ++t) {
+    lp.rows_of.push_back({static_cast<int>(t)});
+    lp.cost.push_back(1.0);
+  }
+  return solve_lagrangian(lp) > 0.0;
+}
+
+// Shortest paths (Floyd-Warshall): the bounds below need the triangle inequality, which a raw matrix may lack.
+DistanceMatrix shortest_paths(DistanceMatrix m) {
+  const std::size_t n = m.size();
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) m(i, j) = std::min(m(i, j), m(i, k) + m(k, j));
+  return m;
+}
+
+}  // namespace
+
+std::string LowerBoundOptions::invalid_reason() const {
+  if (max_enumerated_tasks > held_karp_max_tasks)
+    return fmt::format("max_enumerated_tasks {} exceeds {}", max_enumerated_tasks, held_karp_max_tasks);
+  if (std::isnan(upper_bound)) return "upper_bound is not a number";
+  return {};
+}
+
+LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& travel, const LowerBoundOptions& options) {
+  if (const std::string why = options.invalid_reason(); !why.empty()) throw std::invalid_argument("lower bounds: " + why);
+  const std::size_t n = instance.num_tasks();
+  const auto& tasks = instance.tasks();
+  LowerBoundReport report;
+  const auto add = [&report](double value, std::string name) { report.bounds.push_back({value, std::move(name)}); };
+
+  // Per type: its matrix closed under shortest paths; which tasks it could serve on a route of its own.
+  std::vector<std::size_t> types;
+  std::vector<DistanceMatrix> closed;
+  for (std::size_t k = 0; k < instance.vehicle_types().size(); ++k)
+    if (instance.vehicle_types()[k].count > 0) {
+      types.push_back(k);
+      closed.push_back(shortest_paths(travel.of(instance.vehicle_types()[k].kind)));
+    }
+  const auto eligible = [&](std::size_t slot, std::size_t t) {
+    const VehicleType& type = instance.vehicle_types()[types[slot]];
+    const double trip = closed[slot](0, t + 1) + closed[slot](t + 1, 0);
+    return tasks[t].demand_kg <= type.payload_kg && std::isfinite(trip) && trip <= type.range_m;
+  };
+
+  if (options.objective == Objective::makespan) {
+    // Round trip: the route through t is at least the shortest round trip of a type able to serve t.
+    // Workload: every task is entered once, by the vehicle that serves it; the busiest vehicle works at
+    // least the average of the least entry time plus service.
+    double round_trip = 0.0, work = 0.0;
+    int fleet = 0;
+    for (std::size_t slot = 0; slot < types.size(); ++slot) fleet += instance.vehicle_types()[types[slot]].count;
+    for (std::size_t t = 0; t < n; ++t) {
+      double trip = inf, entry = inf;
+      for (std::size_t slot = 0; slot < types.size(); ++slot) {
+        if (!eligible(slot, t)) continue;
+        const double speed = instance.vehicle_types()[types[slot]].speed_mps;
+        trip = std::min(trip, (closed[slot](0, t + 1) + closed[slot](t + 1, 0)) / speed);
+        for (std::size_t i = 0; i <= n; ++i)
+          if (i != t + 1) entry = std::min(entry, closed[slot](i, t + 1) / speed);
+      }
+      round_trip = std::max(round_trip, trip + tasks[t].service_time_s);
+      work += entry + tasks[t].service_time_s;
+    }
+    add(round_trip, "round-trip");
+    add(n == 0 ? 0.0 : work / fleet, "workload");
+  } else {
+    // Cheapest entry: every task is entered once and the base at least once, by some eligible type.
+    double entries = 0.0, home = n == 0 ? 0.0 : inf;
+    for (std::size_t t = 0; t < n; ++t) {
+      double entry = inf;
+      for (std::size_t slot = 0; slot < types.size(); ++slot) {
+        if (!eligible(slot, t)) continue;
+        for (std::size_t i = 0; i <= n; ++i)
+          if (i != t + 1) entry = std::min(entry, closed[slot](i, t + 1));
+        home = std::min(home, closed[slot](t + 1, 0));
+      }
+      entries += entry;
+    }
+    add(entries + home, "cheapest-entry");
+  }
+
+  if (n > 0 && n <= options.max_enumerated_tasks) {
+    const RouteTable table(instance, travel);
+    if (options.objective == Objective::distance) {
+      ColumnLp lp = partition_rows(table);
+      add_routes(lp, table, inf, true);
+      add(solve_lagrangian(lp), "set-partitioning LP (Ipopt, Lagrangian dual)");
+    } else {
+      // The least route duration T whose LP relaxation is not certified infeasible; the optimum is itself a
+      // route duration, so every value certified infeasible lifts the bound to the next duration.
+      std::vector<double> durations;
+      for (const TypeRoutes& type : table.types())
+        for (std::size_t s = 1; s < type.duration_s.size(); ++s)
+          if (type.duration_s[s] < inf) durations.push_back(type.duration_s[s]);
+      std::sort(durations.begin(), durations.end());
+      durations.erase(std::unique(durations.begin(), durations.end()), durations.end());
+      const double cheap = std::max(report.bounds[0].value, report.bounds[1].value);
+      std::size_t lo = static_cast<std::size_t>(std::lower_bound(durations.begin(), durations.end(), cheap) - durations.begin());
+      std::size_t top = durations.empty() ? 0 : durations.size() - 1;
+      const auto above = std::upper_bound(durations.begin(), durations.end(), options.upper_bound);
+      if (above != durations.begin()) top = std::min(top, static_cast<std::size_t>(above - durations.begin()) - 1);
+      if (lo >= durations.size()) {
+        add(inf, "set-partitioning LP (Ipopt, Lagrangian dual)");
+      } else {
+        // Invariant: the optimum is at least durations[lo] (the cheap bounds, or a certificate at lo - 1).
+        top = std::max(top, lo);
+        while (lo < top) {
+          const std::size_t mid = lo + (top - lo) / 2;
+          if (certainly_infeasible(table, durations[mid]))
+            lo = mid + 1;
+          else
+            top = mid;
+        }
+        add(durations[lo], "set-partitioning LP (Ipopt, Lagrangian dual)");
+      }
+    }
+  }
+  report.best = report.bounds.front();
+  for (const LowerBound& b : report.bounds)
+    if (b.value > report.best.value) report.best = b;
+  return report;
+}
+
+}  // namespace rescueplan::exact

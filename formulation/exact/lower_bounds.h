@@ -1,0 +1,41 @@
+#pragma once
+// Valid lower bounds on the optimum of the allocation problem, for any size, each with its name; the best
+// is the largest. Which bound is computed when, and why each is valid: docs/exact.md.
+
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "formulation/exact/objective.h"
+#include "formulation/instance.h"
+#include "formulation/travel_matrices.h"
+
+namespace rescueplan::exact {
+
+struct LowerBound {
+  double value = 0.0;  // seconds (makespan) or metres (distance); +infinity proves infeasibility
+  std::string name;
+};
+
+struct LowerBoundOptions {
+  Objective objective = Objective::makespan;
+  // Up to this many tasks every feasible route is enumerated and the set-partitioning LP is solved by Ipopt.
+  std::size_t max_enumerated_tasks = 16;
+  // A known feasible objective value (a heuristic's or the optimum), or +infinity: only narrows the makespan
+  // bisection; the bound stays valid whatever is passed.
+  double upper_bound = std::numeric_limits<double>::infinity();
+
+  std::string invalid_reason() const;  // empty when valid
+};
+
+struct LowerBoundReport {
+  std::vector<LowerBound> bounds;  // every bound computed, in the order computed
+  LowerBound best;                 // the largest of them
+};
+
+// The round-trip and workload bounds (makespan) or the cheapest-arc bound (distance), for any size, and
+// the set-partitioning LP bound by Ipopt up to options.max_enumerated_tasks tasks.
+LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& travel, const LowerBoundOptions& options);
+
+}  // namespace rescueplan::exact

@@ -1,0 +1,57 @@
+#include "formulation/exact/milp.h"
+
+#include <gtest/gtest.h>
+
+#include "brute_force.h"
+#include "formulation/exact/exact_dp.h"
+
+namespace rescueplan::exact {
+namespace {
+
+// Two independent exact methods on the same instance: the DP and the CBC MILP agree with the brute force.
+void expect_agreement(const testing::Case& c, Objective objective, const std::string& label) {
+  const auto brute = testing::brute_force(c.instance, c.travel, objective);
+  const SolveResult dp = solve_exact_dp(c.instance, c.travel, {objective});
+  MilpOptions options;
+  options.objective = objective;
+  const MilpResult milp = solve_milp(c.instance, c.travel, options);
+  if (!brute) {
+    EXPECT_EQ(dp.status, PlanStatus::infeasible) << label;
+    EXPECT_EQ(milp.solve.status, PlanStatus::infeasible) << label << ": " << milp.solve.reason;
+    return;
+  }
+  ASSERT_EQ(milp.solve.status, PlanStatus::optimal) << label << ": " << milp.solve.reason;
+  ASSERT_TRUE(milp.solve.cost.feasible) << label << ": " << milp.solve.cost.reason;
+  const double tol = 1e-6;
+  if (objective == Objective::makespan) {
+    EXPECT_NEAR(milp.solve.cost.makespan_s, brute->makespan_s, tol * brute->makespan_s) << label;
+    EXPECT_NEAR(dp.cost.makespan_s, milp.solve.cost.makespan_s, tol * brute->makespan_s) << label;
+  } else {
+    EXPECT_NEAR(milp.solve.cost.total_distance_m, brute->distance_m, tol * brute->distance_m) << label;
+    EXPECT_NEAR(dp.cost.total_distance_m, milp.solve.cost.total_distance_m, tol * brute->distance_m) << label;
+  }
+  // The tie-break: the second objective is the best among solutions optimal for the first (to 1e-7).
+  EXPECT_NEAR(milp.solve.cost.makespan_s, brute->makespan_s, 1e-5 * brute->makespan_s) << label;
+  EXPECT_NEAR(milp.solve.cost.total_distance_m, brute->distance_m, 1e-5 * brute->distance_m) << label;
+  EXPECT_LE(milp.best_bound, (objective == Objective::makespan ? brute->makespan_s : brute->distance_m) * (1 + 1e-9))
+      << label;
+}
+
+TEST(Milp, AgreesWithDpAndBruteForceOnRandomScenarios) {
+  for (std::uint64_t seed = 200; seed < 216; ++seed) {
+    const auto c = testing::random_case(seed, 4 + seed % 3, seed % 2 == 1);
+    for (Objective o : {Objective::makespan, Objective::distance})
+      expect_agreement(c, o, c.instance.name() + (seed % 2 ? " perturbed " : " ") + to_string(o));
+  }
+}
+
+TEST(Milp, RejectsInvalidOptions) {
+  MilpOptions options;
+  options.time_limit_s = 0.0;
+  EXPECT_FALSE(options.invalid_reason().empty());
+  const auto c = testing::random_case(1, 3, false);
+  EXPECT_THROW(solve_milp(c.instance, c.travel, options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rescueplan::exact
