@@ -141,11 +141,20 @@ MilpResult solve_milp(const Instance& instance, const TravelMatrices& travel, co
         if (i != j && m.reachable(i, j) && carries(i) && carries(j))
           arcs.push_back({slot, i, j, b.add_column(0.0, 1.0, options.objective == Objective::distance ? m(i, j) : 0.0, true)});
   }
+  // Valid tightenings, for any matrix: task i is reached by some arc and left by some arc, so its time is at
+  // least its cheapest entry plus service, and the makespan at least its time plus its cheapest exit.
+  std::vector<double> entry(n + 1, inf), exit(n + 1, inf);
+  for (const Arc& a : arcs) {
+    const VehicleType& type = instance.vehicle_types()[types[a.type_slot]];
+    const double leg = travel.of(type.kind)(a.from, a.to) / type.speed_mps;
+    if (a.to != 0) entry[a.to] = std::min(entry[a.to], leg + tasks[a.to - 1].service_time_s);
+    if (a.from != 0) exit[a.from] = std::min(exit[a.from], leg);
+  }
   std::vector<int> order(n + 1), dist(n + 1), time(n + 1), load(n + 1);
   for (std::size_t i = 1; i <= n; ++i) {
     order[i] = b.add_column(1.0, static_cast<double>(n), 0.0, false);
     dist[i] = b.add_column(0.0, length_bound, 0.0, false);
-    time[i] = b.add_column(0.0, time_bound, 0.0, false);
+    time[i] = b.add_column(std::isfinite(entry[i]) ? std::min(entry[i], time_bound) : 0.0, time_bound, 0.0, false);
     load[i] = b.add_column(tasks[i - 1].demand_kg, total_demand, 0.0, false);
   }
   const int makespan = b.add_column(0.0, time_bound, options.objective == Objective::makespan ? 1.0 : 0.0, false);
@@ -200,6 +209,8 @@ MilpResult solve_milp(const Instance& instance, const TravelMatrices& travel, co
       b.add_row(t, -time_bound, inf);
       b.add_row(q, tasks[j - 1].demand_kg - total_demand, inf);
     }
+  for (std::size_t i = 1; i <= n; ++i)
+    if (std::isfinite(exit[i])) b.add_row({{makespan, 1.0}, {time[i], -1.0}}, exit[i], inf);
   for (const Arc& a : arcs) {
     const VehicleType& type = type_of(a);
     const double len = length_of(a);

@@ -39,7 +39,7 @@ void expect_agreement(const testing::Case& c, Objective objective, const std::st
 
 TEST(Milp, AgreesWithDpAndBruteForceOnRandomScenarios) {
   for (std::uint64_t seed = 200; seed < 216; ++seed) {
-    const auto c = testing::random_case(seed, 4 + seed % 3, seed % 2 == 1);
+    const auto c = testing::random_case(seed, 4 + seed % 4, seed % 2 == 1);
     for (Objective o : {Objective::makespan, Objective::distance})
       expect_agreement(c, o, c.instance.name() + (seed % 2 ? " perturbed " : " ") + to_string(o));
   }

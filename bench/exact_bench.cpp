@@ -1,0 +1,78 @@
+// exact_bench: the exact side's protocol (docs/BENCHMARKS.md, "Exact side"). Deterministic: fixed seeds,
+// generated obstacle-free scenarios with Euclidean matrices, and the CVRPLIB files. Usage:
+//   exact_bench [MILP_SECONDS=60]
+
+#include <chrono>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <string>
+
+#include "formulation/benchmark_io.h"
+#include "formulation/exact/exact_dp.h"
+#include "formulation/exact/lower_bounds.h"
+#include "formulation/exact/milp.h"
+#include "formulation/scenario_generator.h"
+
+using namespace rescueplan;
+using namespace rescueplan::exact;
+
+namespace {
+
+double value_of(const SolveResult& r, Objective o) {
+  return o == Objective::makespan ? r.cost.makespan_s : r.cost.total_distance_m;
+}
+
+Instance paper_like(int tasks, std::uint64_t seed) {
+  GeneratorOptions g;
+  g.tasks = tasks;
+  g.uavs = 10;
+  g.ugvs = 5;
+  g.obstacles = 0;
+  g.seed = seed;
+  return generate_scenario(g);
+}
+
+void run(const Instance& instance, const TravelMatrices& travel, Objective o, double milp_seconds, bool with_milp) {
+  const SolveResult dp = solve_exact_dp(instance, travel, {o});
+  fmt::print("{:<22} {:<8} exact-dp  {:<10} makespan {:10.2f} s  distance {:10.2f} m  time {:7.3f} s\n",
+             instance.name(), to_string(o), to_string(dp.status), dp.cost.makespan_s, dp.cost.total_distance_m,
+             dp.runtime_s);
+  const double optimum = value_of(dp, o);
+  const auto start = std::chrono::steady_clock::now();
+  LowerBoundOptions lb{o};
+  lb.upper_bound = optimum;
+  const LowerBoundReport bounds = lower_bounds(instance, travel, lb);
+  const double lb_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const LowerBound& b : bounds.bounds)
+    fmt::print("{:<22} {:<8}   bound {:<46} {:12.2f}  bound/opt {:.4f}\n", instance.name(), to_string(o), b.name,
+               b.value, b.value / optimum);
+  fmt::print("{:<22} {:<8}   bounds time {:.3f} s, best: {}\n", instance.name(), to_string(o), lb_time, bounds.best.name);
+  if (!with_milp) return;
+  MilpOptions m;
+  m.objective = o;
+  m.time_limit_s = milp_seconds;
+  m.tie_break = false;
+  const MilpResult milp = solve_milp(instance, travel, m);
+  const double gap = milp.incumbent > 0 ? 100.0 * (milp.incumbent - milp.best_bound) / milp.incumbent : 0.0;
+  fmt::print("{:<22} {:<8} milp-cbc  {:<10} incumbent {:10.2f}  bound {:10.2f}  root LP {:10.2f}  gap {:6.2f} %  "
+             "nodes {}  time {:7.2f} s  (exact {:.2f})\n",
+             instance.name(), to_string(o), to_string(milp.solve.status), milp.incumbent, milp.best_bound,
+             milp.root_bound, gap, milp.nodes, milp.solve.runtime_s, optimum);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double milp_seconds = argc > 1 ? std::atof(argv[1]) : 60.0;
+  fmt::print("exact_bench: MILP time limit {:g} s\n", milp_seconds);
+  for (const char* file : {"E-n13-k4.vrp", "P-n16-k8.vrp"}) {
+    const Instance instance = read_benchmark(std::string(RESCUEPLAN_SHARED_DIR) + "/benchmarks/cvrp/" + file, {});
+    run(instance, travel_matrices(instance, DistanceModel::geodesic), Objective::distance, milp_seconds, true);
+  }
+  for (int tasks : {8, 10, 12, 15}) {
+    const Instance instance = paper_like(tasks, 1);
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::euclidean);
+    for (Objective o : {Objective::makespan, Objective::distance}) run(instance, travel, o, milp_seconds, tasks == 15);
+  }
+  return 0;
+}
