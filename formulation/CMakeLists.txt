@@ -6,6 +6,7 @@ add_library(rescueplan_formulation STATIC
   constructive_check.cpp
   evaluate.cpp
   exact/exact_dp.cpp
+  exact/gap_report.cpp
   exact/held_karp.cpp
   exact/lower_bounds.cpp
   exact/milp.cpp

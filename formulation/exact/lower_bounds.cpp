@@ -138,11 +138,10 @@ double solve_lagrangian(const ColumnLp& lp) {
   app->Options()->SetStringValue("hessian_constant", "yes");
   app->Options()->SetStringValue("jac_c_constant", "yes");
   app->Options()->SetStringValue("jac_d_constant", "yes");
-  app->Options()->SetStringValue("mehrotra_algorithm", "yes");
   app->Options()->SetNumericValue("tol", 1e-9);
   app->Options()->SetIntegerValue("max_iter", 500);
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
-  app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
+  app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));  // whatever its status, the multipliers give a valid bound
   if (nlp->multipliers.size() != lp.row_lo.size()) return -inf;
   return lagrangian_bound(lp, nlp->multipliers);
 }
@@ -164,7 +163,7 @@ void add_routes(ColumnLp& lp, const RouteTable& table, double limit, bool with_c
   for (std::size_t slot = 0; slot < table.types().size(); ++slot) {
     const TypeRoutes& type = table.types()[slot];
     for (std::size_t s = 1; s < type.duration_s.size(); ++s) {
-      if (!(type.duration_s[s] <= limit)) continue;
+      if (!std::isfinite(type.duration_s[s]) || type.duration_s[s] > limit) continue;  // infeasible, or too long
       std::vector<int> rows;
       for (std::size_t t = 0; t < n; ++t)
         if (s >> t & 1) rows.push_back(static_cast<int>(t));

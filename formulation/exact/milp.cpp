@@ -73,8 +73,8 @@ CbcRun run_cbc(const OsiClpSolverInterface& lp, double seconds, int log_level) {
   model.setLogLevel(log_level);
   const std::string sec = fmt::format("{:.3f}", std::max(seconds, 0.001));
   const std::string log = std::to_string(log_level);
-  const char* argv[] = {"rescueplan", "-sec", sec.c_str(), "-log", log.c_str(), "-solve", "-quit"};
-  CbcMain1(7, argv, model, [](CbcModel*, int) { return 0; }, data);
+  const char* argv[] = {"rescueplan", "-timeMode", "elapsed", "-sec", sec.c_str(), "-log", log.c_str(), "-solve", "-quit"};
+  CbcMain1(9, argv, model, [](CbcModel*, int) { return 0; }, data);
   run.proven_optimal = model.isProvenOptimal();
   run.proven_infeasible = model.isProvenInfeasible();
   run.nodes = model.getNodeCount();

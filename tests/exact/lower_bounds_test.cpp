@@ -22,6 +22,9 @@ TEST(LowerBounds, NeverExceedTheOptimum) {
       for (const LowerBound& b : report.bounds)
         EXPECT_LE(b.value, optimum) << c.instance.name() << " " << to_string(o) << " " << b.name;
       EXPECT_GE(report.best.value, report.bounds.front().value);
+      // The set-partitioning LP bound (last) is a real number, and at least as strong as the cheap ones here.
+      EXPECT_TRUE(std::isfinite(report.bounds.back().value)) << c.instance.name() << " " << to_string(o);
+      EXPECT_GE(report.bounds.back().value, report.bounds.front().value - 1e-6 * optimum) << c.instance.name();
       // Knowing the optimum must not lift the bound past it either.
       LowerBoundOptions told{o};
       told.upper_bound = optimum;

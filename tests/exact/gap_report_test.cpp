@@ -1,0 +1,48 @@
+#include "formulation/exact/gap_report.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "brute_force.h"
+
+namespace rescueplan::exact {
+namespace {
+
+TEST(GapReport, ExactAndMilpRowsMeasuredAgainstTheOptimum) {
+  const auto c = testing::random_case(202, 5, false);
+  const GapReport r = gap_report(c.instance, c.travel, {Objective::makespan});
+  ASSERT_EQ(r.rows.size(), 2u);
+  ASSERT_TRUE(r.optimum.has_value());
+  EXPECT_EQ(r.reference_name, "optimum");
+  EXPECT_EQ(r.rows[0].method, "exact-dp");
+  EXPECT_EQ(r.rows[0].status, PlanStatus::optimal);
+  EXPECT_DOUBLE_EQ(r.rows[0].gap_pct, 0.0);
+  EXPECT_NEAR(r.rows[1].gap_pct, 0.0, 1e-4);
+  for (const LowerBound& b : r.bounds) EXPECT_LE(b.value, *r.optimum * (1 + 1e-9)) << b.name;
+
+  const std::string csv = render_csv(r);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "method,makespan_s,total_distance_m,status,gap_pct,gap_to,runtime_s");
+  const auto json = nlohmann::json::parse(render_json(r));
+  EXPECT_EQ(json["rows"].size(), 2u);
+  EXPECT_EQ(json["objective"], "makespan");
+  EXPECT_NE(render_table(r).find("exact-dp"), std::string::npos);
+}
+
+TEST(GapReport, BeyondTheExactLimitGapsAreToTheBestLowerBound) {
+  const auto c = testing::random_case(203, 6, false);
+  GapOptions options{Objective::distance, {"exact"}};
+  options.max_exact_tasks = 5;
+  const GapReport r = gap_report(c.instance, c.travel, options);
+  EXPECT_NE(r.rows[0].reason.find("skipped"), std::string::npos);
+  EXPECT_FALSE(r.optimum.has_value());
+  EXPECT_EQ(r.reference_name.rfind("lower bound: ", 0), 0u) << r.reference_name;
+}
+
+TEST(GapReport, RejectsUnknownMethods) {
+  GapOptions options;
+  options.methods = {"exact", "magic"};
+  EXPECT_NE(options.invalid_reason().find("magic"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rescueplan::exact
