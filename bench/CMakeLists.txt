@@ -10,3 +10,8 @@ rescueplan_warnings(heuristics_bench)
 add_executable(smoothing_bench smoothing/smoothing_bench.cpp)
 target_link_libraries(smoothing_bench PRIVATE rescueplan::smoothing benchmark::benchmark)
 rescueplan_warnings(smoothing_bench)
+
+add_executable(exact_bench exact/exact_bench.cpp)
+target_link_libraries(exact_bench PRIVATE rescueplan::formulation fmt::fmt)
+target_compile_definitions(exact_bench PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+rescueplan_warnings(exact_bench)

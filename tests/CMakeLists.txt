@@ -15,6 +15,7 @@ endfunction()
 
 add_subdirectory(geometry)
 add_subdirectory(formulation)
+add_subdirectory(exact)
 add_subdirectory(validation)
 add_subdirectory(heuristics)
 add_subdirectory(smoothing)
