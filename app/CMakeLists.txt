@@ -2,6 +2,7 @@
 add_executable(rescueplan
   check_command.cpp
   distances_command.cpp
+  gap_command.cpp
   generate_command.cpp
   main.cpp
   methods.cpp

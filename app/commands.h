@@ -10,6 +10,7 @@ namespace rescueplan::app {
 // Returns the process exit code: 0 done, 1 done but the result is negative (e.g. violations), 2 bad input.
 using Action = std::function<int()>;
 
+void add_gap_command(CLI::App& app, Action& run);
 void add_generate_command(CLI::App& app, Action& run);
 void add_check_command(CLI::App& app, Action& run);
 void add_distances_command(CLI::App& app, Action& run);

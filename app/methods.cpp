@@ -3,6 +3,8 @@
 #include <chrono>
 
 #include "formulation/constructive_check.h"
+#include "formulation/exact/exact_dp.h"
+#include "formulation/exact/milp.h"
 #include "formulation/random.h"
 #include "heuristics/genetic_algorithm.h"
 #include "heuristics/random_allocation.h"
@@ -28,6 +30,17 @@ heuristics::Objective objective_of(const MethodChoice& c) {
 MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const MethodChoice& c, Rng& rng) {
   const auto seed = static_cast<std::int64_t>(c.seed);
   if (c.allocation == "constructive") return {constructive(instance, travel), {}};
+  if (c.allocation == "exact") {
+    exact::ExactDpOptions o;
+    o.objective = c.objective == "distance" ? exact::Objective::distance : exact::Objective::makespan;
+    return {exact::solve_exact_dp(instance, travel, o), {}};
+  }
+  if (c.allocation == "milp") {
+    exact::MilpOptions o;
+    o.objective = c.objective == "distance" ? exact::Objective::distance : exact::Objective::makespan;
+    if (c.time_limit_s > 0) o.time_limit_s = c.time_limit_s;
+    return {exact::solve_milp(instance, travel, o).solve, {}};
+  }
   if (c.allocation == "random") {
     heuristics::RandomOptions o;
     o.seed = seed;
@@ -50,7 +63,7 @@ MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const
 }  // namespace
 
 const std::vector<std::string>& allocation_names() {
-  static const std::vector<std::string> names{"constructive", "random", "kmeans", "ga", "ega"};
+  static const std::vector<std::string> names{"constructive", "exact", "milp", "random", "kmeans", "ga", "ega"};
   return names;
 }
 
@@ -68,7 +81,7 @@ void MethodChoice::add_to(CLI::App& command) {
       ->check(CLI::IsMember({"geodesic", "euclidean"}))
       ->capture_default_str();
   command.add_option("--seed", seed, "random seed")->capture_default_str();
-  command.add_option("--time-limit", time_limit_s, "GA/EGA seconds, 0 for none (a run it stops is not reproducible)")
+  command.add_option("--time-limit", time_limit_s, "GA/EGA/MILP seconds, 0 for the default (a run it stops is not reproducible)")
       ->check(CLI::NonNegativeNumber);
   heuristics::GaOptions& ga = ega.ga;
   command.add_option("--population", ga.population, "GA/EGA population size")->capture_default_str();

@@ -95,10 +95,10 @@ GapReport gap_report(const Instance& instance, const TravelMatrices& travel, con
 std::string render_table(const GapReport& r) {
   std::string out = fmt::format("scenario {}, objective {}, gaps to the {} ({:.2f})\n", r.scenario, to_string(r.objective),
                                 r.reference_name, r.reference);
-  out += fmt::format("{:<10} {:>12} {:>14} {:<11} {:>8} {:>9}\n", "method", "makespan_s", "distance_m", "status", "gap_%",
+  out += fmt::format("{:<16} {:>12} {:>14} {:<11} {:>8} {:>9}\n", "method", "makespan_s", "distance_m", "status", "gap_%",
                      "time_s");
   for (const GapRow& row : r.rows) {
-    out += fmt::format("{:<10} {:>12} {:>14} {:<11} {:>8} {:>9.3f}{}\n", row.method, number(row.makespan_s),
+    out += fmt::format("{:<16} {:>12} {:>14} {:<11} {:>8} {:>9.3f}{}\n", row.method, number(row.makespan_s),
                        number(row.total_distance_m), to_string(row.status), number(row.gap_pct), row.runtime_s,
                        row.reason.empty() ? "" : "  (" + row.reason + ")");
   }
