@@ -9,8 +9,11 @@ add_executable(rescueplan
   plan_picture.cpp
   plan_summary.cpp
   scenario_input.cpp
+  smooth_command.cpp
+  smoothing_step.cpp
   solve_command.cpp
   validate_command.cpp
+  validation_step.cpp
 )
 target_link_libraries(rescueplan PRIVATE
   rescueplan::formulation rescueplan::heuristics rescueplan::smoothing rescueplan::validation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)

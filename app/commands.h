@@ -14,6 +14,7 @@ void add_gap_command(CLI::App& app, Action& run);
 void add_generate_command(CLI::App& app, Action& run);
 void add_check_command(CLI::App& app, Action& run);
 void add_distances_command(CLI::App& app, Action& run);
+void add_smooth_command(CLI::App& app, Action& run);
 void add_solve_command(CLI::App& app, Action& run);
 void add_validate_command(CLI::App& app, Action& run);
 

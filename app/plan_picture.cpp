@@ -14,7 +14,7 @@ namespace rescueplan::app {
 namespace {
 
 constexpr double kSize = 1000.0;    // drawing area, px
-constexpr double kLegend = 220.0;   // legend column, px
+constexpr double kLegend = 300.0;   // legend column, px
 constexpr double kMargin = 30.0;
 
 struct Rgb {
@@ -76,8 +76,16 @@ void draw_routes(const Canvas& c, const Instance& instance, const Plan& plan) {
     const double dash[] = {8.0, 5.0};
     cairo_set_dash(cr, dash, ground ? 2 : 0, 0);
     colour(cr, kPalette[k % std::size(kPalette)]);
-    cairo_move_to(cr, c.x(r.path[0].x), c.y(r.path[0].y));
-    for (const geometry::Point& p : r.path) cairo_line_to(cr, c.x(p.x), c.y(p.y));
+    // Points closer than a pixel to the last one drawn add nothing but break the dash pattern.
+    double last_x = c.x(r.path[0].x), last_y = c.y(r.path[0].y);
+    cairo_move_to(cr, last_x, last_y);
+    for (std::size_t i = 1; i < r.path.size(); ++i) {
+      const double x = c.x(r.path[i].x), y = c.y(r.path[i].y);
+      if (std::hypot(x - last_x, y - last_y) < 1.0 && i + 1 < r.path.size()) continue;
+      cairo_line_to(cr, x, y);
+      last_x = x;
+      last_y = y;
+    }
     cairo_stroke(cr);
   }
   cairo_set_dash(cr, nullptr, 0, 0);

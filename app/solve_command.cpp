@@ -10,11 +10,12 @@
 #include "app/plan_picture.h"
 #include "app/plan_summary.h"
 #include "app/scenario_input.h"
+#include "app/smoothing_step.h"
 #include "formulation/atomic_file.h"
 #include "formulation/leg_paths.h"
 #include "formulation/plan_builder.h"
 #include "formulation/plan_io.h"
-#include "validation/validate.h"
+#include "app/validation_step.h"
 
 namespace rescueplan::app {
 
@@ -23,13 +24,19 @@ void add_solve_command(CLI::App& app, Action& run) {
   auto opt = std::make_shared<MethodChoice>();
   auto out = std::make_shared<std::string>();
   auto picture = std::make_shared<std::string>();
+  auto smooth = std::make_shared<std::string>("ceres");
+  auto smoothing_choice = std::make_shared<SmoothingChoice>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a mission: allocate, sequence, build paths, validate, write");
   input->add_to(*cmd);
   opt->add_to(*cmd);
   cmd->add_option("--out", *out, "plan file to write (FORMATS.md)");
   cmd->add_option("--picture", *picture, "map of the plan, .png or .svg");
-  cmd->callback([&run, input, opt, out, picture] {
-    run = [input, opt, out, picture] {
+  cmd->add_option("--smooth", *smooth, "ceres (smoothed paths with a speed profile) or none")
+      ->check(CLI::IsMember({"ceres", "none"}))
+      ->capture_default_str();
+  smoothing_choice->add_to(*cmd);
+  cmd->callback([&run, input, opt, out, picture, smooth, smoothing_choice] {
+    run = [input, opt, out, picture, smooth, smoothing_choice] {
       if (!picture->empty() && !picture->ends_with(".png") && !picture->ends_with(".svg"))
         throw std::invalid_argument("--picture " + *picture + ": must end in .png or .svg");
       const Instance instance = input->load();
@@ -38,13 +45,8 @@ void add_solve_command(CLI::App& app, Action& run) {
       const MethodRun run = solve_with(instance, travel, *opt);
       const auto legs = geodesic_legs(instance);
       Plan plan = build_plan(instance, run.result, *legs);
-      const validation::ValidationReport report = validation::validate_plan(instance, plan);
-      plan.violations = report.violations;
-      if (!report.valid() && (plan.status == PlanStatus::optimal || plan.status == PlanStatus::feasible)) {
-        plan.status = PlanStatus::infeasible;
-        plan.reason = fmt::format("the validator found {} violation(s): {}", report.violations.size(),
-                                  validation::format_violation(report.violations.front()));
-      }
+      if (*smooth == "ceres") plan = smooth_safely(instance, plan, smoothing_choice->options).plan;
+      apply_validation(instance, plan);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       if (!out->empty()) write_file_atomically(*out, plan_to_json(plan));
       if (!picture->empty()) draw_plan(instance, plan, *picture);

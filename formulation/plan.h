@@ -29,6 +29,7 @@ struct Route {
   double load_kg = 0.0;
   geometry::Polyline path;                   // base -> tasks in order -> base
   std::optional<std::vector<double>> times;  // per path point, where a speed profile was computed
+  std::vector<std::string> notes;            // what a stage wants the reader to know (a leg left unsmoothed)
 };
 
 struct PlanSummary {

@@ -42,6 +42,10 @@ Route read_route(const json& r, const std::string& path) {
     for (std::size_t i = 0; i < times.size(); ++i) t.push_back(as_number(times[i], index(join(path, "times"), i)));
     route.times = std::move(t);
   }
+  if (member(r, "notes")) {
+    const json& notes = array(r, path, "notes");
+    for (std::size_t i = 0; i < notes.size(); ++i) route.notes.push_back(as_string(notes[i], index(join(path, "notes"), i)));
+  }
   return route;
 }
 
@@ -123,6 +127,7 @@ std::string plan_to_json(const Plan& plan) {
     for (const auto& p : r.path) path.push_back(ojson::array({p.x, p.y}));
     route["path"] = path;
     if (r.times) route["times"] = *r.times;
+    if (!r.notes.empty()) route["notes"] = r.notes;
     routes.push_back(route);
   }
   root["routes"] = routes;

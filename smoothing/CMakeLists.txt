@@ -3,6 +3,7 @@
 add_library(rescueplan_smoothing STATIC
   ipopt_cross_check.cpp
   path_checks.cpp
+  plan_smoothing.cpp
   smoother.cpp
   speed_profile.cpp
   turn_loops.cpp
@@ -10,5 +11,5 @@ add_library(rescueplan_smoothing STATIC
 )
 add_library(rescueplan::smoothing ALIAS rescueplan_smoothing)
 target_include_directories(rescueplan_smoothing PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(rescueplan_smoothing PUBLIC rescueplan::geometry PRIVATE Ceres::ceres PkgConfig::IPOPT)
+target_link_libraries(rescueplan_smoothing PUBLIC rescueplan::geometry rescueplan::formulation PRIVATE fmt::fmt Ceres::ceres PkgConfig::IPOPT)
 rescueplan_warnings(rescueplan_smoothing)

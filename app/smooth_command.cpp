@@ -1,0 +1,59 @@
+// `rescueplan smooth`: smooth an existing plan (ours or another tool's), optionally cross-checked by Ipopt.
+
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/plan_summary.h"
+#include "app/scenario_input.h"
+#include "app/smoothing_step.h"
+#include "formulation/atomic_file.h"
+#include "formulation/plan_io.h"
+#include "smoothing/ipopt_cross_check.h"
+#include "app/validation_step.h"
+
+namespace rescueplan::app {
+
+void add_smooth_command(CLI::App& app, Action& run) {
+  auto input = std::make_shared<ScenarioInput>();
+  auto plan_path = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto cross_check = std::make_shared<bool>(false);
+  auto choice = std::make_shared<SmoothingChoice>();
+  CLI::App* cmd = app.add_subcommand("smooth", "smooth the paths of a plan with Ceres and add a speed profile");
+  input->add_to(*cmd);
+  cmd->add_option("plan", *plan_path, "plan JSON (FORMATS.md)")->required();
+  cmd->add_option("--out", *out, "smoothed plan to write")->required();
+  cmd->add_flag("--cross-check", *cross_check, "also solve each route with Ipopt (hard constraints) and compare");
+  choice->add_to(*cmd);
+  cmd->callback([&run, input, plan_path, out, cross_check, choice] {
+    run = [input, plan_path, out, cross_check, choice] {
+      const Instance instance = input->load();
+      const Plan plan = read_plan(*plan_path);
+      const validation::ValidationReport before = validation::validate_plan(instance, plan);
+      if (!before.valid())
+        std::cerr << "note: the input plan has " << before.violations.size() << " violation(s), first: "
+                  << validation::format_violation(before.violations.front()) << "\n";
+      SmoothingStep step = smooth_safely(instance, plan, choice->options);
+      const validation::ValidationReport after = apply_validation(instance, step.plan);
+      for (const std::string& line : step.report) std::cout << line << "\n";
+      if (*cross_check)
+        for (const Route& route : plan.routes) {
+          if (route.tasks.empty()) continue;
+          const auto result = smoothing::cross_check_with_ipopt(
+              smoothing::smoothing_input(instance, route, choice->options), choice->options.smoothing);
+          std::cout << fmt::format("cross-check {}: Ceres objective {:.6g} ({:.3f} s), Ipopt {:.6g} ({:.3f} s, {}), "
+                                   "largest waypoint difference {:.3g} m\n",
+                                   route.vehicle, result.ceres_objective, result.ceres_time_s, result.ipopt_objective,
+                                   result.ipopt_time_s, result.ipopt_status, result.max_waypoint_difference_m);
+        }
+      write_file_atomically(*out, plan_to_json(step.plan));
+      print_plan_summary(instance, step.plan, 0.0, std::cout);
+      std::cout << "plan written to " << *out << "\n";
+      return after.valid() ? 0 : 1;
+    };
+  });
+}
+
+}  // namespace rescueplan::app

@@ -1,0 +1,96 @@
+#include "smoothing/plan_smoothing.h"
+
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "formulation/evaluate.h"
+#include "geometry/clearance.h"
+
+namespace rescueplan::smoothing {
+namespace {
+
+constexpr double kOnPath_m = 1e-3;
+
+const VehicleType& type_of(const Instance& instance, const Route& route) {
+  const auto v = instance.vehicle_index(route.vehicle);
+  if (!v) throw std::invalid_argument("route of \"" + route.vehicle + "\": no such vehicle in the scenario");
+  return instance.vehicle_types()[instance.vehicles()[*v].type];
+}
+
+}  // namespace
+
+std::string PlanSmoothingOptions::invalid_reason() const {
+  if (const std::string r = smoothing.invalid_reason(); !r.empty()) return r;
+  if (!(air_min_turn_radius_m >= 0.0)) return "air_min_turn_radius_m must be >= 0";
+  if (!(longitudinal_accel_mps2 > 0.0) || !(lateral_accel_mps2 > 0.0)) return "acceleration limits must be > 0";
+  return "";
+}
+
+SmoothingInput smoothing_input(const Instance& instance, const Route& route, const PlanSmoothingOptions& options) {
+  const VehicleType& type = type_of(instance, route);
+  SmoothingInput in;
+  in.min_turn_radius_m = type.kind == VehicleKind::ground ? type.min_turn_radius_m : options.air_min_turn_radius_m;
+  in.blocking_discs = instance.blocking_discs(type.kind);
+  in.max_length_m = type.range_m;
+  in.speed = SpeedLimits{type.speed_mps, options.longitudinal_accel_mps2, options.lateral_accel_mps2};
+
+  in.path = route.path;
+  in.fixed_indices = {0};
+  in.service_times_s = {0.0};
+  std::size_t segment = 0;
+  for (const std::string& id : route.tasks) {
+    const auto k = instance.task_index(id);
+    if (!k) throw std::invalid_argument(fmt::format("route of {}: unknown task \"{}\"", route.vehicle, id));
+    const Task& task = instance.tasks()[*k];
+    bool found = false;
+    for (; segment + 1 < in.path.size() && !found; ++segment) {
+      const geometry::Point a = in.path[segment], b = in.path[segment + 1];
+      if (geometry::distance_to_segment(task.position, a, b) > kOnPath_m) continue;
+      // The task is met at the segment's end, or inside it, where it becomes a vertex. (Its start is the
+      // previous fixed point, or the end of a segment already passed.)
+      const std::size_t at = segment + 1;
+      if (geometry::distance(task.position, b) > kOnPath_m)
+        in.path.insert(in.path.begin() + static_cast<std::ptrdiff_t>(at), task.position);
+      in.path[at] = task.position;  // exactly the task, so the smoother holds it there
+      in.fixed_indices.push_back(at);
+      in.service_times_s.push_back(task.service_time_s);
+      segment = at;
+      found = true;
+    }
+    if (!found)
+      throw std::invalid_argument(fmt::format("route of {}: task {} is not on its path (run rescueplan validate)",
+                                              route.vehicle, id));
+  }
+  if (in.path.size() < 2 || in.fixed_indices.back() == in.path.size() - 1)
+    throw std::invalid_argument(fmt::format("route of {}: the path must return to the base after its last task", route.vehicle));
+  in.fixed_indices.push_back(in.path.size() - 1);
+  in.service_times_s.push_back(0.0);
+  return in;
+}
+
+PlanSmoothing smooth_plan(const Instance& instance, const Plan& plan, const PlanSmoothingOptions& options) {
+  if (const std::string r = options.invalid_reason(); !r.empty()) throw std::invalid_argument(r);
+  PlanSmoothing out;
+  out.plan = plan;
+  for (Route& route : out.plan.routes) {
+    if (route.tasks.empty() || route.path.size() < 2) continue;
+    const SmoothingInput input = smoothing_input(instance, route, options);
+    SmoothingResult result = smooth_path(input, options.smoothing);
+    route.path = result.path;
+    route.times = result.times_s;
+    route.notes.clear();
+    for (std::size_t leg = 0; leg < result.legs.size(); ++leg)
+      if (result.legs[leg].status != LegStatus::kSmoothed)
+        route.notes.push_back(fmt::format("leg {}: {}", leg, to_string(result.legs[leg].status)));
+    out.routes.push_back({route.vehicle, std::move(result)});
+  }
+  set_method(out.plan.method, "smoothing", std::string("ceres"));
+  set_method(out.plan.method, "smoothing.spacing_m", options.smoothing.spacing_m);
+  set_method(out.plan.method, "smoothing.longitudinal_accel_mps2", options.longitudinal_accel_mps2);
+  set_method(out.plan.method, "smoothing.lateral_accel_mps2", options.lateral_accel_mps2);
+  if (options.air_min_turn_radius_m > 0) set_method(out.plan.method, "smoothing.air_min_turn_radius_m", options.air_min_turn_radius_m);
+  out.plan = with_recomputed_metrics(instance, std::move(out.plan));
+  return out;
+}
+
+}  // namespace rescueplan::smoothing

@@ -1,0 +1,39 @@
+#pragma once
+// Smoothing a whole plan: every route through smooth_path with its vehicle's kind, turning radius, range,
+// blocking discs and speed, the base and the tasks held fixed; a speed profile gives per-point times.
+
+#include <string>
+#include <vector>
+
+#include "formulation/instance.h"
+#include "formulation/plan.h"
+#include "smoothing/smoother.h"
+
+namespace rescueplan::smoothing {
+
+struct PlanSmoothingOptions {
+  SmoothingOptions smoothing;
+  double air_min_turn_radius_m = 0.0;      // the configurable limit for air vehicles; 0: none
+  double longitudinal_accel_mps2 = 2.0;    // speed profile limits, every vehicle
+  double lateral_accel_mps2 = 2.0;
+  std::string invalid_reason() const;
+};
+
+struct RouteSmoothingReport {
+  std::string vehicle;
+  SmoothingResult result;
+};
+
+struct PlanSmoothing {
+  Plan plan;  // metrics recomputed (durations from the speed profile), method "smoothing": "ceres"
+  std::vector<RouteSmoothingReport> routes;
+};
+
+// The inputs smooth_path gets for one route: fixed indices at the base and at the vertex of each task in
+// order (a task lying inside a segment gets a vertex inserted). Throws std::invalid_argument naming the
+// route when a task is not on its path or the vehicle is unknown (validate the plan first).
+SmoothingInput smoothing_input(const Instance& instance, const Route& route, const PlanSmoothingOptions& options);
+
+PlanSmoothing smooth_plan(const Instance& instance, const Plan& plan, const PlanSmoothingOptions& options);
+
+}  // namespace rescueplan::smoothing
