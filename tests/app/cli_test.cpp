@@ -92,20 +92,6 @@ class Command : public ::testing::Test {
   fs::path captured;
 };
 
-// False while travel_matrices(geodesic) refuses scenarios with obstacles (the geometry module is not linked
-// yet); the binary links the same library.
-bool geodesics_available() {
-  try {
-    travel_matrices(read_scenario(scenario_fixture("Valid")), DistanceModel::geodesic);
-    return true;
-  } catch (const std::invalid_argument&) {
-    throw;
-  } catch (const std::logic_error&) {
-    return false;
-  }
-}
-constexpr const char* no_geodesics_reason =
-    "travel_matrices(geodesic) throws std::logic_error for scenarios with obstacles until the geometry module lands";
 
 // --- check ---------------------------------------------------------------------------------------------
 
@@ -140,7 +126,6 @@ TEST_F(CheckCommand, ValidScenarioWithStraightLineDistancesExitsZero) {
 }
 
 TEST_F(CheckCommand, ValidScenarioWithGeodesicDistancesExitsZero) {
-  if (!geodesics_available()) GTEST_SKIP() << no_geodesics_reason;
   const Result run = rescueplan({"check", scenario_fixture("Valid").string()});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("constructive assignment: serves every task"), std::string::npos) << run.out;
@@ -214,7 +199,6 @@ TEST_F(GenerateCommand, SameOptionsGiveTheSameBytesOnFileAndStdout) {
 }
 
 TEST_F(GenerateCommand, DefaultSetupWithObstaclesExitsZero) {
-  if (!geodesics_available()) GTEST_SKIP() << no_geodesics_reason;
   const fs::path out = dir / "paper.json";
   const Result run = rescueplan({"generate", "--out", out.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;

@@ -1,6 +1,5 @@
 // The scenario generator: deterministic from its options, and every scenario it returns is one the paper's
-// setup allows and the fleet can serve. Cases with obstacles need geodesic distances; until the geometry
-// module lands they skip (see testing::geodesics_available).
+// setup allows and the fleet can serve (by geodesic distances when there are obstacles).
 
 #include <algorithm>
 #include <cmath>
@@ -27,8 +26,6 @@ GeneratorOptions options(int tasks, int uavs, int ugvs, int obstacles, std::uint
   return o;
 }
 
-#define SKIP_WITHOUT_GEODESICS(opts)                                  \
-  if ((opts).obstacles > 0 && !testing::geodesics_available()) GTEST_SKIP() << testing::no_geodesics_reason
 
 struct Case {
   const char* name;
@@ -40,13 +37,11 @@ class GeneratedScenario : public ::testing::TestWithParam<Case> {};
 
 TEST_P(GeneratedScenario, SameOptionsGiveByteIdenticalJson) {
   const GeneratorOptions& o = GetParam().options;
-  SKIP_WITHOUT_GEODESICS(o);
   EXPECT_EQ(scenario_to_json(generate_scenario(o)), scenario_to_json(generate_scenario(o)));
 }
 
 TEST_P(GeneratedScenario, DifferentSeedsGiveDifferentScenarios) {
   GeneratorOptions o = GetParam().options;
-  SKIP_WITHOUT_GEODESICS(o);
   o.name = "fixed";  // the default name contains the seed; compare the content
   const std::string first = scenario_to_json(generate_scenario(o));
   o.seed += 1;
@@ -55,14 +50,12 @@ TEST_P(GeneratedScenario, DifferentSeedsGiveDifferentScenarios) {
 
 TEST_P(GeneratedScenario, LoadsBackToTheSameJson) {
   const GeneratorOptions& o = GetParam().options;
-  SKIP_WITHOUT_GEODESICS(o);
   const std::string json = scenario_to_json(generate_scenario(o));
   EXPECT_EQ(scenario_to_json(parse_scenario(json, "generated.json")), json);
 }
 
 TEST_P(GeneratedScenario, HasTheRequestedCounts) {
   const GeneratorOptions& o = GetParam().options;
-  SKIP_WITHOUT_GEODESICS(o);
   const Instance s = generate_scenario(o);
   EXPECT_EQ(s.num_tasks(), static_cast<std::size_t>(o.tasks));
   EXPECT_EQ(s.obstacles().size(), static_cast<std::size_t>(o.obstacles));
@@ -78,7 +71,6 @@ TEST_P(GeneratedScenario, HasTheRequestedCounts) {
 
 TEST_P(GeneratedScenario, TasksLieWithinSevenKilometresOfTheBase) {
   const GeneratorOptions& o = GetParam().options;
-  SKIP_WITHOUT_GEODESICS(o);
   const Instance s = generate_scenario(o);
   for (const Task& t : s.tasks()) {
     const double r = geometry::distance(t.position, s.base());
@@ -89,7 +81,6 @@ TEST_P(GeneratedScenario, TasksLieWithinSevenKilometresOfTheBase) {
 
 TEST_P(GeneratedScenario, AtLeastOneTaskIsTooHeavyForAUav) {
   const GeneratorOptions& o = GetParam().options;
-  SKIP_WITHOUT_GEODESICS(o);
   ASSERT_GE(o.tasks, 3) << "the generator promises a heavy task only from 3 tasks on";
   const Instance s = generate_scenario(o);
   EXPECT_TRUE(std::any_of(s.tasks().begin(), s.tasks().end(), [](const Task& t) { return t.demand_kg > 5.0; }));
@@ -97,7 +88,6 @@ TEST_P(GeneratedScenario, AtLeastOneTaskIsTooHeavyForAUav) {
 
 TEST_P(GeneratedScenario, EveryTaskIsServableAloneBySomeType) {
   const GeneratorOptions& o = GetParam().options;
-  SKIP_WITHOUT_GEODESICS(o);
   const Instance s = generate_scenario(o);
   const auto servable = servable_types(s, travel_matrices(s, DistanceModel::geodesic));
   for (std::size_t t = 0; t < s.num_tasks(); ++t) EXPECT_FALSE(servable[t].empty()) << s.tasks()[t].id;
@@ -105,7 +95,6 @@ TEST_P(GeneratedScenario, EveryTaskIsServableAloneBySomeType) {
 
 TEST_P(GeneratedScenario, ConstructiveAssignmentSucceeds) {
   const GeneratorOptions& o = GetParam().options;
-  SKIP_WITHOUT_GEODESICS(o);
   const Instance s = generate_scenario(o);
   const ConstructiveResult c = constructive_assignment(s);
   EXPECT_TRUE(c.feasible) << c.reason;
@@ -127,7 +116,6 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 TEST(ScenarioGenerator, ObstaclesOfBothKindsWhenThereAreTwoOrMore) {
-  if (!testing::geodesics_available()) GTEST_SKIP() << testing::no_geodesics_reason;
   for (int obstacles : {2, 3, 5, 20})
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {
       const Instance s = generate_scenario(options(15, 10, 5, obstacles, seed));
