@@ -10,3 +10,7 @@ rescueplan_warnings(heuristics_bench)
 add_executable(smoothing_bench smoothing/smoothing_bench.cpp)
 target_link_libraries(smoothing_bench PRIVATE rescueplan::smoothing benchmark::benchmark)
 rescueplan_warnings(smoothing_bench)
+
+add_executable(memetic_bench memetic/memetic_bench.cpp)
+target_link_libraries(memetic_bench PRIVATE rescueplan::heuristics)
+rescueplan_warnings(memetic_bench)

@@ -6,6 +6,23 @@ add_library(rescueplan_heuristics STATIC
   genetic_algorithm.cpp
   genetic_options.cpp
   kmeans.cpp
+  memetic/cost_evaluator.h
+  memetic/crossover.cpp
+  memetic/held_karp.cpp
+  memetic/local_search.cpp
+  memetic/memetic.cpp
+  memetic/memetic_options.cpp
+  memetic/or_opt.cpp
+  memetic/population.cpp
+  memetic/relocate.cpp
+  memetic/resequence_route.cpp
+  memetic/search_data.cpp
+  memetic/search_solution.cpp
+  memetic/split.cpp
+  memetic/swap_tasks.cpp
+  memetic/transfer_task.cpp
+  memetic/two_opt.cpp
+  memetic/two_opt_star.cpp
   kmeans_allocation.cpp
   pmx.cpp
   random_allocation.cpp

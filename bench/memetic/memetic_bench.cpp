@@ -1,0 +1,211 @@
+// Memetic solver benchmark (docs/BENCHMARKS.md, "Memetic"): a plain table, not Google Benchmark, since
+// the quantities are solution quality over seeds at a fixed time budget.
+//   memetic_bench small [seeds] [time_s] [reference_time_s]   12-15-task scenarios, both objectives
+//   memetic_bench paper [seeds] [time_s]                      paper-30/60 vs EGA + CMA-ES, makespan
+//   memetic_bench cvrp  [seeds] [time_s]                      CVRPLIB, total distance, rounded
+//   memetic_bench mtsp  [seeds] [time_s]                      mTSPLib min-max, real distances
+// Seeds are 1..seeds; the Rng of a run is Rng(seed).
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "formulation/benchmark_io.h"
+#include "formulation/scenario_generator.h"
+#include "formulation/scenario_io.h"
+#include "formulation/travel_matrices.h"
+#include "heuristics/genetic_algorithm.h"
+#include "heuristics/memetic/memetic.h"
+#include "heuristics/sequencing.h"
+
+using namespace rescueplan;
+using namespace rescueplan::heuristics;
+using memetic::MemeticOptions;
+
+namespace {
+
+const std::string benchmarks = "/work/shared/benchmarks/";
+
+double value_of(const SolveResult& r, Objective o) {
+  return o == Objective::makespan ? r.cost.makespan_s : r.cost.total_distance_m;
+}
+
+struct Stats {
+  double mean = 0, best = 1e300, worst = -1e300, time = 0;
+  int feasible = 0;
+};
+
+Stats run_seeds(const Instance& inst, const TravelMatrices& tm, MemeticOptions o, int seeds, std::vector<double>* values = nullptr) {
+  Stats s;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    o.seed = seed;
+    Rng rng(static_cast<std::uint64_t>(seed));
+    const SolveResult r = memetic::solve_memetic(inst, tm, o, rng);
+    const double v = value_of(r, o.objective);
+    s.feasible += r.status == PlanStatus::feasible;
+    s.mean += v / seeds;
+    s.best = std::min(s.best, v);
+    s.worst = std::max(s.worst, v);
+    s.time += r.runtime_s / seeds;
+    if (values) values->push_back(v);
+  }
+  return s;
+}
+
+// known-values.csv: (instance, problem, vehicles) -> value
+std::map<std::string, double> known_values() {
+  std::map<std::string, double> out;
+  std::ifstream in(benchmarks + "known-values.csv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<std::string> f;
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (f.size() >= 5) out[f[0] + "/" + f[1] + "/" + f[2]] = std::stod(f[4]);
+  }
+  return out;
+}
+
+Instance generated(int tasks, int uavs, int ugvs, std::uint64_t seed) {
+  GeneratorOptions g;
+  g.tasks = tasks;
+  g.uavs = uavs;
+  g.ugvs = ugvs;
+  g.seed = seed;
+  return generate_scenario(g);
+}
+
+void small(int seeds, double time_s, double ref_time_s) {
+  std::vector<Instance> instances;
+  instances.push_back(read_scenario("data/scenarios/paper-15.json"));
+  instances.push_back(generated(12, 10, 5, 1));
+  instances.push_back(generated(15, 3, 2, 2));
+  instances.push_back(generated(15, 3, 2, 3));
+  instances.push_back(generated(13, 3, 2, 4));
+  std::printf("| Instance | Fleet | Objective | Reference | Hits (of %d) | Mean | Best | Worst | Mean time s |\n", seeds);
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (const Instance& inst : instances) {
+    const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
+    for (Objective obj : {Objective::makespan, Objective::total_distance}) {
+      MemeticOptions o;
+      o.objective = obj;
+      o.time_limit_s = time_s;
+      std::vector<double> values;
+      const Stats s = run_seeds(inst, tm, o, seeds, &values);
+      MemeticOptions ro = o;
+      ro.time_limit_s = ref_time_s;
+      double ref = s.best;
+      for (int seed = 101; seed <= 102; ++seed) {
+        ro.seed = seed;
+        Rng rng(static_cast<std::uint64_t>(seed));
+        ref = std::min(ref, value_of(memetic::solve_memetic(inst, tm, ro, rng), obj));
+      }
+      int hits = 0;
+      for (double v : values) hits += v <= ref * (1 + 1e-9);
+      const auto& types = inst.vehicle_types();
+      std::printf("| %s | %d+%d | %s | %.2f | %d | %.2f | %.2f | %.2f | %.2f |\n", inst.name().c_str(), types[0].count,
+                  types[1].count, to_string(obj), ref, hits, s.mean, s.best, s.worst, s.time);
+      std::fflush(stdout);
+    }
+  }
+}
+
+void paper(int seeds, double time_s) {
+  std::printf("| Instance | EGA+CMA-ES mean / best / worst (s) | Memetic mean / best / worst (s) | Mean reduction |\n");
+  std::printf("|---|---|---|---|\n");
+  for (const char* name : {"paper-30", "paper-60"}) {
+    const Instance inst = read_scenario(std::string("data/scenarios/") + name + ".json");
+    const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
+    Stats ega;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      EgaOptions eo;
+      eo.ga.objective = Objective::makespan;
+      eo.ga.seed = seed;
+      Rng rng(static_cast<std::uint64_t>(seed));
+      const SolveResult a = allocate_ega(inst, tm, eo, rng).result;
+      const SolveResult r = sequence_solution(inst, tm, a, SequencingOptions{}, rng);
+      ega.mean += r.cost.makespan_s / seeds;
+      ega.best = std::min(ega.best, r.cost.makespan_s);
+      ega.worst = std::max(ega.worst, r.cost.makespan_s);
+    }
+    MemeticOptions o;
+    o.time_limit_s = time_s;
+    const Stats m = run_seeds(inst, tm, o, seeds);
+    std::printf("| %s | %.1f / %.1f / %.1f | %.1f / %.1f / %.1f | %.1f %% |\n", name, ega.mean, ega.best, ega.worst, m.mean,
+                m.best, m.worst, 100.0 * (1.0 - m.mean / ega.mean));
+    std::fflush(stdout);
+  }
+}
+
+void cvrp(int seeds, double time_s) {
+  const auto known = known_values();
+  std::printf("| Instance | Optimum | Mean | Best | Worst | Mean gap %% | Mean time s |\n|---|---|---|---|---|---|---|\n");
+  double gap_sum = 0;
+  int count = 0;
+  for (const char* name : {"A-n32-k5", "A-n33-k5", "A-n37-k6", "E-n13-k4", "E-n22-k4", "E-n23-k3", "E-n30-k3",
+                           "P-n16-k8", "P-n19-k2", "P-n20-k2", "P-n22-k8"}) {
+    std::string key;
+    double opt = 0;
+    for (const auto& [k, v] : known)
+      if (k.rfind(std::string(name) + "/cvrp/", 0) == 0) key = k, opt = v;
+    const int vehicles = std::stoi(key.substr(key.rfind('/') + 1));
+    const Instance inst = read_benchmark(benchmarks + "cvrp/" + name + ".vrp", {vehicles, EuclideanRule::rounded});
+    const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
+    MemeticOptions o;
+    o.objective = Objective::total_distance;
+    o.time_limit_s = time_s;
+    const Stats s = run_seeds(inst, tm, o, seeds);
+    const double gap = 100.0 * (s.mean - opt) / opt;
+    gap_sum += gap;
+    ++count;
+    std::printf("| %s | %.0f | %.1f | %.0f | %.0f | %.2f | %.2f |\n", name, opt, s.mean, s.best, s.worst, gap, s.time);
+    std::fflush(stdout);
+  }
+  std::printf("\nMean gap over %d instances: %.3f %%\n", count, gap_sum / count);
+}
+
+void mtsp(int seeds, double time_s) {
+  const auto known = known_values();
+  std::printf("| Instance | m | Best-known | Mean | Best | Worst | Mean gap %% | Mean time s |\n|---|---|---|---|---|---|---|---|\n");
+  double gap_sum = 0;
+  int count = 0;
+  for (const char* name : {"eil51", "berlin52", "eil76", "rat99"}) {
+    for (int m : {2, 3, 5, 7}) {
+      const double bk = known.at(std::string(name) + "/mtsp-minmax/" + std::to_string(m));
+      const Instance inst = read_benchmark(benchmarks + "tsp/" + name + ".tsp", {m, EuclideanRule::real});
+      const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
+      MemeticOptions o;
+      o.objective = Objective::makespan;
+      o.time_limit_s = time_s;
+      const Stats s = run_seeds(inst, tm, o, seeds);
+      const double gap = 100.0 * (s.mean - bk) / bk;
+      gap_sum += gap;
+      ++count;
+      std::printf("| %s | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", name, m, bk, s.mean, s.best, s.worst, gap, s.time);
+      std::fflush(stdout);
+    }
+  }
+  std::printf("\nMean gap over %d instances: %.3f %%\n", count, gap_sum / count);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string mode = argc > 1 ? argv[1] : "small";
+  const int seeds = argc > 2 ? std::stoi(argv[2]) : 10;
+  const double time_s = argc > 3 ? std::stod(argv[3]) : 2.0;
+  if (mode == "small") small(seeds, time_s, argc > 4 ? std::stod(argv[4]) : 10.0);
+  else if (mode == "paper") paper(seeds, time_s);
+  else if (mode == "cvrp") cvrp(seeds, time_s);
+  else if (mode == "mtsp") mtsp(seeds, time_s);
+  else {
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp [seeds] [time_s] [reference_time_s]\n");
+    return 2;
+  }
+  return 0;
+}

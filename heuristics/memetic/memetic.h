@@ -1,0 +1,42 @@
+#pragma once
+// A makespan-aware memetic solver for the heterogeneous fleet (issue 8): HGS-CVRP's hybrid genetic search
+// (Vidal 2022) on giant tours, decoded by an exact heterogeneous split (split.h) and improved by the local
+// search of local_search.h under penalties with adaptive weights (cost_evaluator.h), with diversity
+// management (population.h) and restarts. docs/heuristics.md, "Memetic".
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "formulation/assignment.h"
+#include "formulation/random.h"
+#include "heuristics/memetic/memetic_options.h"
+
+namespace rescueplan::heuristics::memetic {
+
+// One improvement of the best feasible solution.
+struct CurvePoint {
+  double time_s = 0.0;
+  std::int64_t iteration = 0;  // offspring generated before it (0: initial population)
+  double makespan_s = 0.0;
+  double total_distance_m = 0.0;
+};
+
+struct MemeticResult {
+  SolveResult result;            // the best feasible solution found (else the least-penalised infeasible one)
+  std::vector<CurvePoint> curve;  // best-so-far, one point per improvement
+  std::int64_t iterations = 0;   // offspring generated
+  int restarts = 0;
+  std::string stop_reason;  // "time_limit", "max_iterations" or "no_improvement"
+};
+
+// Status feasible when a feasible solution was found; otherwise infeasible with the first violation, or
+// timeout when the time limit stopped the run. Throws std::invalid_argument for invalid options. Method
+// record: "allocation": "memetic", "objective", "seed", every option under "memetic.", and "stop_reason",
+// "memetic.iterations", "memetic.restarts".
+MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel, const MemeticOptions& options, Rng& rng);
+
+// run_memetic's SolveResult.
+SolveResult solve_memetic(const Instance& instance, const TravelMatrices& travel, const MemeticOptions& options, Rng& rng);
+
+}  // namespace rescueplan::heuristics::memetic

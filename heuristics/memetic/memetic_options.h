@@ -1,0 +1,53 @@
+#pragma once
+// Options of the memetic solver (heuristics/memetic/memetic.h), with documented defaults (docs/heuristics.md,
+// "Memetic"). Ceres' IsValid habit: invalid_reason() says what is wrong, record() writes every option.
+
+#include <cstdint>
+#include <string>
+
+#include "formulation/plan.h"
+#include "heuristics/fitness.h"
+
+namespace rescueplan::heuristics::memetic {
+
+struct MemeticOptions {
+  // makespan: min-max of route durations, ties broken by total distance; total_distance: the sum of route
+  // lengths, ties broken by makespan. The tie-break enters the search cost as tie_weight * secondary.
+  Objective objective = Objective::makespan;
+  double tie_weight = 1e-6;  // cost units per unit of the secondary objective (s per m, or m per s)
+
+  // Stop at the first of these (0: none). The clock is read only between offspring, so a run that is not
+  // stopped by the time limit is identical on any machine.
+  double time_limit_s = 2.0;
+  std::int64_t max_iterations = 0;                  // offspring generated
+  std::int64_t max_iterations_no_improvement = 0;   // offspring since the best feasible solution improved
+
+  // Population (HGS-CVRP's defaults): each subpopulation (feasible, infeasible) holds min_population to
+  // min_population + generation_size individuals; biased fitness = cost rank + (1 - elite / size) *
+  // diversity rank, diversity the mean broken-pairs distance to the `close` nearest individuals.
+  int min_population = 25;
+  int generation_size = 40;
+  int initial_individuals = 100;  // random giant tours decoded and improved at each (re)start
+  int elite = 4;
+  int close = 5;
+  std::int64_t restart_after = 5000;  // offspring without improvement of the best before a restart (0: never)
+
+  // Local search: granular neighbourhoods of the `granular_neighbours` nearest tasks; routes of at most
+  // held_karp_max_tasks tasks are resequenced exactly (Held-Karp) when the moves are exhausted.
+  int granular_neighbours = 20;
+  int held_karp_max_tasks = 10;
+
+  // Penalties for payload and range excess, adapted every penalty_update_interval offspring towards
+  // target_feasible feasible local-search outcomes; infeasible outcomes are repaired with probability
+  // repair_probability under ten times the weights.
+  double target_feasible = 0.2;
+  int penalty_update_interval = 100;
+  double repair_probability = 0.5;
+
+  std::int64_t seed = -1;  // recorded only (the Rng passed in must come from it); -1: not recorded
+
+  std::string invalid_reason() const;
+  void record(MethodRecord& method, const std::string& prefix) const;
+};
+
+}  // namespace rescueplan::heuristics::memetic

@@ -1,0 +1,63 @@
+#include "heuristics/memetic/or_opt.h"
+
+#include <algorithm>
+
+namespace rescueplan::heuristics::memetic {
+
+bool OrOpt::valid(const SearchSolution& s, std::size_t ru, std::size_t i, std::size_t length, std::size_t rv,
+                  std::size_t j) {
+  if (length == 0 || i < 1 || i + length - 1 > s.route(ru).size()) return false;
+  if (j > s.route(rv).size()) return false;
+  return ru != rv || j + 1 < i || j > i + length - 1;
+}
+
+double OrOpt::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
+                       std::size_t length, std::size_t rv, std::size_t j, bool reversed) const {
+  if (!valid(s, ru, i, length, rv, j)) return 0.0;
+  const SearchRoute& a = s.route(ru);
+  const auto& n = a.nodes;
+  const DistanceMatrix& ma = a.matrix();
+  const std::size_t e = i + length - 1;  // last position of the segment
+  const double removed = ma(n[i - 1], n[e + 1]) - ma(n[i - 1], n[i]) - ma(n[e], n[e + 1]) - a.segment_length(i, e, ma, false);
+  const SearchRoute& b = s.route(rv);
+  const DistanceMatrix& mb = b.matrix();
+  const std::size_t first = reversed ? n[e] : n[i], last = reversed ? n[i] : n[e];
+  const double inserted = mb(b.nodes[j], first) + mb(last, b.nodes[j + 1]) - mb(b.nodes[j], b.nodes[j + 1]) +
+                          a.segment_length(i, e, mb, reversed);
+  RouteStats sa = a.stats();
+  if (ru == rv) {
+    sa.length_m += removed + inserted;
+    return s.delta(ce, ru, sa);
+  }
+  RouteStats sb = b.stats();
+  const double load = a.segment_load(i, e), service = a.segment_service(i, e);
+  sa.length_m += removed;
+  sa.load_kg -= load;
+  sa.service_s -= service;
+  sb.length_m += inserted;
+  sb.load_kg += load;
+  sb.service_s += service;
+  return s.delta(ce, ru, sa, rv, sb);
+}
+
+void OrOpt::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t length, std::size_t rv,
+                  std::size_t j, bool reversed) const {
+  if (!valid(s, ru, i, length, rv, j)) return;
+  std::vector<std::size_t> ta = s.tasks_of(ru);
+  const auto from = ta.begin() + static_cast<std::ptrdiff_t>(i - 1);
+  std::vector<std::size_t> segment(from, from + static_cast<std::ptrdiff_t>(length));
+  if (reversed) std::reverse(segment.begin(), segment.end());
+  ta.erase(from, from + static_cast<std::ptrdiff_t>(length));
+  if (ru == rv) {
+    const std::size_t at = j < i ? j : j - length;  // after the node that was at position j
+    ta.insert(ta.begin() + static_cast<std::ptrdiff_t>(at), segment.begin(), segment.end());
+    s.set_route(ru, ta);
+    return;
+  }
+  std::vector<std::size_t> tb = s.tasks_of(rv);
+  tb.insert(tb.begin() + static_cast<std::ptrdiff_t>(j), segment.begin(), segment.end());
+  s.set_route(ru, ta);
+  s.set_route(rv, tb);
+}
+
+}  // namespace rescueplan::heuristics::memetic

@@ -1,0 +1,20 @@
+#pragma once
+// Or-opt: the segment of `length` tasks starting at position i of route ru goes right after position j of
+// route rv (j = 0: first), forward or reversed. Within a route j must lie outside [i - 1, i + length - 1].
+
+#include "heuristics/memetic/search_solution.h"
+
+namespace rescueplan::heuristics::memetic {
+
+class OrOpt {
+ public:
+  // 0 for an identity or invalid move (segment past the route's end, j inside the segment).
+  double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t length,
+                  std::size_t rv, std::size_t j, bool reversed) const;
+  void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t length, std::size_t rv, std::size_t j,
+             bool reversed) const;
+  static bool valid(const SearchSolution& s, std::size_t ru, std::size_t i, std::size_t length, std::size_t rv,
+                    std::size_t j);
+};
+
+}  // namespace rescueplan::heuristics::memetic

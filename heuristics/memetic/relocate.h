@@ -1,0 +1,17 @@
+#pragma once
+// Relocate: the task at position i of route ru goes right after position j of route rv (j = 0: first),
+// within a route or between two (of the same or another kind).
+
+#include "heuristics/memetic/search_solution.h"
+
+namespace rescueplan::heuristics::memetic {
+
+class Relocate {
+ public:
+  // Change of cost; 0 for the identity move (j == i or j == i - 1 in the same route).
+  double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
+                  std::size_t j) const;
+  void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const;
+};
+
+}  // namespace rescueplan::heuristics::memetic

@@ -1,0 +1,35 @@
+#include "heuristics/memetic/resequence_route.h"
+
+#include "formulation/route_cost.h"
+#include "heuristics/memetic/held_karp.h"
+
+namespace rescueplan::heuristics::memetic {
+
+std::vector<std::size_t> ResequenceRoute::optimal_order(const SearchSolution& s, std::size_t r) {
+  const std::vector<std::size_t> tasks = s.tasks_of(r);
+  return held_karp_order(s.route(r).matrix(), tasks);
+}
+
+namespace {
+double tour_length(const DistanceMatrix& m, const std::vector<std::size_t>& nodes) {
+  if (nodes.empty()) return 0.0;
+  double total = m(0, nodes.front()) + m(nodes.back(), 0);
+  for (std::size_t i = 1; i < nodes.size(); ++i) total += m(nodes[i - 1], nodes[i]);
+  return total;
+}
+}  // namespace
+
+double ResequenceRoute::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t r) const {
+  RouteStats st = s.route(r).stats();
+  const double length = tour_length(s.route(r).matrix(), optimal_order(s, r));
+  if (!(length < st.length_m)) return 0.0;
+  st.length_m = length;
+  return s.delta(ce, r, st);
+}
+
+void ResequenceRoute::apply(SearchSolution& s, std::size_t r) const {
+  const std::vector<std::size_t> order = optimal_order(s, r);
+  if (tour_length(s.route(r).matrix(), order) < s.route(r).stats().length_m) s.set_route(r, order);
+}
+
+}  // namespace rescueplan::heuristics::memetic

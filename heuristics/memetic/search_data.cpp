@@ -1,0 +1,52 @@
+#include "heuristics/memetic/search_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace rescueplan::heuristics::memetic {
+
+SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours) {
+  const std::size_t n = instance.num_tasks();
+  demand_.assign(n + 1, 0.0);
+  service_.assign(n + 1, 0.0);
+  for (std::size_t t = 0; t < n; ++t) {
+    demand_[t + 1] = instance.tasks()[t].demand_kg;
+    service_[t + 1] = instance.tasks()[t].service_time_s;
+    max_demand_ = std::max(max_demand_, demand_[t + 1]);
+  }
+  const auto& types = instance.vehicle_types();
+  min_speed_ = types.empty() ? 1.0 : types.front().speed_mps;
+  for (std::size_t k = 0; k < types.size(); ++k) {
+    VehicleProfile p{&travel.of(types[k].kind), k, types[k].speed_mps, types[k].range_m, types[k].payload_kg};
+    type_profiles_.push_back(p);
+    type_counts_.push_back(types[k].count);
+    min_speed_ = std::min(min_speed_, types[k].speed_mps);
+  }
+  vehicles_of_type_.resize(types.size());
+  for (std::size_t v = 0; v < instance.vehicles().size(); ++v) {
+    const std::size_t k = instance.vehicles()[v].type;
+    vehicles_.push_back(type_profiles_[k]);
+    vehicles_of_type_[k].push_back(v);
+  }
+  for (std::size_t i = 1; i <= n; ++i)
+    for (const DistanceMatrix* m : {&travel.air, &travel.ground})
+      if (m->reachable(0, i)) max_distance_ = std::max(max_distance_, (*m)(0, i));
+
+  auto closeness = [&](std::size_t i, std::size_t j) {
+    return std::min(travel.air(i, j) + travel.air(j, i), travel.ground(i, j) + travel.ground(j, i));
+  };
+  neighbours_.assign(n + 1, {});
+  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(std::max(neighbours, 0)), n > 0 ? n - 1 : 0);
+  for (std::size_t i = 1; i <= n; ++i) {
+    std::vector<std::size_t> others;
+    for (std::size_t j = 1; j <= n; ++j)
+      if (j != i) others.push_back(j);
+    std::stable_sort(others.begin(), others.end(),
+                     [&](std::size_t a, std::size_t b) { return closeness(i, a) < closeness(i, b); });
+    others.resize(k);
+    neighbours_[i] = std::move(others);
+  }
+}
+
+}  // namespace rescueplan::heuristics::memetic

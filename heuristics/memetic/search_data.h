@@ -1,0 +1,52 @@
+#pragma once
+// The immutable view of an instance that the memetic search reads: per node demand and service time, per
+// vehicle its routing profile (its kind's matrix, speed, range, payload), and granular neighbour lists.
+// Built once; holds no penalty weights and no random state (those live in CostEvaluator and Rng).
+// Nodes are matrix indices: 0 the base, task t is node t + 1.
+
+#include <cstddef>
+#include <vector>
+
+#include "formulation/instance.h"
+#include "formulation/travel_matrices.h"
+
+namespace rescueplan::heuristics::memetic {
+
+struct VehicleProfile {
+  const DistanceMatrix* matrix = nullptr;
+  std::size_t type = 0;  // index into Instance::vehicle_types()
+  double speed_mps = 1.0;
+  double range_m = 0.0;
+  double payload_kg = 0.0;
+};
+
+class SearchData {
+ public:
+  // `neighbours`: per task, that many nearest other tasks by the smaller of the kinds' distances.
+  SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours);
+
+  std::size_t num_tasks() const { return demand_.size() - 1; }
+  std::size_t num_vehicles() const { return vehicles_.size(); }
+  std::size_t num_types() const { return type_counts_.size(); }
+  double demand(std::size_t node) const { return demand_[node]; }
+  double service(std::size_t node) const { return service_[node]; }
+  const VehicleProfile& vehicle(std::size_t v) const { return vehicles_[v]; }
+  const VehicleProfile& type_profile(std::size_t type) const { return type_profiles_[type]; }
+  int type_count(std::size_t type) const { return type_counts_[type]; }
+  // The vehicles of a type, in instance order.
+  const std::vector<std::size_t>& vehicles_of_type(std::size_t type) const { return vehicles_of_type_[type]; }
+  const std::vector<std::size_t>& neighbours(std::size_t node) const { return neighbours_[node]; }
+  double max_demand() const { return max_demand_; }
+  double max_distance() const { return max_distance_; }  // largest finite base-task distance over kinds
+  double min_speed() const { return min_speed_; }
+
+ private:
+  std::vector<double> demand_, service_;
+  std::vector<VehicleProfile> vehicles_, type_profiles_;
+  std::vector<int> type_counts_;
+  std::vector<std::vector<std::size_t>> vehicles_of_type_;
+  std::vector<std::vector<std::size_t>> neighbours_;
+  double max_demand_ = 0.0, max_distance_ = 0.0, min_speed_ = 1.0;
+};
+
+}  // namespace rescueplan::heuristics::memetic

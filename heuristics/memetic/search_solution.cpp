@@ -1,0 +1,118 @@
+#include "heuristics/memetic/search_solution.h"
+
+#include <cmath>
+
+namespace rescueplan::heuristics::memetic {
+
+double SearchRoute::segment_length(std::size_t a, std::size_t b, const DistanceMatrix& m, bool reversed) const {
+  if (&m == profile->matrix) return reversed ? bwd[b] - bwd[a] : fwd[b] - fwd[a];
+  double total = 0.0;
+  for (std::size_t k = a; k < b; ++k) total += reversed ? m(nodes[k + 1], nodes[k]) : m(nodes[k], nodes[k + 1]);
+  return total;
+}
+
+SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::vector<std::size_t>>& routes)
+    : data_(&data), routes_(data.num_vehicles()), route_of_(data.num_tasks() + 1, no_route),
+      position_of_(data.num_tasks() + 1, 0) {
+  for (std::size_t v = 0; v < routes_.size(); ++v) {
+    SearchRoute& r = routes_[v];
+    r.vehicle = v;
+    r.profile = &data.vehicle(v);
+    r.nodes = {0, 0};
+    r.fwd = r.bwd = r.load = r.service = {0.0, 0.0};
+  }
+  for (std::size_t v = 0; v < routes_.size(); ++v) {
+    static const std::vector<std::size_t> none;
+    const auto& tasks = v < routes.size() ? routes[v] : none;
+    set_route(v, tasks);
+  }
+}
+
+void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> tasks) {
+  SearchRoute& r = routes_[ri];
+  std::vector<std::size_t> nodes;
+  nodes.reserve(tasks.size() + 2);
+  nodes.push_back(0);
+  nodes.insert(nodes.end(), tasks.begin(), tasks.end());
+  nodes.push_back(0);
+  r.nodes = std::move(nodes);
+  const DistanceMatrix& m = r.matrix();
+  const std::size_t k = r.nodes.size();
+  r.fwd.assign(k, 0.0);
+  r.bwd.assign(k, 0.0);
+  r.load.assign(k, 0.0);
+  r.service.assign(k, 0.0);
+  for (std::size_t i = 1; i < k; ++i) {
+    r.fwd[i] = r.fwd[i - 1] + m(r.nodes[i - 1], r.nodes[i]);
+    r.bwd[i] = r.bwd[i - 1] + m(r.nodes[i], r.nodes[i - 1]);
+    r.load[i] = r.load[i - 1] + data_->demand(r.nodes[i]);
+    r.service[i] = r.service[i - 1] + data_->service(r.nodes[i]);
+  }
+  for (std::size_t i = 1; i + 1 < k; ++i) {
+    route_of_[r.nodes[i]] = ri;
+    position_of_[r.nodes[i]] = i;
+  }
+  refresh_totals();
+}
+
+std::vector<std::size_t> SearchSolution::tasks_of(std::size_t r) const {
+  const auto& nodes = routes_[r].nodes;
+  return {nodes.begin() + 1, nodes.end() - 1};
+}
+
+void SearchSolution::refresh_totals() {
+  total_distance_ = load_excess_ = range_excess_ = 0.0;
+  top_ = {};
+  for (std::size_t i = 0; i < routes_.size(); ++i) {
+    const SearchRoute& r = routes_[i];
+    const RouteStats s = r.stats();
+    total_distance_ += s.length_m;
+    load_excess_ += CostEvaluator::load_excess(s, *r.profile);
+    range_excess_ += CostEvaluator::range_excess(s, *r.profile);
+    Top t{CostEvaluator::duration(s, *r.profile), i};
+    for (auto& slot : top_)
+      if (slot.route == no_route || t.duration > slot.duration) std::swap(slot, t);
+  }
+}
+
+double SearchSolution::max_duration_except(std::size_t r1, std::size_t r2) const {
+  for (const Top& t : top_)
+    if (t.route != no_route && t.route != r1 && t.route != r2) return t.duration;
+  return 0.0;
+}
+
+double SearchSolution::delta(const CostEvaluator& ce, std::size_t r1, const RouteStats& s1, std::size_t r2,
+                             const RouteStats& s2) const {
+  if (!std::isfinite(s1.length_m) || !std::isfinite(s2.length_m)) return std::numeric_limits<double>::infinity();
+  const SearchRoute& a = routes_[r1];
+  const RouteStats o1 = a.stats();
+  double new_makespan = std::max(max_duration_except(r1, r2), CostEvaluator::duration(s1, *a.profile));
+  double distance_change = s1.length_m - o1.length_m;
+  double load_change = CostEvaluator::load_excess(s1, *a.profile) - CostEvaluator::load_excess(o1, *a.profile);
+  double range_change = CostEvaluator::range_excess(s1, *a.profile) - CostEvaluator::range_excess(o1, *a.profile);
+  if (r2 != no_route) {
+    const SearchRoute& b = routes_[r2];
+    const RouteStats o2 = b.stats();
+    new_makespan = std::max(new_makespan, CostEvaluator::duration(s2, *b.profile));
+    distance_change += s2.length_m - o2.length_m;
+    load_change += CostEvaluator::load_excess(s2, *b.profile) - CostEvaluator::load_excess(o2, *b.profile);
+    range_change += CostEvaluator::range_excess(s2, *b.profile) - CostEvaluator::range_excess(o2, *b.profile);
+  }
+  const double penalty_change = ce.load_weight() * load_change + ce.range_weight() * range_change;
+  return ce.cost_change(new_makespan - makespan(), distance_change, penalty_change);
+}
+
+Routes SearchSolution::to_routes() const {
+  Routes out(routes_.size());
+  for (std::size_t v = 0; v < routes_.size(); ++v)
+    for (std::size_t i = 1; i + 1 < routes_[v].nodes.size(); ++i) out[v].push_back(routes_[v].nodes[i] - 1);
+  return out;
+}
+
+std::vector<std::size_t> SearchSolution::giant_tour() const {
+  std::vector<std::size_t> tour;
+  for (const SearchRoute& r : routes_) tour.insert(tour.end(), r.nodes.begin() + 1, r.nodes.end() - 1);
+  return tour;
+}
+
+}  // namespace rescueplan::heuristics::memetic

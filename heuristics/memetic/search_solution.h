@@ -1,0 +1,93 @@
+#pragma once
+// The mutable solution the memetic local search edits (STYLE point 3): one route per vehicle of the
+// instance, with prefix sums (forward and backward length, load, service) so that moves are evaluated in
+// O(1) by the route's own matrix, and the three longest durations so that the makespan after a move on one
+// or two routes is known in O(1). Converted to Routes (0-based task indices) at the end.
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "heuristics/memetic/cost_evaluator.h"
+#include "heuristics/memetic/search_data.h"
+#include "heuristics/routes.h"
+
+namespace rescueplan::heuristics::memetic {
+
+inline constexpr std::size_t no_route = std::numeric_limits<std::size_t>::max();
+
+struct SearchRoute {
+  std::size_t vehicle = 0;
+  const VehicleProfile* profile = nullptr;
+  std::vector<std::size_t> nodes;  // 0, task nodes..., 0
+  std::vector<double> fwd;         // fwd[k]: length of nodes[0] -> ... -> nodes[k]
+  std::vector<double> bwd;         // bwd[k]: length of nodes[k] -> ... -> nodes[0] (the reverse direction)
+  std::vector<double> load;        // load[k]: demand of nodes[0..k]
+  std::vector<double> service;     // service[k]: service time of nodes[0..k]
+
+  std::size_t size() const { return nodes.size() - 2; }  // tasks
+  bool empty() const { return nodes.size() == 2; }
+  const DistanceMatrix& matrix() const { return *profile->matrix; }
+  RouteStats stats() const { return {fwd.back(), load.back(), service.back()}; }
+  double duration() const { return CostEvaluator::duration(stats(), *profile); }
+
+  // Length of the edges inside nodes[a..b] (a <= b), traversed forward or reversed, by matrix m.
+  double segment_length(std::size_t a, std::size_t b, const DistanceMatrix& m, bool reversed) const;
+  double segment_load(std::size_t a, std::size_t b) const { return load[b] - (a > 0 ? load[a - 1] : 0.0); }
+  double segment_service(std::size_t a, std::size_t b) const { return service[b] - (a > 0 ? service[a - 1] : 0.0); }
+};
+
+class SearchSolution {
+ public:
+  // routes[v]: task nodes (not task indices) of vehicle v in order, without the base.
+  SearchSolution(const SearchData& data, const std::vector<std::vector<std::size_t>>& routes);
+
+  const SearchData& data() const { return *data_; }
+  std::size_t num_routes() const { return routes_.size(); }
+  const SearchRoute& route(std::size_t r) const { return routes_[r]; }
+  // Route and position (index into nodes, 1..size) of a task node.
+  std::size_t route_of(std::size_t node) const { return route_of_[node]; }
+  std::size_t position_of(std::size_t node) const { return position_of_[node]; }
+
+  // Replaces route r's tasks (nodes, without the base) and refreshes every cache.
+  void set_route(std::size_t r, std::span<const std::size_t> tasks);
+  std::vector<std::size_t> tasks_of(std::size_t r) const;
+
+  double makespan() const { return top_[0].duration; }
+  double total_distance() const { return total_distance_; }
+  double load_excess() const { return load_excess_; }
+  double range_excess() const { return range_excess_; }
+  bool feasible() const { return load_excess_ <= 0.0 && range_excess_ <= 0.0; }
+  double cost(const CostEvaluator& ce) const {
+    return ce.cost(makespan(), total_distance_, ce.penalty(load_excess_, range_excess_));
+  }
+  // The longest duration among routes other than r1 and r2 (0 when none).
+  double max_duration_except(std::size_t r1, std::size_t r2) const;
+
+  // Change of cost when route r1 takes stats s1 and route r2 (no_route: none; r2 != r1) takes s2.
+  // +infinity when a new route is unreachable.
+  double delta(const CostEvaluator& ce, std::size_t r1, const RouteStats& s1, std::size_t r2 = no_route,
+               const RouteStats& s2 = {}) const;
+
+  // 0-based task indices per vehicle: the heuristics' Routes.
+  Routes to_routes() const;
+  // Task nodes in route order, routes in vehicle order: the giant tour.
+  std::vector<std::size_t> giant_tour() const;
+
+ private:
+  struct Top {
+    double duration = 0.0;
+    std::size_t route = no_route;
+  };
+  void refresh_totals();
+
+  const SearchData* data_;
+  std::vector<SearchRoute> routes_;
+  std::vector<std::size_t> route_of_, position_of_;
+  std::array<Top, 3> top_{};
+  double total_distance_ = 0.0, load_excess_ = 0.0, range_excess_ = 0.0;
+};
+
+}  // namespace rescueplan::heuristics::memetic

@@ -1,0 +1,57 @@
+#include "heuristics/memetic/swap_tasks.h"
+
+#include <algorithm>
+
+namespace rescueplan::heuristics::memetic {
+
+double SwapTasks::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
+                           std::size_t rv, std::size_t j) const {
+  if (ru == rv) {
+    if (i == j) return 0.0;
+    const SearchRoute& a = s.route(ru);
+    const auto& n = a.nodes;
+    const DistanceMatrix& m = a.matrix();
+    const std::size_t p = std::min(i, j), q = std::max(i, j);
+    const std::size_t x = n[p], y = n[q];
+    RouteStats sa = a.stats();
+    if (q == p + 1) {
+      sa.length_m += m(n[p - 1], y) + m(y, x) + m(x, n[q + 1]) - m(n[p - 1], x) - m(x, y) - m(y, n[q + 1]);
+    } else {
+      sa.length_m += m(n[p - 1], y) + m(y, n[p + 1]) + m(n[q - 1], x) + m(x, n[q + 1]) - m(n[p - 1], x) -
+                     m(x, n[p + 1]) - m(n[q - 1], y) - m(y, n[q + 1]);
+    }
+    return s.delta(ce, ru, sa);
+  }
+  const SearchRoute& a = s.route(ru);
+  const SearchRoute& b = s.route(rv);
+  const auto& na = a.nodes;
+  const auto& nb = b.nodes;
+  const DistanceMatrix& ma = a.matrix();
+  const DistanceMatrix& mb = b.matrix();
+  const std::size_t x = na[i], y = nb[j];
+  RouteStats sa = a.stats(), sb = b.stats();
+  sa.length_m += ma(na[i - 1], y) + ma(y, na[i + 1]) - ma(na[i - 1], x) - ma(x, na[i + 1]);
+  sb.length_m += mb(nb[j - 1], x) + mb(x, nb[j + 1]) - mb(nb[j - 1], y) - mb(y, nb[j + 1]);
+  const double dl = s.data().demand(y) - s.data().demand(x);
+  const double ds = s.data().service(y) - s.data().service(x);
+  sa.load_kg += dl;
+  sa.service_s += ds;
+  sb.load_kg -= dl;
+  sb.service_s -= ds;
+  return s.delta(ce, ru, sa, rv, sb);
+}
+
+void SwapTasks::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {
+  std::vector<std::size_t> ta = s.tasks_of(ru);
+  if (ru == rv) {
+    std::swap(ta[i - 1], ta[j - 1]);
+    s.set_route(ru, ta);
+    return;
+  }
+  std::vector<std::size_t> tb = s.tasks_of(rv);
+  std::swap(ta[i - 1], tb[j - 1]);
+  s.set_route(ru, ta);
+  s.set_route(rv, tb);
+}
+
+}  // namespace rescueplan::heuristics::memetic

@@ -1,0 +1,16 @@
+#pragma once
+// Swap: the tasks at position i of route ru and position j of route rv exchange places (within a route or
+// between two).
+
+#include "heuristics/memetic/search_solution.h"
+
+namespace rescueplan::heuristics::memetic {
+
+class SwapTasks {
+ public:
+  double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
+                  std::size_t j) const;
+  void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const;
+};
+
+}  // namespace rescueplan::heuristics::memetic

@@ -1,0 +1,14 @@
+#pragma once
+// 2-opt within a route: the tasks at positions i..j (1 <= i < j <= size) of route r are visited in reverse.
+
+#include "heuristics/memetic/search_solution.h"
+
+namespace rescueplan::heuristics::memetic {
+
+class TwoOpt {
+ public:
+  double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t r, std::size_t i, std::size_t j) const;
+  void apply(SearchSolution& s, std::size_t r, std::size_t i, std::size_t j) const;
+};
+
+}  // namespace rescueplan::heuristics::memetic

@@ -1,0 +1,34 @@
+#include "heuristics/memetic/two_opt_star.h"
+
+namespace rescueplan::heuristics::memetic {
+
+double TwoOptStar::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
+                            std::size_t rv, std::size_t j) const {
+  if (ru == rv) return 0.0;
+  const SearchRoute& a = s.route(ru);
+  const SearchRoute& b = s.route(rv);
+  const std::size_t la = a.nodes.size() - 1, lb = b.nodes.size() - 1;  // index of the closing base
+  const DistanceMatrix& ma = a.matrix();
+  const DistanceMatrix& mb = b.matrix();
+  RouteStats sa, sb;
+  sa.length_m = a.fwd[i] + ma(a.nodes[i], b.nodes[j + 1]) + b.segment_length(j + 1, lb, ma, false);
+  sb.length_m = b.fwd[j] + mb(b.nodes[j], a.nodes[i + 1]) + a.segment_length(i + 1, la, mb, false);
+  sa.load_kg = a.load[i] + b.segment_load(j + 1, lb);
+  sb.load_kg = b.load[j] + a.segment_load(i + 1, la);
+  sa.service_s = a.service[i] + b.segment_service(j + 1, lb);
+  sb.service_s = b.service[j] + a.segment_service(i + 1, la);
+  return s.delta(ce, ru, sa, rv, sb);
+}
+
+void TwoOptStar::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {
+  if (ru == rv) return;
+  const std::vector<std::size_t> ta = s.tasks_of(ru), tb = s.tasks_of(rv);
+  std::vector<std::size_t> na(ta.begin(), ta.begin() + static_cast<std::ptrdiff_t>(i));
+  na.insert(na.end(), tb.begin() + static_cast<std::ptrdiff_t>(j), tb.end());
+  std::vector<std::size_t> nb(tb.begin(), tb.begin() + static_cast<std::ptrdiff_t>(j));
+  nb.insert(nb.end(), ta.begin() + static_cast<std::ptrdiff_t>(i), ta.end());
+  s.set_route(ru, na);
+  s.set_route(rv, nb);
+}
+
+}  // namespace rescueplan::heuristics::memetic

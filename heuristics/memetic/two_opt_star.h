@@ -1,0 +1,17 @@
+#pragma once
+// 2-opt* between two routes (ru != rv, of any kinds): route ru keeps its positions 0..i and continues with
+// the tail of rv after position j; route rv keeps 0..j and continues with the tail of ru after i.
+// i in 0..size(ru), j in 0..size(rv); a tail moved to a route of the other kind is measured by that kind's matrix.
+
+#include "heuristics/memetic/search_solution.h"
+
+namespace rescueplan::heuristics::memetic {
+
+class TwoOptStar {
+ public:
+  double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
+                  std::size_t j) const;
+  void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const;
+};
+
+}  // namespace rescueplan::heuristics::memetic
