@@ -23,10 +23,12 @@ using Clock = std::chrono::steady_clock;
 class PenaltyManager {
  public:
   PenaltyManager(const SearchData& data, const MemeticOptions& o) : target_(o.target_feasible) {
+    // Cost units per metre: 1 for distance, the slowest vehicle's seconds per metre for makespan; a kg over
+    // payload initially costs a round trip to the farthest task per heaviest demand (HGS: maxDist/maxDemand).
     unit_ = o.objective == Objective::total_distance ? 1.0 : 1.0 / data.min_speed();
     range_weight_ = unit_;
     const double demand = data.max_demand() > 0.0 ? data.max_demand() : 1.0;
-    load_weight_ = std::clamp(unit_ * data.max_distance() / demand, 0.1 * unit_, 1e5 * unit_);
+    load_weight_ = std::clamp(2.0 * unit_ * data.max_distance() / demand, 0.1 * unit_, 1e5 * unit_);
   }
   CostEvaluator evaluator(Objective objective, double tie_weight, double factor = 1.0) const {
     return CostEvaluator(objective, tie_weight, factor * load_weight_, factor * range_weight_);
@@ -72,6 +74,7 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   double best_infeasible_cost = 0.0;
   std::int64_t since_best = 0, since_restart_best = 0;
   std::optional<double> restart_best;
+  std::int64_t educated = 0;  // local searches run, for the penalty updates
 
   auto stop = [&]() -> bool {
     if (options.max_iterations > 0 && out.iterations >= options.max_iterations) return out.stop_reason = "max_iterations", true;
@@ -89,10 +92,14 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
     SearchSolution s(data, *routes);
     local_search(s, ce, ls_options, rng);
     penalties.record(s);
+    if (++educated % options.penalty_update_interval == 0) penalties.update();
     std::vector<SearchSolution> outcomes{s};
     if (!s.feasible() && rng.bernoulli(options.repair_probability)) {
       SearchSolution repaired = s;
-      local_search(repaired, penalties.evaluator(options.objective, options.tie_weight, 10.0), ls_options, rng);
+      for (double factor : {10.0, 100.0}) {
+        local_search(repaired, penalties.evaluator(options.objective, options.tie_weight, factor), ls_options, rng);
+        if (repaired.feasible()) break;
+      }
       if (repaired.feasible()) outcomes.push_back(std::move(repaired));
     }
     for (const SearchSolution& o : outcomes) {
@@ -138,7 +145,6 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
     ++since_best;
     ++since_restart_best;
     educate(child);
-    if (out.iterations % options.penalty_update_interval == 0) penalties.update();
     if (options.restart_after > 0 && since_restart_best >= options.restart_after) {
       population.clear();
       restart_best.reset();

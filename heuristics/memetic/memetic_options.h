@@ -37,7 +37,7 @@ struct MemeticOptions {
   int granular_neighbours = 20;
   int held_karp_max_tasks = 10;
 
-  // Penalties for payload and range excess, adapted every penalty_update_interval offspring towards
+  // Penalties for payload and range excess, adapted every penalty_update_interval local searches towards
   // target_feasible feasible local-search outcomes; infeasible outcomes are repaired with probability
   // repair_probability under ten times the weights.
   double target_feasible = 0.2;

@@ -1,0 +1,13 @@
+rescueplan_add_test(memetic_tests
+  held_karp_test.cpp
+  memetic_test.cpp
+  or_opt_test.cpp
+  relocate_test.cpp
+  resequence_route_test.cpp
+  split_test.cpp
+  swap_tasks_test.cpp
+  transfer_task_test.cpp
+  two_opt_star_test.cpp
+  two_opt_test.cpp
+  LIBS rescueplan::heuristics
+)
