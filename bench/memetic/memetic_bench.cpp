@@ -71,6 +71,22 @@ std::map<std::string, double> known_values() {
   return out;
 }
 
+// No makespan is below the longest round trip base -> task -> base of the fastest type able to serve it.
+double round_trip_bound(const Instance& inst, const TravelMatrices& tm) {
+  double bound = 0;
+  for (std::size_t t = 0; t < inst.num_tasks(); ++t) {
+    double best = 1e300;
+    for (const VehicleType& type : inst.vehicle_types()) {
+      const DistanceMatrix& m = tm.of(type.kind);
+      const double length = m(0, t + 1) + m(t + 1, 0);
+      if (type.count > 0 && inst.tasks()[t].demand_kg <= type.payload_kg && length <= type.range_m)
+        best = std::min(best, length / type.speed_mps + inst.tasks()[t].service_time_s);
+    }
+    bound = std::max(bound, best);
+  }
+  return bound;
+}
+
 Instance generated(int tasks, int uavs, int ugvs, std::uint64_t seed) {
   GeneratorOptions g;
   g.tasks = tasks;
@@ -87,8 +103,8 @@ void small(int seeds, double time_s, double ref_time_s) {
   instances.push_back(generated(15, 3, 2, 2));
   instances.push_back(generated(15, 3, 2, 3));
   instances.push_back(generated(13, 3, 2, 4));
-  std::printf("| Instance | Fleet | Objective | Reference | Hits (of %d) | Mean | Best | Worst | Mean time s |\n", seeds);
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| Instance | Fleet | Objective | Round-trip bound | Reference | Hits (of %d) | Mean | Best | Worst | Mean time s |\n", seeds);
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Instance& inst : instances) {
     const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
     for (Objective obj : {Objective::makespan, Objective::total_distance}) {
@@ -108,16 +124,16 @@ void small(int seeds, double time_s, double ref_time_s) {
       int hits = 0;
       for (double v : values) hits += v <= ref * (1 + 1e-9);
       const auto& types = inst.vehicle_types();
-      std::printf("| %s | %d+%d | %s | %.2f | %d | %.2f | %.2f | %.2f | %.2f |\n", inst.name().c_str(), types[0].count,
-                  types[1].count, to_string(obj), ref, hits, s.mean, s.best, s.worst, s.time);
+      std::printf("| %s | %d+%d | %s | %.2f | %.2f | %d | %.2f | %.2f | %.2f | %.2f |\n", inst.name().c_str(), types[0].count,
+                  types[1].count, to_string(obj), obj == Objective::makespan ? round_trip_bound(inst, tm) : 0.0, ref, hits, s.mean, s.best, s.worst, s.time);
       std::fflush(stdout);
     }
   }
 }
 
 void paper(int seeds, double time_s) {
-  std::printf("| Instance | EGA+CMA-ES mean / best / worst (s) | Memetic mean / best / worst (s) | Mean reduction |\n");
-  std::printf("|---|---|---|---|\n");
+  std::printf("| Instance | Round-trip bound (s) | EGA+CMA-ES mean / best / worst (s) | Memetic mean / best / worst (s) | Mean reduction |\n");
+  std::printf("|---|---|---|---|---|\n");
   for (const char* name : {"paper-30", "paper-60"}) {
     const Instance inst = read_scenario(std::string("data/scenarios/") + name + ".json");
     const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
@@ -136,7 +152,7 @@ void paper(int seeds, double time_s) {
     MemeticOptions o;
     o.time_limit_s = time_s;
     const Stats m = run_seeds(inst, tm, o, seeds);
-    std::printf("| %s | %.1f / %.1f / %.1f | %.1f / %.1f / %.1f | %.1f %% |\n", name, ega.mean, ega.best, ega.worst, m.mean,
+    std::printf("| %s | %.1f | %.1f / %.1f / %.1f | %.1f / %.1f / %.1f | %.1f %% |\n", name, round_trip_bound(inst, tm), ega.mean, ega.best, ega.worst, m.mean,
                 m.best, m.worst, 100.0 * (1.0 - m.mean / ega.mean));
     std::fflush(stdout);
   }
