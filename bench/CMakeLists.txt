@@ -15,3 +15,7 @@ add_executable(exact_bench exact/exact_bench.cpp)
 target_link_libraries(exact_bench PRIVATE rescueplan::formulation fmt::fmt)
 target_compile_definitions(exact_bench PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 rescueplan_warnings(exact_bench)
+
+add_executable(memetic_bench memetic/memetic_bench.cpp)
+target_link_libraries(memetic_bench PRIVATE rescueplan::heuristics)
+rescueplan_warnings(memetic_bench)
