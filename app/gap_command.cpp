@@ -49,7 +49,7 @@ exact::GapRow heuristic_row(const Instance& instance, const TravelMatrices& trav
 void add_gap_command(CLI::App& app, Action& run) {
   auto input = std::make_shared<ScenarioInput>();
   auto choice = std::make_shared<MethodChoice>();
-  auto methods = std::make_shared<std::string>("exact,milp,random,kmeans,ga,ega");
+  auto methods = std::make_shared<std::string>("exact,milp,random,kmeans,ga,ega,memetic");
   auto format = std::make_shared<std::string>("table");
   auto milp_limit = std::make_shared<double>(60.0);
   CLI::App* cmd = app.add_subcommand("gap", "each method beside the proven optimum or the best valid lower bound");

@@ -7,6 +7,7 @@
 #include "formulation/exact/milp.h"
 #include "formulation/random.h"
 #include "heuristics/genetic_algorithm.h"
+#include "heuristics/memetic/memetic.h"
 #include "heuristics/random_allocation.h"
 
 namespace rescueplan::app {
@@ -41,6 +42,13 @@ MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const
     if (c.time_limit_s > 0) o.time_limit_s = c.time_limit_s;
     return {exact::solve_milp(instance, travel, o).solve, {}};
   }
+  if (c.allocation == "memetic") {
+    heuristics::memetic::MemeticOptions o = c.memetic;
+    o.objective = objective_of(c);
+    o.seed = seed;
+    if (c.time_limit_s > 0) o.time_limit_s = c.time_limit_s;
+    return {heuristics::memetic::solve_memetic(instance, travel, o, rng), {}};
+  }
   if (c.allocation == "random") {
     heuristics::RandomOptions o;
     o.seed = seed;
@@ -63,7 +71,7 @@ MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const
 }  // namespace
 
 const std::vector<std::string>& allocation_names() {
-  static const std::vector<std::string> names{"constructive", "exact", "milp", "random", "kmeans", "ga", "ega"};
+  static const std::vector<std::string> names{"constructive", "exact", "milp", "random", "kmeans", "ga", "ega", "memetic"};
   return names;
 }
 
@@ -91,6 +99,13 @@ void MethodChoice::add_to(CLI::App& command) {
   command.add_option("--mutation-rate", ga.mutation_rate, "GA mutation probability; EGA: mu0")->capture_default_str();
   command.add_option("--alpha", ega.alpha, "EGA mutation decay: mu(g) = mu0 exp(-alpha g / G)")->capture_default_str();
   command.add_option("--elite", ega.elite_percent, "EGA elite share E, percent")->capture_default_str();
+  command.add_option("--memetic-iterations", memetic.max_iterations, "memetic: offspring before it stops")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_option("--memetic-stall", memetic.max_iterations_no_improvement,
+                     "memetic: offspring without improvement before it stops")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command.add_option("--cmaes-sigma", cmaes.sigma0, "CMA-ES initial step in key space")->capture_default_str();
 }
 

@@ -12,6 +12,7 @@
 #include "formulation/travel_matrices.h"
 #include "heuristics/genetic_options.h"
 #include "heuristics/kmeans_allocation.h"
+#include "heuristics/memetic/memetic_options.h"
 #include "heuristics/sequencing.h"
 
 namespace rescueplan::app {
@@ -27,6 +28,14 @@ struct MethodChoice {
   heuristics::EgaOptions ega;  // ega.ga: the standard GA's options too
   heuristics::KMeansOptions kmeans;
   heuristics::SequencingOptions cmaes;
+  heuristics::memetic::MemeticOptions memetic = [] {
+    // Stopped by a count, not the clock, so that the same seed gives the same plan on any machine.
+    heuristics::memetic::MemeticOptions m;
+    m.time_limit_s = 0.0;
+    m.max_iterations = 20000;
+    m.max_iterations_no_improvement = 4000;
+    return m;
+  }();
 
   void add_to(CLI::App& command);
   DistanceModel distance_model() const {
