@@ -10,3 +10,7 @@ rescueplan_warnings(heuristics_bench)
 add_executable(smoothing_bench smoothing/smoothing_bench.cpp)
 target_link_libraries(smoothing_bench PRIVATE rescueplan::smoothing benchmark::benchmark)
 rescueplan_warnings(smoothing_bench)
+
+add_executable(rrt_bench rrt/rrt_bench.cpp)
+target_link_libraries(rrt_bench PRIVATE rescueplan::heuristics rescueplan::formulation fmt::fmt)
+rescueplan_warnings(rrt_bench)

@@ -1,4 +1,5 @@
-# rescueplan::heuristics: allocation (Random, K-Means, GA, EGA) and sequencing (CMA-ES over random keys).
+# rescueplan::heuristics: allocation (Random, K-Means, GA, EGA), sequencing (CMA-ES over random keys) and
+# Informed-RRT* leg paths (rrt/, OMPL kept private: no OMPL type in any public header).
 add_library(rescueplan_heuristics STATIC
   chromosome.cpp
   cmaes.cpp
@@ -14,6 +15,7 @@ add_library(rescueplan_heuristics STATIC
   repair.cpp
   reverse_within_route.cpp
   routes.cpp
+  rrt/rrt_legs.cpp
   sequencing.cpp
   solve_result.cpp
   swap_between_vehicles.cpp
@@ -22,5 +24,5 @@ add_library(rescueplan::heuristics ALIAS rescueplan_heuristics)
 target_include_directories(rescueplan_heuristics PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(rescueplan_heuristics
   PUBLIC rescueplan::formulation Eigen3::Eigen
-  PRIVATE fmt::fmt)
+  PRIVATE fmt::fmt rescueplan::ompl)
 rescueplan_warnings(rescueplan_heuristics)
