@@ -290,6 +290,7 @@ RrtLeg RrtLegs::Impl::plan(VehicleKind kind, std::size_t from, std::size_t to) c
     leg.path = {a, b};
     report.status = LegStatus::straight;
     report.geodesic_length_m = report.rrt_length_m = geometry::distance(a, b);
+    report.rrt_waypoints = 2;
     return finish();
   }
 
@@ -306,6 +307,7 @@ RrtLeg RrtLegs::Impl::plan(VehicleKind kind, std::size_t from, std::size_t to) c
     leg.path = {a, b};
     report.status = LegStatus::straight;
     report.rrt_length_m = geometry::distance(a, b);
+    report.rrt_waypoints = 2;
     return finish();
   }
   if (!std::isfinite(report.geodesic_length_m)) {
@@ -322,6 +324,7 @@ RrtLeg RrtLegs::Impl::plan(VehicleKind kind, std::size_t from, std::size_t to) c
   raw.front() = a;
   if (!(raw.back() == b)) raw.push_back(b);
   report.rrt_length_m = geometry::length(raw);
+  report.rrt_waypoints = raw.size();
   leg.path = remove_redundant_waypoints(raw, field);
   if (!field.is_clear(std::span<const geometry::Point>(leg.path))) {
     report.status = LegStatus::infeasible;

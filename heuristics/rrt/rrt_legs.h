@@ -64,6 +64,7 @@ struct LegReport {
   double geodesic_length_m = 0.0;  // exact (geometry::ShortestPaths); +infinity when unreachable
   double gap_percent = 0.0;        // 100 (length - geodesic) / geodesic; 0 for a zero-length leg
   std::size_t waypoints = 0;       // points of the returned polyline, both ends included
+  std::size_t rrt_waypoints = 0;   // points of RRT*'s own path, before removing redundant waypoints
   std::uint64_t iterations = 0;    // RRT* iterations run (0 when not planned)
   std::uint32_t leg_seed = 0;      // OMPL seed used for this leg (0 when not planned)
   double planning_time_s = 0.0;    // wall time of the whole leg (planning + post-processing)

@@ -89,7 +89,7 @@ TEST(RrtLegs, ClearStraightLegReturnsAtOnceWithoutPlanning) {
 
 TEST(RrtLegs, DiscBetweenThePointsForcesADetourCloseToTheGeodesic) {
   const Instance instance = scene({{{0.0, 0.0}, 200.0, Blocks::all}}, {{500.0, 0.0}});
-  const RrtLegs legs(instance, iterations(20000));
+  const RrtLegs legs(instance, iterations(10000));
   for (VehicleKind kind : {VehicleKind::air, VehicleKind::ground}) {
     const RrtLeg leg = legs.plan(kind, 0, 1);
     ASSERT_EQ(leg.report.status, LegStatus::solved) << brief_report(leg.report);
@@ -98,6 +98,7 @@ TEST(RrtLegs, DiscBetweenThePointsForcesADetourCloseToTheGeodesic) {
     EXPECT_GT(leg.report.length_m, 1000.0);
     EXPECT_LT(leg.report.gap_percent, 10.0) << brief_report(leg.report);
     EXPECT_LE(leg.report.length_m, leg.report.rrt_length_m + 1e-9);  // post-processing never lengthens
+    EXPECT_LE(leg.report.waypoints, leg.report.rrt_waypoints);
   }
 }
 
@@ -161,7 +162,7 @@ Instance cluttered() {
 
 TEST(RrtLegs, ReproducibleWithAnIterationBudgetAndIndependentOfOrder) {
   const Instance instance = cluttered();
-  const RrtOptions options = iterations(3000, 42);
+  const RrtOptions options = iterations(1500, 42);
   const RrtLegs first(instance, options), second(instance, options);
   std::vector<std::tuple<VehicleKind, std::size_t, std::size_t>> asked;
   for (VehicleKind kind : {VehicleKind::air, VehicleKind::ground})
@@ -191,7 +192,7 @@ TEST(RrtLegs, DifferentSeedsGiveDifferentTrees) {
 
 TEST(RrtLegs, EveryLegOfThePaperScenarioIsValid) {
   const Instance instance = load_instance("data/scenarios/paper-15.json");
-  const RrtLegs legs(instance, iterations(1500, 7));
+  const RrtLegs legs(instance, iterations(800, 7));
   std::size_t solved = 0;
   for (VehicleKind kind : {VehicleKind::air, VehicleKind::ground})
     for (std::size_t i = 0; i <= instance.num_tasks(); ++i)
