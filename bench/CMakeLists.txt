@@ -19,3 +19,7 @@ rescueplan_warnings(exact_bench)
 add_executable(memetic_bench memetic/memetic_bench.cpp)
 target_link_libraries(memetic_bench PRIVATE rescueplan::heuristics)
 rescueplan_warnings(memetic_bench)
+
+add_executable(rrt_bench rrt/rrt_bench.cpp)
+target_link_libraries(rrt_bench PRIVATE rescueplan::heuristics rescueplan::formulation fmt::fmt)
+rescueplan_warnings(rrt_bench)
