@@ -82,6 +82,14 @@ void MethodChoice::add_to(CLI::App& command) {
   command.add_option("--sequencing", sequencing, "none, or cmaes (random-key CMA-ES per vehicle)")
       ->check(CLI::IsMember({"none", "cmaes"}))
       ->capture_default_str();
+  command.add_option("--paths", paths, "geodesic (exact), or rrt (OMPL Informed-RRT* per leg)")
+      ->check(CLI::IsMember({"geodesic", "rrt"}))
+      ->capture_default_str();
+  command.add_option("--rrt-iterations", rrt.iterations, "RRT*: iterations per leg (reproducible); 0: use --rrt-time")
+      ->capture_default_str();
+  command.add_option("--rrt-time", rrt.time_budget_s, "RRT*: seconds per leg when --rrt-iterations is 0 (not reproducible)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command.add_option("--objective", objective, "makespan or distance")
       ->check(CLI::IsMember({"makespan", "distance"}))
       ->capture_default_str();
@@ -120,10 +128,19 @@ MethodRun solve_with(const Instance& instance, const TravelMatrices& travel, con
   }
   run.result.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   MethodRecord record{{"allocation", choice.allocation}, {"sequencing", choice.sequencing},
-                      {"paths", std::string("geodesic")}, {"smoothing", std::string("none")},
+                      {"paths", choice.paths}, {"smoothing", std::string("none")},
                       {"objective", choice.objective}, {"distances", choice.distances},
                       {"seed", static_cast<std::int64_t>(choice.seed)}};
   if (choice.time_limit_s > 0) set_method(record, "time_limit_s", choice.time_limit_s);
+  if (choice.paths == "rrt") {
+    if (choice.rrt.iterations > 0)
+      set_method(record, "rrt.iterations", static_cast<std::int64_t>(choice.rrt.iterations));
+    else
+      set_method(record, "rrt.time_budget_s", choice.rrt.time_budget_s);
+    set_method(record, "rrt.seed", static_cast<std::int64_t>(choice.seed));
+    set_method(record, "rrt.range_factor", choice.rrt.range_factor);
+    set_method(record, "rrt.goal_bias", choice.rrt.goal_bias);
+  }
   for (auto& [k, v] : run.result.method) set_method(record, k, v);
   run.result.method = std::move(record);
   return run;

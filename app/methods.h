@@ -13,6 +13,7 @@
 #include "heuristics/genetic_options.h"
 #include "heuristics/kmeans_allocation.h"
 #include "heuristics/memetic/memetic_options.h"
+#include "heuristics/rrt/rrt_legs.h"
 #include "heuristics/sequencing.h"
 
 namespace rescueplan::app {
@@ -20,6 +21,7 @@ namespace rescueplan::app {
 struct MethodChoice {
   std::string allocation = "ega";
   std::string sequencing = "cmaes";
+  std::string paths = "geodesic";
   std::string objective = "makespan";
   std::string distances = "geodesic";
   std::uint64_t seed = 1;
@@ -28,6 +30,12 @@ struct MethodChoice {
   heuristics::EgaOptions ega;  // ega.ga: the standard GA's options too
   heuristics::KMeansOptions kmeans;
   heuristics::SequencingOptions cmaes;
+  heuristics::RrtOptions rrt = [] {
+    // An iteration budget by default: a time budget makes paths depend on the machine.
+    heuristics::RrtOptions r;
+    r.iterations = 2000;
+    return r;
+  }();
   heuristics::memetic::MemeticOptions memetic = [] {
     // Stopped by a count, not the clock, so that the same seed gives the same plan on any machine.
     heuristics::memetic::MemeticOptions m;

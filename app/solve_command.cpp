@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/methods.h"
+#include "heuristics/rrt/rrt_legs.h"
 #include "app/plan_picture.h"
 #include "app/plan_summary.h"
 #include "app/scenario_input.h"
@@ -43,7 +44,17 @@ void add_solve_command(CLI::App& app, Action& run) {
       const auto started = std::chrono::steady_clock::now();
       const TravelMatrices travel = travel_matrices(instance, opt->distance_model());
       const MethodRun run = solve_with(instance, travel, *opt);
-      const auto legs = geodesic_legs(instance);
+      std::unique_ptr<LegPaths> legs;
+      heuristics::RrtLegs* rrt = nullptr;
+      if (opt->paths == "rrt") {
+        heuristics::RrtOptions o = opt->rrt;
+        o.seed = opt->seed;
+        auto made = std::make_unique<heuristics::RrtLegs>(instance, o);
+        rrt = made.get();
+        legs = std::move(made);
+      } else {
+        legs = geodesic_legs(instance);
+      }
       Plan plan = build_plan(instance, run.result, *legs);
       if (*smooth == "ceres") plan = smooth_safely(instance, plan, smoothing_choice->options).plan;
       apply_validation(instance, plan);
@@ -51,6 +62,8 @@ void add_solve_command(CLI::App& app, Action& run) {
       if (!out->empty()) write_file_atomically(*out, plan_to_json(plan));
       if (!picture->empty()) draw_plan(instance, plan, *picture);
       print_plan_summary(instance, plan, seconds, std::cout);
+      if (rrt)
+        for (const heuristics::LegReport& r : rrt->reports()) std::cout << "  rrt leg " << heuristics::brief_report(r) << "\n";
       if (!out->empty()) std::cout << "plan written to " << *out << "\n";
       return plan.status == PlanStatus::optimal || plan.status == PlanStatus::feasible ? 0 : 1;
     };
