@@ -1,5 +1,7 @@
 # The `rescueplan` command: one file per subcommand.
 add_executable(rescueplan
+  bench_command.cpp
+  charts.cpp
   check_command.cpp
   distances_command.cpp
   gap_command.cpp

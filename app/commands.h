@@ -12,6 +12,7 @@ using Action = std::function<int()>;
 
 void add_gap_command(CLI::App& app, Action& run);
 void add_generate_command(CLI::App& app, Action& run);
+void add_bench_command(CLI::App& app, Action& run);
 void add_check_command(CLI::App& app, Action& run);
 void add_distances_command(CLI::App& app, Action& run);
 void add_smooth_command(CLI::App& app, Action& run);

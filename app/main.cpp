@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app::Action run;
   app::add_generate_command(app, run);
+  app::add_bench_command(app, run);
   app::add_check_command(app, run);
   app::add_distances_command(app, run);
   app::add_gap_command(app, run);

@@ -1,0 +1,236 @@
+// `rescueplan bench paper`: the paper's experiments (Table 1, Figs. 3-5) over many seeds, with the exact
+// optimum or a valid lower bound beside every heuristic.
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <numeric>
+
+#include "app/charts.h"
+#include "app/commands.h"
+#include "app/methods.h"
+#include "formulation/atomic_file.h"
+#include "formulation/exact/exact_dp.h"
+#include "formulation/exact/lower_bounds.h"
+#include "formulation/scenario_generator.h"
+#include "heuristics/genetic_algorithm.h"
+
+namespace rescueplan::app {
+namespace {
+
+struct Setting {
+  int tasks, uavs, ugvs;
+  std::string label() const { return fmt::format("{} tasks ({} UAV + {} UGV)", tasks, uavs, ugvs); }
+};
+
+struct Run {
+  std::string setting, method;
+  std::uint64_t seed = 0;
+  double makespan_s = NAN, distance_m = NAN, runtime_s = 0;
+  bool feasible = false;
+};
+
+struct BenchOptions {
+  std::string out;
+  int seeds = 10;
+  std::string settings = "15,30,60";
+  MethodChoice choice;  // GA/EGA/CMA-ES options and the distances the allocation sees
+};
+
+struct Stats {
+  double mean = NAN, sd = NAN;
+  int n = 0, infeasible = 0;
+};
+
+Stats stats(const std::vector<Run>& runs, const std::string& setting, const std::string& method, double Run::*field) {
+  std::vector<double> v;
+  Stats s;
+  for (const Run& r : runs)
+    if (r.setting == setting && r.method == method) {
+      if (r.feasible)
+        v.push_back(r.*field);
+      else
+        ++s.infeasible;
+    }
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  double ss = 0;
+  for (double x : v) ss += (x - s.mean) * (x - s.mean);
+  s.sd = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0;
+  return s;
+}
+
+Run measure(const Instance& instance, const TravelMatrices& geodesic, const std::string& setting, std::uint64_t seed,
+            const std::string& method, const SolveResult& result) {
+  const AssignmentCost cost = assignment_cost(instance, geodesic, result.assignment);
+  return {setting, method, seed, cost.makespan_s, cost.total_distance_m, result.runtime_s, cost.feasible};
+}
+
+std::string mean_sd(const Stats& s, double scale, int digits) {
+  if (s.n == 0) return "n/a";
+  return fmt::format("{:.{}f} ± {:.{}f}", s.mean * scale, digits, s.sd * scale, digits);
+}
+
+int run_bench(const BenchOptions& o) {
+  namespace fs = std::filesystem;
+  std::vector<Setting> settings;
+  for (std::size_t at = 0; at < o.settings.size();) {
+    const std::size_t comma = std::min(o.settings.find(',', at), o.settings.size());
+    const int n = std::stoi(o.settings.substr(at, comma - at));
+    settings.push_back(n >= 60 ? Setting{n, 20, 10} : Setting{n, 10, 5});  // the paper's fleets
+    at = comma + 1;
+  }
+  fs::create_directories(o.out);
+
+  const std::vector<std::string> allocations{"random", "kmeans", "ga", "ega"};
+  std::vector<Run> runs;
+  std::map<std::string, std::vector<double>> convergence_sum;  // per setting, EGA best fitness per generation
+  for (const Setting& setting : settings) {
+    const std::string label = setting.label();
+    std::vector<double>& curve = convergence_sum[label];
+    for (int k = 1; k <= o.seeds; ++k) {
+      const auto seed = static_cast<std::uint64_t>(k);
+      GeneratorOptions g;
+      g.tasks = setting.tasks;
+      g.uavs = setting.uavs;
+      g.ugvs = setting.ugvs;
+      g.seed = seed;
+      const Instance instance = generate_scenario(g);
+      const TravelMatrices geodesic = travel_matrices(instance, DistanceModel::geodesic);
+      const TravelMatrices seen = travel_matrices(instance, o.choice.distance_model());
+
+      for (const std::string& a : allocations) {
+        // The paper's pipeline: allocation by total distance (Eq. 5), then CMA-ES; each measured before and
+        // after sequencing, by the exact geodesic distances.
+        MethodChoice c = o.choice;
+        c.allocation = a;
+        c.objective = "distance";
+        c.seed = seed;
+        c.sequencing = "none";
+        const MethodRun before = solve_with(instance, seen, c);
+        runs.push_back(measure(instance, geodesic, label, seed, a, before.result));
+        c.sequencing = "cmaes";
+        const MethodRun after = solve_with(instance, seen, c);
+        runs.push_back(measure(instance, geodesic, label, seed, a + "+cmaes", after.result));
+        if (a == "ega") {
+          if (curve.size() < before.convergence.size()) curve.resize(before.convergence.size(), 0.0);
+          for (std::size_t i = 0; i < before.convergence.size(); ++i) curve[i] += before.convergence[i] / o.seeds;
+        }
+      }
+      MethodChoice m = o.choice;
+      m.seed = seed;
+      m.allocation = "ega";
+      m.objective = "makespan";
+      runs.push_back(measure(instance, geodesic, label, seed, "ega-makespan+cmaes", solve_with(instance, seen, m).result));
+      m.allocation = "memetic";
+      m.sequencing = "none";
+      runs.push_back(measure(instance, geodesic, label, seed, "memetic", solve_with(instance, geodesic, m).result));
+
+      if (instance.num_tasks() <= 16) {
+        exact::ExactDpOptions e;
+        runs.push_back(measure(instance, geodesic, label, seed, "exact (optimum)", exact::solve_exact_dp(instance, geodesic, e)));
+      }
+      exact::LowerBoundOptions lb;
+      const exact::LowerBoundReport bound = exact::lower_bounds(instance, geodesic, lb);
+      runs.push_back({label, "lower bound (" + bound.best.name + ")", seed, bound.best.value, NAN, 0, true});
+      std::cerr << fmt::format("bench paper: {} seed {} done\n", label, seed);
+    }
+  }
+
+  // Every run, for anyone who wants other statistics.
+  std::string csv = "setting,seed,method,makespan_s,total_distance_m,feasible,runtime_s\n";
+  for (const Run& r : runs)
+    csv += fmt::format("\"{}\",{},{},{},{},{},{:.4f}\n", r.setting, r.seed, r.method, r.makespan_s, r.distance_m,
+                       r.feasible ? 1 : 0, r.runtime_s);
+  write_file_atomically(fs::path(o.out) / "runs.csv", csv);
+
+  std::vector<std::string> methods;
+  for (const Run& r : runs)
+    if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
+
+  std::string md = fmt::format("Makespan (min), mean ± sd over {} seeds (feasible runs only; infeasible runs counted):\n\n", o.seeds);
+  md += "| method |";
+  for (const Setting& s : settings) md += " " + s.label() + " |";
+  md += "\n|---|";
+  for (std::size_t i = 0; i < settings.size(); ++i) md += "---:|";
+  md += "\n";
+  std::string table = "setting,method,makespan_min_mean,makespan_min_sd,distance_km_mean,distance_km_sd,feasible,infeasible\n";
+  for (const std::string& m : methods) {
+    md += "| " + m + " |";
+    for (const Setting& s : settings) {
+      const Stats ms = stats(runs, s.label(), m, &Run::makespan_s);
+      const Stats ds = stats(runs, s.label(), m, &Run::distance_m);
+      md += " " + mean_sd(ms, 1.0 / 60.0, 1) + (ms.infeasible ? fmt::format(" ({} infeasible)", ms.infeasible) : "") + " |";
+      table += fmt::format("\"{}\",{},{},{},{},{},{},{}\n", s.label(), m, ms.mean / 60, ms.sd / 60, ds.mean / 1000,
+                           ds.sd / 1000, ms.n, ms.infeasible);
+    }
+    md += "\n";
+  }
+  md += "\nTotal path length (km), mean ± sd:\n\n| method |";
+  for (const Setting& s : settings) md += " " + s.label() + " |";
+  md += "\n|---|";
+  for (std::size_t i = 0; i < settings.size(); ++i) md += "---:|";
+  md += "\n";
+  for (const std::string& m : methods) {
+    if (m.starts_with("lower bound")) continue;
+    md += "| " + m + " |";
+    for (const Setting& s : settings) md += " " + mean_sd(stats(runs, s.label(), m, &Run::distance_m), 1e-3, 1) + " |";
+    md += "\n";
+  }
+  write_file_atomically(fs::path(o.out) / "table1.csv", table);
+  write_file_atomically(fs::path(o.out) / "summary.md", md);
+
+  // Fig. 3: total path length by allocation strategy (after CMA-ES, as the paper's pipeline).
+  std::vector<BarGroup> fig3, fig5;
+  for (const Setting& s : settings) {
+    BarGroup g3{s.label(), {}, {}}, g5{s.label(), {}, {}};
+    for (const std::string& a : allocations) {
+      const Stats st = stats(runs, s.label(), a + "+cmaes", &Run::distance_m);
+      g3.values.push_back(st.mean / 1000);
+      g3.errors.push_back(st.sd / 1000);
+    }
+    for (const std::string& m : {std::string("ega"), std::string("ega+cmaes")}) {
+      const Stats st = stats(runs, s.label(), m, &Run::distance_m);
+      g5.values.push_back(st.mean / 1000);
+      g5.errors.push_back(st.sd / 1000);
+    }
+    fig3.push_back(g3);
+    fig5.push_back(g5);
+  }
+  bar_chart(fs::path(o.out) / "fig3-path-length-by-strategy.png", "Total path length by allocation (after CMA-ES)",
+            "total path length (km)", {"Random", "K-Means", "GA", "EGA"}, fig3);
+  bar_chart(fs::path(o.out) / "fig5-cmaes-before-after.png", "EGA total path length before and after CMA-ES",
+            "total path length (km)", {"EGA", "EGA + CMA-ES"}, fig5);
+  std::vector<LineSeries> fig4;
+  for (const Setting& s : settings) {
+    LineSeries line{s.label(), {}};
+    for (double v : convergence_sum[s.label()]) line.y.push_back(v / 1000);
+    fig4.push_back(line);
+  }
+  line_chart(fs::path(o.out) / "fig4-ega-convergence.png", "EGA convergence (mean best fitness over seeds)",
+             "generation", "best fitness: total distance + penalties (km)", fig4);
+  std::cout << md;
+  std::cout << "\nwritten: runs.csv, table1.csv, summary.md and three figures in " << o.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, Action& run) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* bench = app.add_subcommand("bench", "reproducible experiments");
+  bench->require_subcommand(1);
+  CLI::App* paper = bench->add_subcommand("paper", "the paper's Table 1 and Figs. 3-5 over many seeds");
+  paper->add_option("--out", o->out, "folder for CSV, figures and summary.md")->required();
+  paper->add_option("--seeds", o->seeds, "scenarios (and method seeds) 1..N per setting")->check(CLI::Range(1, 1000))->capture_default_str();
+  paper->add_option("--settings", o->settings, "task counts, comma-separated (60+ get 20 UAV + 10 UGV, else 10 + 5)")
+      ->capture_default_str();
+  o->choice.add_to(*paper);
+  paper->callback([&run, o] { run = [o] { return run_bench(*o); }; });
+}
+
+}  // namespace rescueplan::app

@@ -1,0 +1,184 @@
+#include "app/charts.h"
+
+#include <algorithm>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <cmath>
+#include <fmt/format.h>
+#include <functional>
+#include <stdexcept>
+
+#include "formulation/atomic_file.h"
+
+namespace rescueplan::app {
+namespace {
+
+constexpr double kWidth = 900, kHeight = 560, kLeft = 90, kRight = 190, kTop = 50, kBottom = 70;
+
+struct Rgb {
+  double r, g, b;
+};
+constexpr Rgb kPalette[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
+                            {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50}};
+
+cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+void render(const std::filesystem::path& file, const std::function<void(cairo_t*)>& draw) {
+  std::string bytes;
+  const std::string ext = file.extension().string();
+  cairo_surface_t* surface = nullptr;
+  if (ext == ".png")
+    surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(kWidth), static_cast<int>(kHeight));
+  else if (ext == ".svg")
+    surface = cairo_svg_surface_create_for_stream(append, &bytes, kWidth, kHeight);
+  else
+    throw std::invalid_argument(file.string() + ": a chart must end in .png or .svg");
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  draw(cr);
+  cairo_destroy(cr);
+  if (ext == ".png") cairo_surface_write_to_png_stream(surface, append, &bytes);
+  cairo_surface_finish(surface);
+  cairo_surface_destroy(surface);
+  write_file_atomically(file, bytes);
+}
+
+void text(cairo_t* cr, double x, double y, const std::string& s, double size, bool centred = false) {
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_move_to(cr, centred ? x - e.width / 2 : x, y);
+  cairo_show_text(cr, s.c_str());
+}
+
+// A "nice" axis top and step for values up to `top`.
+std::pair<double, double> nice_axis(double top) {
+  if (!(top > 0)) return {1, 0.2};
+  const double raw = top / 5;
+  const double magnitude = std::pow(10, std::floor(std::log10(raw)));
+  double step = magnitude;
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * magnitude >= raw) {
+      step = m * magnitude;
+      break;
+    }
+  return {std::ceil(top / step) * step, step};
+}
+
+void axes(cairo_t* cr, const std::string& title, const std::string& y_label, double y_top, double step) {
+  const double h = kHeight - kTop - kBottom;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  text(cr, kLeft, kTop - 20, title, 16);
+  cairo_set_line_width(cr, 1);
+  for (double v = 0; v <= y_top + 1e-9 * y_top; v += step) {
+    const double y = kTop + h * (1 - v / y_top);
+    cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+    cairo_move_to(cr, kLeft, y);
+    cairo_line_to(cr, kWidth - kRight, y);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, 10, y + 4, fmt::format("{:g}", v), 11);
+  }
+  cairo_save(cr);
+  cairo_translate(cr, 22, kTop + h / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  text(cr, 0, 0, y_label, 12, true);
+  cairo_restore(cr);
+  cairo_move_to(cr, kLeft, kTop);
+  cairo_line_to(cr, kLeft, kHeight - kBottom);
+  cairo_line_to(cr, kWidth - kRight, kHeight - kBottom);
+  cairo_stroke(cr);
+}
+
+void legend(cairo_t* cr, const std::vector<std::string>& series) {
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    const Rgb c = kPalette[s % std::size(kPalette)];
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_rectangle(cr, kWidth - kRight + 15, kTop + 20 * s, 14, 12);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, kWidth - kRight + 35, kTop + 20 * s + 11, series[s], 12);
+  }
+}
+
+}  // namespace
+
+void bar_chart(const std::filesystem::path& file, const std::string& title, const std::string& y_label,
+               const std::vector<std::string>& series, const std::vector<BarGroup>& groups) {
+  double top = 0;
+  for (const BarGroup& g : groups)
+    for (std::size_t s = 0; s < g.values.size(); ++s)
+      if (std::isfinite(g.values[s])) top = std::max(top, g.values[s] + (s < g.errors.size() ? g.errors[s] : 0.0));
+  const auto [y_top, step] = nice_axis(top);
+  render(file, [&](cairo_t* cr) {
+    axes(cr, title, y_label, y_top, step);
+    const double w = kWidth - kLeft - kRight, h = kHeight - kTop - kBottom;
+    const double group_w = w / std::max<std::size_t>(groups.size(), 1);
+    const double bar_w = 0.8 * group_w / std::max<std::size_t>(series.size(), 1);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const double x0 = kLeft + g * group_w + 0.1 * group_w;
+      for (std::size_t s = 0; s < groups[g].values.size(); ++s) {
+        const double v = groups[g].values[s];
+        if (!std::isfinite(v)) continue;
+        const Rgb c = kPalette[s % std::size(kPalette)];
+        const double x = x0 + s * bar_w, y = kTop + h * (1 - v / y_top);
+        cairo_set_source_rgb(cr, c.r, c.g, c.b);
+        cairo_rectangle(cr, x, y, bar_w * 0.9, kHeight - kBottom - y);
+        cairo_fill(cr);
+        if (s < groups[g].errors.size() && groups[g].errors[s] > 0) {
+          const double e = h * groups[g].errors[s] / y_top, xm = x + bar_w * 0.45;
+          cairo_set_source_rgb(cr, 0, 0, 0);
+          cairo_move_to(cr, xm, y - e);
+          cairo_line_to(cr, xm, std::min(y + e, kHeight - kBottom));
+          cairo_stroke(cr);
+        }
+      }
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      text(cr, kLeft + (g + 0.5) * group_w, kHeight - kBottom + 20, groups[g].label, 12, true);
+    }
+    legend(cr, series);
+  });
+}
+
+void line_chart(const std::filesystem::path& file, const std::string& title, const std::string& x_label,
+                const std::string& y_label, const std::vector<LineSeries>& series) {
+  double top = 0;
+  std::size_t n = 1;
+  for (const LineSeries& s : series) {
+    for (double v : s.y)
+      if (std::isfinite(v)) top = std::max(top, v);
+    n = std::max(n, s.y.size());
+  }
+  const auto [y_top, step] = nice_axis(top);
+  render(file, [&](cairo_t* cr) {
+    axes(cr, title, y_label, y_top, step);
+    const double w = kWidth - kLeft - kRight, h = kHeight - kTop - kBottom;
+    auto px = [&](double i) { return kLeft + w * i / std::max<double>(static_cast<double>(n - 1), 1.0); };
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, kLeft + w / 2, kHeight - 25, x_label, 12, true);
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) text(cr, px(t * (n - 1)), kHeight - kBottom + 16, fmt::format("{:g}", std::round(t * (n - 1))), 11, true);
+    cairo_set_line_width(cr, 2);
+    for (std::size_t s = 0; s < series.size(); ++s) {
+      const Rgb c = kPalette[s % std::size(kPalette)];
+      cairo_set_source_rgb(cr, c.r, c.g, c.b);
+      bool started = false;
+      for (std::size_t i = 0; i < series[s].y.size(); ++i) {
+        if (!std::isfinite(series[s].y[i])) continue;
+        const double x = px(static_cast<double>(i)), y = kTop + h * (1 - series[s].y[i] / y_top);
+        started ? cairo_line_to(cr, x, y) : cairo_move_to(cr, x, y);
+        started = true;
+      }
+      cairo_stroke(cr);
+    }
+    std::vector<std::string> labels;
+    for (const LineSeries& s : series) labels.push_back(s.label);
+    legend(cr, labels);
+  });
+}
+
+}  // namespace rescueplan::app
