@@ -172,10 +172,10 @@ INSTANTIATE_TEST_SUITE_P(
                            "no feasible scenario"}),
     [](const ::testing::TestParamInfo<BadGenerateOptions>& info) { return std::string(info.param.name); });
 
-TEST_F(GenerateCommand, UnwritableOutputFailsAndLeavesNothing) {
+TEST_F(GenerateCommand, UnwritableOutputExitsTwoAndLeavesNothing) {
   const fs::path out = dir / "missing-folder" / "x.json";
   const Result run = rescueplan({"generate", "--tasks", "3", "--obstacles", "0", "--out", out.string()});
-  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(run.exit_code, 2);  // a bad output argument is bad input
   EXPECT_NE(run.err.find(out.string()), std::string::npos) << run.err;
   EXPECT_EQ(files_in_dir(), std::vector<std::string>{});
 }
