@@ -12,6 +12,10 @@
 #include "app/charts.h"
 #include "app/commands.h"
 #include "app/methods.h"
+#include "app/plan_picture.h"
+#include "formulation/leg_paths.h"
+#include "formulation/plan_builder.h"
+#include "formulation/route_cost.h"
 #include "formulation/atomic_file.h"
 #include "formulation/exact/exact_dp.h"
 #include "formulation/exact/lower_bounds.h"
@@ -75,6 +79,32 @@ std::string mean_sd(const Stats& s, double scale, int digits) {
   return fmt::format("{:.{}f} ± {:.{}f}", s.mean * scale, digits, s.sd * scale, digits);
 }
 
+// The paper's Fig. 6: one vehicle's route before and after CMA-ES: the vehicle whose route it shortened most,
+// else (the GA's orders are often already optimal) the vehicle with the most tasks.
+void draw_sequencing_figure(const Instance& instance, const TravelMatrices& geodesic, const SolveResult& before,
+                            const SolveResult& after, const std::filesystem::path& out) {
+  std::size_t best = 0;
+  double gain = 0;
+  for (std::size_t v = 0; v < before.assignment.routes.size(); ++v) {
+    const DistanceMatrix& m = geodesic.of(instance.vehicle_types()[instance.vehicles()[v].type].kind);
+    const double g = route_length(m, before.assignment.routes[v]) - route_length(m, after.assignment.routes[v]);
+    const bool more_tasks = before.assignment.routes[v].size() > before.assignment.routes[best].size();
+    if (g > gain || (gain == 0 && g == 0 && more_tasks)) {
+      gain = std::max(g, 0.0);
+      best = v;
+    }
+  }
+  const auto legs = geodesic_legs(instance);
+  for (const auto& [result, name] : {std::pair{&before, "before"}, std::pair{&after, "after"}}) {
+    SolveResult one = *result;
+    for (std::size_t v = 0; v < one.assignment.routes.size(); ++v)
+      if (v != best) one.assignment.routes[v].clear();
+    Plan plan = build_plan(instance, one, *legs);
+    plan.scenario = fmt::format("{}: {} CMA-ES{}", instance.vehicles()[best].name, name, gain > 0 ? "" : " (no change)");
+    draw_plan(instance, plan, out / fmt::format("fig6-sequencing-{}.png", name));
+  }
+}
+
 int run_bench(const BenchOptions& o) {
   namespace fs = std::filesystem;
   std::vector<Setting> settings;
@@ -116,6 +146,8 @@ int run_bench(const BenchOptions& o) {
         c.sequencing = "cmaes";
         const MethodRun after = solve_with(instance, seen, c);
         runs.push_back(measure(instance, geodesic, label, seed, a + "+cmaes", after.result));
+        if (a == "ega" && k == 1 && &setting == &settings.front())
+          draw_sequencing_figure(instance, geodesic, before.result, after.result, o.out);
         if (a == "ega") {
           if (curve.size() < before.convergence.size()) curve.resize(before.convergence.size(), 0.0);
           for (std::size_t i = 0; i < before.convergence.size(); ++i) curve[i] += before.convergence[i] / o.seeds;
@@ -214,7 +246,7 @@ int run_bench(const BenchOptions& o) {
   line_chart(fs::path(o.out) / "fig4-ega-convergence.png", "EGA convergence (mean best fitness over seeds)",
              "generation", "best fitness: total distance + penalties (km)", fig4);
   std::cout << md;
-  std::cout << "\nwritten: runs.csv, table1.csv, summary.md and three figures in " << o.out << "\n";
+  std::cout << "\nwritten: runs.csv, table1.csv, summary.md and figures 3-6 in " << o.out << "\n";
   return 0;
 }
 

@@ -13,7 +13,7 @@
 namespace rescueplan::app {
 namespace {
 
-constexpr double kWidth = 900, kHeight = 560, kLeft = 90, kRight = 190, kTop = 50, kBottom = 70;
+constexpr double kWidth = 980, kHeight = 560, kLeft = 90, kRight = 260, kTop = 50, kBottom = 70;
 
 struct Rgb {
   double r, g, b;
@@ -82,10 +82,14 @@ void axes(cairo_t* cr, const std::string& title, const std::string& y_label, dou
     cairo_line_to(cr, kWidth - kRight, y);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, 10, y + 4, fmt::format("{:g}", v), 11);
+    const std::string tick = fmt::format("{:g}", v);
+    cairo_set_font_size(cr, 11);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, tick.c_str(), &e);
+    text(cr, kLeft - 6 - e.width, y + 4, tick, 11);
   }
   cairo_save(cr);
-  cairo_translate(cr, 22, kTop + h / 2);
+  cairo_translate(cr, 18, kTop + h / 2);
   cairo_rotate(cr, -M_PI / 2);
   text(cr, 0, 0, y_label, 12, true);
   cairo_restore(cr);
