@@ -164,7 +164,7 @@ int run_bench(const BenchOptions& o) {
 
       if (instance.num_tasks() <= 16) {
         exact::ExactDpOptions e;
-        runs.push_back(measure(instance, geodesic, label, seed, "exact (optimum)", exact::solve_exact_dp(instance, geodesic, e)));
+        runs.push_back(measure(instance, geodesic, label, seed, "exact (makespan optimum)", exact::solve_exact_dp(instance, geodesic, e)));
       }
       exact::LowerBoundOptions lb;
       const exact::LowerBoundReport bound = exact::lower_bounds(instance, geodesic, lb);

@@ -17,6 +17,8 @@ void add_generate_command(CLI::App& app, Action& run) {
   cmd->add_option("--ugvs", options->ugvs, "number of UGVs (30 km/h, 25 km, 50 kg)")->capture_default_str();
   cmd->add_option("--obstacles", options->obstacles, "number of circular obstacles")->capture_default_str();
   cmd->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  cmd->add_option("--ugv-turn-radius", options->ugv_min_turn_radius_m, "UGV min_turn_radius, m (0: none)")
+      ->capture_default_str();
   cmd->add_option("--name", options->name, "scenario name (default generated-<tasks>-s<seed>)");
   cmd->add_option("--out", *out, "output file (default: standard output)");
   cmd->callback([&run, options, out] {

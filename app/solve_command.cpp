@@ -1,6 +1,7 @@
 // `rescueplan solve`: allocate, sequence, build paths, validate, write the plan, print a summary.
 
 #include <chrono>
+#include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -13,12 +14,36 @@
 #include "app/scenario_input.h"
 #include "app/smoothing_step.h"
 #include "formulation/atomic_file.h"
+#include "formulation/input_error.h"
 #include "formulation/leg_paths.h"
 #include "formulation/plan_builder.h"
 #include "formulation/plan_io.h"
 #include "app/validation_step.h"
 
 namespace rescueplan::app {
+namespace {
+
+// Stage times on stderr, so that a long run shows where it is while stdout stays the plan's summary.
+class Progress {
+ public:
+  explicit Progress(std::chrono::steady_clock::time_point start) : start_(start) {}
+  void say(const std::string& stage) const {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::cerr << fmt::format("[{:7.2f} s] {}\n", s, stage);
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+void require_writable_folder(const std::string& path) {
+  if (path.empty()) return;
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw InputError(path + ": cannot write: folder " + folder.string() + " does not exist");
+}
+
+}  // namespace
 
 void add_solve_command(CLI::App& app, Action& run) {
   auto input = std::make_shared<ScenarioInput>();
@@ -40,10 +65,15 @@ void add_solve_command(CLI::App& app, Action& run) {
     run = [input, opt, out, picture, smooth, smoothing_choice] {
       if (!picture->empty() && !picture->ends_with(".png") && !picture->ends_with(".svg"))
         throw std::invalid_argument("--picture " + *picture + ": must end in .png or .svg");
+      // Refuse unwritable outputs before any work, so that a bad path never leaves one file without the other.
+      for (const std::string* path : {out.get(), picture.get()}) require_writable_folder(*path);
       const Instance instance = input->load();
       const auto started = std::chrono::steady_clock::now();
+      Progress progress(started);
       const TravelMatrices travel = travel_matrices(instance, opt->distance_model());
+      progress.say(fmt::format("{} distance matrices", opt->distances));
       const MethodRun run = solve_with(instance, travel, *opt);
+      progress.say(fmt::format("allocation {}, sequencing {}", opt->allocation, opt->sequencing));
       std::unique_ptr<LegPaths> legs;
       heuristics::RrtLegs* rrt = nullptr;
       if (opt->paths == "rrt") {
@@ -56,7 +86,11 @@ void add_solve_command(CLI::App& app, Action& run) {
         legs = geodesic_legs(instance);
       }
       Plan plan = build_plan(instance, run.result, *legs);
-      if (*smooth == "ceres") plan = smooth_safely(instance, plan, smoothing_choice->options).plan;
+      progress.say(fmt::format("{} paths", opt->paths));
+      if (*smooth == "ceres") {
+        plan = smooth_safely(instance, plan, smoothing_choice->options).plan;
+        progress.say("smoothing");
+      }
       apply_validation(instance, plan);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       if (!out->empty()) write_file_atomically(*out, plan_to_json(plan));

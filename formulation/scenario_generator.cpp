@@ -64,7 +64,7 @@ Instance::Data draw(const GeneratorOptions& opt, Rng& rng) {
 
   // The paper's fleet: UAVs 60 km/h, 15 km, 5 kg; UGVs 30 km/h, 25 km, 50 kg.
   d.vehicle_types.push_back({"uav", VehicleKind::air, opt.uavs, 60.0 / 3.6, 15000.0, 5.0, 1.0, 0.0});
-  d.vehicle_types.push_back({"ugv", VehicleKind::ground, opt.ugvs, 30.0 / 3.6, 25000.0, 50.0, 1.0, 0.0});
+  d.vehicle_types.push_back({"ugv", VehicleKind::ground, opt.ugvs, 30.0 / 3.6, 25000.0, 50.0, 1.0, opt.ugv_min_turn_radius_m});
   return d;
 }
 
@@ -79,6 +79,7 @@ std::string GeneratorOptions::invalid_reason() const {
   if (obstacles < 0) return "--obstacles must be >= 0";
   if (obstacles > 200) return "--obstacles must be at most 200";
   if (tasks > 5000) return "--tasks must be at most 5000";
+  if (!(ugv_min_turn_radius_m >= 0.0)) return "--ugv-turn-radius must be >= 0";
   return "";
 }
 

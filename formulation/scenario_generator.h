@@ -23,6 +23,7 @@ struct GeneratorOptions {
   double obstacle_max_radius_m = 8000.0;  // obstacle centres near enough to matter
   double heavy_share = 0.3;               // tasks only a UGV can carry
   double safety_distance_m = 50.0;
+  double ugv_min_turn_radius_m = 0.0;  // the paper's vehicles have no turn limit; > 0 for drivable-path studies
 
   // Empty when valid, else what is wrong (Ceres' Options::IsValid habit).
   std::string invalid_reason() const;

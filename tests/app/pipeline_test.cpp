@@ -196,7 +196,7 @@ TEST_F(BenchCommand, PaperExperimentWritesItsTablesAndFigures) {
   for (const char* f : {"runs.csv", "table1.csv", "summary.md", "fig3-path-length-by-strategy.png", "fig4-ega-convergence.png",
                         "fig5-cmaes-before-after.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
-  EXPECT_NE(r.out.find("exact (optimum)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("exact (makespan optimum)"), std::string::npos) << r.out;
 }
 
 }  // namespace
