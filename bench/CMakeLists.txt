@@ -13,7 +13,8 @@ rescueplan_warnings(smoothing_bench)
 
 add_executable(exact_bench exact/exact_bench.cpp)
 target_link_libraries(exact_bench PRIVATE rescueplan::formulation fmt::fmt)
-target_compile_definitions(exact_bench PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_compile_definitions(exact_bench PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  RESCUEPLAN_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 rescueplan_warnings(exact_bench)
 
 add_executable(memetic_bench memetic/memetic_bench.cpp)

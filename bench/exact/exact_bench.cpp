@@ -1,6 +1,8 @@
 // exact_bench: the exact side's protocol (docs/BENCHMARKS.md, "Exact side"). Deterministic: fixed seeds,
 // generated obstacle-free scenarios with Euclidean matrices, and the CVRPLIB files. Usage:
 //   exact_bench [MILP_SECONDS=60]
+//   exact_bench bounds     the lower bounds only: generated 8-15 tasks against the DP optimum (no MILP), then
+//                          paper-15/30/60 (geodesic matrices) with every bound named
 
 #include <chrono>
 #include <cstdlib>
@@ -11,6 +13,7 @@
 #include "formulation/exact/exact_dp.h"
 #include "formulation/exact/lower_bounds.h"
 #include "formulation/exact/milp.h"
+#include "formulation/load_instance.h"
 #include "formulation/scenario_generator.h"
 
 using namespace rescueplan;
@@ -62,7 +65,36 @@ void run(const Instance& instance, const TravelMatrices& travel, Objective o, do
 
 }  // namespace
 
+void bounds_only(const Instance& instance, const TravelMatrices& travel, Objective o) {
+  const auto start = std::chrono::steady_clock::now();
+  const LowerBoundReport bounds = lower_bounds(instance, travel, {o});
+  const double lb_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const LowerBound& b : bounds.bounds)
+    fmt::print("{:<22} {:<8}   bound {:<46} {:12.2f}\n", instance.name(), to_string(o), b.name, b.value);
+  fmt::print("{:<22} {:<8}   bounds time {:.3f} s, best: {}\n", instance.name(), to_string(o), lb_time, bounds.best.name);
+}
+
+int bounds_protocol() {
+  for (int tasks : {8, 10, 12, 15}) {
+    const Instance instance = paper_like(tasks, 1);
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::euclidean);
+    for (Objective o : {Objective::makespan, Objective::distance}) run(instance, travel, o, 0.0, false);
+  }
+  for (const char* file : {"paper-15.json", "paper-30.json", "paper-60.json"}) {
+    const Instance instance = load_instance(std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/" + file);
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+    for (Objective o : {Objective::makespan, Objective::distance}) {
+      if (instance.num_tasks() <= 16)
+        run(instance, travel, o, 0.0, false);
+      else
+        bounds_only(instance, travel, o);
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "bounds") return bounds_protocol();
   const double milp_seconds = argc > 1 ? std::atof(argv[1]) : 60.0;
   fmt::print("exact_bench: MILP time limit {:g} s\n", milp_seconds);
   for (const char* file : {"E-n13-k4.vrp", "P-n16-k8.vrp"}) {

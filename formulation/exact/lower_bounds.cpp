@@ -92,6 +92,7 @@ class IpoptLp : public Ipopt::TNLP {
                          const Ipopt::Number*, Ipopt::Index m, const Ipopt::Number*, const Ipopt::Number* lambda,
                          Ipopt::Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     multipliers.assign(lambda, lambda + m);
+
   }
 
  private:
@@ -130,7 +131,23 @@ double lagrangian_bound(const ColumnLp& lp, const std::vector<double>& lambda) {
   return best;
 }
 
-double solve_lagrangian(const ColumnLp& lp) {
+// A dual-feasible point built without any solver, so that the bound never depends on Ipopt converging:
+// y_r = min over the columns c covering row r of cost_c / (number of equality rows c covers), on the
+// equality rows only (0 elsewhere). Every column's reduced cost is then >= 0. Needs cost >= 0.
+std::vector<double> share_dual(const ColumnLp& lp) {
+  std::vector<double> y(lp.row_lo.size(), inf);
+  for (std::size_t c = 0; c < lp.cost.size(); ++c) {
+    int covered = 0;
+    for (int r : lp.rows_of[c]) covered += lp.row_lo[r] == lp.row_hi[r];
+    for (int r : lp.rows_of[c])
+      if (lp.row_lo[r] == lp.row_hi[r]) y[r] = std::min(y[r], lp.cost[c] / covered);
+  }
+  for (std::size_t r = 0; r < y.size(); ++r)
+    if (!std::isfinite(y[r]) || lp.row_lo[r] != lp.row_hi[r]) y[r] = 0.0;
+  return y;
+}
+
+std::vector<double> ipopt_multipliers(const ColumnLp& lp, bool adaptive) {
   Ipopt::SmartPtr<IpoptLp> nlp = new IpoptLp(lp);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
@@ -140,10 +157,30 @@ double solve_lagrangian(const ColumnLp& lp) {
   app->Options()->SetStringValue("jac_d_constant", "yes");
   app->Options()->SetNumericValue("tol", 1e-9);
   app->Options()->SetIntegerValue("max_iter", 500);
+  if (adaptive) app->Options()->SetStringValue("mu_strategy", "adaptive");
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("Ipopt failed to initialise");
-  app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));  // whatever its status, the multipliers give a valid bound
-  if (nlp->multipliers.size() != lp.row_lo.size()) return -inf;
-  return lagrangian_bound(lp, nlp->multipliers);
+  try {
+    app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));  // whatever its status, the multipliers give a valid bound
+  } catch (...) {
+    return {};
+  }
+  if (nlp->multipliers.size() != lp.row_lo.size()) return {};
+  for (double y : nlp->multipliers)
+    if (!std::isfinite(y)) return {};
+  return nlp->multipliers;
+}
+
+// The best Lagrangian value over: Ipopt's multipliers (monotone mu), if they are missing or not finite a
+// second Ipopt run with the adaptive mu strategy, and for nonnegative costs the solver-free share dual.
+// Each is a valid bound by itself, so the maximum is.
+double solve_lagrangian(const ColumnLp& lp) {
+  double best = -inf;
+  std::vector<double> y = ipopt_multipliers(lp, false);
+  if (y.empty()) y = ipopt_multipliers(lp, true);
+  if (!y.empty()) best = lagrangian_bound(lp, y);
+  if (std::all_of(lp.cost.begin(), lp.cost.end(), [](double c) { return c >= 0.0; }))
+    best = std::max(best, lagrangian_bound(lp, share_dual(lp)));
+  return best;
 }
 
 // Set-partitioning rows: task i covered once (rows 0..n-1), at most max_routes routes of each type.
@@ -195,6 +232,213 @@ DistanceMatrix shortest_paths(DistanceMatrix m) {
   return m;
 }
 
+// Per vehicle type (with count > 0): its closed matrix and the data the size-free bounds read.
+struct TypeData {
+  const VehicleType* type = nullptr;
+  DistanceMatrix closed;
+};
+
+// Can type `k` carry task set {i, j} on one route? Its shortest such tour (either order, closed matrix), or
+// +infinity when the pair overloads the payload or no such tour fits the range.
+double pair_tour(const TypeData& k, const std::vector<Task>& tasks, std::size_t i, std::size_t j) {
+  if (tasks[i].demand_kg + tasks[j].demand_kg > k.type->payload_kg) return inf;
+  const DistanceMatrix& c = k.closed;
+  const double a = c(0, i + 1) + c(i + 1, j + 1) + c(j + 1, 0);
+  const double b = c(0, j + 1) + c(j + 1, i + 1) + c(i + 1, 0);
+  const double tour = std::min(a, b);
+  return std::isfinite(tour) && tour <= k.type->range_m ? tour : inf;
+}
+
+// The distinct-vehicles bound (makespan), docs/exact.md: for a task set I, either two tasks of I share a
+// vehicle (makespan >= the least pair duration over I) or they are all on distinct vehicles (makespan >= the
+// least T at which I can be matched to distinct vehicles able to serve each alone within T). Sets are found
+// greedily as independent sets of the "can share a route within T" graph that violate Hall's condition;
+// singletons give the round-trip bound, so the result is never below it.
+double distinct_vehicles_bound(const std::vector<TypeData>& types, const std::vector<Task>& tasks, double floor) {
+  const std::size_t n = tasks.size(), nk = types.size();
+  if (n == 0 || nk == 0 || nk > 16) return floor;
+  std::vector<double> alone(n * nk, inf);  // alone[i * nk + k]: duration of i's round trip on type k
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < nk; ++k) {
+      const TypeData& t = types[k];
+      const double trip = t.closed(0, i + 1) + t.closed(i + 1, 0);
+      if (tasks[i].demand_kg <= t.type->payload_kg && std::isfinite(trip) && trip <= t.type->range_m)
+        alone[i * nk + k] = trip / t.type->speed_mps + tasks[i].service_time_s;
+    }
+  std::vector<double> pair(n * n, inf);  // least duration of any route serving both i and j
+  std::vector<double> thresholds;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      double best = inf;
+      for (const TypeData& t : types)
+        best = std::min(best, pair_tour(t, tasks, i, j) / t.type->speed_mps + tasks[i].service_time_s + tasks[j].service_time_s);
+      pair[i * n + j] = pair[j * n + i] = best;
+      if (std::isfinite(best) && best >= floor) thresholds.push_back(best);
+    }
+  std::sort(thresholds.begin(), thresholds.end());
+  thresholds.erase(std::unique(thresholds.begin(), thresholds.end()), thresholds.end());
+  const std::size_t subsets = std::size_t{1} << nk;
+  std::vector<double> capacity(subsets, 0.0);
+  for (std::size_t q = 1; q < subsets; ++q)
+    for (std::size_t k = 0; k < nk; ++k)
+      if (q >> k & 1) capacity[q] += std::min<double>(types[k].type->count, static_cast<double>(n));
+  // Which types can serve i alone within T, as a bit set.
+  const auto servers = [&](std::size_t i, double T) {
+    std::size_t q = 0;
+    for (std::size_t k = 0; k < nk; ++k)
+      if (alone[i * nk + k] <= T) q |= std::size_t{1} << k;
+    return q;
+  };
+  // Hall's condition for matching `set` to distinct vehicles of types able to serve each task alone within T.
+  const auto matchable = [&](const std::vector<std::size_t>& set, double T) {
+    std::vector<double> within(subsets, 0.0);  // tasks whose servers lie inside q
+    for (std::size_t i : set) {
+      const std::size_t own = servers(i, T);
+      for (std::size_t q = 0; q < subsets; ++q)
+        if ((own & ~q) == 0) within[q] += 1.0;
+    }
+    for (std::size_t q = 0; q < subsets; ++q)
+      if (within[q] > capacity[q]) return false;
+    return true;
+  };
+  // The value a set proves: min(least pair duration inside it, least T at which it is matchable).
+  const auto proven = [&](const std::vector<std::size_t>& set) {
+    double least_pair = inf;
+    for (std::size_t a = 0; a < set.size(); ++a)
+      for (std::size_t b = a + 1; b < set.size(); ++b) least_pair = std::min(least_pair, pair[set[a] * n + set[b]]);
+    std::vector<double> candidates;
+    for (std::size_t i : set)
+      for (std::size_t k = 0; k < nk; ++k)
+        if (alone[i * nk + k] < least_pair) candidates.push_back(alone[i * nk + k]);
+    std::sort(candidates.begin(), candidates.end());
+    for (double T : candidates)
+      if (matchable(set, T)) return T;
+    return least_pair;
+  };
+  double best = floor;
+  for (std::size_t i = 0; i < n; ++i) best = std::max(best, proven({i}));
+  for (double T : thresholds) {
+    if (T < best) continue;  // a set independent at T proves more than T only; nothing to gain below best
+    for (std::size_t q = 0; q < subsets; ++q) {
+      // Candidates: tasks served alone within T by types in q only; greedy independent set, least degree first.
+      std::vector<std::size_t> pool;
+      for (std::size_t i = 0; i < n; ++i)
+        if ((servers(i, T) & ~q) == 0) pool.push_back(i);
+      if (static_cast<double>(pool.size()) <= capacity[q]) continue;
+      std::vector<int> degree(n, 0);
+      for (std::size_t a : pool)
+        for (std::size_t b : pool)
+          if (a != b && pair[a * n + b] <= T) ++degree[a];
+      std::stable_sort(pool.begin(), pool.end(), [&](std::size_t a, std::size_t b) { return degree[a] < degree[b]; });
+      std::vector<std::size_t> set;
+      for (std::size_t a : pool) {
+        bool free = true;
+        for (std::size_t b : set)
+          if (pair[a * n + b] <= T) free = false;
+        if (free) set.push_back(a);
+      }
+      if (static_cast<double>(set.size()) > capacity[q]) best = std::max(best, proven(set));
+    }
+  }
+  return best;
+}
+
+// The assignment bound (distance), docs/exact.md: every task has one predecessor and one successor, base
+// copies stand for routes (copy 0 must start a route). Solved by the Hungarian method; the value reported is
+// the Lagrangian dual sum_j v_j + sum_i min_j (c_ij - v_j) of its column potentials, valid for any v.
+double assignment_bound(const std::vector<TypeData>& types, const std::vector<Task>& tasks) {
+  const std::size_t n = tasks.size();
+  if (n == 0) return 0.0;
+  double fleet = 0.0;
+  for (const TypeData& t : types) fleet += t.type->count;
+  const std::size_t copies = static_cast<std::size_t>(std::min<double>(fleet, static_cast<double>(n)));
+  if (copies == 0) return inf;
+  const std::size_t N = n + copies;
+  const auto alone_ok = [&](const TypeData& t, std::size_t i) {
+    const double trip = t.closed(0, i + 1) + t.closed(i + 1, 0);
+    return tasks[i].demand_kg <= t.type->payload_kg && std::isfinite(trip) && trip <= t.type->range_m;
+  };
+  // Node a < n is task a (matrix index a + 1); a >= n is a base copy. Costs: least over the types able to use the arc.
+  std::vector<double> cost(N * N, inf);
+  double largest = 0.0;
+  for (std::size_t a = 0; a < N; ++a)
+    for (std::size_t b = 0; b < N; ++b) {
+      double c = inf;
+      if (a < n && b < n) {
+        if (a == b) continue;
+        for (const TypeData& t : types)
+          if (std::isfinite(pair_tour(t, tasks, a, b))) c = std::min(c, t.closed(a + 1, b + 1));
+      } else if (a < n) {
+        for (const TypeData& t : types)
+          if (alone_ok(t, a)) c = std::min(c, t.closed(a + 1, 0));
+      } else if (b < n) {
+        for (const TypeData& t : types)
+          if (alone_ok(t, b)) c = std::min(c, t.closed(0, b + 1));
+      } else if (a != n) {
+        c = 0.0;  // an unused vehicle; copy 0 (a == n) always starts a route
+      }
+      cost[a * N + b] = c;
+      if (std::isfinite(c)) largest = std::max(largest, c);
+    }
+  // Forbidden arcs cost `big`: lowering costs only relaxes, so the bound stays valid (and finite).
+  const double big = 1e3 * (largest + 1.0) * static_cast<double>(N);
+  for (double& c : cost)
+    if (!std::isfinite(c)) c = big;
+  // Hungarian method (shortest augmenting paths with potentials), rows a, columns b, 1-based internals.
+  std::vector<double> u(N + 1, 0.0), v(N + 1, 0.0);
+  std::vector<std::size_t> match(N + 1, 0), way(N + 1, 0);
+  for (std::size_t row = 1; row <= N; ++row) {
+    match[0] = row;
+    std::size_t col0 = 0;
+    std::vector<double> minv(N + 1, inf);
+    std::vector<char> used(N + 1, 0);
+    do {
+      used[col0] = 1;
+      const std::size_t r = match[col0];
+      double delta = inf;
+      std::size_t col1 = 0;
+      for (std::size_t col = 1; col <= N; ++col)
+        if (!used[col]) {
+          const double cur = cost[(r - 1) * N + (col - 1)] - u[r] - v[col];
+          if (cur < minv[col]) {
+            minv[col] = cur;
+            way[col] = col0;
+          }
+          if (minv[col] < delta) {
+            delta = minv[col];
+            col1 = col;
+          }
+        }
+      for (std::size_t col = 0; col <= N; ++col)
+        if (used[col]) {
+          u[match[col]] += delta;
+          v[col] -= delta;
+        } else {
+          minv[col] -= delta;
+        }
+      col0 = col1;
+    } while (match[col0] != 0);
+    do {
+      const std::size_t col1 = way[col0];
+      match[col0] = match[col1];
+      col0 = col1;
+    } while (col0 != 0);
+  }
+  // Lagrangian dual with the column constraints relaxed: valid for every v, whatever the rounding above.
+  double value = 0.0, magnitude = 0.0;
+  for (std::size_t b = 1; b <= N; ++b) {
+    value += v[b];  // the Hungarian method keeps u_a + v_b <= c_ab
+    magnitude += std::abs(v[b]);
+  }
+  for (std::size_t a = 0; a < N; ++a) {
+    double least = inf;
+    for (std::size_t b = 0; b < N; ++b) least = std::min(least, cost[a * N + b] - v[b + 1]);
+    value += least;
+    magnitude += std::abs(least);
+  }
+  return value - 1e-12 * magnitude;
+}
+
 }  // namespace
 
 std::string LowerBoundOptions::invalid_reason() const {
@@ -225,6 +469,12 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
     return tasks[t].demand_kg <= type.payload_kg && std::isfinite(trip) && trip <= type.range_m;
   };
 
+  const auto type_data = [&] {
+    std::vector<TypeData> data;
+    for (std::size_t slot = 0; slot < types.size(); ++slot) data.push_back({&instance.vehicle_types()[types[slot]], closed[slot]});
+    return data;
+  };
+
   if (options.objective == Objective::makespan) {
     // Round trip: the route through t is at least the shortest round trip of a type able to serve t.
     // Workload: every task is entered once, by the vehicle that serves it; the busiest vehicle works at
@@ -246,6 +496,7 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
     }
     add(round_trip, "round-trip");
     add(n == 0 ? 0.0 : work / fleet, "workload");
+    add(distinct_vehicles_bound(type_data(), tasks, round_trip), "distinct-vehicles");
   } else {
     // Cheapest entry: every task is entered once and the base at least once, by some eligible type.
     double entries = 0.0, home = n == 0 ? 0.0 : inf;
@@ -260,6 +511,7 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
       entries += entry;
     }
     add(entries + home, "cheapest-entry");
+    add(assignment_bound(type_data(), tasks), "assignment (Hungarian, dual)");
   }
 
   if (n > 0 && n <= options.max_enumerated_tasks) {

@@ -4,11 +4,20 @@
 
 #include "brute_force.h"
 #include "formulation/exact/exact_dp.h"
+#include "formulation/load_instance.h"
+#include "formulation/scenario_generator.h"
 
 namespace rescueplan::exact {
 namespace {
 
+const LowerBound& named(const LowerBoundReport& r, const std::string& prefix) {
+  for (const LowerBound& b : r.bounds)
+    if (b.name.rfind(prefix, 0) == 0) return b;
+  throw std::runtime_error("no bound named " + prefix);
+}
+
 TEST(LowerBounds, NeverExceedTheOptimum) {
+  int lifted_makespan = 0, lifted_distance = 0;
   int compared = 0;
   for (std::uint64_t seed = 300; seed < 330; ++seed) {
     const auto c = testing::random_case(seed, 4 + seed % 5, seed % 3 == 0);
@@ -25,6 +34,16 @@ TEST(LowerBounds, NeverExceedTheOptimum) {
       // The set-partitioning LP bound (last) is a real number, and at least as strong as the cheap ones here.
       EXPECT_TRUE(std::isfinite(report.bounds.back().value)) << c.instance.name() << " " << to_string(o);
       EXPECT_GE(report.bounds.back().value, report.bounds.front().value - 1e-6 * optimum) << c.instance.name();
+      // The size-free bounds dominate the cheap ones they extend.
+      if (o == Objective::makespan) {
+        const double rt = named(report, "round-trip").value, dv = named(report, "distinct-vehicles").value;
+        EXPECT_GE(dv, rt) << c.instance.name();
+        lifted_makespan += dv > rt * (1 + 1e-9);
+      } else {
+        const double ce = named(report, "cheapest-entry").value, as = named(report, "assignment").value;
+        EXPECT_GE(as, ce - 1e-9 * optimum) << c.instance.name();
+        lifted_distance += as > ce * (1 + 1e-9);
+      }
       // Knowing the optimum must not lift the bound past it either.
       LowerBoundOptions told{o};
       told.upper_bound = optimum;
@@ -32,15 +51,64 @@ TEST(LowerBounds, NeverExceedTheOptimum) {
     }
   }
   EXPECT_GT(compared, 20);
+  EXPECT_GT(lifted_makespan, 0);  // the tests above are not vacuous
+  EXPECT_GT(lifted_distance, 0);
+}
+
+// Beyond the enumeration limit the size-free bounds are the strongest: finite, and above the cheap ones.
+TEST(LowerBounds, PaperThirtyAndSixtyGetTheSizeFreeBounds) {
+  for (const char* file : {"paper-30.json", "paper-60.json"}) {
+    const Instance instance = load_instance(std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/" + file);
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+    const LowerBoundReport m = lower_bounds(instance, travel, {Objective::makespan});
+    EXPECT_TRUE(std::isfinite(named(m, "distinct-vehicles").value)) << file;
+    EXPECT_GE(named(m, "distinct-vehicles").value, named(m, "round-trip").value) << file;
+    const LowerBoundReport d = lower_bounds(instance, travel, {Objective::distance});
+    EXPECT_TRUE(std::isfinite(named(d, "assignment").value)) << file;
+    EXPECT_GT(named(d, "assignment").value, named(d, "cheapest-entry").value) << file;
+    EXPECT_EQ(d.best.name, named(d, "assignment").name) << file;
+  }
 }
 
 TEST(LowerBounds, SetPartitioningBoundIsOnlyForEnumerableSizes) {
   const auto c = testing::random_case(9, 6, false);
   LowerBoundOptions options{Objective::distance};
   options.max_enumerated_tasks = 5;
-  EXPECT_EQ(lower_bounds(c.instance, c.travel, options).bounds.size(), 1u);
+  EXPECT_EQ(lower_bounds(c.instance, c.travel, options).bounds.size(), 2u);  // cheapest-entry, assignment
   options.max_enumerated_tasks = 6;
-  EXPECT_EQ(lower_bounds(c.instance, c.travel, options).bounds.size(), 2u);
+  EXPECT_EQ(lower_bounds(c.instance, c.travel, options).bounds.size(), 3u);
+}
+
+// The paper-sized instances (12-15 tasks, obstacles, geodesic matrices) where the set-partitioning LP once
+// fell back to the cheap bound: it must be finite, at most the DP optimum and above the cheap bounds.
+TEST(LowerBounds, SetPartitioningBoundOnTwelveToFifteenTasks) {
+  std::vector<Instance> instances{load_instance(std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/paper-15.json")};
+  for (const auto& [tasks, uavs, ugvs, seed] : {std::tuple{12, 10, 5, 1}, std::tuple{13, 3, 2, 4}, std::tuple{15, 3, 2, 2},
+                                                std::tuple{14, 10, 5, 7}}) {
+    GeneratorOptions g;
+    g.tasks = tasks;
+    g.uavs = uavs;
+    g.ugvs = ugvs;
+    g.seed = static_cast<std::uint64_t>(seed);
+    instances.push_back(generate_scenario(g));
+  }
+  for (const Instance& instance : instances) {
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+    for (Objective o : {Objective::makespan, Objective::distance}) {
+      const SolveResult dp = solve_exact_dp(instance, travel, {o});
+      ASSERT_EQ(dp.status, PlanStatus::optimal) << instance.name();
+      const double optimum = o == Objective::makespan ? dp.cost.makespan_s : dp.cost.total_distance_m;
+      const LowerBoundReport report = lower_bounds(instance, travel, {o});
+      for (const LowerBound& b : report.bounds)
+        EXPECT_LE(b.value, optimum) << instance.name() << " " << to_string(o) << " " << b.name;
+      const LowerBound& lp = named(report, "set-partitioning");
+      EXPECT_TRUE(std::isfinite(lp.value)) << instance.name() << " " << to_string(o);
+      EXPECT_GE(lp.value, report.bounds.front().value - 1e-9 * optimum) << instance.name() << " " << to_string(o);
+      if (o == Objective::distance) {
+        EXPECT_GT(lp.value, 0.9 * optimum) << instance.name();
+      }
+    }
+  }
 }
 
 }  // namespace
