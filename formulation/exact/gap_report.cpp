@@ -29,7 +29,8 @@ std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v
 std::string GapOptions::invalid_reason() const {
   for (const std::string& m : methods)
     if (m != "exact" && m != "milp") return fmt::format("unknown method \"{}\" (known: exact, milp)", m);
-  if (methods.empty()) return "no methods";
+  // No exact method is fine: the report then holds the bounds only (`rescueplan gap --methods ega,memetic`
+  // on paper-30/60 adds the heuristics' rows and measures them against the best bound).
   if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
   return {};
 }

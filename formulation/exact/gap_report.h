@@ -16,7 +16,7 @@ namespace rescueplan::exact {
 
 struct GapOptions {
   Objective objective = Objective::makespan;
-  std::vector<std::string> methods = {"exact", "milp"};  // "exact" (subset DP), "milp" (CBC)
+  std::vector<std::string> methods = {"exact", "milp"};  // "exact" (subset DP), "milp" (CBC); may be empty
   double time_limit_s = 60.0;                            // for the MILP
   std::size_t max_exact_tasks = 16;                      // beyond it "exact" is skipped with a note
 

@@ -316,7 +316,7 @@ double distinct_vehicles_bound(const std::vector<TypeData>& types, const std::ve
     return least_pair;
   };
   double best = floor;
-  for (std::size_t i = 0; i < n; ++i) best = std::max(best, proven({i}));
+  for (std::size_t i = 0; i < n; ++i) best = std::max(best, proven({i}));  // the round trips, summed as `floor` is
   for (double T : thresholds) {
     if (T < best) continue;  // a set independent at T proves more than T only; nothing to gain below best
     for (std::size_t q = 0; q < subsets; ++q) {
@@ -340,7 +340,8 @@ double distinct_vehicles_bound(const std::vector<TypeData>& types, const std::ve
       if (static_cast<double>(set.size()) > capacity[q]) best = std::max(best, proven(set));
     }
   }
-  return best;
+  // Lowered by 1e-12 relative: a route's duration may be summed in another order than the pair's here.
+  return std::max(floor, best * (1.0 - 1e-12));
 }
 
 // The assignment bound (distance), docs/exact.md: every task has one predecessor and one successor, base
