@@ -1,12 +1,13 @@
 // Memetic solver benchmark (docs/BENCHMARKS.md, "Memetic"): a plain table, not Google Benchmark, since
 // the quantities are solution quality over seeds at a fixed time budget.
-//   memetic_bench small [seeds] [time_s] [reference_time_s]   12-15-task scenarios, both objectives
-//   memetic_bench paper [seeds] [time_s]                      paper-30/60 vs EGA + CMA-ES, makespan
-//   memetic_bench cvrp  [seeds] [time_s]                      CVRPLIB, total distance, rounded
-//   memetic_bench mtsp  [seeds] [time_s]                      mTSPLib min-max, real distances
+//   memetic_bench small [seeds] [time_s]   12-15-task scenarios, both objectives, vs the exact DP optimum
+//   memetic_bench paper [seeds] [time_s]   paper-30/60 and a tight 30-task scenario vs EGA + CMA-ES, makespan
+//   memetic_bench cvrp  [seeds] [time_s]   CVRPLIB, total distance, rounded
+//   memetic_bench mtsp  [seeds] [time_s]   mTSPLib min-max, real distances
 // Seeds are 1..seeds; the Rng of a run is Rng(seed).
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -15,6 +16,8 @@
 #include <vector>
 
 #include "formulation/benchmark_io.h"
+#include "formulation/exact/exact_dp.h"
+#include "formulation/exact/lower_bounds.h"
 #include "formulation/scenario_generator.h"
 #include "formulation/scenario_io.h"
 #include "formulation/travel_matrices.h"
@@ -96,46 +99,75 @@ Instance generated(int tasks, int uavs, int ugvs, std::uint64_t seed) {
   return generate_scenario(g);
 }
 
-void small(int seeds, double time_s, double ref_time_s) {
+exact::Objective exact_objective(Objective o) {
+  return o == Objective::makespan ? exact::Objective::makespan : exact::Objective::distance;
+}
+
+// The reference is the proven optimum of solve_exact_dp; a hit is a run within 1e-6 relative of it. A run
+// below the optimum would be a bug in one of the two solvers and is reported as such.
+void small(int seeds, double time_s) {
   std::vector<Instance> instances;
   instances.push_back(read_scenario("data/scenarios/paper-15.json"));
   instances.push_back(generated(12, 10, 5, 1));
   instances.push_back(generated(15, 3, 2, 2));
   instances.push_back(generated(15, 3, 2, 3));
   instances.push_back(generated(13, 3, 2, 4));
-  std::printf("| Instance | Fleet | Objective | Round-trip bound | Reference | Hits (of %d) | Mean | Best | Worst | Mean time s |\n", seeds);
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  instances.push_back(generated(15, 3, 2, 5));
+  instances.push_back(generated(14, 3, 2, 6));
+  std::printf("| Instance | Tasks | Fleet | Objective | Round-trip bound | Proven optimum | Optimum above round trip | DP s | Hits (of %d) | Mean | Best | Worst | Mean gap %% | Mean time s |\n", seeds);
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  int pairs = 0, pairs_met = 0;
   for (const Instance& inst : instances) {
     const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
     for (Objective obj : {Objective::makespan, Objective::total_distance}) {
+      const SolveResult dp = exact::solve_exact_dp(inst, tm, exact::ExactDpOptions{exact_objective(obj), 16});
+      if (dp.status != PlanStatus::optimal) {
+        std::printf("| %s | exact DP: %s |\n", inst.name().c_str(), dp.reason.c_str());
+        continue;
+      }
+      const double opt = value_of(dp, obj);
       MemeticOptions o;
       o.objective = obj;
       o.time_limit_s = time_s;
       std::vector<double> values;
       const Stats s = run_seeds(inst, tm, o, seeds, &values);
-      MemeticOptions ro = o;
-      ro.time_limit_s = ref_time_s;
-      double ref = s.best;
-      for (int seed = 101; seed <= 102; ++seed) {
-        ro.seed = seed;
-        Rng rng(static_cast<std::uint64_t>(seed));
-        ref = std::min(ref, value_of(memetic::solve_memetic(inst, tm, ro, rng), obj));
-      }
       int hits = 0;
-      for (double v : values) hits += v <= ref * (1 + 1e-9);
+      for (double v : values) {
+        hits += std::abs(v - opt) <= 1e-6 * opt;
+        if (v < opt * (1 - 1e-6)) std::fprintf(stderr, "BUG: %s %s run %.6f below the proven optimum %.6f\n", inst.name().c_str(), to_string(obj), v, opt);
+      }
+      ++pairs;
+      pairs_met += hits * 10 >= 9 * seeds;
       const auto& types = inst.vehicle_types();
-      std::printf("| %s | %d+%d | %s | %.2f | %.2f | %d | %.2f | %.2f | %.2f | %.2f |\n", inst.name().c_str(), types[0].count,
-                  types[1].count, to_string(obj), obj == Objective::makespan ? round_trip_bound(inst, tm) : 0.0, ref, hits, s.mean, s.best, s.worst, s.time);
+      char rt[32] = "-", above[32] = "-";
+      if (obj == Objective::makespan) {
+        const double b = round_trip_bound(inst, tm);
+        std::snprintf(rt, sizeof rt, "%.2f", b);
+        std::snprintf(above, sizeof above, "%.1f %%", 100.0 * (opt / b - 1.0));
+      }
+      std::printf("| %s | %zu | %d+%d | %s | %s | %.2f | %s | %.2f | %d | %.2f | %.2f | %.2f | %.3f | %.2f |\n", inst.name().c_str(), inst.num_tasks(),
+                  types[0].count, types[1].count, to_string(obj), rt, opt, above, dp.runtime_s, hits, s.mean, s.best, s.worst,
+                  100.0 * (s.mean / opt - 1.0), s.time);
       std::fflush(stdout);
     }
   }
+  std::printf("\n%d of %d instance-objective pairs reach the proven optimum in at least 9 of 10 of the seeds\n", pairs_met, pairs);
 }
 
+struct PaperCase {
+  std::string label;
+  Instance instance;
+};
+
 void paper(int seeds, double time_s) {
-  std::printf("| Instance | Round-trip bound (s) | EGA+CMA-ES mean / best / worst (s) | Memetic mean / best / worst (s) | Mean reduction |\n");
-  std::printf("|---|---|---|---|---|\n");
-  for (const char* name : {"paper-30", "paper-60"}) {
-    const Instance inst = read_scenario(std::string("data/scenarios/") + name + ".json");
+  std::vector<PaperCase> cases;
+  cases.push_back({"paper-30", read_scenario("data/scenarios/paper-30.json")});
+  cases.push_back({"paper-60", read_scenario("data/scenarios/paper-60.json")});
+  cases.push_back({"generated-30-s7 (tight)", generated(30, 4, 2, 7)});
+  std::printf("| Instance | Fleet | Lower bound (s) | EGA+CMA-ES mean / best / worst (s) | EGA s | Memetic mean / best / worst (s) | Feasible | Mean reduction | 20 %% below EGA mean | Memetic mean gap to bound |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const PaperCase& c : cases) {
+    const Instance& inst = c.instance;
     const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
     Stats ega;
     for (int seed = 1; seed <= seeds; ++seed) {
@@ -145,15 +177,25 @@ void paper(int seeds, double time_s) {
       Rng rng(static_cast<std::uint64_t>(seed));
       const SolveResult a = allocate_ega(inst, tm, eo, rng).result;
       const SolveResult r = sequence_solution(inst, tm, a, SequencingOptions{}, rng);
+      ega.feasible += r.status == PlanStatus::feasible;
       ega.mean += r.cost.makespan_s / seeds;
       ega.best = std::min(ega.best, r.cost.makespan_s);
       ega.worst = std::max(ega.worst, r.cost.makespan_s);
+      ega.time += (a.runtime_s + r.runtime_s) / seeds;
     }
     MemeticOptions o;
     o.time_limit_s = time_s;
     const Stats m = run_seeds(inst, tm, o, seeds);
-    std::printf("| %s | %.1f | %.1f / %.1f / %.1f | %.1f / %.1f / %.1f | %.1f %% |\n", name, round_trip_bound(inst, tm), ega.mean, ega.best, ega.worst, m.mean,
-                m.best, m.worst, 100.0 * (1.0 - m.mean / ega.mean));
+    exact::LowerBoundOptions lo;
+    lo.objective = exact::Objective::makespan;
+    lo.upper_bound = m.best;
+    const exact::LowerBoundReport lb = exact::lower_bounds(inst, tm, lo);
+    const double target = 0.8 * ega.mean;
+    const auto& types = inst.vehicle_types();
+    std::printf("| %s | %zu tasks, %d+%d | %.1f (%s; round trip %.1f) | %.1f / %.1f / %.1f | %.1f | %.1f / %.1f / %.1f | %d + %d of %d | %.1f %% | %.1f%s | %.1f %% |\n",
+                c.label.c_str(), inst.num_tasks(), types[0].count, types[1].count, lb.best.value, lb.best.name.c_str(), round_trip_bound(inst, tm),
+                ega.mean, ega.best, ega.worst, ega.time, m.mean, m.best, m.worst, ega.feasible, m.feasible, seeds, 100.0 * (1.0 - m.mean / ega.mean),
+                target, target < lb.best.value ? " (below the bound: impossible)" : "", 100.0 * (m.mean / lb.best.value - 1.0));
     std::fflush(stdout);
   }
 }
@@ -215,12 +257,12 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "small";
   const int seeds = argc > 2 ? std::stoi(argv[2]) : 10;
   const double time_s = argc > 3 ? std::stod(argv[3]) : 2.0;
-  if (mode == "small") small(seeds, time_s, argc > 4 ? std::stod(argv[4]) : 10.0);
+  if (mode == "small") small(seeds, time_s);
   else if (mode == "paper") paper(seeds, time_s);
   else if (mode == "cvrp") cvrp(seeds, time_s);
   else if (mode == "mtsp") mtsp(seeds, time_s);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp [seeds] [time_s] [reference_time_s]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp [seeds] [time_s]\n");
     return 2;
   }
   return 0;
