@@ -12,6 +12,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -163,7 +165,16 @@ void paper(int seeds, double time_s) {
   std::vector<PaperCase> cases;
   cases.push_back({"paper-30", read_scenario("data/scenarios/paper-30.json")});
   cases.push_back({"paper-60", read_scenario("data/scenarios/paper-60.json")});
-  cases.push_back({"generated-30-s7 (tight)", generated(30, 4, 2, 7)});
+  // The tightest of these fleets the generator finds feasible (payload and range, by a constructive
+  // assignment) for 30 tasks, seed 7: with 6 vehicles for 30 tasks the round-trip bound is slack.
+  for (const auto& [uavs, ugvs] : std::vector<std::pair<int, int>>{{4, 2}, {5, 2}, {5, 3}, {6, 3}, {7, 3}, {8, 4}}) {
+    try {
+      cases.push_back({"generated-30-s7 (tight)", generated(30, uavs, ugvs, 7)});
+      break;
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "%d+%d: %s\n", uavs, ugvs, e.what());
+    }
+  }
   std::printf("| Instance | Fleet | Lower bound (s) | EGA+CMA-ES mean / best / worst (s) | EGA s | Memetic mean / best / worst (s) | Feasible | Mean reduction | 20 %% below EGA mean | Memetic mean gap to bound |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const PaperCase& c : cases) {
