@@ -3,11 +3,13 @@ add_executable(rescueplan
   bench_command.cpp
   charts.cpp
   check_command.cpp
+  curvature_chart.cpp
   distances_command.cpp
   gap_command.cpp
   generate_command.cpp
   main.cpp
   methods.cpp
+  output_files.cpp
   plan_picture.cpp
   plan_summary.cpp
   scenario_input.cpp

@@ -239,7 +239,8 @@ int run_bench(const BenchOptions& o) {
             "total path length (km)", {"EGA", "EGA + CMA-ES"}, fig5);
   std::vector<LineSeries> fig4;
   for (const Setting& s : settings) {
-    LineSeries line{s.label(), {}};
+    LineSeries line;
+    line.label = s.label();
     for (double v : convergence_sum[s.label()]) line.y.push_back(v / 1000);
     fig4.push_back(line);
   }

@@ -150,31 +150,55 @@ void bar_chart(const std::filesystem::path& file, const std::string& title, cons
 }
 
 void line_chart(const std::filesystem::path& file, const std::string& title, const std::string& x_label,
-                const std::string& y_label, const std::vector<LineSeries>& series) {
-  double top = 0;
-  std::size_t n = 1;
-  for (const LineSeries& s : series) {
-    for (double v : s.y)
-      if (std::isfinite(v)) top = std::max(top, v);
-    n = std::max(n, s.y.size());
-  }
+                const std::string& y_label, const std::vector<LineSeries>& series,
+                const std::vector<LevelLine>& levels, double y_clip) {
+  const auto clipped = [&](double v) { return y_clip > 0.0 ? std::min(v, y_clip) : v; };
+  const auto x_of = [](const LineSeries& s, std::size_t i) { return s.x.empty() ? static_cast<double>(i) : s.x[i]; };
+  double top = 0, x_max = 0;
+  for (const LineSeries& s : series)
+    for (std::size_t i = 0; i < s.y.size(); ++i) {
+      if (std::isfinite(clipped(s.y[i]))) top = std::max(top, clipped(s.y[i]));
+      x_max = std::max(x_max, x_of(s, i));
+    }
+  for (const LevelLine& l : levels) top = std::max(top, l.y);
+  if (!(x_max > 0)) x_max = 1;
   const auto [y_top, step] = nice_axis(top);
   render(file, [&](cairo_t* cr) {
     axes(cr, title, y_label, y_top, step);
     const double w = kWidth - kLeft - kRight, h = kHeight - kTop - kBottom;
-    auto px = [&](double i) { return kLeft + w * i / std::max<double>(static_cast<double>(n - 1), 1.0); };
+    auto px = [&](double x) { return kLeft + w * x / x_max; };
+    auto py = [&](double y) { return kTop + h * (1 - y / y_top); };
     cairo_set_source_rgb(cr, 0, 0, 0);
     text(cr, kLeft + w / 2, kHeight - 25, x_label, 12, true);
-    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) text(cr, px(t * (n - 1)), kHeight - kBottom + 16, fmt::format("{:g}", std::round(t * (n - 1))), 11, true);
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      const double x = t * x_max;
+      const std::string tick = fmt::format("{:g}", std::abs(x) >= 10 ? std::round(x) : std::round(x * 100) / 100);
+      text(cr, px(x), kHeight - kBottom + 16, tick, 11, true);
+    }
+    const double dash[] = {6.0, 4.0};
+    for (const LevelLine& l : levels) {
+      cairo_set_source_rgb(cr, 0.8, 0.0, 0.0);
+      cairo_set_line_width(cr, 1.5);
+      cairo_set_dash(cr, dash, 2, 0);
+      cairo_move_to(cr, kLeft, py(l.y));
+      cairo_line_to(cr, kWidth - kRight, py(l.y));
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0);
+      // Above the line at its right end, inside the plot (the legend is to the right).
+      cairo_set_font_size(cr, 11);
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, l.label.c_str(), &e);
+      text(cr, kWidth - kRight - e.width - 4, py(l.y) - 5, l.label, 11);
+    }
     cairo_set_line_width(cr, 2);
     for (std::size_t s = 0; s < series.size(); ++s) {
       const Rgb c = kPalette[s % std::size(kPalette)];
       cairo_set_source_rgb(cr, c.r, c.g, c.b);
       bool started = false;
       for (std::size_t i = 0; i < series[s].y.size(); ++i) {
-        if (!std::isfinite(series[s].y[i])) continue;
-        const double x = px(static_cast<double>(i)), y = kTop + h * (1 - series[s].y[i] / y_top);
-        started ? cairo_line_to(cr, x, y) : cairo_move_to(cr, x, y);
+        const double v = clipped(series[s].y[i]);
+        if (!std::isfinite(v)) continue;
+        started ? cairo_line_to(cr, px(x_of(series[s], i)), py(v)) : cairo_move_to(cr, px(x_of(series[s], i)), py(v));
         started = true;
       }
       cairo_stroke(cr);

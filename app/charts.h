@@ -19,10 +19,20 @@ void bar_chart(const std::filesystem::path& file, const std::string& title, cons
 
 struct LineSeries {
   std::string label;
-  std::vector<double> y;  // x = 0, 1, 2, ...
+  std::vector<double> y;
+  std::vector<double> x;  // empty: x = 0, 1, 2, ...
 };
 
+// A horizontal line across the chart (a limit), drawn dashed and labelled at its right end.
+struct LevelLine {
+  double y = 0.0;
+  std::string label;
+};
+
+// The y axis runs from 0 to the largest finite value (or level); values above `y_clip` (when > 0) are
+// drawn at it.
 void line_chart(const std::filesystem::path& file, const std::string& title, const std::string& x_label,
-                const std::string& y_label, const std::vector<LineSeries>& series);
+                const std::string& y_label, const std::vector<LineSeries>& series,
+                const std::vector<LevelLine>& levels = {}, double y_clip = 0.0);
 
 }  // namespace rescueplan::app

@@ -5,6 +5,9 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/curvature_chart.h"
+#include "app/output_files.h"
+#include "app/plan_picture.h"
 #include "app/plan_summary.h"
 #include "app/scenario_input.h"
 #include "app/smoothing_step.h"
@@ -20,15 +23,22 @@ void add_smooth_command(CLI::App& app, Action& run) {
   auto plan_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto cross_check = std::make_shared<bool>(false);
+  auto picture = std::make_shared<std::string>();
+  auto curvature = std::make_shared<std::string>();
   auto choice = std::make_shared<SmoothingChoice>();
   CLI::App* cmd = app.add_subcommand("smooth", "smooth the paths of a plan with Ceres and add a speed profile");
   input->add_to(*cmd);
   cmd->add_option("plan", *plan_path, "plan JSON (FORMATS.md)")->required();
   cmd->add_option("--out", *out, "smoothed plan to write")->required();
   cmd->add_flag("--cross-check", *cross_check, "also solve each route with Ipopt (hard constraints) and compare");
+  cmd->add_option("--picture", *picture, "map of the smoothed plan, .png or .svg");
+  cmd->add_option("--curvature-picture", *curvature, "curvature along the UGV paths against their limits, .png or .svg");
   choice->add_to(*cmd);
-  cmd->callback([&run, input, plan_path, out, cross_check, choice] {
-    run = [input, plan_path, out, cross_check, choice] {
+  cmd->callback([&run, input, plan_path, out, cross_check, picture, curvature, choice] {
+    run = [input, plan_path, out, cross_check, picture, curvature, choice] {
+      require_picture_path(*picture, "--picture");
+      require_picture_path(*curvature, "--curvature-picture");
+      require_writable_folder(*out);
       const Instance instance = input->load();
       const Plan plan = read_plan(*plan_path);
       const validation::ValidationReport before = validation::validate_plan(instance, plan);
@@ -49,6 +59,8 @@ void add_smooth_command(CLI::App& app, Action& run) {
                                    result.ipopt_time_s, result.ipopt_status, result.max_waypoint_difference_m);
         }
       write_file_atomically(*out, plan_to_json(step.plan));
+      if (!picture->empty()) draw_plan(instance, step.plan, *picture);
+      if (!curvature->empty()) draw_curvature(instance, step.plan, *curvature);
       print_plan_summary(instance, step.plan, 0.0, std::cout);
       std::cout << "plan written to " << *out << "\n";
       return after.valid() ? 0 : 1;

@@ -9,6 +9,8 @@
 #include "app/commands.h"
 #include "app/methods.h"
 #include "heuristics/rrt/rrt_legs.h"
+#include "app/curvature_chart.h"
+#include "app/output_files.h"
 #include "app/plan_picture.h"
 #include "app/plan_summary.h"
 #include "app/scenario_input.h"
@@ -36,13 +38,6 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
-void require_writable_folder(const std::string& path) {
-  if (path.empty()) return;
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (!folder.empty() && !std::filesystem::is_directory(folder))
-    throw InputError(path + ": cannot write: folder " + folder.string() + " does not exist");
-}
-
 }  // namespace
 
 void add_solve_command(CLI::App& app, Action& run) {
@@ -50,6 +45,7 @@ void add_solve_command(CLI::App& app, Action& run) {
   auto opt = std::make_shared<MethodChoice>();
   auto out = std::make_shared<std::string>();
   auto picture = std::make_shared<std::string>();
+  auto curvature = std::make_shared<std::string>();
   auto smooth = std::make_shared<std::string>("ceres");
   auto smoothing_choice = std::make_shared<SmoothingChoice>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a mission: allocate, sequence, build paths, validate, write");
@@ -57,16 +53,16 @@ void add_solve_command(CLI::App& app, Action& run) {
   opt->add_to(*cmd);
   cmd->add_option("--out", *out, "plan file to write (FORMATS.md)");
   cmd->add_option("--picture", *picture, "map of the plan, .png or .svg");
+  cmd->add_option("--curvature-picture", *curvature, "curvature along the UGV paths against their limits, .png or .svg");
   cmd->add_option("--smooth", *smooth, "ceres (smoothed paths with a speed profile) or none")
       ->check(CLI::IsMember({"ceres", "none"}))
       ->capture_default_str();
   smoothing_choice->add_to(*cmd);
-  cmd->callback([&run, input, opt, out, picture, smooth, smoothing_choice] {
-    run = [input, opt, out, picture, smooth, smoothing_choice] {
-      if (!picture->empty() && !picture->ends_with(".png") && !picture->ends_with(".svg"))
-        throw std::invalid_argument("--picture " + *picture + ": must end in .png or .svg");
-      // Refuse unwritable outputs before any work, so that a bad path never leaves one file without the other.
-      for (const std::string* path : {out.get(), picture.get()}) require_writable_folder(*path);
+  cmd->callback([&run, input, opt, out, picture, curvature, smooth, smoothing_choice] {
+    run = [input, opt, out, picture, curvature, smooth, smoothing_choice] {
+      require_picture_path(*picture, "--picture");
+      require_picture_path(*curvature, "--curvature-picture");
+      require_writable_folder(*out);
       const Instance instance = input->load();
       const auto started = std::chrono::steady_clock::now();
       Progress progress(started);
@@ -95,6 +91,7 @@ void add_solve_command(CLI::App& app, Action& run) {
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       if (!out->empty()) write_file_atomically(*out, plan_to_json(plan));
       if (!picture->empty()) draw_plan(instance, plan, *picture);
+      if (!curvature->empty()) draw_curvature(instance, plan, *curvature);
       print_plan_summary(instance, plan, seconds, std::cout);
       if (rrt)
         for (const heuristics::LegReport& r : rrt->reports()) std::cout << "  rrt leg " << heuristics::brief_report(r) << "\n";

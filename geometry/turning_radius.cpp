@@ -39,4 +39,16 @@ double min_admissible_radius(std::span<const Point> path) {
   return radii.empty() ? kInfinity : *std::min_element(radii.begin(), radii.end());
 }
 
+std::vector<CurvatureSample> curvature_profile(std::span<const Point> path) {
+  const std::vector<double> radii = admissible_radii(path);
+  std::vector<CurvatureSample> profile;
+  double along = 0.0;
+  for (std::size_t s = 0; s < radii.size(); ++s) {
+    const double length = distance(path[s], path[s + 1]);
+    if (length > 0.0) profile.push_back({along, along + length, 1.0 / radii[s]});
+    along += length;
+  }
+  return profile;
+}
+
 }  // namespace rescueplan::geometry

@@ -21,4 +21,15 @@ std::vector<double> admissible_radii(std::span<const Point> path);
 // The smallest of admissible_radii (+infinity for a straight path).
 double min_admissible_radius(std::span<const Point> path);
 
+// The same measure as a curvature profile, for plotting a path against its vehicle's limit: one piece per
+// segment of nonzero length, spanning its distances along the path, with curvature 1 / admissible radius
+// (0 on straight stretches; very large where the path doubles back). The measure belongs to the whole
+// segment, so a plot should draw it as a step, not as a point.
+struct CurvatureSample {
+  double from_m = 0.0;  // distance along the path where the segment starts
+  double to_m = 0.0;    // and where it ends
+  double curvature_per_m = 0.0;
+};
+std::vector<CurvatureSample> curvature_profile(std::span<const Point> path);
+
 }  // namespace rescueplan::geometry

@@ -2,6 +2,8 @@
 // writes is one the independent validator accepts; same inputs and seed give the same bytes; bad input exits
 // 2 and leaves no file.
 
+#include <ostream>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/app/command_fixture.h"
@@ -38,6 +40,8 @@ struct MethodCase {
   const char* name;
   std::vector<std::string> args;
 };
+// So that ctest lists the case by name, not as a dump of its bytes.
+void PrintTo(const MethodCase& c, std::ostream* os) { *os << c.name; }
 
 class EveryMethod : public Command, public ::testing::WithParamInterface<MethodCase> {};
 
@@ -170,6 +174,22 @@ TEST_F(GapCommand, HeuristicsAreNeverBelowTheProvenOptimum) {
   for (const auto& row : report["rows"]) EXPECT_GE(row["total_distance_m"].get<double>(), optimum * (1 - 1e-9)) << row;
 }
 
+TEST_F(GapCommand, HeuristicsAloneAreMeasuredAgainstTheBestBoundAndNeverBelowIt) {
+  // No exact method: the reference is the best valid lower bound, as on instances too large for the DP.
+  const Result r = rescueplan({"gap", kPaper15, "--methods", "kmeans,memetic", "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json report = json::parse(r.out);
+  EXPECT_TRUE(report["optimum"].is_null());
+  double best = 0;
+  for (const auto& b : report["lower_bounds"]) best = std::max(best, b["value"].get<double>());
+  EXPECT_DOUBLE_EQ(report["gap_reference_value"].get<double>(), best);
+  ASSERT_EQ(report["rows"].size(), 2u);
+  for (const auto& row : report["rows"]) {
+    EXPECT_GE(row["makespan_s"].get<double>(), best) << row;
+    EXPECT_GE(row["gap_pct"].get<double>(), 0.0) << row;
+  }
+}
+
 TEST_F(GapCommand, UnknownMethodExitsTwo) {
   const Result r = rescueplan({"gap", kPaper15, "--methods", "exact,magic"});
   EXPECT_EQ(r.exit_code, 2);
@@ -186,6 +206,37 @@ TEST_F(SmoothCommand, SmoothingMakesAGeodesicPlanDrivableForATurnRadius) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_EQ(rescueplan({"validate", scenario, smooth}).exit_code, 0);
   EXPECT_EQ(json::parse(slurp(smooth))["status"], "feasible");
+}
+
+TEST_F(SmoothCommand, WritesTheMapAndTheCurvatureChartOfTheSmoothedPlan) {
+  const std::string scenario = validation_data("ScenarioTurnRadius.json");
+  const std::string raw = (dir / "raw.json").string();
+  ASSERT_EQ(rescueplan({"solve", scenario, "--smooth", "none", "--out", raw}).exit_code, 1);
+  const Result r = rescueplan({"smooth", scenario, raw, "--out", (dir / "smooth.json").string(), "--picture",
+                              (dir / "map.svg").string(), "--curvature-picture", (dir / "curvature.png").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(dir / "curvature.png").substr(1, 3), "PNG");
+  const std::string svg = slurp(dir / "map.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+}
+
+TEST_F(SmoothCommand, BadCurvaturePictureExitsTwoBeforeWritingAnything) {
+  const std::string scenario = validation_data("ScenarioTurnRadius.json");
+  const std::string raw = (dir / "raw.json").string();
+  ASSERT_EQ(rescueplan({"solve", scenario, "--smooth", "none", "--out", raw}).exit_code, 1);
+  for (const std::string& bad : {(dir / "curvature.bmp").string(), (dir / "missing" / "curvature.png").string()}) {
+    const Result r = rescueplan({"smooth", scenario, raw, "--out", (dir / "smooth.json").string(), "--curvature-picture", bad});
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--curvature-picture"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "smooth.json"));
+  }
+}
+
+TEST_F(SolveCommand, CurvaturePictureIsWrittenBesideThePlan) {
+  const Result r = rescueplan({"solve", validation_data("ScenarioTurnRadius.json"), "--out", (dir / "plan.json").string(),
+                              "--curvature-picture", (dir / "curvature.svg").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp(dir / "curvature.svg").find("<svg"), std::string::npos);
 }
 
 using BenchCommand = Command;

@@ -59,5 +59,40 @@ TEST(TurningRadius, RepeatedPointsAreIgnored) {
   EXPECT_NEAR(smallest(admissible_radii(p)), 10.0, 1e-12);
 }
 
+TEST(CurvatureProfile, OnePiecePerSegmentSkippingRepeatedPoints) {
+  // Segments of 10, 0 (repeated point) and 30 m around one right angle: pieces [0, 10] and [10, 40].
+  const std::vector<Point> p{{0, 0}, {10, 0}, {10, 0}, {10, 30}};
+  const std::vector<CurvatureSample> profile = curvature_profile(p);
+  ASSERT_EQ(profile.size(), 2u);
+  EXPECT_DOUBLE_EQ(profile[0].from_m, 0.0);
+  EXPECT_DOUBLE_EQ(profile[0].to_m, 10.0);
+  EXPECT_DOUBLE_EQ(profile[1].from_m, 10.0);
+  EXPECT_DOUBLE_EQ(profile[1].to_m, 40.0);
+  EXPECT_NEAR(profile[0].curvature_per_m, 1.0 / 10.0, 1e-12);  // 10 m / tan(45 deg)
+  EXPECT_NEAR(profile[1].curvature_per_m, 1.0 / 30.0, 1e-12);
+}
+
+TEST(CurvatureProfile, ArcSamplesSitAtTheArcCurvatureAndStraightsAtZero) {
+  Path path;
+  path.from = {-300, 100};
+  path.pieces.push_back(Segment{{-300, 100}, {0, 100}});
+  path.pieces.push_back(Arc{{0, 0}, 100.0, std::numbers::pi / 2, -std::numbers::pi / 2});
+  path.pieces.push_back(Segment{{100, 0}, {100, -300}});
+  path.to = {100, -300};
+  const Polyline polyline = sample(path, SamplingOptions{});
+  const std::vector<CurvatureSample> profile = curvature_profile(polyline);
+  double largest = 0.0, along = 0.0, length = 0.0;
+  for (const CurvatureSample& s : profile) {
+    EXPECT_DOUBLE_EQ(s.from_m, along);  // contiguous pieces
+    EXPECT_GT(s.to_m, s.from_m);
+    along = s.to_m;
+    largest = std::max(largest, s.curvature_per_m);
+  }
+  for (std::size_t i = 0; i + 1 < polyline.size(); ++i) length += distance(polyline[i], polyline[i + 1]);
+  EXPECT_NEAR(largest, 1.0 / 100.0, 1e-8);
+  EXPECT_EQ(profile.size(), polyline.size() - 1);
+  EXPECT_NEAR(profile.back().to_m, length, 1e-9 * length);
+}
+
 }  // namespace
 }  // namespace rescueplan::geometry
