@@ -1,7 +1,7 @@
 // Memetic solver benchmark (docs/BENCHMARKS.md, "Memetic"): a plain table, not Google Benchmark, since
 // the quantities are solution quality over seeds at a fixed time budget.
 //   memetic_bench small [seeds] [time_s]   12-15-task scenarios, both objectives, vs the exact DP optimum
-//   memetic_bench paper [seeds] [time_s]   paper-30/60 and a tight 30-task scenario vs EGA + CMA-ES, makespan
+//   memetic_bench paper [seeds] [time_s]   paper-30/60 and a tight 30-task scenario vs EGA (Eq. 5 and makespan) + CMA-ES
 //   memetic_bench cvrp  [seeds] [time_s]   CVRPLIB, total distance, rounded
 //   memetic_bench mtsp  [seeds] [time_s]   mTSPLib min-max, real distances
 // Seeds are 1..seeds; the Rng of a run is Rng(seed).
@@ -34,6 +34,9 @@ using memetic::MemeticOptions;
 namespace {
 
 const std::string benchmarks = "/work/shared/benchmarks/";
+
+// A gap of -1e-13 % is rounding in the sums, not a run below the optimum; print it as 0.
+double clean(double percent) { return std::abs(percent) < 1e-9 ? 0.0 : percent; }
 
 double value_of(const SolveResult& r, Objective o) {
   return o == Objective::makespan ? r.cost.makespan_s : r.cost.total_distance_m;
@@ -149,7 +152,7 @@ void small(int seeds, double time_s) {
       }
       std::printf("| %s | %zu | %d+%d | %s | %s | %.2f | %s | %.2f | %d | %.2f | %.2f | %.2f | %.3f | %.2f |\n", inst.name().c_str(), inst.num_tasks(),
                   types[0].count, types[1].count, to_string(obj), rt, opt, above, dp.runtime_s, hits, s.mean, s.best, s.worst,
-                  100.0 * (s.mean / opt - 1.0), s.time);
+                  clean(100.0 * (s.mean / opt - 1.0)), s.time);
       std::fflush(stdout);
     }
   }
@@ -175,25 +178,31 @@ void paper(int seeds, double time_s) {
       std::fprintf(stderr, "%d+%d: %s\n", uavs, ugvs, e.what());
     }
   }
-  std::printf("| Instance | Fleet | Lower bound (s) | EGA+CMA-ES mean / best / worst (s) | EGA s | Memetic mean / best / worst (s) | Feasible | Mean reduction | 20 %% below EGA mean | Memetic mean gap to bound |\n");
+  // Two baselines, same seeds: the paper-faithful EGA (fitness = total distance, Eq. 5) and the same EGA with
+  // fitness = makespan, each followed by CMA-ES sequencing. The 20 % target is against the first.
+  std::printf("| Instance | Fleet | Lower bound (s) | EGA (Eq. 5) + CMA-ES mean / best / worst (s) | EGA (makespan) + CMA-ES mean / best / worst (s) | Memetic mean / best / worst (s) | Feasible (Eq. 5, makespan, memetic) | Memetic below EGA (Eq. 5) | Memetic below EGA (makespan) | Memetic mean gap to bound |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const PaperCase& c : cases) {
     const Instance& inst = c.instance;
     const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
-    Stats ega;
-    for (int seed = 1; seed <= seeds; ++seed) {
-      EgaOptions eo;
-      eo.ga.objective = Objective::makespan;
-      eo.ga.seed = seed;
-      Rng rng(static_cast<std::uint64_t>(seed));
-      const SolveResult a = allocate_ega(inst, tm, eo, rng).result;
-      const SolveResult r = sequence_solution(inst, tm, a, SequencingOptions{}, rng);
-      ega.feasible += r.status == PlanStatus::feasible;
-      ega.mean += r.cost.makespan_s / seeds;
-      ega.best = std::min(ega.best, r.cost.makespan_s);
-      ega.worst = std::max(ega.worst, r.cost.makespan_s);
-      ega.time += (a.runtime_s + r.runtime_s) / seeds;
-    }
+    const auto baseline = [&](Objective fitness) {
+      Stats ega;
+      for (int seed = 1; seed <= seeds; ++seed) {
+        EgaOptions eo;
+        eo.ga.objective = fitness;
+        eo.ga.seed = seed;
+        Rng rng(static_cast<std::uint64_t>(seed));
+        const SolveResult a = allocate_ega(inst, tm, eo, rng).result;
+        const SolveResult r = sequence_solution(inst, tm, a, SequencingOptions{}, rng);
+        ega.feasible += r.status == PlanStatus::feasible;
+        ega.mean += r.cost.makespan_s / seeds;
+        ega.best = std::min(ega.best, r.cost.makespan_s);
+        ega.worst = std::max(ega.worst, r.cost.makespan_s);
+        ega.time += (a.runtime_s + r.runtime_s) / seeds;
+      }
+      return ega;
+    };
+    const Stats paper_ega = baseline(Objective::total_distance), makespan_ega = baseline(Objective::makespan);
     MemeticOptions o;
     o.time_limit_s = time_s;
     const Stats m = run_seeds(inst, tm, o, seeds);
@@ -201,12 +210,12 @@ void paper(int seeds, double time_s) {
     lo.objective = exact::Objective::makespan;
     lo.upper_bound = m.best;
     const exact::LowerBoundReport lb = exact::lower_bounds(inst, tm, lo);
-    const double target = 0.8 * ega.mean;
     const auto& types = inst.vehicle_types();
-    std::printf("| %s | %zu tasks, %d+%d | %.1f (%s; round trip %.1f) | %.1f / %.1f / %.1f | %.1f | %.1f / %.1f / %.1f | %d + %d of %d | %.1f %% | %.1f%s | %.1f %% |\n",
+    std::printf("| %s | %zu tasks, %d+%d | %.1f (%s; round trip %.1f) | %.1f / %.1f / %.1f | %.1f / %.1f / %.1f | %.1f / %.1f / %.1f | %d, %d, %d of %d | %.1f %% | %.1f %% | %.1f %% |\n",
                 c.label.c_str(), inst.num_tasks(), types[0].count, types[1].count, lb.best.value, lb.best.name.c_str(), round_trip_bound(inst, tm),
-                ega.mean, ega.best, ega.worst, ega.time, m.mean, m.best, m.worst, ega.feasible, m.feasible, seeds, 100.0 * (1.0 - m.mean / ega.mean),
-                target, target < lb.best.value ? " (below the bound: impossible)" : "", 100.0 * (m.mean / lb.best.value - 1.0));
+                paper_ega.mean, paper_ega.best, paper_ega.worst, makespan_ega.mean, makespan_ega.best, makespan_ega.worst, m.mean, m.best, m.worst,
+                paper_ega.feasible, makespan_ega.feasible, m.feasible, seeds, 100.0 * (1.0 - m.mean / paper_ega.mean),
+                100.0 * (1.0 - m.mean / makespan_ega.mean), std::max(0.0, 100.0 * (m.mean / lb.best.value - 1.0)));
     std::fflush(stdout);
   }
 }
@@ -229,13 +238,13 @@ void cvrp(int seeds, double time_s) {
     o.objective = Objective::total_distance;
     o.time_limit_s = time_s;
     const Stats s = run_seeds(inst, tm, o, seeds);
-    const double gap = 100.0 * (s.mean - opt) / opt;
+    const double gap = clean(100.0 * (s.mean - opt) / opt);
     gap_sum += gap;
     ++count;
     std::printf("| %s | %.0f | %.1f | %.0f | %.0f | %.2f | %.2f |\n", name, opt, s.mean, s.best, s.worst, gap, s.time);
     std::fflush(stdout);
   }
-  std::printf("\nMean gap over %d instances: %.3f %%\n", count, gap_sum / count);
+  std::printf("\nMean gap over %d instances: %.3f %%\n", count, clean(gap_sum / count));
 }
 
 void mtsp(int seeds, double time_s) {
@@ -252,14 +261,14 @@ void mtsp(int seeds, double time_s) {
       o.objective = Objective::makespan;
       o.time_limit_s = time_s;
       const Stats s = run_seeds(inst, tm, o, seeds);
-      const double gap = 100.0 * (s.mean - bk) / bk;
+      const double gap = clean(100.0 * (s.mean - bk) / bk);
       gap_sum += gap;
       ++count;
       std::printf("| %s | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", name, m, bk, s.mean, s.best, s.worst, gap, s.time);
       std::fflush(stdout);
     }
   }
-  std::printf("\nMean gap over %d instances: %.3f %%\n", count, gap_sum / count);
+  std::printf("\nMean gap over %d instances: %.3f %%\n", count, clean(gap_sum / count));
 }
 
 }  // namespace
