@@ -119,6 +119,7 @@ int run_bench(const BenchOptions& o) {
   const std::vector<std::string> allocations{"random", "kmeans", "ga", "ega"};
   std::vector<Run> runs;
   std::map<std::string, std::vector<double>> convergence_sum;  // per setting, EGA best fitness per generation
+  std::map<std::string, std::map<std::string, int>> bound_names;  // per setting, which bound was best how often
   for (const Setting& setting : settings) {
     const std::string label = setting.label();
     std::vector<double>& curve = convergence_sum[label];
@@ -168,7 +169,8 @@ int run_bench(const BenchOptions& o) {
       }
       exact::LowerBoundOptions lb;
       const exact::LowerBoundReport bound = exact::lower_bounds(instance, geodesic, lb);
-      runs.push_back({label, "lower bound (" + bound.best.name + ")", seed, bound.best.value, NAN, 0, true});
+      runs.push_back({label, "best lower bound", seed, bound.best.value, NAN, 0, true});
+      ++bound_names[label][bound.best.name];
       std::cerr << fmt::format("bench paper: {} seed {} done\n", label, seed);
     }
   }
@@ -202,13 +204,29 @@ int run_bench(const BenchOptions& o) {
     }
     md += "\n";
   }
+  // Which bound it was, and on how many seeds a heuristic meets it: there the heuristic is proven optimal.
+  md += "\nBest lower bound (the largest valid one per seed, formulation/exact/lower_bounds.h):";
+  for (const Setting& s : settings) {
+    std::string names;
+    for (const auto& [name, count] : bound_names[s.label()]) names += fmt::format("{}{} on {}", names.empty() ? "" : ", ", name, count);
+    int met = 0;
+    for (const Run& b : runs) {
+      if (b.setting != s.label() || b.method != "best lower bound") continue;
+      for (const Run& r : runs)
+        if (r.setting == b.setting && r.seed == b.seed && r.method == "memetic" && r.feasible &&
+            r.makespan_s <= b.makespan_s * (1 + 1e-9))
+          ++met;
+    }
+    md += fmt::format(" {}: {}; memetic meets it (so is proven optimal) on {} of {} seeds.", s.label(), names, met, o.seeds);
+  }
+  md += "\n";
   md += "\nTotal path length (km), mean ± sd:\n\n| method |";
   for (const Setting& s : settings) md += " " + s.label() + " |";
   md += "\n|---|";
   for (std::size_t i = 0; i < settings.size(); ++i) md += "---:|";
   md += "\n";
   for (const std::string& m : methods) {
-    if (m.starts_with("lower bound")) continue;
+    if (m == "best lower bound") continue;
     md += "| " + m + " |";
     for (const Setting& s : settings) md += " " + mean_sd(stats(runs, s.label(), m, &Run::distance_m), 1e-3, 1) + " |";
     md += "\n";
