@@ -11,6 +11,7 @@ add_library(rescueplan_formulation STATIC
   exact/lower_bounds.cpp
   exact/milp.cpp
   exact/route_table.cpp
+  exact/walk_bound.cpp
   instance.cpp
   leg_paths.cpp
   load_instance.cpp

@@ -9,6 +9,7 @@
 
 #include "formulation/exact/held_karp.h"
 #include "formulation/exact/route_table.h"
+#include "formulation/exact/walk_bound.h"
 
 namespace rescueplan::exact {
 namespace {
@@ -513,6 +514,14 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
     }
     add(entries + home, "cheapest-entry");
     add(assignment_bound(type_data(), tasks), "assignment (Hungarian, dual)");
+    std::vector<detail::WalkType> walk_types;
+    for (std::size_t slot = 0; slot < types.size(); ++slot) {
+      const VehicleType& type = instance.vehicle_types()[types[slot]];
+      walk_types.push_back({&closed[slot], type.payload_kg, type.range_m, type.count});
+    }
+    const double floor = std::max(report.bounds[0].value, report.bounds[1].value);
+    add(detail::walk_lagrangian_bound(walk_types, tasks, std::isfinite(floor) ? floor : 0.0, options.upper_bound),
+        "walk relaxation (Lagrangian)");
   }
 
   if (n > 0 && n <= options.max_enumerated_tasks) {

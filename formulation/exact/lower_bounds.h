@@ -34,8 +34,9 @@ struct LowerBoundReport {
   LowerBound best;                 // the largest of them
 };
 
-// The round-trip and workload bounds (makespan) or the cheapest-arc bound (distance), for any size, and
-// the set-partitioning LP bound by Ipopt up to options.max_enumerated_tasks tasks.
+// For any size: round-trip, workload and distinct-vehicles (makespan), or cheapest-entry, assignment and
+// the walk relaxation (distance); up to options.max_enumerated_tasks tasks also the set-partitioning LP
+// bound by Ipopt. docs/exact.md says why each is valid.
 LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& travel, const LowerBoundOptions& options);
 
 }  // namespace rescueplan::exact

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "brute_force.h"
+#include "formulation/benchmark_io.h"
 #include "formulation/exact/exact_dp.h"
 #include "formulation/load_instance.h"
 #include "formulation/scenario_generator.h"
@@ -66,7 +67,8 @@ TEST(LowerBounds, PaperThirtyAndSixtyGetTheSizeFreeBounds) {
     const LowerBoundReport d = lower_bounds(instance, travel, {Objective::distance});
     EXPECT_TRUE(std::isfinite(named(d, "assignment").value)) << file;
     EXPECT_GT(named(d, "assignment").value, named(d, "cheapest-entry").value) << file;
-    EXPECT_EQ(d.best.name, named(d, "assignment").name) << file;
+    EXPECT_TRUE(std::isfinite(named(d, "walk relaxation").value)) << file;
+    EXPECT_GT(d.best.value, named(d, "cheapest-entry").value) << file;
   }
 }
 
@@ -74,9 +76,9 @@ TEST(LowerBounds, SetPartitioningBoundIsOnlyForEnumerableSizes) {
   const auto c = testing::random_case(9, 6, false);
   LowerBoundOptions options{Objective::distance};
   options.max_enumerated_tasks = 5;
-  EXPECT_EQ(lower_bounds(c.instance, c.travel, options).bounds.size(), 2u);  // cheapest-entry, assignment
+  EXPECT_EQ(lower_bounds(c.instance, c.travel, options).bounds.size(), 3u);  // cheapest-entry, assignment, walk
   options.max_enumerated_tasks = 6;
-  EXPECT_EQ(lower_bounds(c.instance, c.travel, options).bounds.size(), 3u);
+  EXPECT_EQ(lower_bounds(c.instance, c.travel, options).bounds.size(), 4u);
 }
 
 // The paper-sized instances (12-15 tasks, obstacles, geodesic matrices) where the set-partitioning LP once
@@ -108,6 +110,27 @@ TEST(LowerBounds, SetPartitioningBoundOnTwelveToFifteenTasks) {
         EXPECT_GT(lp.value, 0.9 * optimum) << instance.name();
       }
     }
+  }
+}
+
+// The walk relaxation needs no enumeration, so it can be checked against published optima beyond the DP's
+// reach: CVRPLIB with the file's fleet, rounded distances, unlimited range.
+TEST(LowerBounds, WalkRelaxationStaysBelowPublishedCvrpOptima) {
+  for (const auto& [file, vehicles, optimum] : {std::tuple{"E-n13-k4", 4, 247.0}, std::tuple{"P-n16-k8", 8, 450.0},
+                                                 std::tuple{"A-n32-k5", 5, 784.0}, std::tuple{"E-n30-k3", 3, 534.0},
+                                                 std::tuple{"P-n22-k8", 8, 603.0}}) {
+    const Instance instance = read_benchmark(std::string(RESCUEPLAN_SHARED_DIR) + "/benchmarks/cvrp/" + file + ".vrp",
+                                             {vehicles, EuclideanRule::rounded});
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+    LowerBoundOptions options{Objective::distance};
+    options.max_enumerated_tasks = 0;  // the size-free bounds only
+    const LowerBoundReport report = lower_bounds(instance, travel, options);
+    const double walk = named(report, "walk relaxation").value;
+    EXPECT_LE(walk, optimum) << file;
+    EXPECT_GT(walk, 0.8 * optimum) << file;  // and not vacuous
+    // Told the optimum (step sizes only), it must still stay below it.
+    options.upper_bound = optimum;
+    EXPECT_LE(named(lower_bounds(instance, travel, options), "walk relaxation").value, optimum) << file;
   }
 }
 
