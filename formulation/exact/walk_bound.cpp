@@ -21,7 +21,14 @@ struct Pricing {
   std::vector<std::size_t> eligible;  // task indices (matrix index - 1)
   std::vector<std::size_t> use;       // resource per eligible task, >= 1
   std::size_t capacity = 0;
+  // A second resource where the range is finite: length in units of range / length_capacity, each arc
+  // rounded down (a route within the range has rounded arcs within length_capacity). 0: not used.
+  std::size_t length_capacity = 0;
+  std::vector<std::size_t> length_units;  // (m + 1) x (m + 1), index 0 the base, a + 1 eligible task a
 };
+
+constexpr std::size_t kMaxLengthUnits = 100;
+constexpr double kLengthLabelBudget = 5e5;  // (load layers) x (length layers) x m^2 per pricing, at most
 
 constexpr std::size_t kMaxLoadUnits = 400;
 
@@ -57,6 +64,26 @@ Pricing pricing_of(const WalkType& type, const std::vector<Task>& tasks) {
   return p;
 }
 
+void add_length_resource(Pricing& p) {
+  const std::size_t m = p.eligible.size();
+  if (m == 0 || !std::isfinite(p.type->range_m)) return;
+  const double per_layer = static_cast<double>(p.capacity + 1) * static_cast<double>(m) * static_cast<double>(m);
+  const auto units = static_cast<std::size_t>(std::min<double>(kMaxLengthUnits, kLengthLabelBudget / per_layer));
+  if (units < 8) return;  // too coarse to cut anything
+  p.length_capacity = units;
+  const double unit = p.type->range_m / static_cast<double>(units);
+  const DistanceMatrix& c = *p.type->closed;
+  const auto node = [&](std::size_t k) { return k == 0 ? 0 : p.eligible[k - 1] + 1; };
+  p.length_units.assign((m + 1) * (m + 1), 0);
+  for (std::size_t i = 0; i <= m; ++i)
+    for (std::size_t j = 0; j <= m; ++j) {
+      const double d = c(node(i), node(j));
+      // Rounded down, and a hair more, so that a quotient just below an integer never rounds up.
+      p.length_units[i * (m + 1) + j] =
+          std::isfinite(d) ? static_cast<std::size_t>(std::floor(d / unit * (1.0 - 1e-12))) : units + 1;
+    }
+}
+
 // The least reduced cost of a walk base -> tasks -> base within the type's resource capacity and without a
 // 2-cycle (i -> j -> i), over the type's eligible tasks, with each visit of task t priced at -y[t]. Every
 // feasible route of the type is such a walk with the same reduced cost, so the least over walks is at most
@@ -73,16 +100,22 @@ Walk cheapest_walk(const Pricing& p, const std::vector<double>& y, std::size_t n
   const std::size_t m = p.eligible.size();
   if (m == 0 || p.capacity == 0) return best;
   const DistanceMatrix& c = *p.type->closed;
-  // Per resource used q (1..capacity) and end task a: the best and second-best values whose predecessors
-  // differ, with the predecessor (index into eligible, or none for the base) and which of its labels was used.
+  // Per state (load used q in 1..capacity, length used l in 0..length_capacity) and end task a: the best
+  // and second-best values whose predecessors differ, with the predecessor (index into eligible, or none
+  // for the base) and which of its labels was used.
   struct Label {
     double value = inf, magnitude = 0.0;
     std::size_t pred = none;
     int pred_rank = 0;
   };
-  const std::size_t layers = p.capacity + 1;
-  std::vector<std::array<Label, 2>> labels(layers * m);
-  const auto at = [&](std::size_t q, std::size_t a) -> std::array<Label, 2>& { return labels[q * m + a]; };
+  const std::size_t L = p.length_capacity;
+  const auto length = [&](std::size_t i, std::size_t j) {  // 0 = base, a + 1 = eligible a; 0 without the resource
+    return L == 0 ? std::size_t{0} : p.length_units[i * (m + 1) + j];
+  };
+  std::vector<std::array<Label, 2>> labels((p.capacity + 1) * (L + 1) * m);
+  const auto at = [&](std::size_t q, std::size_t l, std::size_t a) -> std::array<Label, 2>& {
+    return labels[(q * (L + 1) + l) * m + a];
+  };
   const auto offer = [](std::array<Label, 2>& slot, const Label& l) {
     if (l.value < slot[0].value) {
       if (slot[0].pred != l.pred) slot[1] = slot[0];
@@ -94,42 +127,50 @@ Walk cheapest_walk(const Pricing& p, const std::vector<double>& y, std::size_t n
   for (std::size_t a = 0; a < m; ++a) {
     const std::size_t ta = p.eligible[a];
     const double arc = c(0, ta + 1);
-    if (std::isfinite(arc) && p.use[a] <= p.capacity) offer(at(p.use[a], a), {arc - y[ta], arc + std::abs(y[ta]), none, 0});
+    const std::size_t l = length(0, a + 1);
+    if (std::isfinite(arc) && p.use[a] <= p.capacity && l <= L) offer(at(p.use[a], l, a), {arc - y[ta], arc + std::abs(y[ta]), none, 0});
   }
   for (std::size_t q = 1; q <= p.capacity; ++q)
-    for (std::size_t a = 0; a < m; ++a) {
-      const std::array<Label, 2>& from = at(q, a);
-      if (!std::isfinite(from[0].value)) continue;
-      for (std::size_t b = 0; b < m; ++b) {
-        if (a == b || q + p.use[b] > p.capacity) continue;
-        const int rank = from[0].pred == b ? 1 : 0;  // no 2-cycle b -> a -> b
-        const Label& l = from[static_cast<std::size_t>(rank)];
-        const std::size_t tb = p.eligible[b];
-        const double arc = c(p.eligible[a] + 1, tb + 1);
-        if (!std::isfinite(l.value) || !std::isfinite(arc)) continue;
-        offer(at(q + p.use[b], b), {l.value + arc - y[tb], l.magnitude + arc + std::abs(y[tb]), a, rank});
+    for (std::size_t l = 0; l <= L; ++l)
+      for (std::size_t a = 0; a < m; ++a) {
+        const std::array<Label, 2>& from = at(q, l, a);
+        if (!std::isfinite(from[0].value)) continue;
+        for (std::size_t b = 0; b < m; ++b) {
+          if (a == b || q + p.use[b] > p.capacity) continue;
+          const std::size_t l2 = l + length(a + 1, b + 1);
+          if (l2 > L) continue;
+          const int rank = from[0].pred == b ? 1 : 0;  // no 2-cycle b -> a -> b
+          const Label& label = from[static_cast<std::size_t>(rank)];
+          const std::size_t tb = p.eligible[b];
+          const double arc = c(p.eligible[a] + 1, tb + 1);
+          if (!std::isfinite(label.value) || !std::isfinite(arc)) continue;
+          offer(at(q + p.use[b], l2, b), {label.value + arc - y[tb], label.magnitude + arc + std::abs(y[tb]), a, rank});
+        }
       }
-    }
-  std::size_t best_q = none, best_a = none;
+  std::size_t best_q = none, best_l = none, best_a = none;
   for (std::size_t q = 1; q <= p.capacity; ++q)
-    for (std::size_t a = 0; a < m; ++a) {
-      const Label& l = at(q, a)[0];
-      const double home = c(p.eligible[a] + 1, 0);
-      if (std::isfinite(l.value) && std::isfinite(home) && l.value + home < best.reduced_cost) {
-        best.reduced_cost = l.value + home;
-        best.magnitude = l.magnitude + home;
-        best_q = q;
-        best_a = a;
+    for (std::size_t l = 0; l <= L; ++l)
+      for (std::size_t a = 0; a < m; ++a) {
+        const Label& label = at(q, l, a)[0];
+        const double home = c(p.eligible[a] + 1, 0);
+        if (!std::isfinite(label.value) || !std::isfinite(home) || l + length(a + 1, 0) > L) continue;
+        if (label.value + home < best.reduced_cost) {
+          best.reduced_cost = label.value + home;
+          best.magnitude = label.magnitude + home;
+          best_q = q;
+          best_l = l;
+          best_a = a;
+        }
       }
-    }
   // Walk back for the visit counts.
   int rank = 0;
-  for (std::size_t q = best_q, a = best_a; a != none;) {
-    const Label& l = at(q, a)[static_cast<std::size_t>(rank)];
+  for (std::size_t q = best_q, l = best_l, a = best_a; a != none;) {
+    const Label& label = at(q, l, a)[static_cast<std::size_t>(rank)];
     ++best.visits[p.eligible[a]];
-    rank = l.pred_rank;
+    rank = label.pred_rank;
     q -= p.use[a];
-    a = l.pred;
+    l -= length(label.pred == none ? 0 : label.pred + 1, a + 1);
+    a = label.pred;
   }
   return best;
 }
@@ -145,15 +186,17 @@ double walk_lagrangian_bound(const std::vector<WalkType>& types, const std::vect
   for (const WalkType& t : types)
     if (t.count > 0) {
       pricing.push_back(pricing_of(t, tasks));
-      work += pricing.back().capacity * pricing.back().eligible.size() * pricing.back().eligible.size() + 1;
+      add_length_resource(pricing.back());
+      const Pricing& p = pricing.back();
+      work += (p.capacity + 1) * (p.length_capacity + 1) * p.eligible.size() * p.eligible.size() + 1;
     }
   // Steps aim at a target above the bound: the known plan's distance if given, else 30 % above the best
   // other bound (raised whenever the bound comes close to it). Only a step size: any y gives a valid value.
   double target = std::isfinite(upper_bound) ? upper_bound : 1.3 * std::max(floor, 1.0);
   // Subgradient ascent from y = 0 (where L = 0) with Polyak steps; the step rule only affects strength,
-  // every y gives a valid value. A budget of about 3e8 DP steps.
+  // every y gives a valid value. A budget of about 6e8 DP steps.
   std::vector<double> y(n, 0.0);
-  const std::size_t iterations = std::clamp<std::size_t>(300'000'000 / work, 20, 3000);
+  const std::size_t iterations = std::clamp<std::size_t>(600'000'000 / work, 20, 3000);
   double best = -inf, lambda = 1.0;
   int stalled = 0;
   for (std::size_t it = 0; it < iterations; ++it) {

@@ -113,6 +113,26 @@ TEST(LowerBounds, SetPartitioningBoundOnTwelveToFifteenTasks) {
   }
 }
 
+// Ranges of 2.5-9 km on a 2 km square make the walk relaxation's length resource bind; rounding of arc
+// lengths into units must never cut a feasible route. 120 scenarios against the DP optimum.
+TEST(LowerBounds, WalkRelaxationNeverExceedsTheOptimumUnderTightRanges) {
+  int compared = 0;
+  double ratio_sum = 0.0;
+  for (std::uint64_t seed = 500; seed < 620; ++seed) {
+    const auto c = testing::random_case(seed, 5 + seed % 5, seed % 2 == 0);
+    const SolveResult dp = solve_exact_dp(c.instance, c.travel, {Objective::distance});
+    if (dp.status != PlanStatus::optimal) continue;
+    LowerBoundOptions options{Objective::distance};
+    options.max_enumerated_tasks = 0;
+    const double walk = named(lower_bounds(c.instance, c.travel, options), "walk relaxation").value;
+    EXPECT_LE(walk, dp.cost.total_distance_m) << c.instance.name();
+    ratio_sum += walk / dp.cost.total_distance_m;
+    ++compared;
+  }
+  ASSERT_GT(compared, 80);
+  EXPECT_GT(ratio_sum / compared, 0.8);  // not vacuous
+}
+
 // The walk relaxation needs no enumeration, so it can be checked against published optima beyond the DP's
 // reach: CVRPLIB with the file's fleet, rounded distances, unlimited range.
 TEST(LowerBounds, WalkRelaxationStaysBelowPublishedCvrpOptima) {
