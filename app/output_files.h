@@ -6,11 +6,11 @@
 
 namespace rescueplan::app {
 
-// Throws InputError (exit 2) when `path` is set and its folder does not exist.
-void require_writable_folder(const std::string& path);
+// Throws InputError (exit 2) when `path` is set and its folder does not exist; `option`, when given, names
+// the command-line option in the message.
+void require_writable_folder(const std::string& path, const std::string& option = "");
 
-// Throws InputError when `path` is set and is not a .png or .svg file in an existing folder; `option`
-// names the command-line option in the message.
+// Also refuses a picture that is not a .png or .svg file.
 void require_picture_path(const std::string& path, const std::string& option);
 
 }  // namespace rescueplan::app
