@@ -9,6 +9,7 @@
 
 #include "formulation/exact/held_karp.h"
 #include "formulation/exact/route_table.h"
+#include "formulation/exact/serves_alone.h"
 #include "formulation/exact/walk_bound.h"
 
 namespace rescueplan::exact {
@@ -262,9 +263,8 @@ double distinct_vehicles_bound(const std::vector<TypeData>& types, const std::ve
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < nk; ++k) {
       const TypeData& t = types[k];
-      const double trip = t.closed(0, i + 1) + t.closed(i + 1, 0);
-      if (tasks[i].demand_kg <= t.type->payload_kg && std::isfinite(trip) && trip <= t.type->range_m)
-        alone[i * nk + k] = trip / t.type->speed_mps + tasks[i].service_time_s;
+      if (detail::serves_alone(t.closed, t.type->payload_kg, t.type->range_m, tasks[i], i))
+        alone[i * nk + k] = (t.closed(0, i + 1) + t.closed(i + 1, 0)) / t.type->speed_mps + tasks[i].service_time_s;
     }
   std::vector<double> pair(n * n, inf);  // least duration of any route serving both i and j
   std::vector<double> thresholds;
@@ -357,8 +357,7 @@ double assignment_bound(const std::vector<TypeData>& types, const std::vector<Ta
   if (copies == 0) return inf;
   const std::size_t N = n + copies;
   const auto alone_ok = [&](const TypeData& t, std::size_t i) {
-    const double trip = t.closed(0, i + 1) + t.closed(i + 1, 0);
-    return tasks[i].demand_kg <= t.type->payload_kg && std::isfinite(trip) && trip <= t.type->range_m;
+    return detail::serves_alone(t.closed, t.type->payload_kg, t.type->range_m, tasks[i], i);
   };
   // Node a < n is task a (matrix index a + 1); a >= n is a base copy. Costs: least over the types able to use the arc.
   std::vector<double> cost(N * N, inf);
@@ -467,8 +466,7 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
     }
   const auto eligible = [&](std::size_t slot, std::size_t t) {
     const VehicleType& type = instance.vehicle_types()[types[slot]];
-    const double trip = closed[slot](0, t + 1) + closed[slot](t + 1, 0);
-    return tasks[t].demand_kg <= type.payload_kg && std::isfinite(trip) && trip <= type.range_m;
+    return detail::serves_alone(closed[slot], type.payload_kg, type.range_m, tasks[t], t);
   };
 
   const auto type_data = [&] {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "formulation/exact/serves_alone.h"
+
 namespace rescueplan::exact::detail {
 namespace {
 
@@ -38,8 +40,7 @@ Pricing pricing_of(const WalkType& type, const std::vector<Task>& tasks) {
   const DistanceMatrix& c = *type.closed;
   std::vector<double> demands;
   for (std::size_t t = 0; t < tasks.size(); ++t) {
-    const double trip = c(0, t + 1) + c(t + 1, 0);
-    if (tasks[t].demand_kg <= type.payload_kg && std::isfinite(trip) && trip <= type.range_m) {
+    if (serves_alone(c, type.payload_kg, type.range_m, tasks[t], t)) {
       p.eligible.push_back(t);
       demands.push_back(tasks[t].demand_kg);
     }
