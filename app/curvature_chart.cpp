@@ -11,10 +11,7 @@
 namespace rescueplan::app {
 
 void draw_curvature(const Instance& instance, const Plan& plan, const std::filesystem::path& file) {
-  const auto type_of = [&](const Route& r) -> const VehicleType* {
-    const auto v = instance.vehicle_index(r.vehicle);
-    return v ? &instance.vehicle_types()[instance.vehicles()[*v].type] : nullptr;
-  };
+  const auto type_of = [&](const Route& r) { return instance.type_of_vehicle(r.vehicle); };
   bool any_limit = false;
   for (const Route& r : plan.routes)
     if (const VehicleType* t = type_of(r); t && t->min_turn_radius_m > 0.0 && !r.tasks.empty()) any_limit = true;

@@ -71,8 +71,8 @@ void draw_routes(const Canvas& c, const Instance& instance, const Plan& plan) {
   for (std::size_t k = 0; k < plan.routes.size(); ++k) {
     const Route& r = plan.routes[k];
     if (r.path.empty()) continue;
-    const auto v = instance.vehicle_index(r.vehicle);
-    const bool ground = v && instance.vehicle_types()[instance.vehicles()[*v].type].kind == VehicleKind::ground;
+    const VehicleType* type = instance.type_of_vehicle(r.vehicle);
+    const bool ground = type && type->kind == VehicleKind::ground;
     const double dash[] = {8.0, 5.0};
     cairo_set_dash(cr, dash, ground ? 2 : 0, 0);
     colour(cr, kPalette[k % std::size(kPalette)]);
@@ -139,8 +139,8 @@ void draw_legend(cairo_t* cr, const Instance& instance, const Plan& plan) {
   const double dash[] = {8.0, 5.0};
   for (std::size_t k = 0; k < plan.routes.size(); ++k) {
     const Route& r = plan.routes[k];
-    const auto v = instance.vehicle_index(r.vehicle);
-    const bool ground = v && instance.vehicle_types()[instance.vehicles()[*v].type].kind == VehicleKind::ground;
+    const VehicleType* type = instance.type_of_vehicle(r.vehicle);
+    const bool ground = type && type->kind == VehicleKind::ground;
     cairo_set_line_width(cr, 2.5);
     cairo_set_dash(cr, dash, ground ? 2 : 0, 0);
     colour(cr, kPalette[k % std::size(kPalette)]);

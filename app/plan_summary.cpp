@@ -20,8 +20,8 @@ void print_plan_summary(const Instance& instance, const Plan& plan, double runti
   out << fmt::format("  {:<10} {:>5} {:>9} {:>11} {:>10} {:>7}  tasks\n", "vehicle", "tasks", "load kg", "distance km",
                      "duration", "range");
   for (const Route& r : plan.routes) {
-    const auto v = instance.vehicle_index(r.vehicle);
-    const double range = v ? instance.vehicle_types()[instance.vehicles()[*v].type].range_m : 0.0;
+    const VehicleType* type = instance.type_of_vehicle(r.vehicle);
+    const double range = type ? type->range_m : 0.0;
     std::string tasks;
     for (const std::string& t : r.tasks) tasks += (tasks.empty() ? "" : " ") + t;
     out << fmt::format("  {:<10} {:>5} {:>9.1f} {:>11.3f} {:>6.1f} min {:>6.1f}%  {}\n", r.vehicle, r.tasks.size(),

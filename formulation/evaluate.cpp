@@ -13,9 +13,9 @@ std::size_t known_task(const Instance& instance, const std::string& id) {
 }
 
 const VehicleType& known_type(const Instance& instance, const std::string& vehicle) {
-  const auto v = instance.vehicle_index(vehicle);
-  if (!v) throw std::invalid_argument("unknown vehicle \"" + vehicle + "\"");
-  return instance.vehicle_types()[instance.vehicles()[*v].type];
+  const VehicleType* type = instance.type_of_vehicle(vehicle);
+  if (!type) throw std::invalid_argument("unknown vehicle \"" + vehicle + "\"");
+  return *type;
 }
 
 }  // namespace

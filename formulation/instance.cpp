@@ -127,6 +127,11 @@ std::optional<std::size_t> Instance::vehicle_index(const std::string& name) cons
   return std::nullopt;
 }
 
+const VehicleType* Instance::type_of_vehicle(const std::string& name) const {
+  const auto v = vehicle_index(name);
+  return v ? &data_.vehicle_types[vehicles_[*v].type] : nullptr;
+}
+
 std::optional<std::size_t> Instance::type_index(const std::string& name) const {
   for (std::size_t k = 0; k < data_.vehicle_types.size(); ++k)
     if (data_.vehicle_types[k].name == name) return k;

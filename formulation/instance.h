@@ -104,6 +104,8 @@ class Instance {
 
   std::optional<std::size_t> task_index(const std::string& id) const;      // 0-based task index
   std::optional<std::size_t> vehicle_index(const std::string& name) const;  // index into vehicles()
+  // The type of the vehicle of that name, or nullptr when there is none (a plan may name any vehicle).
+  const VehicleType* type_of_vehicle(const std::string& name) const;
   std::optional<std::size_t> type_index(const std::string& name) const;
 
   // The obstacles that block `kind`, inflated by the safety distance.
