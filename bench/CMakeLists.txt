@@ -19,6 +19,7 @@ rescueplan_warnings(exact_bench)
 
 add_executable(memetic_bench memetic/memetic_bench.cpp)
 target_link_libraries(memetic_bench PRIVATE rescueplan::heuristics)
+target_compile_definitions(memetic_bench PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 rescueplan_warnings(memetic_bench)
 
 add_executable(rrt_bench rrt/rrt_bench.cpp)

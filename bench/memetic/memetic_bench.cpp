@@ -33,7 +33,7 @@ using memetic::MemeticOptions;
 
 namespace {
 
-const std::string benchmarks = "/work/shared/benchmarks/";
+const std::string benchmarks = RESCUEPLAN_SHARED_DIR "/benchmarks/";
 
 // A gap of -1e-13 % is rounding in the sums, not a run below the optimum; print it as 0.
 double clean(double percent) { return std::abs(percent) < 1e-9 ? 0.0 : percent; }
@@ -79,20 +79,15 @@ std::map<std::string, double> known_values() {
   return out;
 }
 
-// No makespan is below the longest round trip base -> task -> base of the fastest type able to serve it.
+// No makespan is below the longest round trip base -> task -> base of the fastest type able to serve it:
+// the round-trip bound of exact::lower_bounds.
 double round_trip_bound(const Instance& inst, const TravelMatrices& tm) {
-  double bound = 0;
-  for (std::size_t t = 0; t < inst.num_tasks(); ++t) {
-    double best = 1e300;
-    for (const VehicleType& type : inst.vehicle_types()) {
-      const DistanceMatrix& m = tm.of(type.kind);
-      const double length = m(0, t + 1) + m(t + 1, 0);
-      if (type.count > 0 && inst.tasks()[t].demand_kg <= type.payload_kg && length <= type.range_m)
-        best = std::min(best, length / type.speed_mps + inst.tasks()[t].service_time_s);
-    }
-    bound = std::max(bound, best);
-  }
-  return bound;
+  exact::LowerBoundOptions o;
+  o.objective = exact::Objective::makespan;
+  o.max_enumerated_tasks = 0;  // the cheap bounds are enough here
+  for (const exact::LowerBound& b : exact::lower_bounds(inst, tm, o).bounds)
+    if (b.name == "round-trip") return b.value;
+  throw std::logic_error("lower_bounds gave no round-trip bound");
 }
 
 Instance generated(int tasks, int uavs, int ugvs, std::uint64_t seed) {
