@@ -15,6 +15,7 @@ option(RESCUEPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # Every dependency is found here, even those whose module lands later, so that a configure proves the
 # machine has them all.
 include(cmake/Dependencies.cmake)
+include(cmake/Sanitizers.cmake)
 include(cmake/Warnings.cmake)
 
 # Modules in data-flow order; each links only modules before it.
