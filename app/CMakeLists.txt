@@ -20,5 +20,5 @@ add_executable(rescueplan
   validation_step.cpp
 )
 target_link_libraries(rescueplan PRIVATE
-  rescueplan::formulation rescueplan::heuristics rescueplan::smoothing rescueplan::validation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  rescueplan::formulation rescueplan::exact rescueplan::heuristics rescueplan::smoothing rescueplan::validation CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 rescueplan_warnings(rescueplan)

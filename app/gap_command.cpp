@@ -38,7 +38,7 @@ exact::GapRow heuristic_row(const Instance& instance, const TravelMatrices& trav
   row.makespan_s = cost.makespan_s;
   row.total_distance_m = cost.total_distance_m;
   row.runtime_s = run.result.runtime_s;
-  const double value = report.objective == exact::Objective::makespan ? cost.makespan_s : cost.total_distance_m;
+  const double value = report.objective == Objective::makespan ? cost.makespan_s : cost.total_distance_m;
   row.gap_pct = cost.feasible && report.reference > 0 ? 100.0 * (value - report.reference) / report.reference
                                                       : std::nan("");
   return row;
@@ -68,7 +68,7 @@ void add_gap_command(CLI::App& app, Action& run) {
       const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
 
       exact::GapOptions options;
-      options.objective = choice->objective == "distance" ? exact::Objective::distance : exact::Objective::makespan;
+      options.objective = choice->objective == "distance" ? Objective::distance : Objective::makespan;
       options.time_limit_s = *milp_limit;
       options.methods.clear();
       for (const std::string& m : names)

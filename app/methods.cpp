@@ -24,8 +24,8 @@ SolveResult constructive(const Instance& instance, const TravelMatrices& travel)
   return r;
 }
 
-heuristics::Objective objective_of(const MethodChoice& c) {
-  return c.objective == "distance" ? heuristics::Objective::total_distance : heuristics::Objective::makespan;
+Objective objective_of(const MethodChoice& c) {
+  return c.objective == "distance" ? Objective::distance : Objective::makespan;
 }
 
 MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const MethodChoice& c, Rng& rng) {
@@ -33,13 +33,17 @@ MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const
   if (c.allocation == "constructive") return {constructive(instance, travel), {}};
   if (c.allocation == "exact") {
     exact::ExactDpOptions o;
-    o.objective = c.objective == "distance" ? exact::Objective::distance : exact::Objective::makespan;
+    o.objective = c.objective == "distance" ? Objective::distance : Objective::makespan;
     return {exact::solve_exact_dp(instance, travel, o), {}};
   }
   if (c.allocation == "milp") {
     exact::MilpOptions o;
-    o.objective = c.objective == "distance" ? exact::Objective::distance : exact::Objective::makespan;
-    if (c.time_limit_s > 0) o.time_limit_s = c.time_limit_s;
+    o.objective = c.objective == "distance" ? Objective::distance : Objective::makespan;
+    if (c.time_limit_s > 0) {
+      o.time_limit_s = c.time_limit_s;
+      o.max_nodes = 0;  // the clock alone, as asked; without it the node budget keeps runs reproducible
+    }
+    o.seed = seed;
     return {exact::solve_milp(instance, travel, o).solve, {}};
   }
   if (c.allocation == "memetic") {

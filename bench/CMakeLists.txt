@@ -12,13 +12,13 @@ target_link_libraries(smoothing_bench PRIVATE rescueplan::smoothing benchmark::b
 rescueplan_warnings(smoothing_bench)
 
 add_executable(exact_bench exact/exact_bench.cpp)
-target_link_libraries(exact_bench PRIVATE rescueplan::formulation fmt::fmt)
+target_link_libraries(exact_bench PRIVATE rescueplan::exact fmt::fmt)
 target_compile_definitions(exact_bench PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   RESCUEPLAN_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 rescueplan_warnings(exact_bench)
 
 add_executable(memetic_bench memetic/memetic_bench.cpp)
-target_link_libraries(memetic_bench PRIVATE rescueplan::heuristics)
+target_link_libraries(memetic_bench PRIVATE rescueplan::heuristics rescueplan::exact)
 target_compile_definitions(memetic_bench PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 rescueplan_warnings(memetic_bench)
 

@@ -9,7 +9,6 @@ add_library(rescueplan_heuristics STATIC
   kmeans.cpp
   memetic/cost_evaluator.h
   memetic/crossover.cpp
-  memetic/held_karp.cpp
   memetic/local_search.cpp
   memetic/memetic.cpp
   memetic/memetic_options.cpp
@@ -41,5 +40,5 @@ add_library(rescueplan::heuristics ALIAS rescueplan_heuristics)
 target_include_directories(rescueplan_heuristics PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(rescueplan_heuristics
   PUBLIC rescueplan::formulation Eigen3::Eigen
-  PRIVATE fmt::fmt rescueplan::ompl)
+  PRIVATE rescueplan::exact fmt::fmt rescueplan::ompl)
 rescueplan_warnings(rescueplan_heuristics)

@@ -7,10 +7,6 @@
 
 namespace rescueplan::heuristics {
 
-const char* to_string(Objective objective) {
-  return objective == Objective::makespan ? "makespan" : "total_distance";
-}
-
 std::string Penalties::invalid_reason() const {
   if (!(per_violation >= 0.0) || !(per_kg >= 0.0) || !(per_m >= 0.0)) return "penalty weights must be >= 0";
   if (!std::isfinite(per_violation) || !std::isfinite(per_kg) || !std::isfinite(per_m))
@@ -29,13 +25,13 @@ double objective_value(const Instance& instance, const TravelMatrices& travel, c
   double makespan = 0.0;
   for (std::size_t v = 0; v < routes.size(); ++v) {
     const DistanceMatrix& m = matrix_of(instance, travel, v);
-    if (objective == Objective::total_distance) {
+    if (objective == Objective::distance) {
       total += route_length(m, routes[v]);
     } else {
       makespan = std::max(makespan, route_duration(instance, type_of(instance, v), m, routes[v]));
     }
   }
-  return objective == Objective::total_distance ? total : makespan;
+  return objective == Objective::distance ? total : makespan;
 }
 
 double penalised_fitness(const Instance& instance, const TravelMatrices& travel, const Routes& routes,

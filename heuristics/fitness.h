@@ -5,17 +5,11 @@
 
 #include <string>
 
+#include "formulation/objective.h"
 #include "formulation/plan.h"
 #include "heuristics/routes.h"
 
 namespace rescueplan::heuristics {
-
-enum class Objective {
-  total_distance,  // the paper's Eq. (5): sum of route lengths, metres
-  makespan,        // the paper's Eq. (3): the longest route duration, seconds
-};
-
-const char* to_string(Objective objective);
 
 // In fitness units (metres for total_distance, seconds for makespan) per unit of violation.
 struct Penalties {

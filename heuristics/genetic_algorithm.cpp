@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "formulation/termination.h"
 #include "heuristics/chromosome.h"
 #include "heuristics/pmx.h"
 #include "heuristics/relocate_task.h"
@@ -109,14 +110,16 @@ EvolutionResult evolve(const Instance& instance, const TravelMatrices& travel, c
   Individual best = population[fittest(population)];
   out.convergence.push_back(best.fitness);
   out.generation_best.push_back(best.fitness);
-  out.stop_reason = "max_generations";
   int since_improvement = 0;
 
   const StopCondition& stop = options.stop;
-  for (int g = 1; g <= stop.max_generations; ++g) {
-    // The clock is read between generations only: it can end a run, never change one.
-    if (stop.time_limit_s > 0.0 && elapsed_s() >= stop.time_limit_s) {
-      out.stop_reason = "time_limit";
+  // Asked between generations only, so the clock can end a run, never change one.
+  const Termination termination = Termination::after_no_improvement(stop.stall_generations, "stall") ||
+                                  Termination::after_iterations(stop.max_generations, "max_generations") ||
+                                  Termination::after_seconds(stop.time_limit_s, start);
+  for (int g = 1;; ++g) {
+    if (auto why = termination.reason({g - 1, since_improvement})) {
+      out.stop_reason = *why;
       break;
     }
     const double mu = adaptive_mutation_rate(options.mutation_rate, enhancements.alpha, g, stop.max_generations);
@@ -157,10 +160,6 @@ EvolutionResult evolve(const Instance& instance, const TravelMatrices& travel, c
     }
     out.convergence.push_back(best.fitness);
     out.generations = g;
-    if (stop.stall_generations > 0 && since_improvement >= stop.stall_generations) {
-      out.stop_reason = "stall";
-      break;
-    }
   }
 
   out.evaluations = evolution.evaluations();

@@ -30,7 +30,7 @@ struct GaOptions {
   double crossover_rate = 0.9;  // probability that a pair of parents is crossed (else copied)
   double mutation_rate = 0.2;   // probability that an offspring is mutated; the EGA's mu0
   bool repair = true;           // run repair_routes on every new individual (the paper's repair step)
-  Objective objective = Objective::total_distance;
+  Objective objective = Objective::distance;
   Penalties penalties;
   StopCondition stop;
   std::int64_t seed = -1;  // recorded only (the Rng passed in must come from it); -1: not recorded

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "formulation/route_cost.h"
+#include "formulation/termination.h"
 #include "heuristics/random_keys.h"
 #include "heuristics/routes.h"
 #include "heuristics/solve_result.h"
@@ -54,17 +55,19 @@ RouteSequence sequence_route(const DistanceMatrix& m, std::span<const std::size_
   if (n < 2) return out;
 
   const auto nd = static_cast<std::int64_t>(n);
-  std::int64_t budget = options.evaluations_per_task2 * nd * nd;
+  const std::int64_t budget = options.evaluations_per_task2 * nd * nd;
+  const Termination spent = Termination::after_iterations(budget, "max_evaluations");
+  Progress progress;  // iterations: evaluations over all restarts
   double best_length = out.length_before;
   std::vector<std::size_t> best_order;
   const std::vector<double> start = identity_keys(n);
   int lambda = options.cmaes.lambda;
-  for (int run = 0; run <= options.restarts && budget > 0; ++run) {
+  for (int run = 0; run <= options.restarts && !spent(progress); ++run) {
     Eigen::VectorXd x0(static_cast<Eigen::Index>(n));
     for (std::size_t i = 0; i < n; ++i) x0[static_cast<Eigen::Index>(i)] = run == 0 ? start[i] : rng.uniform();
     CmaesOptions cmaes = options.cmaes;
     cmaes.lambda = lambda;
-    cmaes.max_evaluations = budget;
+    cmaes.max_evaluations = budget - progress.iterations;
     CmaEs es(x0, options.sigma0, cmaes, rng);
     std::vector<double> fitness;
     while (!es.stopped()) {
@@ -81,7 +84,7 @@ RouteSequence sequence_route(const DistanceMatrix& m, std::span<const std::size_
       }
       es.tell(fitness);
     }
-    budget -= es.evaluations();
+    progress.iterations += es.evaluations();
     out.evaluations += es.evaluations();
     lambda = options.population_growth * es.lambda();
   }

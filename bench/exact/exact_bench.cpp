@@ -54,6 +54,7 @@ void run(const Instance& instance, const TravelMatrices& travel, Objective o, do
   MilpOptions m;
   m.objective = o;
   m.time_limit_s = milp_seconds;
+  m.max_nodes = 0;  // the time limit alone
   m.tie_break = false;
   const MilpResult milp = solve_milp(instance, travel, m);
   const double gap = milp.incumbent > 0 ? 100.0 * (milp.incumbent - milp.best_bound) / milp.incumbent : 0.0;

@@ -83,7 +83,7 @@ std::map<std::string, double> known_values() {
 // the round-trip bound of exact::lower_bounds.
 double round_trip_bound(const Instance& inst, const TravelMatrices& tm) {
   exact::LowerBoundOptions o;
-  o.objective = exact::Objective::makespan;
+  o.objective = Objective::makespan;
   o.max_enumerated_tasks = 0;  // the cheap bounds are enough here
   for (const exact::LowerBound& b : exact::lower_bounds(inst, tm, o).bounds)
     if (b.name == "round-trip") return b.value;
@@ -97,10 +97,6 @@ Instance generated(int tasks, int uavs, int ugvs, std::uint64_t seed) {
   g.ugvs = ugvs;
   g.seed = seed;
   return generate_scenario(g);
-}
-
-exact::Objective exact_objective(Objective o) {
-  return o == Objective::makespan ? exact::Objective::makespan : exact::Objective::distance;
 }
 
 // The reference is the proven optimum of solve_exact_dp; a hit is a run within 1e-6 relative of it. A run
@@ -119,8 +115,8 @@ void small(int seeds, double time_s) {
   int pairs = 0, pairs_met = 0;
   for (const Instance& inst : instances) {
     const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
-    for (Objective obj : {Objective::makespan, Objective::total_distance}) {
-      const SolveResult dp = exact::solve_exact_dp(inst, tm, exact::ExactDpOptions{exact_objective(obj), 16});
+    for (Objective obj : {Objective::makespan, Objective::distance}) {
+      const SolveResult dp = exact::solve_exact_dp(inst, tm, exact::ExactDpOptions{obj, 16});
       if (dp.status != PlanStatus::optimal) {
         std::printf("| %s | exact DP: %s |\n", inst.name().c_str(), dp.reason.c_str());
         continue;
@@ -197,12 +193,12 @@ void paper(int seeds, double time_s) {
       }
       return ega;
     };
-    const Stats paper_ega = baseline(Objective::total_distance), makespan_ega = baseline(Objective::makespan);
+    const Stats paper_ega = baseline(Objective::distance), makespan_ega = baseline(Objective::makespan);
     MemeticOptions o;
     o.time_limit_s = time_s;
     const Stats m = run_seeds(inst, tm, o, seeds);
     exact::LowerBoundOptions lo;
-    lo.objective = exact::Objective::makespan;
+    lo.objective = Objective::makespan;
     lo.upper_bound = m.best;
     const exact::LowerBoundReport lb = exact::lower_bounds(inst, tm, lo);
     const auto& types = inst.vehicle_types();
@@ -230,7 +226,7 @@ void cvrp(int seeds, double time_s) {
     const Instance inst = read_benchmark(benchmarks + "cvrp/" + name + ".vrp", {vehicles, EuclideanRule::rounded});
     const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
     MemeticOptions o;
-    o.objective = Objective::total_distance;
+    o.objective = Objective::distance;
     o.time_limit_s = time_s;
     const Stats s = run_seeds(inst, tm, o, seeds);
     const double gap = clean(100.0 * (s.mean - opt) / opt);

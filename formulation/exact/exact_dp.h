@@ -6,7 +6,7 @@
 #include <string>
 
 #include "formulation/assignment.h"
-#include "formulation/exact/objective.h"
+#include "formulation/objective.h"
 #include "formulation/instance.h"
 #include "formulation/travel_matrices.h"
 

@@ -60,6 +60,7 @@ GapReport gap_report(const Instance& instance, const TravelMatrices& travel, con
       MilpOptions m;
       m.objective = options.objective;
       m.time_limit_s = options.time_limit_s;
+      m.max_nodes = 0;  // the time limit alone
       const MilpResult r = solve_milp(instance, travel, m);
       report.rows.push_back(row_of("milp-cbc", r.solve));
       if (r.solve.status == PlanStatus::optimal && !report.optimum)

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "formulation/exact/lower_bounds.h"
-#include "formulation/exact/objective.h"
+#include "formulation/objective.h"
 #include "formulation/instance.h"
 #include "formulation/plan.h"
 #include "formulation/travel_matrices.h"

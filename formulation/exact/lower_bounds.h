@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "formulation/exact/objective.h"
+#include "formulation/objective.h"
 #include "formulation/instance.h"
 #include "formulation/travel_matrices.h"
 

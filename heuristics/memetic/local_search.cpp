@@ -1,5 +1,7 @@
 #include "heuristics/memetic/local_search.h"
 
+#include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "heuristics/memetic/or_opt.h"
@@ -14,11 +16,17 @@ namespace rescueplan::heuristics::memetic {
 
 namespace {
 
-constexpr double improvement = -1e-9;
-
 class Search {
  public:
-  Search(SearchSolution& s, const CostEvaluator& ce, const LocalSearchOptions& o) : s_(s), ce_(ce), o_(o) {}
+  Search(SearchSolution& s, const CostEvaluator& ce, const LocalSearchOptions& o, const Termination& stop,
+         const Progress& progress)
+      : s_(s), ce_(ce), o_(o), stop_(stop), progress_(progress) {}
+
+  // Asks the termination condition (only when it can ever hold: a clock read is not free).
+  bool should_stop() {
+    if (!stop_.never() && stop_(progress_)) stats.stopped = true;
+    return stats.stopped;
+  }
 
   // One improving move involving task u and its neighbour v, applied; false when none.
   bool try_pair(std::size_t u, std::size_t v) {
@@ -64,7 +72,7 @@ class Search {
 
   bool resequence() {
     bool any = false;
-    for (std::size_t r = 0; r < s_.num_routes(); ++r) {
+    for (std::size_t r = 0; r < s_.num_routes() && !should_stop(); ++r) {
       const std::size_t k = s_.route(r).size();
       if (k < 3 || k > static_cast<std::size_t>(o_.held_karp_max_tasks)) continue;
       if (accept(reseq_.evaluate(s_, ce_, r))) {
@@ -77,7 +85,8 @@ class Search {
 
   bool accept(double delta) {
     ++stats.evaluations;
-    if (delta < improvement) {
+    const double scale = std::abs(s_.cost(ce_));  // +infinity while a route has an unreachable leg
+    if (delta < -improvement_tolerance * (std::isfinite(scale) ? std::max(1.0, scale) : 1.0)) {
       ++stats.moves;
       return true;
     }
@@ -90,6 +99,8 @@ class Search {
   SearchSolution& s_;
   const CostEvaluator& ce_;
   const LocalSearchOptions& o_;
+  const Termination& stop_;
+  const Progress& progress_;
   Relocate relocate_;
   SwapTasks swap_;
   OrOpt oropt_;
@@ -101,8 +112,9 @@ class Search {
 
 }  // namespace
 
-LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const LocalSearchOptions& options, Rng& rng) {
-  Search search(s, ce, options);
+LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const LocalSearchOptions& options, Rng& rng,
+                              const Termination& stop, const Progress& progress) {
+  Search search(s, ce, options, stop, progress);
   const std::size_t n = s.data().num_tasks();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{1});
@@ -112,14 +124,15 @@ LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const 
     neighbours[u] = s.data().neighbours(u);
     rng.shuffle(neighbours[u]);
   }
-  for (bool improved = true; improved;) {
+  for (bool improved = true; improved && !search.stats.stopped;) {
     improved = false;
     for (std::size_t u : order) {
+      if (search.should_stop()) break;
       for (std::size_t v : neighbours[u])
         if (search.try_pair(u, v)) improved = true;
       if (search.try_transfer(u)) improved = true;
     }
-    if (!improved && search.resequence()) improved = true;
+    if (!improved && !search.stats.stopped && search.resequence()) improved = true;
   }
   return search.stats;
 }

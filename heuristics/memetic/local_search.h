@@ -3,15 +3,23 @@
 // nearest tasks v) with Relocate (u after v, u before v), SwapTasks, OrOpt (segments of 2 and 3, both
 // directions), TwoOpt (same route) and TwoOptStar (different routes); TransferTask of u into every route of
 // another kind and into one empty vehicle per type; then ResequenceRoute (Held-Karp) on short routes.
-// Repeats until no move improves the evaluator's cost by more than 1e-9.
+// Repeats until no move improves the evaluator's cost by more than improvement_tolerance (relative), or until
+// the termination condition holds.
 
 #include <cstdint>
 
 #include "formulation/random.h"
+#include "formulation/termination.h"
 #include "heuristics/memetic/cost_evaluator.h"
 #include "heuristics/memetic/search_solution.h"
 
 namespace rescueplan::heuristics::memetic {
+
+// A move is applied only when its cost change is below -improvement_tolerance * max(1, |cost|). Relative,
+// because the penalty weights grow to 1e8 cost units per kg: the rounding of a move's change then reaches
+// 1e-6, and an absolute threshold of 1e-9 let moves that change nothing (a task between two overloaded
+// routes) look improving in both directions, so the search cycled for ever.
+inline constexpr double improvement_tolerance = 1e-9;
 
 struct LocalSearchOptions {
   int held_karp_max_tasks = 10;
@@ -20,9 +28,14 @@ struct LocalSearchOptions {
 struct LocalSearchStats {
   std::int64_t moves = 0;       // improving moves applied
   std::int64_t evaluations = 0;  // moves evaluated
+  bool stopped = false;          // `stop` held before a local optimum was reached
 };
 
 // Deterministic for a given generator state (the visiting order of tasks and neighbours is shuffled).
-LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const LocalSearchOptions& options, Rng& rng);
+// `stop` is asked (with the caller's `progress`, which the search does not advance) after each task's
+// neighbourhood and each route's resequencing, so only a deadline in it can end the search early; s is then
+// a valid solution, improved as far as the search got.
+LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const LocalSearchOptions& options, Rng& rng,
+                              const Termination& stop = {}, const Progress& progress = {});
 
 }  // namespace rescueplan::heuristics::memetic

@@ -25,7 +25,7 @@ class PenaltyManager {
   PenaltyManager(const SearchData& data, const MemeticOptions& o) : target_(o.target_feasible) {
     // Cost units per metre: 1 for distance, the slowest vehicle's seconds per metre for makespan; a kg over
     // payload initially costs a round trip to the farthest task per heaviest demand (HGS: maxDist/maxDemand).
-    unit_ = o.objective == Objective::total_distance ? 1.0 : 1.0 / data.min_speed();
+    unit_ = o.objective == Objective::distance ? 1.0 : 1.0 / data.min_speed();
     range_weight_ = unit_;
     const double demand = data.max_demand() > 0.0 ? data.max_demand() : 1.0;
     load_weight_ = std::clamp(2.0 * unit_ * data.max_distance() / demand, 0.1 * unit_, 1e5 * unit_);
@@ -76,12 +76,15 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   std::optional<double> restart_best;
   std::int64_t educated = 0;  // local searches run, for the penalty updates
 
+  // The clock alone also bounds every local search (the offspring counts cannot change inside one).
+  const Termination clock = Termination::after_seconds(options.time_limit_s, start);
+  const Termination budget = options.max_iterations > 0 ? Termination::after_iterations(options.max_iterations) : Termination{};
+  const Termination termination = budget ||
+                                  Termination::after_no_improvement(options.max_iterations_no_improvement) || clock;
   auto stop = [&]() -> bool {
-    if (options.max_iterations > 0 && out.iterations >= options.max_iterations) return out.stop_reason = "max_iterations", true;
-    if (options.max_iterations_no_improvement > 0 && since_best >= options.max_iterations_no_improvement)
-      return out.stop_reason = "no_improvement", true;
-    if (options.time_limit_s > 0.0 && elapsed() >= options.time_limit_s) return out.stop_reason = "time_limit", true;
-    return false;
+    if (!out.stop_reason.empty()) return true;
+    if (auto why = termination.reason({out.iterations, since_best})) out.stop_reason = *why;
+    return !out.stop_reason.empty();
   };
 
   // Local search, repair, and bookkeeping for one decoded tour.
@@ -90,15 +93,15 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
     auto routes = split_giant_tour(data, ce, tour);
     if (!routes) return;
     SearchSolution s(data, *routes);
-    local_search(s, ce, ls_options, rng);
+    local_search(s, ce, ls_options, rng, clock);
     penalties.record(s);
     if (++educated % options.penalty_update_interval == 0) penalties.update();
     std::vector<SearchSolution> outcomes{s};
     if (!s.feasible() && rng.bernoulli(options.repair_probability)) {
       SearchSolution repaired = s;
       for (double factor : {10.0, 100.0}) {
-        local_search(repaired, penalties.evaluator(options.objective, options.tie_weight, factor), ls_options, rng);
-        if (repaired.feasible()) break;
+        local_search(repaired, penalties.evaluator(options.objective, options.tie_weight, factor), ls_options, rng, clock);
+        if (repaired.feasible() || clock({})) break;
       }
       if (repaired.feasible()) outcomes.push_back(std::move(repaired));
     }

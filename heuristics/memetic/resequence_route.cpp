@@ -1,13 +1,19 @@
 #include "heuristics/memetic/resequence_route.h"
 
+#include "formulation/exact/held_karp.h"
 #include "formulation/route_cost.h"
-#include "heuristics/memetic/held_karp.h"
 
 namespace rescueplan::heuristics::memetic {
 
 std::vector<std::size_t> ResequenceRoute::optimal_order(const SearchSolution& s, std::size_t r) {
-  const std::vector<std::size_t> tasks = s.tasks_of(r);
-  return held_karp_order(s.route(r).matrix(), tasks);
+  const std::vector<std::size_t> nodes = s.tasks_of(r);
+  std::vector<std::size_t> tasks(nodes.size());  // exact::held_karp speaks 0-based task indices
+  for (std::size_t k = 0; k < nodes.size(); ++k) tasks[k] = nodes[k] - 1;
+  const exact::Tour tour = exact::held_karp(s.route(r).matrix(), tasks);
+  if (tour.order.size() != nodes.size()) return nodes;  // no finite tour: keep the order
+  std::vector<std::size_t> order;
+  for (std::size_t t : tour.order) order.push_back(t + 1);
+  return order;
 }
 
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // Resequence: route r is visited in the Held-Karp optimal order of its own tasks (same tasks, same load and
-// service, length never longer). For routes of at most held_karp_max_nodes tasks.
+// service, length never longer), by exact::held_karp (formulation/exact/held_karp.h).
 
 #include "heuristics/memetic/search_solution.h"
 

@@ -100,7 +100,7 @@ std::optional<std::vector<std::vector<std::size_t>>> split_giant_tour(const Sear
     st.stride[k] = st.size;
     st.size *= st.cap[k] + 1;
   }
-  const bool soft = ce.objective() == Objective::total_distance;
+  const bool soft = ce.objective() == Objective::distance;
 
   std::vector<Arc> arcs;
   for (std::size_t i = 0; i < n; ++i) {

@@ -6,7 +6,7 @@ rescueplan_add_test(exact_tests
   milp_test.cpp
   exact_dp_test.cpp
   gap_report_test.cpp
-  LIBS rescueplan::formulation fmt::fmt nlohmann_json::nlohmann_json
+  LIBS rescueplan::exact fmt::fmt nlohmann_json::nlohmann_json
 )
 target_compile_definitions(exact_tests PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   RESCUEPLAN_PROJECT_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "formulation/exact/objective.h"
+#include "formulation/objective.h"
 #include "formulation/instance.h"
 #include "formulation/travel_matrices.h"
 

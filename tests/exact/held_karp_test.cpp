@@ -71,6 +71,30 @@ TEST(HeldKarp, SubsetTablesAgreeWithSingleTours) {
   }
 }
 
+// (From the memetic solver's former copy.) A random subset of a larger asymmetric matrix, every pair
+// reachable: the order is a permutation of exactly those tasks and as short as the best permutation.
+TEST(HeldKarp, OrderOfASubsetIsAnOptimalPermutationOfIt) {
+  Rng rng(7);
+  for (int trial = 0; trial < 40; ++trial) {
+    const std::size_t n = 8;
+    DistanceMatrix m(n + 1);
+    for (std::size_t i = 0; i <= n; ++i)
+      for (std::size_t j = 0; j <= n; ++j) m(i, j) = i == j ? 0.0 : rng.uniform(1.0, 100.0);
+    const std::size_t k = 1 + static_cast<std::size_t>(trial % 7);  // 1..7 tasks
+    std::vector<std::size_t> tasks(n);
+    std::iota(tasks.begin(), tasks.end(), std::size_t{0});
+    rng.shuffle(tasks);
+    tasks.resize(k);
+    const Tour tour = held_karp(m, tasks);
+    std::vector<std::size_t> sorted_order = tour.order, sorted_tasks = tasks;
+    std::sort(sorted_order.begin(), sorted_order.end());
+    std::sort(sorted_tasks.begin(), sorted_tasks.end());
+    EXPECT_EQ(sorted_order, sorted_tasks);
+    EXPECT_NEAR(route_length(m, tour.order), brute_force_length(m, tasks), 1e-9) << "trial " << trial;
+    EXPECT_NEAR(tour.length_m, route_length(m, tour.order), 1e-9) << "trial " << trial;
+  }
+}
+
 TEST(HeldKarp, RefusesRepeatedOrOutOfRangeTasksAndTooManyTasks) {
   const DistanceMatrix m(30, 1.0);
   const std::vector<std::size_t> repeated{1, 1};

@@ -47,10 +47,34 @@ TEST(Milp, AgreesWithDpAndBruteForceOnRandomScenarios) {
 
 TEST(Milp, RejectsInvalidOptions) {
   MilpOptions options;
-  options.time_limit_s = 0.0;
+  options.time_limit_s = -1.0;
+  EXPECT_FALSE(options.invalid_reason().empty());
+  options.time_limit_s = 0.0;  // none: the node budget stops it
+  EXPECT_TRUE(options.invalid_reason().empty());
+  options.max_nodes = -1;
   EXPECT_FALSE(options.invalid_reason().empty());
   const auto c = testing::random_case(1, 3, false);
   EXPECT_THROW(solve_milp(c.instance, c.travel, options), std::invalid_argument);
+}
+
+// Stopped by the node budget, not the clock: two runs give the same incumbent, bound and routes, and the
+// budget is recorded. (It used to stop at a hidden 60 s of wall clock, so runs differed.)
+TEST(Milp, ANodeBudgetStopsItReproducibly) {
+  const auto c = testing::random_case(7, 10, false);
+  MilpOptions options;
+  options.max_nodes = 3;
+  options.tie_break = false;
+  const MilpResult a = solve_milp(c.instance, c.travel, options);
+  const MilpResult b = solve_milp(c.instance, c.travel, options);
+  EXPECT_EQ(a.solve.assignment.routes, b.solve.assignment.routes);
+  EXPECT_EQ(a.incumbent, b.incumbent);
+  EXPECT_EQ(a.best_bound, b.best_bound);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_LE(a.nodes, 3 + 1);
+  const MethodValue* nodes = find_method(a.solve.method, "milp.max_nodes");
+  ASSERT_NE(nodes, nullptr);
+  EXPECT_EQ(std::get<std::int64_t>(*nodes), 3);
+  EXPECT_EQ(find_method(a.solve.method, "time_limit_s"), nullptr);
 }
 
 }  // namespace

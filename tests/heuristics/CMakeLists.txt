@@ -4,5 +4,6 @@ rescueplan_add_test(heuristics_tests
   cmaes_test.cpp
   mutation_test.cpp
   sequencing_test.cpp
+  termination_test.cpp
   LIBS rescueplan::heuristics
 )

@@ -1,5 +1,5 @@
 rescueplan_add_test(memetic_tests
-  held_karp_test.cpp
+  local_search_test.cpp
   memetic_test.cpp
   or_opt_test.cpp
   relocate_test.cpp
@@ -11,3 +11,4 @@ rescueplan_add_test(memetic_tests
   two_opt_test.cpp
   LIBS rescueplan::heuristics
 )
+target_compile_definitions(memetic_tests PRIVATE RESCUEPLAN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

@@ -88,7 +88,7 @@ inline SplitValue brute_force_split(const SearchData& data, const CostEvaluator&
         }
         const bool hard = st.load_kg <= p.payload_kg && st.length_m <= p.range_m;
         if ((feasible_only || ce.objective() == Objective::makespan) && !hard) ok = false;
-        if (ce.objective() == Objective::total_distance && j - i > 1 && st.load_kg > 2.0 * p.payload_kg) ok = false;
+        if (ce.objective() == Objective::distance && j - i > 1 && st.load_kg > 2.0 * p.payload_kg) ok = false;
         sum += st.length_m + ce.route_penalty(st, p);
         dist += st.length_m;
         mx = std::max(mx, CostEvaluator::duration(st, p));
@@ -118,7 +118,7 @@ void check_evaluate_matches_apply(Move move, int trials_per_instance = 300) {
     const TravelMatrices tm = euclidean(inst);
     const SearchData data(inst, tm, 6);
     Rng rng(seed);
-    for (Objective objective : {Objective::makespan, Objective::total_distance}) {
+    for (Objective objective : {Objective::makespan, Objective::distance}) {
       const CostEvaluator ce = evaluator(objective);
       for (int trial = 0; trial < trials_per_instance; ++trial) {
         SearchSolution s(data, random_routes(data, rng));

@@ -22,7 +22,7 @@ MemeticOptions iterations(Objective objective, std::int64_t n) {
 TEST(Memetic, ResultIsFeasibleAndRecordsItsOptions) {
   const Instance inst = testing::small_instance(11, 15, 3, 2);
   const TravelMatrices tm = testing::euclidean(inst);
-  for (Objective objective : {Objective::makespan, Objective::total_distance}) {
+  for (Objective objective : {Objective::makespan, Objective::distance}) {
     Rng rng(5);
     const MemeticResult r = run_memetic(inst, tm, iterations(objective, 300), rng);
     EXPECT_EQ(r.result.status, PlanStatus::feasible) << r.result.reason;
@@ -43,7 +43,7 @@ TEST(Memetic, ResultIsFeasibleAndRecordsItsOptions) {
 TEST(Memetic, SameSeedSameResult) {
   const Instance inst = testing::small_instance(12, 14, 3, 2);
   const TravelMatrices tm = testing::euclidean(inst);
-  for (Objective objective : {Objective::makespan, Objective::total_distance}) {
+  for (Objective objective : {Objective::makespan, Objective::distance}) {
     Rng a(9), b(9);
     const SolveResult ra = solve_memetic(inst, tm, iterations(objective, 200), a);
     const SolveResult rb = solve_memetic(inst, tm, iterations(objective, 200), b);
@@ -83,7 +83,7 @@ TEST(Memetic, FindsTheBruteForceOptimumOnTinyInstances) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const Instance inst = testing::small_instance(seed, 5 + static_cast<int>(seed % 2), 2, 1);
     const TravelMatrices tm = testing::euclidean(inst);
-    for (Objective objective : {Objective::makespan, Objective::total_distance}) {
+    for (Objective objective : {Objective::makespan, Objective::distance}) {
       const double optimum = brute_force_optimum(inst, tm, objective);
       Rng rng(seed);
       const SolveResult r = solve_memetic(inst, tm, iterations(objective, 200), rng);

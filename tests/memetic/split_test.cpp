@@ -1,5 +1,8 @@
 #include "heuristics/memetic/split.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "memetic_fixtures.h"
@@ -16,6 +19,32 @@ testing::SplitValue value_of(const SearchData& data, const CostEvaluator& ce, co
   for (std::size_t r = 0; r < s.num_routes(); ++r) sum += s.route(r).stats().length_m + ce.route_penalty(s.route(r).stats(), *s.route(r).profile);
   if (ce.objective() == Objective::makespan) return {s.makespan(), s.total_distance()};
   return {sum, s.makespan()};
+}
+
+// The routes are the tour cut into pieces: every task of the tour in exactly one route, each non-empty route
+// a contiguous stretch of the tour in its order, and no type given more routes than it has vehicles.
+void expect_contiguous_pieces(const std::vector<std::size_t>& tour, const std::vector<std::vector<std::size_t>>& routes,
+                              const SearchData& data) {
+  std::vector<int> seen(data.num_tasks() + 1, 0);
+  std::vector<int> routes_of_type(data.num_types(), 0);
+  for (std::size_t v = 0; v < routes.size(); ++v) {
+    const auto& route = routes[v];
+    if (route.empty()) continue;
+    ++routes_of_type[data.vehicle(v).type];
+    const auto at = std::find(tour.begin(), tour.end(), route.front());
+    ASSERT_NE(at, tour.end()) << "route " << v << " serves task node " << route.front() << ", not in the tour";
+    const auto start = static_cast<std::size_t>(at - tour.begin());
+    ASSERT_LE(start + route.size(), tour.size()) << "route " << v << " runs past the end of the tour";
+    for (std::size_t k = 0; k < route.size(); ++k) {
+      EXPECT_EQ(route[k], tour[start + k]) << "route " << v << " is not a contiguous piece of the tour at " << k;
+      ++seen[route[k]];
+    }
+  }
+  for (std::size_t node : tour) EXPECT_EQ(seen[node], 1) << "task node " << node;
+  int total = 0;
+  for (int c : seen) total += c;
+  EXPECT_EQ(total, static_cast<int>(tour.size()));
+  for (std::size_t k = 0; k < data.num_types(); ++k) EXPECT_LE(routes_of_type[k], data.type_count(k)) << "type " << k;
 }
 
 void check(Objective objective) {
@@ -35,13 +64,7 @@ void check(Objective objective) {
       const auto routes = split_giant_tour(data, ce, tour);
       if (!std::isfinite(expected.first)) continue;  // no hard-feasible split: the surrogate applies
       ASSERT_TRUE(routes.has_value());
-      std::vector<std::size_t> concatenated;
-      for (const auto& r : *routes) concatenated.insert(concatenated.end(), r.begin(), r.end());
-      // the routes, in type order, are the tour cut into pieces: each route is a contiguous piece
-      std::sort(concatenated.begin(), concatenated.end());
-      std::vector<std::size_t> sorted_tour = tour;
-      std::sort(sorted_tour.begin(), sorted_tour.end());
-      EXPECT_EQ(concatenated, sorted_tour);
+      expect_contiguous_pieces(tour, *routes, data);
       const testing::SplitValue got = value_of(data, ce, *routes);
       EXPECT_NEAR(got.first, expected.first, 1e-6 * expected.first) << "seed " << seed << " trial " << trial;
       EXPECT_NEAR(got.second, expected.second, 1e-6 * std::max(1.0, expected.second)) << "seed " << seed;
@@ -52,23 +75,34 @@ void check(Objective objective) {
 }
 
 TEST(Split, MakespanIsOptimalForTheSequenceWithFleetCounts) { check(Objective::makespan); }
-TEST(Split, TotalDistanceIsOptimalForTheSequenceWithFleetCounts) { check(Objective::total_distance); }
+TEST(Split, TotalDistanceIsOptimalForTheSequenceWithFleetCounts) { check(Objective::distance); }
 
 TEST(Split, TightCountsForceSharing) {
-  // One vehicle of each type: at most two routes, whatever the sequence.
-  const Instance inst = testing::small_instance(3, 6, 1, 1);
-  const TravelMatrices tm = testing::euclidean(inst);
-  const SearchData data(inst, tm, 5);
-  for (Objective o : {Objective::makespan, Objective::total_distance}) {
-    const CostEvaluator ce = testing::evaluator(o);
-    std::vector<std::size_t> tour{1, 2, 3, 4, 5, 6};
-    const auto routes = split_giant_tour(data, ce, tour);
-    const auto expected = brute_force_split(data, ce, tour);
-    if (!std::isfinite(expected.first)) continue;
-    ASSERT_TRUE(routes.has_value());
-    EXPECT_EQ(routes->size(), 2u);
-    EXPECT_NEAR(value_of(data, ce, *routes).first, expected.first, 1e-6 * expected.first);
+  // One vehicle of each type for six tasks: at most two routes, so at least one vehicle serves three or more
+  // tasks in a row of the tour, and the split is still the best of those that respect the counts. Many
+  // generated fleets cannot carry six tasks in two sorties; the scenarios that can are the ones compared.
+  int compared = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const Instance inst = testing::small_instance(seed, 6, 1, 1);
+    const TravelMatrices tm = testing::euclidean(inst);
+    const SearchData data(inst, tm, 5);
+    ASSERT_EQ(data.num_types(), 2u);
+    const std::vector<std::size_t> tour{1, 2, 3, 4, 5, 6};
+    for (Objective o : {Objective::makespan, Objective::distance}) {
+      const CostEvaluator ce = testing::evaluator(o);
+      const auto expected = brute_force_split(data, ce, tour);
+      if (!std::isfinite(expected.first)) continue;
+      const auto routes = split_giant_tour(data, ce, tour);
+      ASSERT_TRUE(routes.has_value()) << "seed " << seed;
+      expect_contiguous_pieces(tour, *routes, data);
+      std::size_t longest = 0;
+      for (const auto& r : *routes) longest = std::max(longest, r.size());
+      EXPECT_GE(longest, 3u) << "seed " << seed;
+      EXPECT_NEAR(value_of(data, ce, *routes).first, expected.first, 1e-6 * expected.first) << "seed " << seed;
+      ++compared;
+    }
   }
+  EXPECT_GE(compared, 6);  // so that the test cannot pass by comparing nothing
 }
 
 }  // namespace

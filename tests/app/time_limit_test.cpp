@@ -1,0 +1,60 @@
+// Time limits hold: the `rescueplan` child's wall time stays within 10 % of the --time-limit asked for,
+// plus a fixed allowance for loading the scenario, computing the geodesics and writing the plan. These tests
+// measure that the limit is read, not the speed of the machine.
+
+#include <chrono>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/app/command_fixture.h"
+
+namespace rescueplan {
+namespace {
+
+using namespace app_testing;
+using nlohmann::json;
+
+constexpr double setup_allowance_s = 1.5;
+
+// No plan exists (the fleet carries 175 of the 196.6 kg asked): the memetic search never finds a feasible
+// solution to settle on, and its local search used to cycle past any limit.
+const std::string kInfeasible30 = test_data("regressions/memetic-time-limit-infeasible-30.json").string();
+const std::string kPaper15 = std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/paper-15.json";
+
+class TimeLimit : public Command {
+ protected:
+  // Runs the command and returns its wall time in seconds.
+  double timed(const std::vector<std::string>& args) {
+    const auto start = std::chrono::steady_clock::now();
+    result = rescueplan(args);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  Result result;
+};
+
+TEST_F(TimeLimit, MemeticOnAnInfeasibleFleetStopsAtTheLimit) {
+  const double limit_s = 3.0;
+  const std::string plan = (dir / "plan.json").string();
+  const double wall_s = timed({"solve", kInfeasible30, "--allocation", "memetic", "--time-limit", "3", "--smooth",
+                               "none", "--out", plan});
+  EXPECT_EQ(result.exit_code, 1) << result.err;  // an infeasible plan is written
+  EXPECT_LE(wall_s, 1.1 * limit_s + setup_allowance_s);
+  const json p = json::parse(slurp(plan));
+  EXPECT_EQ(p["method"]["stop_reason"], "time_limit");
+}
+
+// CBC's own limit is read at its main tree's nodes only; the deadline handler stops root cuts and heuristics.
+TEST_F(TimeLimit, MilpStopsAtTheLimit) {
+  const double limit_s = 3.0;
+  const std::string plan = (dir / "plan.json").string();
+  const double wall_s = timed({"solve", kPaper15, "--allocation", "milp", "--time-limit", "3", "--smooth", "none",
+                               "--out", plan});
+  EXPECT_NE(result.exit_code, 2) << result.err;
+  EXPECT_LE(wall_s, 1.1 * limit_s + setup_allowance_s);
+  const json p = json::parse(slurp(plan));
+  EXPECT_EQ(p["method"]["time_limit_s"], 3.0);
+  EXPECT_FALSE(p["method"].contains("milp.max_nodes"));
+}
+
+}  // namespace
+}  // namespace rescueplan
