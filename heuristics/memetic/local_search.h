@@ -16,9 +16,10 @@
 namespace rescueplan::heuristics::memetic {
 
 // A move is applied only when its cost change is below -improvement_tolerance * max(1, |cost|). Relative,
-// because the penalty weights grow to 1e8 cost units per kg: the rounding of a move's change then reaches
-// 1e-6, and an absolute threshold of 1e-9 let moves that change nothing (a task between two overloaded
-// routes) look improving in both directions, so the search cycled for ever.
+// because the penalty weights grow to 1e6 cost units per kg and more: the rounding of a move's computed
+// change then exceeds 1e-9, and with that absolute threshold moves that change nothing looked improving, so
+// the search cycled for ever (measured: cost 24819873.646500859 unchanged over 36,781 applied moves).
+// Relative 1e-9 is far above the rounding (tests/memetic/local_search_test.cpp checks 100x).
 inline constexpr double improvement_tolerance = 1e-9;
 
 struct LocalSearchOptions {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numeric>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include "heuristics/memetic/or_opt.h"
 #include "heuristics/memetic/relocate.h"
 #include "heuristics/memetic/resequence_route.h"
+#include "heuristics/memetic/split.h"
 #include "heuristics/memetic/swap_tasks.h"
 #include "heuristics/memetic/transfer_task.h"
 #include "heuristics/memetic/two_opt.h"
@@ -116,9 +118,17 @@ TEST(LocalSearch, EveryMoveChangesTheCostByItsEvaluationOnTheRegressionInstance)
 TEST(LocalSearch, ReachesALocalOptimumOnTheRegressionInstanceUnderEveryWeight) {
   const Regression& r = regression();
   Rng rng(3);
-  for (const CostEvaluator& ce : evaluators(r.data)) {
-    for (int start = 0; start < 3; ++start) {
-      SearchSolution s(r.data, testing::random_routes(r.data, rng));
+  std::vector<CostEvaluator> weights = evaluators(r.data);
+  // The weights of the solver's run that cycled (`solve --allocation memetic --time-limit 30`): the same
+  // solution, cost 24819873.646500859, with ever more "improving" moves applied.
+  weights.emplace_back(Objective::makespan, 1e-6, 1.11206e6, 163.501);
+  for (const CostEvaluator& ce : weights) {
+    for (int start = 0; start < 6; ++start) {
+      std::vector<std::size_t> tour(r.data.num_tasks());
+      std::iota(tour.begin(), tour.end(), std::size_t{1});
+      rng.shuffle(tour);
+      const auto routes = split_giant_tour(r.data, ce, tour);  // where the solver starts its searches
+      SearchSolution s(r.data, routes ? *routes : testing::random_routes(r.data, rng));
       const double before = s.cost(ce);
       // A guard only: without a deadline a cycling search would hang the test instead of failing it.
       const LocalSearchStats stats = local_search(s, ce, {}, rng, Termination::after_seconds(60.0));
