@@ -69,7 +69,7 @@ TEST_F(CheckCommand, ObstacleFreeScenarioWithDefaultDistancesExitsZero) {
 }
 
 TEST_F(CheckCommand, BenchmarkFileExitsZeroAndSaysItsDistances) {
-  const fs::path vrp = fs::path(RESCUEPLAN_SHARED_DIR) / "benchmarks/cvrp/P-n16-k8.vrp";
+  const fs::path vrp = test_data("benchmarks/cvrp/P-n16-k8.vrp");
   const Result run = rescueplan({"check", vrp.string()});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("distances  fixed by the file (rounded)"), std::string::npos) << run.out;

@@ -8,5 +8,5 @@ rescueplan_add_test(exact_tests
   gap_report_test.cpp
   LIBS rescueplan::formulation fmt::fmt nlohmann_json::nlohmann_json
 )
-target_compile_definitions(exact_tests PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+target_compile_definitions(exact_tests PRIVATE RESCUEPLAN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   RESCUEPLAN_PROJECT_DIR="${PROJECT_SOURCE_DIR}")

@@ -70,7 +70,7 @@ TEST(ExactDp, RefusesInstancesBeyondItsLimitNamingTheOption) {
 
 // CVRPLIB: a fixed fleet, unlimited range, the file's capacity; the DP must reach the published optimum.
 void expect_cvrplib_optimum(const char* file, double optimum) {
-  const Instance instance = read_benchmark(std::string(RESCUEPLAN_SHARED_DIR) + "/benchmarks/cvrp/" + file, {});
+  const Instance instance = read_benchmark(std::string(RESCUEPLAN_TEST_DATA_DIR) + "/benchmarks/cvrp/" + file, {});
   const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
   const SolveResult r = solve_exact_dp(instance, travel, {Objective::distance});
   ASSERT_EQ(r.status, PlanStatus::optimal) << r.reason;

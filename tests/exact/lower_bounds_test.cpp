@@ -139,7 +139,7 @@ TEST(LowerBounds, WalkRelaxationStaysBelowPublishedCvrpOptima) {
   for (const auto& [file, vehicles, optimum] : {std::tuple{"E-n13-k4", 4, 247.0}, std::tuple{"P-n16-k8", 8, 450.0},
                                                  std::tuple{"A-n32-k5", 5, 784.0}, std::tuple{"E-n30-k3", 3, 534.0},
                                                  std::tuple{"P-n22-k8", 8, 603.0}}) {
-    const Instance instance = read_benchmark(std::string(RESCUEPLAN_SHARED_DIR) + "/benchmarks/cvrp/" + file + ".vrp",
+    const Instance instance = read_benchmark(std::string(RESCUEPLAN_TEST_DATA_DIR) + "/benchmarks/cvrp/" + file + ".vrp",
                                              {vehicles, EuclideanRule::rounded});
     const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
     LowerBoundOptions options{Objective::distance};

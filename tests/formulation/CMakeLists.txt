@@ -11,7 +11,6 @@ add_executable(formulation_tests
 )
 target_link_libraries(formulation_tests PRIVATE rescueplan::formulation GTest::gtest_main)
 target_compile_definitions(formulation_tests PRIVATE
-  RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   RESCUEPLAN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 rescueplan_warnings(formulation_tests)
 gtest_discover_tests(formulation_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

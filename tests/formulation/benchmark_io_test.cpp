@@ -1,4 +1,4 @@
-// CVRPLIB and TSPLIB readers: the shared optimal solutions evaluate to their known values, explicit matrices
+// CVRPLIB and TSPLIB readers: the published optimal solutions evaluate to their known values, explicit matrices
 // read entry by entry, GEO distances are symmetric integers, and bad files are refused naming the field.
 
 #include <cmath>
@@ -18,7 +18,7 @@
 namespace rescueplan {
 namespace {
 
-using testing::shared_benchmark;
+using testing::benchmark_file;
 
 // One route per vehicle, named vehicle-1..k; each path is base, the task positions in order, base.
 Plan plan_from_solution(const Instance& instance, const std::vector<std::vector<std::string>>& solution) {
@@ -55,8 +55,8 @@ TEST_P(KnownSolution, EvaluatesToTheKnownOptimum) {
   const KnownOptimum& k = GetParam();
   const std::string folder = k.folder;
   const Instance instance =
-      read_benchmark(shared_benchmark(folder + "/" + k.instance + (folder == "cvrp" ? ".vrp" : ".tsp")), {});
-  const auto solution = read_benchmark_solution(shared_benchmark(folder + "/" + k.solution));
+      read_benchmark(benchmark_file(folder + "/" + k.instance + (folder == "cvrp" ? ".vrp" : ".tsp")), {});
+  const auto solution = read_benchmark_solution(benchmark_file(folder + "/" + k.solution));
   ASSERT_LE(solution.size(), instance.vehicles().size());
   const Plan plan = plan_from_solution(instance, solution);
   const Evaluation e = evaluate(instance, plan);
@@ -76,8 +76,8 @@ class KnownCvrpSolution : public KnownSolution {};
 
 TEST_P(KnownCvrpSolution, RespectsTheCapacity) {
   const KnownOptimum& k = GetParam();
-  const Instance instance = read_benchmark(shared_benchmark(std::string("cvrp/") + k.instance + ".vrp"), {});
-  const Plan plan = plan_from_solution(instance, read_benchmark_solution(shared_benchmark(std::string("cvrp/") + k.solution)));
+  const Instance instance = read_benchmark(benchmark_file(std::string("cvrp/") + k.instance + ".vrp"), {});
+  const Plan plan = plan_from_solution(instance, read_benchmark_solution(benchmark_file(std::string("cvrp/") + k.solution)));
   const double capacity = instance.vehicle_types()[0].payload_kg;
   ASSERT_TRUE(std::isfinite(capacity));
   const Evaluation e = evaluate(instance, plan);
@@ -106,7 +106,7 @@ INSTANTIATE_TEST_SUITE_P(Tsp, KnownSolution, ::testing::ValuesIn(tsp_optima), in
 INSTANTIATE_TEST_SUITE_P(Cvrp, KnownCvrpSolution, ::testing::ValuesIn(cvrp_optima), instance_name);
 
 TEST(BenchmarkReader, CvrpFileGivesDepotBaseCapacityAndVehicleCount) {
-  const Instance a = read_benchmark(shared_benchmark("cvrp/A-n32-k5.vrp"), {});
+  const Instance a = read_benchmark(benchmark_file("cvrp/A-n32-k5.vrp"), {});
   EXPECT_EQ(a.name(), "A-n32-k5");
   EXPECT_EQ(a.num_tasks(), 31u);
   EXPECT_EQ(a.base(), (Point{82, 76}));
@@ -123,19 +123,19 @@ TEST(BenchmarkReader, CvrpFileGivesDepotBaseCapacityAndVehicleCount) {
 TEST(BenchmarkReader, VehicleOptionOverridesTheFileCount) {
   BenchmarkOptions options;
   options.vehicles = 7;
-  EXPECT_EQ(read_benchmark(shared_benchmark("cvrp/A-n32-k5.vrp"), options).vehicles().size(), 7u);
+  EXPECT_EQ(read_benchmark(benchmark_file("cvrp/A-n32-k5.vrp"), options).vehicles().size(), 7u);
 }
 
 TEST(BenchmarkReader, RealEuclideanRuleKeepsFractions) {
   BenchmarkOptions options;
   options.euclidean = EuclideanRule::real;
-  const Instance a = read_benchmark(shared_benchmark("cvrp/A-n32-k5.vrp"), options);
+  const Instance a = read_benchmark(benchmark_file("cvrp/A-n32-k5.vrp"), options);
   EXPECT_EQ(a.fixed_distances()->convention, "real");
   EXPECT_DOUBLE_EQ(a.fixed_distances()->matrix(0, 1), std::hypot(14.0, 32.0));
 }
 
 TEST(BenchmarkReader, TspFileHasUnlimitedPayloadAndOneVehicle) {
-  const Instance t = read_benchmark(shared_benchmark("tsp/ulysses16.tsp"), {});
+  const Instance t = read_benchmark(benchmark_file("tsp/ulysses16.tsp"), {});
   EXPECT_EQ(t.name(), "ulysses16");  // "ulysses16.tsp" in the file, without the extension
   EXPECT_EQ(t.vehicles().size(), 1u);
   EXPECT_TRUE(std::isinf(t.vehicle_types()[0].payload_kg));
@@ -144,7 +144,7 @@ TEST(BenchmarkReader, TspFileHasUnlimitedPayloadAndOneVehicle) {
 
 // gr17's LOWER_DIAG_ROW section, row by row: row i holds d(i, 1..i) (1-based nodes).
 TEST(BenchmarkReader, Gr17LowerDiagRowMatchesTheFile) {
-  const Instance g = read_benchmark(shared_benchmark("tsp/gr17.tsp"), {});
+  const Instance g = read_benchmark(benchmark_file("tsp/gr17.tsp"), {});
   ASSERT_EQ(g.num_tasks(), 16u);
   const DistanceMatrix& m = g.fixed_distances()->matrix;
   EXPECT_EQ(g.fixed_distances()->convention, "explicit");
@@ -165,7 +165,7 @@ TEST(BenchmarkReader, Gr17LowerDiagRowMatchesTheFile) {
 }
 
 TEST(BenchmarkReader, Burma14GeoDistancesAreSymmetricIntegers) {
-  const Instance b = read_benchmark(shared_benchmark("tsp/burma14.tsp"), {});
+  const Instance b = read_benchmark(benchmark_file("tsp/burma14.tsp"), {});
   ASSERT_EQ(b.num_tasks(), 13u);
   const DistanceMatrix& m = b.fixed_distances()->matrix;
   for (std::size_t i = 0; i < m.size(); ++i) {
@@ -184,7 +184,7 @@ TEST(BenchmarkReader, Burma14GeoDistancesAreSymmetricIntegers) {
 
 TEST(BenchmarkReader, ExplicitLowerRowFillsBothTriangles) {
   // E-n13-k4's LOWER_ROW section starts with d(2,1) = 9, d(3,1) = 14, d(3,2) = 21.
-  const Instance e = read_benchmark(shared_benchmark("cvrp/E-n13-k4.vrp"), {});
+  const Instance e = read_benchmark(benchmark_file("cvrp/E-n13-k4.vrp"), {});
   const DistanceMatrix& m = e.fixed_distances()->matrix;
   EXPECT_EQ(m(1, 0), 9.0);
   EXPECT_EQ(m(0, 1), 9.0);
@@ -197,9 +197,10 @@ TEST(BenchmarkReader, ExplicitLowerRowFillsBothTriangles) {
   EXPECT_DOUBLE_EQ(e.tasks()[0].demand_kg, 1200.0);
 }
 
-// Every instance listed in known-values.csv loads, with the vehicle count of its row for CVRP files.
+// Every instance listed in known-values.csv with a fixed fleet loads, with the vehicle count of its row (the
+// X set, listed with an unlimited fleet, is not copied into tests/data).
 TEST(BenchmarkReader, EveryListedInstanceLoads) {
-  std::ifstream csv(shared_benchmark("known-values.csv"));
+  std::ifstream csv(benchmark_file("known-values.csv"));
   ASSERT_TRUE(csv) << "cannot read known-values.csv";
   std::string line;
   std::getline(csv, line);  // header
@@ -210,9 +211,9 @@ TEST(BenchmarkReader, EveryListedInstanceLoads) {
     std::getline(row, instance, ',');
     std::getline(row, problem, ',');
     std::getline(row, vehicles, ',');
-    if (problem != "cvrp" && problem != "tsp") continue;
+    if ((problem != "cvrp" && problem != "tsp") || vehicles == "unlimited") continue;
     SCOPED_TRACE(instance);
-    const auto path = shared_benchmark(problem + "/" + instance + (problem == "cvrp" ? ".vrp" : ".tsp"));
+    const auto path = benchmark_file(problem + "/" + instance + (problem == "cvrp" ? ".vrp" : ".tsp"));
     const Instance i = read_benchmark(path, {});
     EXPECT_EQ(i.vehicles().size(), static_cast<std::size_t>(std::stoi(vehicles)));
     ++loaded;

@@ -184,7 +184,7 @@ TEST(ScenarioWriter, FieldsAppearInTheDocumentedOrder) {
 
 TEST(LoadInstance, JsonGoesToTheScenarioReaderAndVrpToTheBenchmarkReader) {
   EXPECT_FALSE(load_instance(scenario_fixture("Valid")).fixed_distances().has_value());
-  const Instance vrp = load_instance(testing::shared_benchmark("cvrp/P-n16-k8.vrp"));
+  const Instance vrp = load_instance(testing::benchmark_file("cvrp/P-n16-k8.vrp"));
   ASSERT_TRUE(vrp.fixed_distances().has_value());
   EXPECT_EQ(vrp.fixed_distances()->convention, "rounded");
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Where the fixtures live: tests/data in this repository, and the shared benchmark folder beside it.
+// Where the fixtures live: tests/data in this repository (the test suite reads nothing outside it).
 
 #include <filesystem>
 #include <stdexcept>
@@ -15,8 +15,9 @@ inline std::filesystem::path test_data(const std::string& relative) {
   return std::filesystem::path(RESCUEPLAN_TEST_DATA_DIR) / relative;
 }
 
-inline std::filesystem::path shared_benchmark(const std::string& relative) {
-  return std::filesystem::path(RESCUEPLAN_SHARED_DIR) / "benchmarks" / relative;
+// A public CVRPLIB/TSPLIB file copied into tests/data/benchmarks ("cvrp/A-n32-k5.vrp").
+inline std::filesystem::path benchmark_file(const std::string& relative) {
+  return test_data("benchmarks/" + relative);
 }
 
 inline std::filesystem::path scenario_fixture(const std::string& name) {
