@@ -11,6 +11,7 @@
 
 #include "app/charts.h"
 #include "app/commands.h"
+#include "app/output_files.h"
 #include "app/methods.h"
 #include "app/plan_picture.h"
 #include "formulation/leg_paths.h"
@@ -281,7 +282,7 @@ void add_bench_command(CLI::App& app, Action& run) {
   paper->add_option("--settings", o->settings, "task counts, comma-separated (60+ get 20 UAV + 10 UGV, else 10 + 5)")
       ->capture_default_str();
   o->choice.add_to(*paper);
-  paper->callback([&run, o] { run = [o] { return run_bench(*o); }; });
+  paper->callback([&run, o] { run = [o] { check_outputs({}, {{"--out", o->out, OutputKind::folder}}); return run_bench(*o); }; });
 }
 
 }  // namespace rescueplan::app

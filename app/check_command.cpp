@@ -6,8 +6,10 @@
 #include <numeric>
 
 #include "app/commands.h"
+#include "app/output_files.h"
 #include "app/scenario_input.h"
 #include "formulation/constructive_check.h"
+#include "formulation/input_error.h"
 
 namespace rescueplan::app {
 namespace {
@@ -23,7 +25,7 @@ void print_report(const Instance& instance, DistanceModel model, std::ostream& o
   int blocks_all = 0, blocks_ground = 0;
   for (const Obstacle& o : instance.obstacles()) (o.blocks == Blocks::all ? blocks_all : blocks_ground)++;
 
-  out << fmt::format("scenario {}\n", instance.name());
+  out << fmt::format("scenario {}\n", shortened(instance.name(), 80));
   out << fmt::format("  map        [{:g}, {:g}] x [{:g}, {:g}] m, base ({:g}, {:g}), safety distance {:g} m\n",
                      instance.bounds().min.x, instance.bounds().max.x, instance.bounds().min.y,
                      instance.bounds().max.y, instance.base().x, instance.base().y, instance.safety_distance_m());
@@ -50,7 +52,7 @@ void print_report(const Instance& instance, DistanceModel model, std::ostream& o
       ++unservable;
     }
     const double d = travel.ground(0, k + 1);
-    out << fmt::format("    {:<6} demand {:6.1f} kg  at {:7.0f} m  -> {}\n", t.id, t.demand_kg, d, types);
+    out << fmt::format("    {:<6} demand {:6.1f} kg  at {:7.0f} m  -> {}\n", shortened(t.id, 60), t.demand_kg, d, types);
   }
   const ConstructiveResult c = constructive_assignment(instance, travel);
   out << fmt::format("  constructive assignment: {}\n",
@@ -68,6 +70,7 @@ void add_check_command(CLI::App& app, Action& run) {
   cmd->add_option("--distances", *distances, "geodesic or euclidean")->check(CLI::IsMember({"geodesic", "euclidean"}));
   cmd->callback([&run, input, distances] {
     run = [input, distances] {
+      check_outputs({{"", input->path}}, {});
       const Instance instance = input->load();
       print_report(instance, *distances == "euclidean" ? DistanceModel::euclidean : DistanceModel::geodesic, std::cout);
       return 0;

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/output_files.h"
 #include "app/scenario_input.h"
 #include "formulation/travel_matrices.h"
 
@@ -43,6 +44,7 @@ void add_distances_command(CLI::App& app, Action& run) {
   cmd->add_option("--format", *format, "json or csv")->check(CLI::IsMember({"json", "csv"}));
   cmd->callback([&run, input, kind, format] {
     run = [input, kind, format] {
+      check_outputs({{"", input->path}}, {});
       const Instance instance = input->load();
       const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
       const DistanceMatrix& m = travel.of(*kind == "air" ? VehicleKind::air : VehicleKind::ground);

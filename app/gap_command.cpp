@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/output_files.h"
 #include "app/methods.h"
 #include "app/scenario_input.h"
 #include "formulation/exact/gap_report.h"
@@ -60,6 +61,7 @@ void add_gap_command(CLI::App& app, Action& run) {
   cmd->add_option("--milp-time-limit", *milp_limit, "seconds for CBC")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->callback([&run, input, choice, methods, format, milp_limit] {
     run = [input, choice, methods, format, milp_limit] {
+      check_outputs({{"", input->path}}, {});
       const std::vector<std::string> names = split(*methods);
       for (const std::string& m : names)
         if (!is_exact(m) && std::find(allocation_names().begin(), allocation_names().end(), m) == allocation_names().end())

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/output_files.h"
 #include "formulation/atomic_file.h"
 #include "formulation/scenario_generator.h"
 #include "formulation/scenario_io.h"
@@ -23,6 +24,7 @@ void add_generate_command(CLI::App& app, Action& run) {
   cmd->add_option("--out", *out, "output file (default: standard output)");
   cmd->callback([&run, options, out] {
     run = [options, out] {
+      check_outputs({}, {{"--out", *out}});
       const std::string json = scenario_to_json(generate_scenario(*options));
       if (out->empty())
         std::cout << json;

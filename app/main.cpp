@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/output_files.h"
 #include "formulation/input_error.h"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   app::add_smooth_command(app, run);
   app::add_solve_command(app, run);
   app::add_validate_command(app, run);
+  app::refuse_empty_output_paths(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

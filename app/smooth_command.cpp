@@ -36,9 +36,7 @@ void add_smooth_command(CLI::App& app, Action& run) {
   choice->add_to(*cmd);
   cmd->callback([&run, input, plan_path, out, cross_check, picture, curvature, choice] {
     run = [input, plan_path, out, cross_check, picture, curvature, choice] {
-      require_picture_path(*picture, "--picture");
-      require_picture_path(*curvature, "--curvature-picture");
-      require_writable_folder(*out);
+      check_outputs({{"", input->path}, {"", *plan_path}}, {{"--out", *out}, {"--picture", *picture, OutputKind::picture}, {"--curvature-picture", *curvature, OutputKind::picture}});
       const Instance instance = input->load();
       const Plan plan = read_plan(*plan_path);
       const validation::ValidationReport before = validation::validate_plan(instance, plan);

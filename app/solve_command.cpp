@@ -60,9 +60,7 @@ void add_solve_command(CLI::App& app, Action& run) {
   smoothing_choice->add_to(*cmd);
   cmd->callback([&run, input, opt, out, picture, curvature, smooth, smoothing_choice] {
     run = [input, opt, out, picture, curvature, smooth, smoothing_choice] {
-      require_picture_path(*picture, "--picture");
-      require_picture_path(*curvature, "--curvature-picture");
-      require_writable_folder(*out);
+      check_outputs({{"", input->path}}, {{"--out", *out}, {"--picture", *picture, OutputKind::picture}, {"--curvature-picture", *curvature, OutputKind::picture}});
       const Instance instance = input->load();
       const auto started = std::chrono::steady_clock::now();
       Progress progress(started);

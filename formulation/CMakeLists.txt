@@ -13,6 +13,8 @@ add_library(rescueplan_formulation STATIC
   exact/route_table.cpp
   exact/walk_bound.cpp
   instance.cpp
+  json_document.cpp
+  known_fields.cpp
   leg_paths.cpp
   load_instance.cpp
   plan.cpp

@@ -1,11 +1,15 @@
 #include "formulation/benchmark_io.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <fmt/format.h>
 #include <limits>
 #include <map>
 #include <numbers>
-#include <regex>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "formulation/atomic_file.h"
 #include "formulation/input_error.h"
@@ -22,66 +26,157 @@ struct Raw {
   int depot = 1;
 };
 
-std::string trim(const std::string& s) {
+std::string trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+  if (b == std::string_view::npos) return "";
+  return std::string(s.substr(b, s.find_last_not_of(" \t\r") - b + 1));
 }
 
 [[noreturn]] void fail(const std::string& source, const std::string& field, const std::string& problem) {
   throw InputError(source + ": " + field + ": " + problem);
 }
 
+// The whole of `s` as a finite number (from_chars: no locale, no partial "5abc", no silent overflow).
+std::optional<double> to_number(std::string_view s) {
+  if (s.starts_with('+')) s.remove_prefix(1);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+// The whole of `s` as an integer within [lo, hi].
+std::optional<long long> to_integer(std::string_view s, long long lo, long long hi) {
+  if (s.starts_with('+')) s.remove_prefix(1);
+  long long v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || v < lo || v > hi) return std::nullopt;
+  return v;
+}
+
+// Whitespace-separated words of the sections, read in place.
+class Tokens {
+ public:
+  explicit Tokens(std::string_view text) : text_(text) {}
+  std::optional<std::string_view> peek() {
+    pos_ = std::min(text_.find_first_not_of(" \t\r\n", pos_), text_.size());
+    if (pos_ == text_.size()) return std::nullopt;
+    const std::size_t end = std::min(text_.find_first_of(" \t\r\n", pos_), text_.size());
+    return text_.substr(pos_, end - pos_);
+  }
+  std::optional<std::string_view> next() {
+    const auto word = peek();
+    if (word) pos_ += word->size();
+    return word;
+  }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+};
+
 std::size_t dimension(const Raw& raw, const std::string& source) {
   auto it = raw.header.find("DIMENSION");
   if (it == raw.header.end()) fail(source, "DIMENSION", "required field is missing");
-  try {
-    const long d = std::stol(it->second);
-    if (d < 1 || d > 100000) fail(source, "DIMENSION", "must be between 1 and 100000");
-    return static_cast<std::size_t>(d);
-  } catch (const std::logic_error&) {
-    fail(source, "DIMENSION", "not an integer: \"" + it->second + "\"");
+  const auto d = to_integer(it->second, 1, static_cast<long long>(max_tasks) + 1);
+  if (!d)
+    fail(source, "DIMENSION",
+         fmt::format("must be an integer between 1 and {}, got {}", max_tasks + 1, quote_input(it->second)));
+  return static_cast<std::size_t>(*d);
+}
+
+// A node section: `n` lines "id value...", ids 1..n in order, each value a finite number within the
+// coordinate limit.
+void read_node_section(Tokens& in, std::size_t n, int values, const std::string& section, const std::string& source,
+                       std::vector<double>& out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    // A section that stops early runs into the next keyword (or the end) where a node number should be.
+    if (const auto ahead = in.peek(); !ahead || !to_number(*ahead))
+      fail(source, section, fmt::format("expected {} entries, got {}", n, i));
+    const auto word = in.next();
+    const auto id = to_integer(*word, 1, static_cast<long long>(n));
+    if (!id || *id != static_cast<long long>(i + 1))
+      fail(source, section, fmt::format("expected node {}, got {}", i + 1, quote_input(*word)));
+    for (int v = 0; v < values; ++v) {
+      const auto value_word = in.next();
+      const auto x = value_word ? to_number(*value_word) : std::nullopt;
+      if (!x)
+        fail(source, section, fmt::format("node {}: expected a finite number, got {}", i + 1,
+                                          value_word ? quote_input(*value_word) : std::string("the end of the file")));
+      if (std::abs(*x) > max_length_m)
+        fail(source, section, fmt::format("node {}: {:g} is beyond the limit of {:g}", i + 1, *x, max_length_m));
+      out.push_back(*x);
+    }
   }
 }
 
-// Reads `count` numbers of a section from the token stream; node sections are "id value..." lines.
-void read_node_section(std::istringstream& in, std::size_t n, int values, const std::string& section,
-                       const std::string& source, std::vector<double>& out) {
-  for (std::size_t i = 0; i < n; ++i) {
-    long id = 0;
-    if (!(in >> id)) fail(source, section, "expected " + std::to_string(n) + " entries, got " + std::to_string(i));
-    if (id != static_cast<long>(i + 1)) fail(source, section, "node " + std::to_string(id) + " out of order");
-    for (int v = 0; v < values; ++v) {
-      double x = 0;
-      if (!(in >> x) || !std::isfinite(x)) fail(source, section, "bad value for node " + std::to_string(id));
-      out.push_back(x);
+std::string header(const Raw& raw, const std::string& key, const std::string& fallback = "") {
+  auto it = raw.header.find(key);
+  return it == raw.header.end() ? fallback : it->second;
+}
+
+// Which (i, j) of the matrix an EDGE_WEIGHT_FORMAT lists, row by row; nullopt for a format not supported.
+std::optional<bool (*)(std::size_t, std::size_t)> weight_layout(const std::string& format) {
+  if (format == "FULL_MATRIX") return [](std::size_t, std::size_t) { return true; };
+  if (format == "LOWER_ROW") return [](std::size_t i, std::size_t j) { return j < i; };
+  if (format == "LOWER_DIAG_ROW") return [](std::size_t i, std::size_t j) { return j <= i; };
+  if (format == "UPPER_ROW") return [](std::size_t i, std::size_t j) { return j > i; };
+  if (format == "UPPER_DIAG_ROW") return [](std::size_t i, std::size_t j) { return j >= i; };
+  return std::nullopt;
+}
+
+// How many weights the format lists for n nodes, known before any is read.
+std::size_t weight_count(const std::string& format, std::size_t n) {
+  if (format == "FULL_MATRIX") return n * n;
+  if (format == "LOWER_ROW" || format == "UPPER_ROW") return n * (n - 1) / 2;
+  return n * (n + 1) / 2;
+}
+
+void read_weight_section(Tokens& in, const Raw& raw, std::size_t n, const std::string& source, std::vector<double>& out) {
+  const std::string format = header(raw, "EDGE_WEIGHT_FORMAT");
+  if (!weight_layout(format)) fail(source, "EDGE_WEIGHT_FORMAT", "unsupported value " + quote_input(format));
+  // The count is checked against the numbers actually there before anything of size n^2 is allocated.
+  const std::size_t expected = weight_count(format, n);
+  const std::string what = fmt::format("weights ({}, DIMENSION {})", format, n);
+  while (const auto word = in.peek()) {
+    const auto w = to_number(*word);
+    if (!w) {
+      // A word that looks numeric but is not a finite number is a bad weight, not the next section.
+      const char c = word->front();
+      if ((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.')
+        fail(source, "EDGE_WEIGHT_SECTION", fmt::format("weight {}: expected a finite number, got {}", out.size() + 1,
+                                                         quote_input(*word)));
+      break;
     }
+    if (out.size() == expected) fail(source, "EDGE_WEIGHT_SECTION", fmt::format("more than the {} expected {}", expected, what));
+    out.push_back(*w);
+    in.next();
   }
+  if (out.size() != expected)
+    fail(source, "EDGE_WEIGHT_SECTION", fmt::format("expected {} {}, got {}", expected, what, out.size()));
 }
 
 Raw parse(const std::string& text, const std::string& source) {
   Raw raw;
-  std::istringstream lines(text);
-  std::string line;
-  std::string rest;  // everything after the first section keyword, read as tokens
-  while (std::getline(lines, line)) {
-    const std::string t = trim(line);
-    if (t.empty()) continue;
-    if (t.find("_SECTION") != std::string::npos || t == "EOF") {
-      rest = t + "\n";
-      std::ostringstream tail;
-      tail << lines.rdbuf();
-      rest += tail.str();
-      break;
+  std::size_t pos = 0;  // the start of the first section keyword, once found
+  while (pos < text.size()) {
+    const std::size_t eol = std::min(text.find('\n', pos), text.size());
+    const std::string t = trim(std::string_view(text).substr(pos, eol - pos));
+    if (!t.empty()) {
+      if (t.find("_SECTION") != std::string::npos || t == "EOF") break;
+      const auto colon = t.find(':');
+      if (colon == std::string::npos) fail(source, "header", "expected \"KEY : VALUE\", got " + quote_input(t));
+      const std::string key = trim(std::string_view(t).substr(0, colon));
+      if (!raw.header.emplace(key, trim(std::string_view(t).substr(colon + 1))).second)
+        fail(source, shortened(key, 60), "given twice");
     }
-    const auto colon = t.find(':');
-    if (colon == std::string::npos) fail(source, "header", "expected \"KEY : VALUE\", got \"" + t + "\"");
-    raw.header[trim(t.substr(0, colon))] = trim(t.substr(colon + 1));
+    pos = eol + 1;
   }
   const std::size_t n = dimension(raw, source);
-  std::istringstream in(rest);
-  std::string word;
-  while (in >> word) {
+  Tokens in(std::string_view(text).substr(std::min(pos, text.size())));
+  std::string last_section = "header";
+  while (const auto next = in.next()) {
+    const std::string word(*next);
     if (word == "EOF") break;
     std::vector<double> values;
     if (word == "NODE_COORD_SECTION") {
@@ -93,52 +188,55 @@ Raw parse(const std::string& text, const std::string& source) {
     } else if (word == "DEMAND_SECTION") {
       read_node_section(in, n, 1, word, source, raw.demands);
     } else if (word == "DEPOT_SECTION") {
-      long depot = 0;
-      if (!(in >> depot) || depot < 1 || depot > static_cast<long>(n)) fail(source, word, "bad depot node");
-      raw.depot = static_cast<int>(depot);
-      long more = 0;
-      while (in >> more && more != -1) {
-        if (more != depot) fail(source, word, "more than one depot is not supported");
+      const auto first = in.next();
+      const auto depot = first ? to_integer(*first, 1, static_cast<long long>(n)) : std::nullopt;
+      if (!depot) fail(source, word, fmt::format("expected a depot node between 1 and {}", n));
+      raw.depot = static_cast<int>(*depot);
+      while (const auto more = in.next()) {
+        if (*more == "-1") break;
+        const auto other = to_integer(*more, 1, static_cast<long long>(n));
+        if (!other) fail(source, word, "expected a node number or -1, got " + quote_input(*more));
+        if (*other != *depot) fail(source, word, "more than one depot is not supported");
       }
     } else if (word == "EDGE_WEIGHT_SECTION") {
-      double w = 0;
-      while (in >> w) raw.weights.push_back(w);
-      in.clear();  // the next section keyword stopped the numbers
+      read_weight_section(in, raw, n, source, raw.weights);
     } else if (word == "TOUR_SECTION" || word == "FIXED_EDGES_SECTION") {
       fail(source, word, "not an instance section");
+    } else if (to_number(word)) {
+      // A number where a section keyword should be: the section before had more entries than DIMENSION.
+      fail(source, last_section, fmt::format("more entries than DIMENSION ({}): unexpected {}", n, quote_input(word)));
     } else {
-      fail(source, word, "unknown section");
+      fail(source, shortened(word, 60), "unknown section");
     }
+    last_section = word;
   }
   return raw;
 }
 
-std::string header(const Raw& raw, const std::string& key, const std::string& fallback = "") {
-  auto it = raw.header.find(key);
-  return it == raw.header.end() ? fallback : it->second;
-}
-
+// Fills the matrix from the flat weights in the format's order; refuses negative weights, weights beyond the
+// length limit and, for a FULL_MATRIX, an asymmetric pair (both kinds of vehicle drive every edge both ways).
 DistanceMatrix explicit_matrix(const Raw& raw, std::size_t n, const std::string& source) {
   const std::string format = header(raw, "EDGE_WEIGHT_FORMAT");
+  const auto take = weight_layout(format);
+  if (!take) fail(source, "EDGE_WEIGHT_FORMAT", "unsupported value " + quote_input(format));
+  if (raw.weights.size() != weight_count(format, n))
+    fail(source, "EDGE_WEIGHT_SECTION", fmt::format("expected {} weights ({}, DIMENSION {}), got {}",
+                                                     weight_count(format, n), format, n, raw.weights.size()));
   DistanceMatrix m(n);
-  std::size_t expected = 0;
-  std::vector<std::pair<std::size_t, std::size_t>> order;
+  std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
-      const bool take = format == "FULL_MATRIX" || (format == "LOWER_ROW" && j < i) ||
-                        (format == "LOWER_DIAG_ROW" && j <= i) || (format == "UPPER_ROW" && j > i) ||
-                        (format == "UPPER_DIAG_ROW" && j >= i);
-      if (take) order.emplace_back(i, j);
+      if (!(*take)(i, j)) continue;
+      const double w = raw.weights[k++];
+      const std::string entry = fmt::format("entry ({}, {})", i + 1, j + 1);
+      if (w < 0.0) fail(source, "EDGE_WEIGHT_SECTION", fmt::format("{} is {:g}: weights must be >= 0", entry, w));
+      if (w > max_length_m)
+        fail(source, "EDGE_WEIGHT_SECTION", fmt::format("{} is {:g}, beyond the limit of {:g}", entry, w, max_length_m));
+      if (format == "FULL_MATRIX" && j < i && w != m(j, i))
+        fail(source, "EDGE_WEIGHT_SECTION", fmt::format("{} is {:g} but entry ({}, {}) is {:g}: the matrix must be symmetric",
+                                                         entry, w, j + 1, i + 1, m(j, i)));
+      m(i, j) = m(j, i) = w;
     }
-  if (order.empty()) fail(source, "EDGE_WEIGHT_FORMAT", "unsupported value \"" + format + "\"");
-  expected = order.size();
-  if (raw.weights.size() != expected)
-    fail(source, "EDGE_WEIGHT_SECTION", "expected " + std::to_string(expected) + " weights for " + format + ", got " +
-                                            std::to_string(raw.weights.size()));
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const auto [i, j] = order[k];
-    m(i, j) = m(j, i) = raw.weights[k];
-  }
   return m;
 }
 
@@ -154,15 +252,33 @@ double geo_distance(Point a, Point b) {
   const double lat_a = geo_radians(a.x), lon_a = geo_radians(a.y);
   const double lat_b = geo_radians(b.x), lon_b = geo_radians(b.y);
   const double q1 = std::cos(lon_a - lon_b), q2 = std::cos(lat_a - lat_b), q3 = std::cos(lat_a + lat_b);
-  return static_cast<int>(rrr * std::acos(0.5 * ((1.0 + q1) * q2 - (1.0 - q1) * q3)) + 1.0);
+  // Rounding can take the cosine a hair outside [-1, 1], where acos is not a number.
+  const double c = std::clamp(0.5 * ((1.0 + q1) * q2 - (1.0 - q1) * q3), -1.0, 1.0);
+  return static_cast<int>(rrr * std::acos(c) + 1.0);
 }
 
-int vehicles_from_file(const Raw& raw, const std::filesystem::path& path) {
-  std::smatch m;
+// The vehicle count a file carries: "-k5" at the end of its name, else "No of trucks: 5" in its COMMENT,
+// else 1. A count beyond the fleet limit is refused, naming where it was read.
+int vehicles_from_file(const Raw& raw, const std::filesystem::path& path, const std::string& source) {
+  auto count = [&](std::string_view digits, const std::string& field) {
+    const auto k = to_integer(digits, 1, max_fleet_size);
+    if (!k)
+      fail(source, field, fmt::format("vehicle count {} must be between 1 and {}", quote_input(digits), max_fleet_size));
+    return static_cast<int>(*k);
+  };
+  const auto is_digit = [](char c) { return c >= '0' && c <= '9'; };
   const std::string stem = path.stem().string();
-  if (std::regex_search(stem, m, std::regex("-k([0-9]+)$"))) return std::stoi(m[1]);
+  const auto k = stem.rfind("-k");
+  if (k != std::string::npos && k + 2 < stem.size() && std::all_of(stem.begin() + static_cast<long>(k) + 2, stem.end(), is_digit))
+    return count(std::string_view(stem).substr(k + 2), "file name (-k)");
   const std::string comment = header(raw, "COMMENT");
-  if (std::regex_search(comment, m, std::regex("No of trucks: *([0-9]+)"))) return std::stoi(m[1]);
+  constexpr std::string_view trucks = "No of trucks:";
+  if (const auto at = comment.find(trucks); at != std::string::npos) {
+    std::string_view rest = std::string_view(comment).substr(at + trucks.size());
+    rest.remove_prefix(std::min(rest.find_first_not_of(' '), rest.size()));
+    const std::size_t digits = std::min(rest.find_first_not_of("0123456789"), rest.size());
+    if (digits > 0) return count(rest.substr(0, digits), "COMMENT (No of trucks)");
+  }
   return 1;
 }
 
@@ -178,7 +294,7 @@ Instance read_benchmark(const std::filesystem::path& path, const BenchmarkOption
   const Raw raw = parse(read_file(path), source);
   const std::size_t n = dimension(raw, source);
   const std::string type = header(raw, "TYPE");
-  if (type != "CVRP" && type != "TSP") fail(source, "TYPE", "unsupported value \"" + type + "\" (expected CVRP or TSP)");
+  if (type != "CVRP" && type != "TSP") fail(source, "TYPE", "unsupported value " + quote_input(type) + " (expected CVRP or TSP)");
   const std::string weight_type = header(raw, "EDGE_WEIGHT_TYPE");
 
   FixedDistances fixed;
@@ -197,7 +313,7 @@ Instance read_benchmark(const std::filesystem::path& path, const BenchmarkOption
         fixed.matrix(i, j) = fixed.convention == "rounded" ? static_cast<int>(d + 0.5) : d;
       }
   } else {
-    fail(source, "EDGE_WEIGHT_TYPE", "unsupported value \"" + weight_type + "\" (expected EUC_2D, GEO or EXPLICIT)");
+    fail(source, "EDGE_WEIGHT_TYPE", "unsupported value " + quote_input(weight_type) + " (expected EUC_2D, GEO or EXPLICIT)");
   }
 
   std::vector<Point> positions = !raw.coords.empty() ? raw.coords : raw.display;
@@ -235,16 +351,18 @@ Instance read_benchmark(const std::filesystem::path& path, const BenchmarkOption
   VehicleType v;
   v.name = "vehicle";
   v.kind = VehicleKind::ground;
-  v.count = options.vehicles > 0 ? options.vehicles : vehicles_from_file(raw, path);
+  if (options.vehicles > max_fleet_size)
+    fail(source, "vehicles", fmt::format("{} is more than the limit of {}", options.vehicles, max_fleet_size));
+  v.count = options.vehicles > 0 ? options.vehicles : vehicles_from_file(raw, path, source);
   v.speed_mps = 1.0;
   v.range_m = std::numeric_limits<double>::infinity();
   v.payload_kg = std::numeric_limits<double>::infinity();
   if (type == "CVRP") {
-    try {
-      v.payload_kg = std::stod(header(raw, "CAPACITY"));
-    } catch (const std::logic_error&) {
-      fail(source, "CAPACITY", "required for CVRP and must be a number");
-    }
+    const auto capacity = to_number(header(raw, "CAPACITY"));
+    if (!capacity || *capacity < 0.0 || *capacity > max_mass_kg)
+      fail(source, "CAPACITY", fmt::format("required for CVRP: a number between 0 and {:g}, got {}", max_mass_kg,
+                                           quote_input(header(raw, "CAPACITY"))));
+    v.payload_kg = *capacity;
   }
   d.vehicle_types.push_back(v);
   d.fixed_distances = std::move(fixed);

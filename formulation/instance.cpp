@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <set>
 
+#include "formulation/input_error.h"
 #include "geometry/obstacles.h"
 
 namespace rescueplan {
@@ -18,29 +19,36 @@ void require_finite(double value, const std::string& field) {
 }
 
 void require_positive(double value, const std::string& field) {
-  if (std::isnan(value) || value <= 0.0) throw InvalidInstance(field, fmt::format("must be > 0, got {}", value));
+  if (std::isnan(value) || value <= 0.0) throw InvalidInstance(field, fmt::format("must be > 0, got {:g}", value));
 }
 
 void require_non_negative(double value, const std::string& field) {
   require_finite(value, field);
-  if (value < 0.0) throw InvalidInstance(field, fmt::format("must be >= 0, got {}", value));
+  if (value < 0.0) throw InvalidInstance(field, fmt::format("must be >= 0, got {:g}", value));
 }
 
+void require_at_most(double value, double limit, const char* unit, const std::string& field) {
+  if (value > limit) throw InvalidInstance(field, fmt::format("{:g} {} is beyond the limit of {:g} {}", value, unit, limit, unit));
+}
+
+// Coordinates within +-max_length_m: distances between any two points stay finite and exact enough.
 void require_finite(Point p, const std::string& field) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InvalidInstance(field, "coordinates must be finite");
+  if (std::abs(p.x) > max_length_m || std::abs(p.y) > max_length_m)
+    throw InvalidInstance(field, fmt::format("({:g}, {:g}): coordinates must be within +-{:g} m", p.x, p.y, max_length_m));
 }
 
 // A location must lie in the map and outside every inflated obstacle (on its boundary is allowed: a path
 // may touch the inflated circle, which is exactly the safety distance).
 void require_free(const Instance::Data& d, Point p, const std::string& field) {
   if (!d.bounds.contains(p))
-    throw InvalidInstance(field, fmt::format("({}, {}) is outside bounds [[{}, {}], [{}, {}]]", p.x, p.y,
+    throw InvalidInstance(field, fmt::format("({:g}, {:g}) is outside bounds [[{:g}, {:g}], [{:g}, {:g}]]", p.x, p.y,
                                              d.bounds.min.x, d.bounds.min.y, d.bounds.max.x, d.bounds.max.y));
   for (std::size_t k = 0; k < d.obstacles.size(); ++k) {
     const Obstacle& o = d.obstacles[k];
     const double inflated = o.radius_m + d.safety_distance_m;
     if (geometry::distance(p, o.center) < inflated)
-      throw InvalidInstance(field, fmt::format("inside obstacle {} (inflated radius {} m)", k, inflated));
+      throw InvalidInstance(field, fmt::format("inside obstacle {} (inflated radius {:g} m)", k, inflated));
   }
 }
 
@@ -53,49 +61,68 @@ Instance::Instance(Data data) : data_(std::move(data)) {
   if (!(d.bounds.min.x < d.bounds.max.x && d.bounds.min.y < d.bounds.max.y))
     throw InvalidInstance("bounds", "must be [[xmin, ymin], [xmax, ymax]] with xmin < xmax and ymin < ymax");
   require_non_negative(d.safety_distance_m, "safety_distance");
+  require_at_most(d.safety_distance_m, max_length_m, "m", "safety_distance");
 
+  if (d.obstacles.size() > max_obstacles)
+    throw InvalidInstance("obstacles", fmt::format("{} obstacles, more than the limit of {}", d.obstacles.size(), max_obstacles));
   for (std::size_t k = 0; k < d.obstacles.size(); ++k) {
     require_finite(d.obstacles[k].center, at("obstacles", k, "center"));
     require_finite(d.obstacles[k].radius_m, at("obstacles", k, "radius"));
     require_positive(d.obstacles[k].radius_m, at("obstacles", k, "radius"));
+    require_at_most(d.obstacles[k].radius_m, max_length_m, "m", at("obstacles", k, "radius"));
   }
   require_finite(d.base, "base");
   require_free(d, d.base, "base");
 
   if (d.vehicle_types.empty()) throw InvalidInstance("vehicle_types", "no vehicle types: the fleet is empty");
   std::set<std::string> type_names;
-  int fleet = 0;
+  long long fleet = 0;
   for (std::size_t k = 0; k < d.vehicle_types.size(); ++k) {
     const VehicleType& t = d.vehicle_types[k];
     if (t.name.empty()) throw InvalidInstance(at("vehicle_types", k, "name"), "must not be empty");
     if (!type_names.insert(t.name).second)
-      throw InvalidInstance(at("vehicle_types", k, "name"), fmt::format("duplicate type name \"{}\"", t.name));
-    if (t.count < 0) throw InvalidInstance(at("vehicle_types", k, "count"), fmt::format("must be >= 0, got {}", t.count));
+      throw InvalidInstance(at("vehicle_types", k, "name"), "duplicate type name " + quote_input(t.name));
+    if (t.count < 0 || t.count > max_fleet_size)
+      throw InvalidInstance(at("vehicle_types", k, "count"),
+                            fmt::format("must be between 0 and {}, got {}", max_fleet_size, t.count));
     require_finite(t.speed_mps, at("vehicle_types", k, "speed"));
     require_positive(t.speed_mps, at("vehicle_types", k, "speed"));
+    if (t.speed_mps < min_speed_mps)
+      throw InvalidInstance(at("vehicle_types", k, "speed"),
+                            fmt::format("{:g} m/s is below the least speed of {:g} m/s", t.speed_mps, min_speed_mps));
     require_positive(t.range_m, at("vehicle_types", k, "range"));  // +infinity allowed: unlimited
     if (!(t.payload_kg >= 0.0))  // +infinity allowed: unlimited (TSP files)
-      throw InvalidInstance(at("vehicle_types", k, "payload"), fmt::format("must be >= 0, got {}", t.payload_kg));
+      throw InvalidInstance(at("vehicle_types", k, "payload"), fmt::format("must be >= 0, got {:g}", t.payload_kg));
+    if (std::isfinite(t.payload_kg)) require_at_most(t.payload_kg, max_mass_kg, "kg", at("vehicle_types", k, "payload"));
     require_non_negative(t.energy_per_meter, at("vehicle_types", k, "energy_per_meter"));
+    require_at_most(t.energy_per_meter, max_energy_per_meter, "J/m", at("vehicle_types", k, "energy_per_meter"));
     require_non_negative(t.min_turn_radius_m, at("vehicle_types", k, "min_turn_radius"));
+    require_at_most(t.min_turn_radius_m, max_length_m, "m", at("vehicle_types", k, "min_turn_radius"));
     fleet += t.count;
   }
   if (fleet == 0) throw InvalidInstance("vehicle_types", "no vehicles at all: every count is 0");
+  if (fleet > max_fleet_size)
+    throw InvalidInstance("vehicle_types",
+                          fmt::format("{} vehicles in all, more than the limit of {}", fleet, max_fleet_size));
+  if (d.tasks.size() > max_tasks)
+    throw InvalidInstance("tasks", fmt::format("{} tasks, more than the limit of {}", d.tasks.size(), max_tasks));
 
   std::set<std::string> ids;
   for (std::size_t k = 0; k < d.tasks.size(); ++k) {
     const Task& t = d.tasks[k];
     if (t.id.empty()) throw InvalidInstance(at("tasks", k, "id"), "must not be empty");
-    if (!ids.insert(t.id).second) throw InvalidInstance(at("tasks", k, "id"), fmt::format("duplicate task id \"{}\"", t.id));
+    if (!ids.insert(t.id).second) throw InvalidInstance(at("tasks", k, "id"), "duplicate task id " + quote_input(t.id));
     require_finite(t.position, at("tasks", k, "position"));
     require_free(d, t.position, at("tasks", k, "position"));
     require_non_negative(t.demand_kg, at("tasks", k, "demand"));
+    require_at_most(t.demand_kg, max_mass_kg, "kg", at("tasks", k, "demand"));
     require_non_negative(t.service_time_s, at("tasks", k, "service_time"));
+    require_at_most(t.service_time_s, max_time_s, "s", at("tasks", k, "service_time"));
     bool carried = false;
     for (const VehicleType& v : d.vehicle_types) carried = carried || (v.count > 0 && t.demand_kg <= v.payload_kg);
     if (!carried)
       throw InvalidInstance(at("tasks", k, "demand"),
-                            fmt::format("{} kg exceeds the payload of every vehicle type", t.demand_kg));
+                            fmt::format("{:g} kg exceeds the payload of every vehicle type", t.demand_kg));
   }
 
   if (d.fixed_distances) {
@@ -105,9 +132,12 @@ Instance::Instance(Data data) : data_(std::move(data)) {
       throw InvalidInstance("distances", fmt::format("matrix is {0}x{0}, expected {1}x{1}",
                                                      d.fixed_distances->matrix.size(), n));
     for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = 0; j < n; ++j)
-        if (!(d.fixed_distances->matrix(i, j) >= 0.0))
-          throw InvalidInstance("distances", fmt::format("entry ({}, {}) is negative or not a number", i, j));
+      for (std::size_t j = 0; j < n; ++j) {
+        const double v = d.fixed_distances->matrix(i, j);
+        if (std::isnan(v)) throw InvalidInstance("distances", fmt::format("entry ({}, {}) is not a number", i, j));
+        if (v < 0.0) throw InvalidInstance("distances", fmt::format("entry ({}, {}) is {:g}: must be >= 0", i, j, v));
+        if (!std::isfinite(v)) throw InvalidInstance("distances", fmt::format("entry ({}, {}) is infinite", i, j));
+      }
   }
 
   for (std::size_t k = 0; k < d.vehicle_types.size(); ++k)

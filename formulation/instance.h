@@ -16,6 +16,27 @@ namespace rescueplan {
 using geometry::Point;
 using geometry::VehicleKind;
 
+// Limits of what an instance may hold, checked on load so that no later time, length or size overflows or
+// loses its meaning (docs/robustness.md).
+// The most vehicles in all (so also of one type): far above any mission or benchmark, low enough that
+// every method still answers in reasonable time.
+inline constexpr int max_fleet_size = 10000;
+// The most tasks: each distance matrix has (tasks + 1)^2 entries, 800 MB at this limit.
+inline constexpr std::size_t max_tasks = 10000;
+// The most obstacles: every location is checked against each, and the visibility graph grows with their
+// square.
+inline constexpr std::size_t max_obstacles = 10000;
+// The largest magnitude of a coordinate, bound, radius, length or distance, in metres: sums over any plan
+// stay exact to far below a millimetre.
+inline constexpr double max_length_m = 1e9;
+// The slowest cruise speed: a length divided by it stays a finite time.
+inline constexpr double min_speed_mps = 1e-6;
+// The largest service time, in seconds (about 30 years).
+inline constexpr double max_time_s = 1e9;
+// The largest demand or finite payload, in kg, and energy per metre, in J/m.
+inline constexpr double max_mass_kg = 1e12;
+inline constexpr double max_energy_per_meter = 1e9;
+
 // Which vehicle kinds an obstacle stops. Air vehicles fly over "ground" obstacles (rubble, flooding).
 enum class Blocks { all, ground };
 

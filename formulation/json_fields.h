@@ -2,6 +2,7 @@
 // Strict readers of JSON fields that name the JSON path of whatever is wrong. Shared by the scenario and
 // plan readers; throws InvalidInstance(field, problem), which the file reader prefixes with the file name.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 
 #include "formulation/input_error.h"
 #include "formulation/instance.h"
+#include "formulation/json_document.h"
 
 namespace rescueplan::json_fields {
 
@@ -92,85 +94,6 @@ inline Point as_point(const json& j, const std::string& field) {
 
 inline Point point(const json& obj, const std::string& path, const std::string& key) {
   return as_point(required(obj, path, key), join(path, key));
-}
-
-// A SAX handler that only follows the JSON path of the value being read, so that a parse failure can name
-// the field where it stopped ("tasks[0].demand" for a 1e999 there).
-class PathTracker {
- public:
-  using number_integer_t = json::number_integer_t;
-  using number_unsigned_t = json::number_unsigned_t;
-  using number_float_t = json::number_float_t;
-  using string_t = json::string_t;
-  using binary_t = json::binary_t;
-
-  bool null() { return value_done(); }
-  bool boolean(bool) { return value_done(); }
-  bool number_integer(number_integer_t) { return value_done(); }
-  bool number_unsigned(number_unsigned_t) { return value_done(); }
-  bool number_float(number_float_t, const string_t&) { return value_done(); }
-  bool string(string_t&) { return value_done(); }
-  bool binary(binary_t&) { return value_done(); }
-  bool start_object(std::size_t) { return push(false); }
-  bool start_array(std::size_t) { return push(true); }
-  bool key(string_t& k) {
-    frames_.back().key = k;
-    return true;
-  }
-  bool end_object() { return pop(); }
-  bool end_array() { return pop(); }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
-
-  std::string path() const {
-    std::string p;
-    for (const Frame& f : frames_) {
-      if (f.array) {
-        p = index(p, f.next);
-      } else {
-        if (f.key.empty()) break;
-        p = join(p, f.key);
-      }
-    }
-    return p;
-  }
-
- private:
-  struct Frame {
-    bool array = false;
-    std::size_t next = 0;  // arrays: index of the element being read
-    std::string key;       // objects: key of the member being read, empty between members
-  };
-  bool value_done() {
-    if (!frames_.empty()) {
-      if (frames_.back().array)
-        ++frames_.back().next;
-      else
-        frames_.back().key.clear();
-    }
-    return true;
-  }
-  bool push(bool array) {
-    frames_.push_back({array, 0, {}});
-    return true;
-  }
-  bool pop() {
-    frames_.pop_back();
-    return value_done();
-  }
-  std::vector<Frame> frames_;
-};
-
-// Parses JSON text; on any failure (syntax, or a number too large for a double) throws InputError
-// "<source>: <field>: malformed JSON: ..." naming the field where parsing stopped, when inside one.
-inline json parse_text(const std::string& text, const std::string& source) {
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {
-    PathTracker tracker;
-    json::sax_parse(text, &tracker);
-    const std::string field = tracker.path();
-    throw InputError(source + ": " + (field.empty() ? "" : field + ": ") + "malformed JSON: " + e.what());
-  }
 }
 
 }  // namespace rescueplan::json_fields

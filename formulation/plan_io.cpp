@@ -3,6 +3,7 @@
 #include "formulation/atomic_file.h"
 #include "formulation/input_error.h"
 #include "formulation/json_fields.h"
+#include "formulation/known_fields.h"
 
 namespace rescueplan {
 namespace {
@@ -94,7 +95,7 @@ ojson method_value_json(const MethodValue& v) {
 }  // namespace
 
 Plan parse_plan(const std::string& text, const std::string& source) {
-  const json root = parse_text(text, source);
+  const json root = parse_text(text, source, &plan_fields());
   try {
     return read_plan_json(root);
   } catch (const InvalidInstance& e) {
@@ -138,6 +139,7 @@ std::string plan_to_json(const Plan& plan) {
                          {"message", v.message}});
     root["violations"] = vs;
   }
+  require_finite_numbers(root, "plan");
   return root.dump(2) + "\n";
 }
 

@@ -1,8 +1,11 @@
 #include "formulation/scenario_io.h"
 
+#include <fmt/format.h>
+
 #include "formulation/atomic_file.h"
 #include "formulation/input_error.h"
 #include "formulation/json_fields.h"
+#include "formulation/known_fields.h"
 
 namespace rescueplan {
 namespace {
@@ -21,14 +24,14 @@ Blocks read_blocks(const json& o, const std::string& path) {
   const std::string s = as_string(*m, join(path, "blocks"));
   if (s == "all") return Blocks::all;
   if (s == "ground") return Blocks::ground;
-  throw InvalidInstance(join(path, "blocks"), "unknown value \"" + s + "\" (expected \"all\" or \"ground\")");
+  throw InvalidInstance(join(path, "blocks"), "unknown value " + quote_input(s) + " (expected \"all\" or \"ground\")");
 }
 
 VehicleKind read_kind(const json& v, const std::string& path) {
   const std::string s = string(v, path, "kind");
   if (s == "air") return VehicleKind::air;
   if (s == "ground") return VehicleKind::ground;
-  throw InvalidInstance(join(path, "kind"), "unknown value \"" + s + "\" (expected \"air\" or \"ground\")");
+  throw InvalidInstance(join(path, "kind"), "unknown value " + quote_input(s) + " (expected \"air\" or \"ground\")");
 }
 
 Instance::Data read_data(const json& root, const std::string& default_name) {
@@ -66,7 +69,8 @@ Instance::Data read_data(const json& root, const std::string& default_name) {
     t.name = string(v, path, "name");
     t.kind = read_kind(v, path);
     const long long count = integer(v, path, "count");
-    if (count < 0 || count > 100000) throw InvalidInstance(join(path, "count"), "must be between 0 and 100000");
+    if (count < 0 || count > max_fleet_size)
+      throw InvalidInstance(join(path, "count"), fmt::format("must be between 0 and {}, got {}", max_fleet_size, count));
     t.count = static_cast<int>(count);
     t.speed_mps = number(v, path, "speed");
     t.range_m = number(v, path, "range");
@@ -85,7 +89,7 @@ ojson point_json(Point p) { return ojson::array({p.x, p.y}); }
 }  // namespace
 
 Instance parse_scenario(const std::string& text, const std::string& source) {
-  const json root = parse_text(text, source);
+  const json root = parse_text(text, source, &scenario_fields());
   try {
     const std::string stem = std::filesystem::path(source).stem().string();
     return Instance(read_data(root, stem));
@@ -117,6 +121,7 @@ std::string scenario_to_json(const Instance& instance) {
                      {"range", v.range_m}, {"payload", v.payload_kg}, {"energy_per_meter", v.energy_per_meter},
                      {"min_turn_radius", v.min_turn_radius_m}});
   root["vehicle_types"] = types;
+  require_finite_numbers(root, "scenario");
   return root.dump(2) + "\n";
 }
 

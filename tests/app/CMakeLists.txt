@@ -1,6 +1,7 @@
 # Tests of the `rescueplan` command, run as a subprocess: exit codes, messages, files left behind.
 add_executable(app_tests
   cli_test.cpp
+  hostile_input_test.cpp
   pipeline_test.cpp
 )
 target_link_libraries(app_tests PRIVATE rescueplan::formulation nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -4,6 +4,7 @@ add_executable(formulation_tests
   atomic_file_test.cpp
   benchmark_io_test.cpp
   evaluate_test.cpp
+  hostile_input_test.cpp
   plan_io_test.cpp
   random_test.cpp
   scenario_generator_test.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -84,6 +85,46 @@ TEST_F(AtomicFile, ReadFileReturnsTheBytesAndRefusesFolders) {
   EXPECT_THROW(read_file(dir), InputError);
   EXPECT_THROW(read_file(dir / "missing.txt"), InputError);
 }
+
+// A named pipe stands for any file that is not regular (a device such as /dev/zero or /dev/null would need
+// a path outside the checkout, or root to make one): reading it could block or never end, and the rename
+// would replace it.
+TEST_F(AtomicFile, ReadRefusesAFileThatIsNotRegular) {
+  ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+  try {
+    read_file(dir / "pipe");
+    FAIL() << "read a pipe";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pipe: is not a regular file"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(AtomicFile, ReadRefusesAFileOverTheSizeLimit) {
+  write_file_atomically(dir / "big.txt", std::string(11, 'x'));
+  EXPECT_EQ(read_file(dir / "big.txt", 11), std::string(11, 'x'));
+  try {
+    read_file(dir / "big.txt", 10);
+    FAIL() << "read past the limit";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.txt: is 11 bytes, larger than the 10 bytes limit"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(max_input_file_bytes, 256u << 20);
+}
+
+TEST_F(AtomicFile, WriteRefusesToReplaceAFileThatIsNotRegular) {
+  ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+  try {
+    write_file_atomically(dir / "pipe", "content\n");
+    FAIL() << "replaced a pipe";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pipe: exists and is not a regular file"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_fifo(dir / "pipe"));
+  EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(AtomicFile, WriteRefusesAnEmptyPath) { EXPECT_THROW(write_file_atomically("", "content\n"), InputError); }
 
 }  // namespace
 }  // namespace rescueplan
