@@ -10,6 +10,7 @@
 #include "app/scenario_input.h"
 #include "formulation/constructive_check.h"
 #include "formulation/input_error.h"
+#include "formulation/obvious_infeasibility.h"
 
 namespace rescueplan::app {
 namespace {
@@ -58,6 +59,9 @@ void print_report(const Instance& instance, DistanceModel model, std::ostream& o
   out << fmt::format("  constructive assignment: {}\n",
                      c.feasible ? "serves every task (the scenario is feasible)" : "fails: " + c.reason);
   if (unservable > 0) out << fmt::format("  warning: {} task(s) no vehicle type can serve alone\n", unservable);
+  const std::vector<std::string> reasons = obvious_infeasibility(instance, travel);
+  if (!reasons.empty()) out << "  infeasible on its face: no plan can serve every task\n";
+  for (const std::string& r : reasons) out << "    - " << r << "\n";
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ add_library(rescueplan_formulation STATIC
   known_fields.cpp
   leg_paths.cpp
   load_instance.cpp
+  obvious_infeasibility.cpp
   plan.cpp
   plan_builder.cpp
   plan_io.cpp

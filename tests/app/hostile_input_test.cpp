@@ -200,5 +200,19 @@ TEST_F(Hostile, MessagesStayShort) {
   expect_refused(run({"check", long_id}), "more characters)");
 }
 
+// --- infeasible on its face ----------------------------------------------------------------------------
+
+TEST_F(Hostile, CheckSaysWhyNoPlanCanExist) {
+  const Result r = run({"check", test_data("regressions/memetic-time-limit-infeasible-30.json").string(), "--distances",
+                        "euclidean"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("infeasible on its face: no plan can serve every task\n    - total demand 196.56 kg exceeds what "
+                       "the whole fleet can carry, 175 kg"),
+            std::string::npos)
+      << r.out;
+  const Result valid = run({"check", kValid, "--distances", "euclidean"});
+  EXPECT_EQ(valid.out.find("infeasible on its face"), std::string::npos) << valid.out;
+}
+
 }  // namespace
 }  // namespace rescueplan

@@ -5,6 +5,7 @@ add_executable(formulation_tests
   benchmark_io_test.cpp
   evaluate_test.cpp
   hostile_input_test.cpp
+  obvious_infeasibility_test.cpp
   plan_io_test.cpp
   random_test.cpp
   scenario_generator_test.cpp

@@ -1,0 +1,67 @@
+#include "formulation/obvious_infeasibility.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "formulation/input_error.h"
+
+namespace rescueplan {
+namespace {
+
+// Relative slack on the capacity test, so that the rounding of a sum of demands never proves infeasible an
+// instance whose demand equals the fleet's capacity.
+constexpr double capacity_tolerance = 1e-9;
+
+// One sortie per vehicle until the model has vehicles that return to the base to reload.
+constexpr double sorties_per_vehicle = 1.0;
+
+std::string fleet_capacity_reason(const Instance& instance) {
+  double demand = 0.0;
+  for (const Task& t : instance.tasks()) demand += t.demand_kg;
+  double capacity = 0.0;
+  for (const VehicleType& v : instance.vehicle_types()) capacity += v.count * v.payload_kg * sorties_per_vehicle;
+  if (!(demand > capacity * (1.0 + capacity_tolerance) + capacity_tolerance)) return {};
+  return fmt::format("total demand {:g} kg exceeds what the whole fleet can carry, {:g} kg (count x payload x sorties "
+                     "over the vehicle types)",
+                     demand, capacity);
+}
+
+// Why type `type` cannot serve task `t` alone, or empty when it can (or when that cannot be judged).
+std::string why_not_alone(const Instance& instance, const TravelMatrices& travel, const VehicleType& type, std::size_t t,
+                          bool judge_range) {
+  const Task& task = instance.tasks()[t];
+  if (task.demand_kg > type.payload_kg) return fmt::format("payload {:g} kg", type.payload_kg);
+  if (!judge_range) return {};
+  const DistanceMatrix& m = travel.of(type.kind);
+  const double trip = m(0, t + 1) + m(t + 1, 0);
+  if (!std::isfinite(trip)) return fmt::format("unreachable by {}", to_string(type.kind));
+  if (trip > type.range_m) return fmt::format("round trip {:.0f} m over range {:g} m", trip, type.range_m);
+  return {};
+}
+
+}  // namespace
+
+std::vector<std::string> obvious_infeasibility(const Instance& instance, const TravelMatrices& travel) {
+  std::vector<std::string> reasons;
+  if (std::string r = fleet_capacity_reason(instance); !r.empty()) reasons.push_back(std::move(r));
+  const bool judge_range = !instance.fixed_distances().has_value();
+  for (std::size_t t = 0; t < instance.num_tasks(); ++t) {
+    std::string why;
+    bool served = false;
+    for (const VehicleType& type : instance.vehicle_types()) {
+      if (type.count == 0) continue;
+      const std::string no = why_not_alone(instance, travel, type, t, judge_range);
+      if (no.empty()) {
+        served = true;
+        break;
+      }
+      why += (why.empty() ? "" : "; ") + type.name + ": " + no;
+    }
+    if (!served)
+      reasons.push_back(fmt::format("task {} (demand {:g} kg) cannot be served by any vehicle type alone ({})",
+                                    shortened(instance.tasks()[t].id, 60), instance.tasks()[t].demand_kg, why));
+  }
+  return reasons;
+}
+
+}  // namespace rescueplan
