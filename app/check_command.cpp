@@ -6,8 +6,11 @@
 #include <numeric>
 
 #include "app/commands.h"
+#include "app/output_files.h"
 #include "app/scenario_input.h"
 #include "formulation/constructive_check.h"
+#include "formulation/input_error.h"
+#include "formulation/obvious_infeasibility.h"
 
 namespace rescueplan::app {
 namespace {
@@ -23,7 +26,7 @@ void print_report(const Instance& instance, DistanceModel model, std::ostream& o
   int blocks_all = 0, blocks_ground = 0;
   for (const Obstacle& o : instance.obstacles()) (o.blocks == Blocks::all ? blocks_all : blocks_ground)++;
 
-  out << fmt::format("scenario {}\n", instance.name());
+  out << fmt::format("scenario {}\n", shortened(instance.name(), 80));
   out << fmt::format("  map        [{:g}, {:g}] x [{:g}, {:g}] m, base ({:g}, {:g}), safety distance {:g} m\n",
                      instance.bounds().min.x, instance.bounds().max.x, instance.bounds().min.y,
                      instance.bounds().max.y, instance.base().x, instance.base().y, instance.safety_distance_m());
@@ -50,12 +53,15 @@ void print_report(const Instance& instance, DistanceModel model, std::ostream& o
       ++unservable;
     }
     const double d = travel.ground(0, k + 1);
-    out << fmt::format("    {:<6} demand {:6.1f} kg  at {:7.0f} m  -> {}\n", t.id, t.demand_kg, d, types);
+    out << fmt::format("    {:<6} demand {:6.1f} kg  at {:7.0f} m  -> {}\n", shortened(t.id, 60), t.demand_kg, d, types);
   }
   const ConstructiveResult c = constructive_assignment(instance, travel);
   out << fmt::format("  constructive assignment: {}\n",
                      c.feasible ? "serves every task (the scenario is feasible)" : "fails: " + c.reason);
   if (unservable > 0) out << fmt::format("  warning: {} task(s) no vehicle type can serve alone\n", unservable);
+  const std::vector<std::string> reasons = obvious_infeasibility(instance, travel);
+  if (!reasons.empty()) out << "  infeasible on its face: no plan can serve every task\n";
+  for (const std::string& r : reasons) out << "    - " << r << "\n";
 }
 
 }  // namespace
@@ -68,6 +74,7 @@ void add_check_command(CLI::App& app, Action& run) {
   cmd->add_option("--distances", *distances, "geodesic or euclidean")->check(CLI::IsMember({"geodesic", "euclidean"}));
   cmd->callback([&run, input, distances] {
     run = [input, distances] {
+      check_outputs({{"", input->path}}, {});
       const Instance instance = input->load();
       print_report(instance, *distances == "euclidean" ? DistanceModel::euclidean : DistanceModel::geodesic, std::cout);
       return 0;

@@ -7,8 +7,11 @@ add_library(rescueplan_formulation STATIC
   constructive_check.cpp
   evaluate.cpp
   instance.cpp
+  json_document.cpp
+  known_fields.cpp
   leg_paths.cpp
   load_instance.cpp
+  obvious_infeasibility.cpp
   plan.cpp
   plan_builder.cpp
   plan_io.cpp
