@@ -11,6 +11,10 @@ add_executable(smoothing_bench smoothing/smoothing_bench.cpp)
 target_link_libraries(smoothing_bench PRIVATE rescueplan::smoothing benchmark::benchmark)
 rescueplan_warnings(smoothing_bench)
 
+add_executable(cross_check_bench smoothing/cross_check_bench.cpp)
+target_link_libraries(cross_check_bench PRIVATE rescueplan::smoothing rescueplan::formulation fmt::fmt)
+rescueplan_warnings(cross_check_bench)
+
 add_executable(exact_bench exact/exact_bench.cpp)
 target_link_libraries(exact_bench PRIVATE rescueplan::formulation fmt::fmt)
 target_compile_definitions(exact_bench PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

@@ -15,6 +15,21 @@
 
 namespace rescueplan::smoothing::terms {
 
+// A constant of the functors' scalar type: T(v) for double and for Ceres' Jet; for a Jet of Jets (exact
+// second derivatives, for Ipopt's Hessian) the constant at every level, as Jet's constructor is explicit.
+template <typename T>
+struct Constant {
+  static T of(double v) { return T(v); }
+};
+template <typename S, int N>
+struct Constant<ceres::Jet<S, N>> {
+  static ceres::Jet<S, N> of(double v) { return ceres::Jet<S, N>(Constant<S>::of(v)); }
+};
+template <typename T>
+T constant(double v) {
+  return Constant<T>::of(v);
+}
+
 // The largest turning angle at which tan(theta / 2) is used as is; beyond it a linear extension (same value
 // and slope) keeps a doubled-back vertex (theta = pi, tan = infinity) finite and differentiable.
 inline constexpr double kTurnCap = 0.9 * M_PI;
@@ -29,11 +44,11 @@ T half_turn_tangent(const T* a, const T* b, const T* c) {
   using std::cos;
   using std::tan;
   const T cross = ux * vy - uy * vx, dot = ux * vx + uy * vy;
-  if (cross == T(0.0) && dot == T(0.0)) return T(0.0);  // a repeated point does not turn (atan2(0, 0))
+  if (cross == constant<T>(0.0) && dot == constant<T>(0.0)) return constant<T>(0.0);  // a repeated point does not turn (atan2(0, 0))
   const T theta = atan2(abs(cross), dot);
-  if (theta < T(kTurnCap)) return tan(theta / T(2.0));
+  if (theta < constant<T>(kTurnCap)) return tan(theta / constant<T>(2.0));
   const double c2 = std::cos(kTurnCap / 2.0);
-  return T(std::tan(kTurnCap / 2.0)) + (theta - T(kTurnCap)) * T(0.5 / (c2 * c2));
+  return constant<T>(std::tan(kTurnCap / 2.0)) + (theta - constant<T>(kTurnCap)) * constant<T>(0.5 / (c2 * c2));
 }
 
 // |b - a| with a tiny floor inside the root so that coincident points keep finite derivatives.
@@ -41,20 +56,20 @@ template <typename T>
 T segment_length(const T* a, const T* b) {
   using std::sqrt;
   const T dx = b[0] - a[0], dy = b[1] - a[1];
-  return sqrt(dx * dx + dy * dy + T(1e-18));
+  return sqrt(dx * dx + dy * dy + constant<T>(1e-18));
 }
 
 template <typename T>
 T hinge(T g, double sqrt_weight, bool use_hinge) {
   if (!use_hinge) return g;
-  return g > T(0.0) ? T(sqrt_weight) * g : T(0.0);
+  return g > constant<T>(0.0) ? constant<T>(sqrt_weight) * g : constant<T>(0.0);
 }
 
 // Smoothness: r = sqrt(w) * (a - 2 b + c), the second difference at b.
 struct SecondDifference {
   template <typename T>
   bool operator()(const T* a, const T* b, const T* c, T* r) const {
-    for (int k = 0; k < 2; ++k) r[k] = T(sqrt_weight_) * (a[k] - T(2.0) * b[k] + c[k]);
+    for (int k = 0; k < 2; ++k) r[k] = constant<T>(sqrt_weight_) * (a[k] - constant<T>(2.0) * b[k] + c[k]);
     return true;
   }
   static ceres::CostFunction* Create(double weight) {
@@ -68,7 +83,7 @@ struct SecondDifference {
 struct SegmentVector {
   template <typename T>
   bool operator()(const T* a, const T* b, T* r) const {
-    for (int k = 0; k < 2; ++k) r[k] = T(sqrt_weight_) * (b[k] - a[k]);
+    for (int k = 0; k < 2; ++k) r[k] = constant<T>(sqrt_weight_) * (b[k] - a[k]);
     return true;
   }
   static ceres::CostFunction* Create(double weight) {
@@ -82,8 +97,8 @@ struct SegmentVector {
 struct ReferencePull {
   template <typename T>
   bool operator()(const T* p, T* r) const {
-    r[0] = T(sqrt_weight_) * (p[0] - T(reference_.x));
-    r[1] = T(sqrt_weight_) * (p[1] - T(reference_.y));
+    r[0] = constant<T>(sqrt_weight_) * (p[0] - constant<T>(reference_.x));
+    r[1] = constant<T>(sqrt_weight_) * (p[1] - constant<T>(reference_.y));
     return true;
   }
   static ceres::CostFunction* Create(geometry::Point reference, double weight) {
@@ -98,8 +113,8 @@ struct ReferencePull {
 struct PointClearance {
   template <typename T>
   bool operator()(const T* p, T* r) const {
-    const T centre[2] = {T(center_.x), T(center_.y)};
-    r[0] = hinge(T(target_) - segment_length(centre, p), sqrt_weight_, use_hinge_);
+    const T centre[2] = {constant<T>(center_.x), constant<T>(center_.y)};
+    r[0] = hinge(constant<T>(target_) - segment_length(centre, p), sqrt_weight_, use_hinge_);
     return true;
   }
   static ceres::CostFunction* Create(geometry::Point center, double target, double weight, bool use_hinge) {
@@ -118,9 +133,9 @@ struct PointClearance {
 struct MidpointClearance {
   template <typename T>
   bool operator()(const T* a, const T* b, T* r) const {
-    const T centre[2] = {T(center_.x), T(center_.y)};
-    const T mid[2] = {T(0.5) * (a[0] + b[0]), T(0.5) * (a[1] + b[1])};
-    r[0] = hinge(T(target_) - segment_length(centre, mid), sqrt_weight_, use_hinge_);
+    const T centre[2] = {constant<T>(center_.x), constant<T>(center_.y)};
+    const T mid[2] = {constant<T>(0.5) * (a[0] + b[0]), constant<T>(0.5) * (a[1] + b[1])};
+    r[0] = hinge(constant<T>(target_) - segment_length(centre, mid), sqrt_weight_, use_hinge_);
     return true;
   }
   static ceres::CostFunction* Create(geometry::Point center, double target, double weight, bool use_hinge) {
@@ -142,7 +157,7 @@ struct SegmentCurvature {
   template <typename T>
   bool operator()(const T* a, const T* b, const T* c, const T* d, T* r) const {
     const T need = half_turn_tangent(a, b, c) + half_turn_tangent(b, c, d);
-    r[0] = hinge(T(radius_) * need - segment_length(b, c), sqrt_weight_, use_hinge_);
+    r[0] = hinge(constant<T>(radius_) * need - segment_length(b, c), sqrt_weight_, use_hinge_);
     return true;
   }
   static ceres::CostFunction* Create(double radius, double weight, bool use_hinge) {
@@ -161,7 +176,7 @@ struct SegmentCurvature {
 struct EndSegmentCurvature {
   template <typename T>
   bool operator()(const T* a, const T* b, const T* c, T* r) const {
-    r[0] = hinge(T(radius_) * half_turn_tangent(a, b, c) - segment_length(b, c), sqrt_weight_, use_hinge_);
+    r[0] = hinge(constant<T>(radius_) * half_turn_tangent(a, b, c) - segment_length(b, c), sqrt_weight_, use_hinge_);
     return true;
   }
   static ceres::CostFunction* Create(double radius, double weight, bool use_hinge) {

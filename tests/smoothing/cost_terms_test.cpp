@@ -1,5 +1,6 @@
 // Derivative checks of the internal cost terms: autodiff against numeric differentiation (GradientChecker).
 #include "smoothing/cost_terms.h"
+#include "smoothing/second_derivatives.h"
 
 #include <memory>
 #include <vector>
@@ -82,6 +83,41 @@ TEST(CostTerms, HingeIsZeroWhenSatisfied) {
   double r = -1.0;
   ASSERT_TRUE(p->Evaluate(params, &r, nullptr));
   EXPECT_EQ(r, 0.0);
+}
+
+// The nested-Jet Hessian (the Ipopt cross-check's exact Hessian) against central differences of the
+// nested-Jet gradient, and its gradient against the plain autodiff one.
+template <class Functor, int Blocks>
+void expect_hessian_matches_differences(const Functor& f, std::vector<double> x) {
+  constexpr int n = 2 * Blocks;
+  const detail::FunctorDerivatives<Functor, Blocks, 1> d(f);
+  double value = 0.0, gradient[n], hessian[n * n], first_value = 0.0, first_gradient[n];
+  d.second(x.data(), &value, gradient, hessian);
+  d.first(x.data(), &first_value, first_gradient);
+  EXPECT_EQ(value, first_value);
+  const double h = 1e-6;
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(gradient[i], first_gradient[i], 1e-12);
+    const double keep = x[static_cast<std::size_t>(i)];
+    double plus[n], minus[n], ignored = 0.0;
+    x[static_cast<std::size_t>(i)] = keep + h;
+    d.first(x.data(), &ignored, plus);
+    x[static_cast<std::size_t>(i)] = keep - h;
+    d.first(x.data(), &ignored, minus);
+    x[static_cast<std::size_t>(i)] = keep;
+    for (int j = 0; j < n; ++j) {
+      EXPECT_NEAR(hessian[i * n + j], (plus[j] - minus[j]) / (2.0 * h), 1e-5) << i << ", " << j;
+      EXPECT_NEAR(hessian[i * n + j], hessian[j * n + i], 1e-12) << i << ", " << j;
+    }
+  }
+}
+
+TEST(CostTerms, NestedJetHessiansMatchDifferencesOfTheGradient) {
+  expect_hessian_matches_differences<SegmentCurvature, 4>(SegmentCurvature(20.0, 1.0, false), {0, 0, 5, 0, 9, 3, 11, 8});
+  expect_hessian_matches_differences<SegmentCurvature, 4>(SegmentCurvature(20.0, 1.0, false), {0, 0, 5, 0, 9, -3, 11, 8});
+  expect_hessian_matches_differences<EndSegmentCurvature, 3>(EndSegmentCurvature(20.0, 1.0, false), {0, 0, 5, 0, 0.1, 0.8});
+  expect_hessian_matches_differences<PointClearance, 1>(PointClearance({0, 0}, 5.0, 1.0, false), {2.0, 1.5});
+  expect_hessian_matches_differences<MidpointClearance, 2>(MidpointClearance({0, 0}, 5.0, 1.0, false), {1, 2, 3, -1});
 }
 
 }  // namespace
