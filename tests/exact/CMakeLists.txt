@@ -7,6 +7,11 @@ rescueplan_add_test(exact_tests
   exact_dp_test.cpp
   gap_report_test.cpp
   LIBS rescueplan::exact fmt::fmt nlohmann_json::nlohmann_json
+  # The cross-checks over a hundred random scenarios and the 30/60-task bounds: tens of seconds each.
+  SLOW Milp.AgreesWithDpAndBruteForceOnRandomScenarios
+       LowerBounds.NeverExceedTheOptimum
+       LowerBounds.WalkRelaxationNeverExceedsTheOptimumUnderTightRanges
+       LowerBounds.SetPartitioningBoundOnTwelveToFifteenTasks
+       LowerBounds.PaperThirtyAndSixtyGetTheSizeFreeBounds
+       LowerBounds.WalkRelaxationStaysBelowPublishedCvrpOptima
 )
-target_compile_definitions(exact_tests PRIVATE RESCUEPLAN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
-  RESCUEPLAN_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
