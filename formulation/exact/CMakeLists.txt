@@ -1,6 +1,8 @@
 # rescueplan::exact: the proven optimum (DP over subsets), the CBC MILP, the valid lower bounds and the gap
 # report. Only this target links CBC, Clp and Ipopt.
 add_library(rescueplan_exact STATIC
+  assignment_bound.cpp
+  distinct_vehicles_bound.cpp
   exact_dp.cpp
   gap_report.cpp
   held_karp.cpp
@@ -9,6 +11,7 @@ add_library(rescueplan_exact STATIC
   milp_cbc.cpp
   milp_model.cpp
   route_table.cpp
+  set_partitioning_bound.cpp
   walk_bound.cpp
 )
 add_library(rescueplan::exact ALIAS rescueplan_exact)
