@@ -41,8 +41,11 @@ CbcRun run_cbc(const OsiClpSolverInterface& lp, const CbcLimits& limits, int log
   std::vector<std::string> args{"rescueplan", "-log", std::to_string(log_level), "-randomSeed",
                                 std::to_string(limits.seed), "-randomCbcSeed", std::to_string(limits.seed)};
   if (const auto left = limits.stop.seconds_left()) {
+    // CBC checks its own limit only between its steps and then finishes the step it is in: with the full
+    // remaining time paper-30 took 34 s for 30. Asked for 90 % of it, CBC ends its work before the deadline
+    // in most runs; the handler above still stops it at the deadline itself.
     for (const char* a : {"-timeMode", "elapsed", "-sec"}) args.emplace_back(a);
-    args.push_back(fmt::format("{:.3f}", std::max(*left, 0.001)));
+    args.push_back(fmt::format("{:.3f}", std::max(0.9 * *left, 0.001)));
   }
   if (limits.max_nodes > 0) {
     args.emplace_back("-maxNodes");
