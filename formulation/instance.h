@@ -18,9 +18,9 @@ using geometry::VehicleKind;
 
 // Limits of what an instance may hold, checked on load so that no later time, length or size overflows or
 // loses its meaning (docs/robustness.md).
-// The most vehicles in all (so also of one type): far above any mission or benchmark, low enough that
-// every method still answers in reasonable time.
-inline constexpr int max_fleet_size = 10000;
+// The most vehicles in all (so also of one type): far above any mission or benchmark fleet, low enough
+// that the methods, whose work grows with the fleet, still answer (docs/robustness.md).
+inline constexpr int max_fleet_size = 1000;
 // The most tasks: each distance matrix has (tasks + 1)^2 entries, 800 MB at this limit.
 inline constexpr std::size_t max_tasks = 10000;
 // The most obstacles: every location is checked against each, and the visibility graph grows with their

@@ -29,7 +29,7 @@ inline constexpr std::array scenario_refusals{
     ScenarioRefusal{"NegativePayload", "vehicle_types[0].payload", "must be >= 0, got -5"},
     ScenarioRefusal{"NegativeServiceTime", "tasks[0].service_time", "must be >= 0, got -10"},
     ScenarioRefusal{"NegativeSafetyDistance", "safety_distance", "must be >= 0, got -5"},
-    ScenarioRefusal{"NegativeCount", "vehicle_types[1].count", "must be between 0 and 10000"},
+    ScenarioRefusal{"NegativeCount", "vehicle_types[1].count", "must be between 0 and 1000"},
     ScenarioRefusal{"UnknownBlocks", "obstacles[1].blocks", "unknown value \"water\""},
     ScenarioRefusal{"UnknownKind", "vehicle_types[0].kind", "unknown value \"sea\""},
     ScenarioRefusal{"DuplicateTaskId", "tasks[2].id", "duplicate task id \"T1\""},
@@ -46,8 +46,8 @@ inline constexpr std::array scenario_refusals{
     ScenarioRefusal{"LongDuplicateTaskId", "tasks[1].id", "more characters)"},
     ScenarioRefusal{"DenormalSpeed", "vehicle_types[0].speed", "below the least speed of 1e-06 m/s"},
     ScenarioRefusal{"HugeCoordinate", "bounds", "coordinates must be within +-1e+09 m"},
-    ScenarioRefusal{"CountOverFleetLimit", "vehicle_types[0].count", "must be between 0 and 10000, got 10001"},
-    ScenarioRefusal{"TotalFleetOverLimit", "vehicle_types", "12000 vehicles in all, more than the limit of 10000"},
+    ScenarioRefusal{"CountOverFleetLimit", "vehicle_types[0].count", "must be between 0 and 1000, got 1001"},
+    ScenarioRefusal{"TotalFleetOverLimit", "vehicle_types", "1200 vehicles in all, more than the limit of 1000"},
 };
 
 }  // namespace rescueplan::testing

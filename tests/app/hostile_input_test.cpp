@@ -149,12 +149,12 @@ TEST_F(Hostile, ScenarioThatIsAPipeIsRefusedWithoutReading) {
 
 TEST_F(Hostile, VehicleCountOverTheFleetLimitIsRefusedAtOnce) {
   const std::string vrp = test_data("benchmarks/cvrp/P-n16-k8.vrp").string();
-  for (const char* count : {"10001", "2147483647"}) {
+  for (const char* count : {"1001", "2147483647"}) {
     SCOPED_TRACE(count);
     expect_refused(run({"check", vrp, "--vehicles", count}, 20), "--vehicles");
   }
   expect_refused(run({"check", scenario_fixture("CountOverFleetLimit").string()}, 20),
-                 "vehicle_types[0].count: must be between 0 and 10000, got 10001");
+                 "vehicle_types[0].count: must be between 0 and 1000, got 1001");
 }
 
 TEST_F(Hostile, HugeCountsInABenchmarkNameOrCommentNameTheirField) {

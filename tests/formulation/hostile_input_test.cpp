@@ -81,14 +81,14 @@ const std::vector<Refusal> refusals = {
     // Figures that would overflow or lose their meaning later.
     {"scenarios/DenormalSpeed.json", "vehicle_types[0].speed", "below the least speed of 1e-06 m/s"},
     {"scenarios/HugeCoordinate.json", "bounds", "coordinates must be within +-1e+09 m"},
-    {"scenarios/CountOverFleetLimit.json", "vehicle_types[0].count", "must be between 0 and 10000, got 10001"},
-    {"scenarios/TotalFleetOverLimit.json", "vehicle_types", "12000 vehicles in all, more than the limit of 10000"},
+    {"scenarios/CountOverFleetLimit.json", "vehicle_types[0].count", "must be between 0 and 1000, got 1001"},
+    {"scenarios/TotalFleetOverLimit.json", "vehicle_types", "1200 vehicles in all, more than the limit of 1000"},
     // Benchmark files.
     {"benchmarks/ExplicitDimensionFarAboveWeights.tsp", "EDGE_WEIGHT_SECTION", "expected 100020001 weights"},
     {"benchmarks/DimensionAboveLimit.tsp", "DIMENSION", "must be an integer between 1 and 10001, got \"100000\""},
     {"benchmarks/DimensionTrailingJunk.tsp", "DIMENSION", "got \"3abc\""},
-    {"benchmarks/TrucksBeyondInt.vrp", "COMMENT (No of trucks)", "vehicle count \"99999999999\" must be between 1 and 10000"},
-    {"benchmarks/x-k99999999999.vrp", "file name (-k)", "vehicle count \"99999999999\" must be between 1 and 10000"},
+    {"benchmarks/TrucksBeyondInt.vrp", "COMMENT (No of trucks)", "vehicle count \"99999999999\" must be between 1 and 1000"},
+    {"benchmarks/x-k99999999999.vrp", "file name (-k)", "vehicle count \"99999999999\" must be between 1 and 1000"},
     {"benchmarks/AsymmetricFullMatrix.tsp", "EDGE_WEIGHT_SECTION", "entry (1, 2) is -4: weights must be >= 0"},
     {"benchmarks/AsymmetricPositiveFullMatrix.tsp", "EDGE_WEIGHT_SECTION",
      "entry (3, 2) is 7 but entry (2, 3) is 6: the matrix must be symmetric"},
@@ -109,7 +109,7 @@ TEST(HostileInput, VehicleOptionAboveTheFleetLimitIsRefused) {
     read_benchmark(path, options);
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("vehicles: 10001 is more than the limit of 10000"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("vehicles: 1001 is more than the limit of 1000"), std::string::npos) << e.what();
   }
 }
 
