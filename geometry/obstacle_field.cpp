@@ -1,5 +1,6 @@
 #include "geometry/obstacle_field.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "geometry/clearance.h"
@@ -27,6 +28,19 @@ bool ObstacleField::is_clear(std::span<const Point> polyline) const {
   for (std::size_t i = 1; i < polyline.size(); ++i)
     if (!is_clear(polyline[i - 1], polyline[i])) return false;
   return true;
+}
+
+std::vector<std::size_t> ObstacleField::blocking(Point a, Point b) const {
+  const auto& discs = index_->discs();
+  std::vector<std::size_t> out;
+  index_->any_along(a, b, [&](int k) {
+    if (exact::segment_enters(a, b, discs[k])) out.push_back(static_cast<std::size_t>(k));
+    return false;
+  });
+  // The walk may visit a disc once per cell it shares with the segment.
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 double ObstacleField::clearance(Point p) const { return clearance(p, p); }

@@ -4,6 +4,7 @@
 // disc set (typically blocking_discs(...) for one kind). Immutable and cheap to copy (shared index), so
 // it is safe to query from several threads.
 
+#include <cstddef>
 #include <memory>
 #include <span>
 #include <vector>
@@ -25,6 +26,9 @@ class ObstacleField {
   bool is_clear(Point p) const;
   bool is_clear(Point a, Point b) const;  // the closed segment enters no open disc interior
   bool is_clear(std::span<const Point> polyline) const;
+  // The discs whose open interior the closed segment enters (indices into discs(), increasing): which
+  // obstacles a segment that is not clear runs into. Exact, as is_clear.
+  std::vector<std::size_t> blocking(Point a, Point b) const;
 
   // Distance to the nearest disc boundary (metres), negative inside a disc; +infinity without discs.
   // Floating point: use is_clear for yes/no decisions.

@@ -2,7 +2,6 @@
 # exact clearance and curvature checks, and a speed profile. Ceres and Ipopt stay behind the public headers.
 add_library(rescueplan_smoothing STATIC
   ipopt_cross_check.cpp
-  path_checks.cpp
   plan_smoothing.cpp
   smoother.cpp
   speed_profile.cpp

@@ -6,7 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "smoothing/path_checks.h"
+#include "geometry/obstacle_field.h"
+#include "geometry/turning_radius.h"
 #include "smoothing/waypoint_problem.h"
 
 namespace rescueplan::smoothing {
@@ -36,7 +37,7 @@ Polyline assemble(const std::vector<Polyline>& legs, std::vector<std::size_t>& s
 
 // Per leg, the smallest admissible radius over its segments in the context of the whole path.
 std::vector<double> leg_radii(const Polyline& path, const std::vector<std::size_t>& starts) {
-  const std::vector<double> radii = admissible_radii(path);
+  const std::vector<double> radii = geometry::admissible_radii(path);
   std::vector<double> out(starts.size() - 1);
   for (std::size_t k = 0; k + 1 < starts.size(); ++k)
     out[k] = *std::min_element(radii.begin() + static_cast<std::ptrdiff_t>(starts[k]),
@@ -130,15 +131,15 @@ SmoothingResult smooth_path(const SmoothingInput& input, const SmoothingOptions&
   const Polyline original_path = assemble(original, original_starts);
   const std::vector<double> radius_before = leg_radii(original_path, original_starts);
 
-  const DiscClearance clearance(input.blocking_discs);
+  const geometry::ObstacleField field(input.blocking_discs);
   result.legs.resize(leg_count);
   for (std::size_t k = 0; k < leg_count; ++k) {
     LegReport& leg = result.legs[k];
     leg.loop_seeded = problem.loop_seeded[k] != 0;
-    leg.min_clearance_before_m = clearance.path_clearance(original[k]);
+    leg.min_clearance_before_m = field.clearance(original[k]);
     leg.min_radius_before_m = radius_before[k];
     // Never less safe than the input: clear, or at least as clear as the input leg was.
-    const bool safe = clearance.is_path_clear(smoothed[k]) || clearance.path_clearance(smoothed[k]) >= leg.min_clearance_before_m;
+    const bool safe = field.is_clear(smoothed[k]) || field.clearance(smoothed[k]) >= leg.min_clearance_before_m;
     leg.status = safe ? LegStatus::kSmoothed : LegStatus::kKeptUnsafe;
     chosen[k] = safe ? smoothed[k] : original[k];
   }
@@ -179,14 +180,14 @@ SmoothingResult smooth_path(const SmoothingInput& input, const SmoothingOptions&
   const std::vector<double> radius_final = leg_radii(path, starts);
   for (std::size_t k = 0; k < leg_count; ++k) {
     result.legs[k].min_radius_after_m = radius_final[k];
-    result.legs[k].min_clearance_after_m = clearance.path_clearance(chosen[k]);
+    result.legs[k].min_clearance_after_m = field.clearance(chosen[k]);
   }
   result.path = std::move(path);
   result.fixed_indices = starts;
-  result.min_radius_before_m = min_admissible_radius(input.path);
-  result.min_radius_after_m = min_admissible_radius(result.path);
-  result.min_clearance_before_m = clearance.path_clearance(input.path);
-  result.min_clearance_after_m = clearance.path_clearance(result.path);
+  result.min_radius_before_m = geometry::min_admissible_radius(input.path);
+  result.min_radius_after_m = geometry::min_admissible_radius(result.path);
+  result.min_clearance_before_m = field.clearance(input.path);
+  result.min_clearance_after_m = field.clearance(result.path);
   result.length_before_m = geometry::length(input.path);
   result.length_after_m = geometry::length(result.path);
   result.length_within_limit = result.length_after_m <= input.max_length_m;

@@ -21,10 +21,7 @@ std::vector<ClearanceBreach> clearance_breaches(const Instance& instance, Vehicl
   if (shrunk.empty() || path.size() < 2) return breaches;
   const geometry::ObstacleField field(shrunk);
   for (std::size_t s = 0; s + 1 < path.size(); ++s) {
-    if (field.is_clear(path[s], path[s + 1])) continue;
-    for (std::size_t d = 0; d < shrunk.size(); ++d) {
-      const geometry::Disc one[] = {shrunk[d]};
-      if (geometry::segment_is_clear(path[s], path[s + 1], one)) continue;
+    for (const std::size_t d : field.blocking(path[s], path[s + 1])) {
       const Obstacle& o = instance.obstacles()[owner[d]];
       const double to_center = geometry::distance_to_segment(o.center, path[s], path[s + 1]);
       breaches.push_back({s, owner[d], to_center - o.radius_m, o.radius_m + instance.safety_distance_m() - to_center});

@@ -61,6 +61,10 @@ TEST(ObstacleField, AgreesWithTheUnindexedPredicatesOnRandomSegments) {
     if (k % 4 == 3 && k % 8 == 3) b = a;
     ASSERT_EQ(field.is_clear(a, b), segment_is_clear(a, b, discs)) << k;
     ASSERT_DOUBLE_EQ(field.clearance(a, b), segment_clearance(a, b, discs)) << k;
+    std::vector<std::size_t> entered;
+    for (std::size_t d = 0; d < discs.size(); ++d)
+      if (!segment_is_clear(a, b, std::span(&discs[d], 1))) entered.push_back(d);
+    ASSERT_EQ(field.blocking(a, b), entered) << k;
   }
 }
 

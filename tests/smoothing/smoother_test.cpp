@@ -6,7 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "smoothing/path_checks.h"
+#include "geometry/clearance.h"
+#include "geometry/obstacle_field.h"
 
 namespace rescueplan::smoothing {
 namespace {
@@ -37,12 +38,12 @@ void expect_fixed_points_exact(const SmoothingInput& input, const SmoothingResul
 
 TEST(Smoother, FixedPointsStayExactlyFixedAndPathIsClear) {
   const SmoothingInput input = detour_route();
-  ASSERT_GE(min_clearance(input.path, input.blocking_discs), 0.0);
+  ASSERT_GE(geometry::ObstacleField(input.blocking_discs).clearance(input.path), 0.0);
   const SmoothingResult result = smooth_path(input, SmoothingOptions{});
   expect_fixed_points_exact(input, result);
   for (std::size_t i = 1; i < result.path.size(); ++i)
     for (const Disc& d : input.blocking_discs)
-      EXPECT_GE(segment_point_distance(result.path[i - 1], result.path[i], d.center), d.radius - 1e-9);
+      EXPECT_GE(geometry::distance_to_segment(d.center, result.path[i - 1], result.path[i]), d.radius - 1e-9);
   for (const LegReport& leg : result.legs) EXPECT_EQ(leg.status, LegStatus::kSmoothed);
   EXPECT_LT(result.objective_final, result.objective_initial);
   EXPECT_GT(result.path.size(), input.path.size());
