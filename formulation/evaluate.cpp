@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "formulation/tolerance.h"
+
 namespace rescueplan {
 namespace {
 
@@ -46,6 +48,10 @@ RouteMetrics evaluate_route(const Instance& instance, const Route& route) {
   m.duration_s = route.times && !route.times->empty() ? route.times->back() : m.distance_m / type.speed_mps + service_s;
   m.energy_j = type.energy_per_meter * m.distance_m;
   return m;
+}
+
+LimitCheck check_limits(const VehicleType& type, const RouteMetrics& metrics) {
+  return {within_limit(metrics.load_kg, type.payload_kg), within_limit(metrics.distance_m, type.range_m)};
 }
 
 Evaluation evaluate(const Instance& instance, const Plan& plan) {

@@ -31,6 +31,14 @@ double route_distance(const Instance& instance, const Route& route);
 RouteMetrics evaluate_route(const Instance& instance, const Route& route);
 Evaluation evaluate(const Instance& instance, const Plan& plan);
 
+// Whether the route's load and distance are within its vehicle's payload and range, by within_limit
+// (formulation/tolerance.h): the same decision the search and the validator make.
+struct LimitCheck {
+  bool payload = true;
+  bool range = true;
+};
+LimitCheck check_limits(const VehicleType& type, const RouteMetrics& metrics);
+
 // The plan with every route's distance, duration and load and the summary replaced by recomputed values.
 Plan with_recomputed_metrics(const Instance& instance, Plan plan);
 

@@ -1,8 +1,10 @@
 # rescueplan::validation: the independent plan validator.
 add_library(rescueplan_validation STATIC
   clearance_check.cpp
+  route_safety.cpp
   separation.cpp
   validate.cpp
+  violation_code.cpp
 )
 add_library(rescueplan::validation ALIAS rescueplan_validation)
 target_include_directories(rescueplan_validation PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -6,10 +6,12 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include "formulation/evaluate.h"
-#include "validation/clearance_check.h"
+#include "geometry/clearance.h"
 #include "geometry/turning_radius.h"
+#include "validation/clearance_check.h"
 #include "validation/separation.h"
 
 namespace rescueplan::validation {
@@ -18,11 +20,11 @@ namespace {
 class Reporter {
  public:
   explicit Reporter(ValidationReport& report) : report_(report) {}
-  void violation(std::string code, std::string vehicle, std::string where, double amount, std::string message) {
-    report_.violations.push_back({std::move(code), std::move(vehicle), std::move(where), amount, std::move(message)});
+  void violation(ViolationCode code, std::string vehicle, std::string where, double amount, std::string message) {
+    report_.violations.push_back({std::string(to_string(code)), std::move(vehicle), std::move(where), amount, std::move(message)});
   }
-  void warning(std::string code, std::string vehicle, std::string where, double amount, std::string message) {
-    report_.warnings.push_back({std::move(code), std::move(vehicle), std::move(where), amount, std::move(message)});
+  void warning(ViolationCode code, std::string vehicle, std::string where, double amount, std::string message) {
+    report_.warnings.push_back({std::string(to_string(code)), std::move(vehicle), std::move(where), amount, std::move(message)});
   }
 
  private:
@@ -31,13 +33,6 @@ class Reporter {
 
 bool differs(double reported, double actual, const ValidationOptions& o) {
   return !(std::abs(reported - actual) <= o.relative_tolerance * std::abs(actual) + o.absolute_tolerance);
-}
-
-double point_segment_distance(geometry::Point p, geometry::Point a, geometry::Point b) {
-  const geometry::Point ab = b - a;
-  const double len2 = geometry::dot(ab, ab);
-  const double s = len2 > 0.0 ? std::clamp(geometry::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return geometry::distance(p, a + s * ab);
 }
 
 // The route's tasks must be met in order along the path: each at a point of a segment at or after where the
@@ -52,7 +47,7 @@ std::vector<std::size_t> check_tasks_on_path(const Instance& instance, const Rou
     const geometry::Point p = instance.tasks()[*k].position;
     bool met = false;
     for (std::size_t s = segment; s + 1 < route.path.size() && !met; ++s)
-      if (point_segment_distance(p, route.path[s], route.path[s + 1]) <= o.position_tolerance_m) {
+      if (geometry::distance_to_segment(p, route.path[s], route.path[s + 1]) <= o.position_tolerance_m) {
         segment = s;
         met = true;
         if (geometry::distance(p, route.path[s]) <= o.position_tolerance_m) vertices.push_back(s);
@@ -60,7 +55,7 @@ std::vector<std::size_t> check_tasks_on_path(const Instance& instance, const Rou
       }
     if (!met && route.path.size() == 1 && geometry::distance(p, route.path[0]) <= o.position_tolerance_m) met = true;
     if (!met)
-      out.violation("task-not-on-path", route.vehicle, id, 0.0,
+      out.violation(ViolationCode::task_not_on_path, route.vehicle, id, 0.0,
                     fmt::format("the path does not pass through {} at ({:g}, {:g}) after the previous task", id, p.x, p.y));
   }
   return vertices;
@@ -77,7 +72,7 @@ void check_turns_at_tasks(const Route& route, const std::vector<std::size_t>& ve
     const double miss = theta >= std::numbers::pi - 1e-12 ? std::numeric_limits<double>::infinity()
                                                           : radius * (1.0 / std::cos(theta / 2.0) - 1.0);
     if (miss > o.task_pass_tolerance_m)
-      out.violation("curvature", route.vehicle, fmt::format("path[{}]", v), miss,
+      out.violation(ViolationCode::curvature, route.vehicle, fmt::format("path[{}]", v), miss,
                     fmt::format("the path turns by {:.1f} deg at a task point: with turning radius {:g} m the vehicle "
                                 "passes {:.2f} m from it (tolerance {:g} m)",
                                 theta * 180.0 / std::numbers::pi, radius, miss, o.task_pass_tolerance_m));
@@ -87,16 +82,16 @@ void check_turns_at_tasks(const Route& route, const std::vector<std::size_t>& ve
 void check_route_geometry(const Instance& instance, const Route& route, const VehicleType& type,
                           const ValidationOptions& o, Reporter& out) {
   if (route.path.empty()) {
-    if (!route.tasks.empty()) out.violation("path-not-at-base", route.vehicle, "path", 0.0, "the path is empty");
+    if (!route.tasks.empty()) out.violation(ViolationCode::path_not_at_base, route.vehicle, "path", 0.0, "the path is empty");
     return;
   }
   const geometry::Point base = instance.base();
   const double start_gap = geometry::distance(route.path.front(), base);
   const double end_gap = geometry::distance(route.path.back(), base);
   if (start_gap > o.position_tolerance_m)
-    out.violation("path-not-at-base", route.vehicle, "start", start_gap, fmt::format("the path starts {:.3f} m from the base", start_gap));
+    out.violation(ViolationCode::path_not_at_base, route.vehicle, "start", start_gap, fmt::format("the path starts {:.3f} m from the base", start_gap));
   if (end_gap > o.position_tolerance_m)
-    out.violation("path-not-at-base", route.vehicle, "end", end_gap, fmt::format("the path ends {:.3f} m from the base", end_gap));
+    out.violation(ViolationCode::path_not_at_base, route.vehicle, "end", end_gap, fmt::format("the path ends {:.3f} m from the base", end_gap));
   const std::vector<std::size_t> task_vertices = check_tasks_on_path(instance, route, o, out);
 
   const geometry::Box& box = instance.bounds();
@@ -104,12 +99,12 @@ void check_route_geometry(const Instance& instance, const Route& route, const Ve
     const geometry::Point p = route.path[i];
     const double outside = std::max({box.min.x - p.x, p.x - box.max.x, box.min.y - p.y, p.y - box.max.y, 0.0});
     if (outside > o.position_tolerance_m)
-      out.violation("out-of-bounds", route.vehicle, fmt::format("path[{}]", i), outside,
+      out.violation(ViolationCode::out_of_bounds, route.vehicle, fmt::format("path[{}]", i), outside,
                     fmt::format("path point ({:g}, {:g}) is {:.3f} m outside the map", p.x, p.y, outside));
   }
 
   for (const ClearanceBreach& b : clearance_breaches(instance, type.kind, route.path, o.clearance_tolerance_m))
-    out.violation("clearance", route.vehicle, fmt::format("segment {}", b.segment), b.shortfall_m,
+    out.violation(ViolationCode::clearance, route.vehicle, fmt::format("segment {}", b.segment), b.shortfall_m,
                   fmt::format("segment {} comes {:.3f} m from obstacle {}, {:.3f} m inside its safety distance",
                               b.segment, b.distance_to_obstacle_m, b.obstacle, b.shortfall_m));
 
@@ -118,7 +113,7 @@ void check_route_geometry(const Instance& instance, const Route& route, const Ve
     const std::vector<double> radii = geometry::admissible_radii(route.path);
     for (std::size_t s = 0; s < radii.size(); ++s)
       if (radii[s] < type.min_turn_radius_m * (1.0 - 1e-9) - o.position_tolerance_m)
-        out.violation("curvature", route.vehicle, fmt::format("segment {}", s), type.min_turn_radius_m - radii[s],
+        out.violation(ViolationCode::curvature, route.vehicle, fmt::format("segment {}", s), type.min_turn_radius_m - radii[s],
                       fmt::format("segment {} admits a turning radius of {:.3f} m, below the minimum {:g} m", s,
                                   radii[s], type.min_turn_radius_m));
   }
@@ -128,27 +123,70 @@ void check_times(const Route& route, const VehicleType& type, const ValidationOp
   if (!route.times) return;
   const auto& times = *route.times;
   if (times.size() != route.path.size()) {
-    out.violation("times-invalid", route.vehicle, "times", 0.0,
+    out.violation(ViolationCode::times_invalid, route.vehicle, "times", 0.0,
                   fmt::format("{} times for {} path points", times.size(), route.path.size()));
     return;
   }
   if (!times.empty() && times.front() < 0.0)
-    out.violation("times-invalid", route.vehicle, "times[0]", -times.front(), "the first time is negative");
+    out.violation(ViolationCode::times_invalid, route.vehicle, "times[0]", -times.front(), "the first time is negative");
   for (std::size_t i = 1; i < times.size(); ++i) {
     const double dt = times[i] - times[i - 1];
     const double length = geometry::distance(route.path[i - 1], route.path[i]);
     if (dt < 0.0 || (dt == 0.0 && length > o.position_tolerance_m)) {
-      out.violation("times-invalid", route.vehicle, fmt::format("times[{}]", i), -dt,
+      out.violation(ViolationCode::times_invalid, route.vehicle, fmt::format("times[{}]", i), -dt,
                     fmt::format("times[{}] = {:g} s does not increase after {:g} s", i, times[i], times[i - 1]));
       continue;
     }
     if (dt > 0.0 && length / dt > type.speed_mps * (1.0 + o.relative_tolerance) + 1e-9)
-      out.violation("times-invalid", route.vehicle, fmt::format("segment {}", i - 1), length / dt - type.speed_mps,
+      out.violation(ViolationCode::times_invalid, route.vehicle, fmt::format("segment {}", i - 1), length / dt - type.speed_mps,
                     fmt::format("segment {} implies {:.3f} m/s, above the speed {:g} m/s", i - 1, length / dt, type.speed_mps));
   }
 }
 
+// The checks of one route that need no other route: its path and times, and, when every task is known, its
+// payload, range and reported numbers. Returns the recomputed metrics then, else nothing.
+std::optional<RouteMetrics> check_route(const Instance& instance, const Route& route, const VehicleType& type,
+                                        const ValidationOptions& o, Reporter& out) {
+  check_route_geometry(instance, route, type, o, out);
+  check_times(route, type, o, out);
+  for (const std::string& id : route.tasks)
+    if (!instance.task_index(id)) return std::nullopt;
+
+  const RouteMetrics m = evaluate_route(instance, route);
+  const LimitCheck limits = check_limits(type, m);
+  if (!limits.payload)
+    out.violation(ViolationCode::payload_exceeded, route.vehicle, "", m.load_kg - type.payload_kg,
+                  fmt::format("load {:g} kg exceeds payload {:g} kg", m.load_kg, type.payload_kg));
+  if (!limits.range)
+    out.violation(ViolationCode::range_exceeded, route.vehicle, "path", m.distance_m - type.range_m,
+                  fmt::format("path {:.1f} m exceeds range {:g} m", m.distance_m, type.range_m));
+  const std::pair<const char*, std::pair<double, double>> claims[] = {
+      {"distance_m", {route.distance_m, m.distance_m}},
+      {"duration_s", {route.duration_s, m.duration_s}},
+      {"load_kg", {route.load_kg, m.load_kg}}};
+  for (const auto& [field, values] : claims)
+    if (differs(values.first, values.second, o))
+      out.violation(ViolationCode::summary_mismatch, route.vehicle, field, values.first - values.second,
+                    fmt::format("{} reports {} = {:g}, recomputed {:g}", route.vehicle, field, values.first, values.second));
+  return m;
+}
+
 }  // namespace
+
+ValidationReport validate_route(const Instance& instance, const Route& route, const ValidationOptions& o) {
+  ValidationReport report;
+  Reporter out(report);
+  const VehicleType* type = instance.type_of_vehicle(route.vehicle);
+  if (!type) {
+    out.violation(ViolationCode::vehicle_unknown, route.vehicle, "", 0.0, fmt::format("no vehicle \"{}\" in the scenario", route.vehicle));
+    return report;
+  }
+  for (const std::string& id : route.tasks)
+    if (!instance.task_index(id))
+      out.violation(ViolationCode::task_unknown, route.vehicle, id, 0.0, fmt::format("no task \"{}\" in the scenario", id));
+  check_route(instance, route, *type, o, out);
+  return report;
+}
 
 ValidationReport validate_plan(const Instance& instance, const Plan& plan, const ValidationOptions& o) {
   ValidationReport report;
@@ -161,54 +199,35 @@ ValidationReport validate_plan(const Instance& instance, const Plan& plan, const
   for (const Route& route : plan.routes) {
     const auto v = instance.vehicle_index(route.vehicle);
     if (!v) {
-      out.violation("vehicle-unknown", route.vehicle, "", 0.0, fmt::format("no vehicle \"{}\" in the scenario", route.vehicle));
+      out.violation(ViolationCode::vehicle_unknown, route.vehicle, "", 0.0, fmt::format("no vehicle \"{}\" in the scenario", route.vehicle));
       summary_computable = false;
       continue;
     }
     if (++routes_of_vehicle[route.vehicle] == 2)
-      out.violation("vehicle-reused", route.vehicle, "", 0.0, fmt::format("{} has more than one route", route.vehicle));
+      out.violation(ViolationCode::vehicle_reused, route.vehicle, "", 0.0, fmt::format("{} has more than one route", route.vehicle));
     const VehicleType& type = instance.vehicle_types()[instance.vehicles()[*v].type];
 
-    bool tasks_known = true;
     for (const std::string& id : route.tasks) {
       if (!instance.task_index(id)) {
-        out.violation("task-unknown", route.vehicle, id, 0.0, fmt::format("no task \"{}\" in the scenario", id));
-        tasks_known = false;
+        out.violation(ViolationCode::task_unknown, route.vehicle, id, 0.0, fmt::format("no task \"{}\" in the scenario", id));
         continue;
       }
       if (++served[id] == 2)
-        out.violation("task-duplicated", route.vehicle, id, 0.0, fmt::format("{} is served more than once", id));
+        out.violation(ViolationCode::task_duplicated, route.vehicle, id, 0.0, fmt::format("{} is served more than once", id));
     }
-    check_route_geometry(instance, route, type, o, out);
-    check_times(route, type, o, out);
-    if (!tasks_known) {
+    const std::optional<RouteMetrics> m = check_route(instance, route, type, o, out);
+    if (!m) {
       summary_computable = false;
       continue;
     }
-
-    const RouteMetrics m = evaluate_route(instance, route);
-    if (m.load_kg > type.payload_kg * (1.0 + o.relative_tolerance))
-      out.violation("payload-exceeded", route.vehicle, "", m.load_kg - type.payload_kg,
-                    fmt::format("load {:g} kg exceeds payload {:g} kg", m.load_kg, type.payload_kg));
-    if (m.distance_m > type.range_m * (1.0 + o.relative_tolerance))
-      out.violation("range-exceeded", route.vehicle, "path", m.distance_m - type.range_m,
-                    fmt::format("path {:.1f} m exceeds range {:g} m", m.distance_m, type.range_m));
-    const std::pair<const char*, std::pair<double, double>> claims[] = {
-        {"distance_m", {route.distance_m, m.distance_m}},
-        {"duration_s", {route.duration_s, m.duration_s}},
-        {"load_kg", {route.load_kg, m.load_kg}}};
-    for (const auto& [field, values] : claims)
-      if (differs(values.first, values.second, o))
-        out.violation("summary-mismatch", route.vehicle, field, values.first - values.second,
-                      fmt::format("{} reports {} = {:g}, recomputed {:g}", route.vehicle, field, values.first, values.second));
-    actual.makespan_s = std::max(actual.makespan_s, m.duration_s);
-    actual.total_distance_m += m.distance_m;
-    actual.energy_j += m.energy_j;
+    actual.makespan_s = std::max(actual.makespan_s, m->duration_s);
+    actual.total_distance_m += m->distance_m;
+    actual.energy_j += m->energy_j;
   }
 
   for (const Task& t : instance.tasks())
     if (served.find(t.id) == served.end())
-      out.violation("task-missing", "", t.id, 0.0, fmt::format("{} is not served by any route", t.id));
+      out.violation(ViolationCode::task_missing, "", t.id, 0.0, fmt::format("{} is not served by any route", t.id));
 
   if (summary_computable) {
     const std::pair<const char*, std::pair<double, double>> claims[] = {
@@ -217,7 +236,7 @@ ValidationReport validate_plan(const Instance& instance, const Plan& plan, const
         {"energy_j", {plan.summary.energy_j, actual.energy_j}}};
     for (const auto& [field, values] : claims)
       if (differs(values.first, values.second, o))
-        out.violation("summary-mismatch", "", std::string("summary.") + field, values.first - values.second,
+        out.violation(ViolationCode::summary_mismatch, "", std::string("summary.") + field, values.first - values.second,
                       fmt::format("summary reports {} = {:g}, recomputed {:g}", field, values.first, values.second));
   }
 
@@ -235,7 +254,7 @@ ValidationReport validate_plan(const Instance& instance, const Plan& plan, const
         if (kind(timed[i].first) != kind(timed[j].first)) continue;
         for (const Approach& a : close_approaches(timed[i].second, timed[j].second, instance.base(), zone,
                                                   instance.safety_distance_m()))
-          out.warning("separation", timed[i].first->vehicle + "," + timed[j].first->vehicle, fmt::format("t={:.1f}s", a.time_s),
+          out.warning(ViolationCode::separation, timed[i].first->vehicle + "," + timed[j].first->vehicle, fmt::format("t={:.1f}s", a.time_s),
                       instance.safety_distance_m() - a.distance_m,
                       fmt::format("{} and {} come {:.1f} m apart at t = {:.1f} s", timed[i].first->vehicle,
                                   timed[j].first->vehicle, a.distance_m, a.time_s));

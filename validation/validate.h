@@ -7,6 +7,7 @@
 
 #include "formulation/instance.h"
 #include "formulation/plan.h"
+#include "validation/violation_code.h"
 
 namespace rescueplan::validation {
 
@@ -26,6 +27,12 @@ struct ValidationReport {
 };
 
 ValidationReport validate_plan(const Instance& instance, const Plan& plan, const ValidationOptions& options = {});
+
+// The checks that concern one route alone, as validate_plan makes them for it: an unknown vehicle or task,
+// the path (base, tasks in order, bounds, clearance, curvature), times, payload, range and the route's
+// reported numbers. Not: tasks served twice or missing, a vehicle with two routes, the plan's summary, and
+// separation. Its cost grows with this route only.
+ValidationReport validate_route(const Instance& instance, const Route& route, const ValidationOptions& options = {});
 
 // One line per violation ("range-exceeded uav-3 path: 15234.1 m > 15000 m (+234.1)").
 std::string format_violation(const Violation& v);

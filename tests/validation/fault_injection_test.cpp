@@ -15,8 +15,8 @@
 namespace rescueplan::validation {
 namespace {
 
-bool has_code(const ValidationReport& r, const std::string& code) {
-  return std::any_of(r.violations.begin(), r.violations.end(), [&](const Violation& v) { return v.code == code; });
+bool has_code(const ValidationReport& r, ViolationCode code) {
+  return std::any_of(r.violations.begin(), r.violations.end(), [&](const Violation& v) { return validation::has_code(v, code); });
 }
 
 std::string codes(const ValidationReport& r) {
@@ -37,27 +37,27 @@ VehicleKind kind_of(const Instance& instance, const Route& r) {
 }
 
 struct Fault {
-  const char* code;
+  ViolationCode code;
   // Applies the fault; false when this plan offers no place for it.
   std::function<bool(const Instance&, Plan&, Rng&)> apply;
 };
 
 const std::vector<Fault>& faults() {
   static const std::vector<Fault> all = {
-      {"task-missing",
+      {ViolationCode::task_missing,
        [](const Instance&, Plan& p, Rng& rng) {
          Route& r = p.routes[rng.below(static_cast<std::uint64_t>(p.routes.size()))];
          r.tasks.erase(r.tasks.begin() + static_cast<std::ptrdiff_t>(rng.below(static_cast<std::uint64_t>(r.tasks.size()))));
          return true;
        }},
-      {"task-duplicated",
+      {ViolationCode::task_duplicated,
        [](const Instance&, Plan& p, Rng& rng) {
          const Route& from = p.routes[rng.below(static_cast<std::uint64_t>(p.routes.size()))];
          const std::string id = from.tasks[rng.below(static_cast<std::uint64_t>(from.tasks.size()))];
          p.routes[rng.below(static_cast<std::uint64_t>(p.routes.size()))].tasks.push_back(id);
          return true;
        }},
-      {"clearance",
+      {ViolationCode::clearance,
        [](const Instance& instance, Plan& p, Rng& rng) {
          Route& r = p.routes[rng.below(static_cast<std::uint64_t>(p.routes.size()))];
          std::vector<std::size_t> blocking;
@@ -68,7 +68,7 @@ const std::vector<Fault>& faults() {
          r.path[i] = instance.obstacles()[blocking[rng.below(static_cast<std::uint64_t>(blocking.size()))]].center;
          return true;
        }},
-      {"range-exceeded",
+      {ViolationCode::range_exceeded,
        [](const Instance& instance, Plan& p, Rng& rng) {
          Route& r = p.routes[rng.below(static_cast<std::uint64_t>(p.routes.size()))];
          const geometry::Box b = instance.bounds();
@@ -79,7 +79,7 @@ const std::vector<Fault>& faults() {
          }
          return true;
        }},
-      {"payload-exceeded",
+      {ViolationCode::payload_exceeded,
        [](const Instance& instance, Plan& p, Rng&) {
          // Hand every task to a vehicle of the smallest payload: every generated scenario has a task heavier
          // than a UAV carries.
@@ -98,14 +98,14 @@ const std::vector<Fault>& faults() {
          for (const Task& t : instance.tasks()) route->tasks.push_back(t.id);
          return true;
        }},
-      {"path-not-at-base",
+      {ViolationCode::path_not_at_base,
        [](const Instance&, Plan& p, Rng& rng) {
          Route& r = p.routes[rng.below(static_cast<std::uint64_t>(p.routes.size()))];
          const double dx = rng.uniform(1.0, 100.0);
          (rng.bernoulli(0.5) ? r.path.front() : r.path.back()).x += dx;
          return true;
        }},
-      {"summary-mismatch",
+      {ViolationCode::summary_mismatch,
        [](const Instance&, Plan& p, Rng& rng) {
          double* fields[] = {&p.summary.makespan_s, &p.summary.total_distance_m, &p.summary.energy_j,
                              &p.routes.front().distance_m, &p.routes.front().load_kg};
@@ -137,7 +137,7 @@ TEST(FaultInjection, PlannedPlansAreValidAndEveryFaultIsReportedWithItsCode) {
         if (!fault.apply(instance, broken, rng)) continue;
         ++injected;
         const ValidationReport r = validate_plan(instance, broken);
-        EXPECT_TRUE(has_code(r, fault.code)) << "seed " << seed << ", fault " << fault.code << ": got " << codes(r);
+        EXPECT_TRUE(has_code(r, fault.code)) << "seed " << seed << ", fault " << to_string(fault.code) << ": got " << codes(r);
       }
     }
   }

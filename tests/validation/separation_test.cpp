@@ -45,8 +45,8 @@ TEST(Separation, TwoAircraftOnOneRouteAreWarnedNotViolated) {
   plan.routes.back().duration_s = copy.distance_m / 16.6667;
   const ValidationReport r = validate_plan(instance, plan);
   ASSERT_FALSE(r.warnings.empty());
-  EXPECT_EQ(r.warnings[0].code, "separation");
-  for (const Violation& v : r.violations) EXPECT_NE(v.code, "separation");
+  EXPECT_TRUE(has_code(r.warnings[0], ViolationCode::separation));
+  for (const Violation& v : r.violations) EXPECT_FALSE(has_code(v, ViolationCode::separation));
 }
 
 }  // namespace
