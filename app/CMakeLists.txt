@@ -13,6 +13,8 @@ add_executable(rescueplan
   plan_picture.cpp
   plan_summary.cpp
   scenario_input.cpp
+  seed_option.cpp
+  certificate_step.cpp
   smooth_command.cpp
   smoothing_step.cpp
   solve_command.cpp

@@ -32,15 +32,15 @@ exact::GapRow heuristic_row(const Instance& instance, const TravelMatrices& trav
   const MethodRun run = solve_with(instance, travel, choice);
   const AssignmentCost cost = assignment_cost(instance, travel, run.result.assignment);
   exact::GapRow row;
-  row.method = choice.sequencing == "cmaes" ? method + "+cmaes" : method;
+  const std::string sequencing = choice.sequencing.empty() ? default_sequencing(method) : choice.sequencing;
+  row.method = sequencing == "cmaes" ? method + "+cmaes" : method;
   row.status = cost.feasible ? run.result.status : PlanStatus::infeasible;
   row.reason = cost.feasible ? run.result.reason : cost.reason;
   row.makespan_s = cost.makespan_s;
   row.total_distance_m = cost.total_distance_m;
   row.runtime_s = run.result.runtime_s;
   const double value = report.objective == exact::Objective::makespan ? cost.makespan_s : cost.total_distance_m;
-  row.gap_pct = cost.feasible && report.reference > 0 ? 100.0 * (value - report.reference) / report.reference
-                                                      : std::nan("");
+  row.gap_pct = cost.feasible ? exact::gap_percent(value, report.reference) : std::nan("");
   return row;
 }
 
@@ -49,13 +49,14 @@ exact::GapRow heuristic_row(const Instance& instance, const TravelMatrices& trav
 void add_gap_command(CLI::App& app, Action& run) {
   auto input = std::make_shared<ScenarioInput>();
   auto choice = std::make_shared<MethodChoice>();
-  auto methods = std::make_shared<std::string>("exact,milp,random,kmeans,ga,ega,memetic");
+  // CBC is left out by default: within a minute it proves nothing on 15 tasks that the DP and the bounds do not.
+  auto methods = std::make_shared<std::string>("exact,random,kmeans,ga,ega,memetic");
   auto format = std::make_shared<std::string>("table");
   auto milp_limit = std::make_shared<double>(60.0);
   CLI::App* cmd = app.add_subcommand("gap", "each method beside the proven optimum or the best valid lower bound");
   input->add_to(*cmd);
   choice->add_to(*cmd);
-  cmd->add_option("--methods", *methods, "comma-separated: exact, milp and any --allocation method")->capture_default_str();
+  cmd->add_option("--methods", *methods, "comma-separated: exact, milp and any --allocation method (milp: CBC for --milp-time-limit seconds)")->capture_default_str();
   cmd->add_option("--format", *format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
   cmd->add_option("--milp-time-limit", *milp_limit, "seconds for CBC")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->callback([&run, input, choice, methods, format, milp_limit] {
@@ -83,7 +84,11 @@ void add_gap_command(CLI::App& app, Action& run) {
         std::cout << exact::render_json(report);
       else
         std::cout << exact::render_table(report);
-      return 0;
+      // A negative result when no method found a feasible allocation.
+      const bool solved = std::any_of(report.rows.begin(), report.rows.end(), [](const exact::GapRow& row) {
+        return row.status == PlanStatus::optimal || row.status == PlanStatus::feasible;
+      });
+      return solved ? 0 : 1;
     };
   });
 }

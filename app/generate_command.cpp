@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/seed_option.h"
 #include "formulation/atomic_file.h"
 #include "formulation/scenario_generator.h"
 #include "formulation/scenario_io.h"
@@ -16,7 +17,7 @@ void add_generate_command(CLI::App& app, Action& run) {
   cmd->add_option("--uavs", options->uavs, "number of UAVs (60 km/h, 15 km, 5 kg)")->capture_default_str();
   cmd->add_option("--ugvs", options->ugvs, "number of UGVs (30 km/h, 25 km, 50 kg)")->capture_default_str();
   cmd->add_option("--obstacles", options->obstacles, "number of circular obstacles")->capture_default_str();
-  cmd->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  add_seed_option(*cmd, options->seed);
   cmd->add_option("--ugv-turn-radius", options->ugv_min_turn_radius_m, "UGV min_turn_radius, m (0: none)")
       ->capture_default_str();
   cmd->add_option("--name", options->name, "scenario name (default generated-<tasks>-s<seed>)");

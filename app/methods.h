@@ -2,7 +2,9 @@
 // The methods `solve` (and `gap`) can run, chosen by name on the command line, with every option of the
 // paper's heuristics exposed and recorded.
 
+#include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,14 +22,18 @@ namespace rescueplan::app {
 
 struct MethodChoice {
   std::string allocation = "ega";
-  std::string sequencing = "cmaes";
+  // Empty: the allocation's own default (default_sequencing()); "none" or "cmaes" when asked for.
+  std::string sequencing;
   std::string paths = "geodesic";
   std::string objective = "makespan";
   std::string distances = "geodesic";
   std::uint64_t seed = 1;
-  double time_limit_s = 0.0;  // 0: the method's own stopping rule only
+  // The whole command's budget; 0: the method's own stopping rule only. solve_with gives the allocation what
+  // is left of it since `started`.
+  double time_limit_s = 0.0;
 
-  heuristics::EgaOptions ega;  // ega.ga: the standard GA's options too
+  heuristics::GaOptions ga;    // the standard GA (mutation rate 0.2)
+  heuristics::EgaOptions ega;  // the paper's EGA (mu0 0.5)
   heuristics::KMeansOptions kmeans;
   heuristics::SequencingOptions cmaes;
   heuristics::RrtOptions rrt = [] {
@@ -52,14 +58,25 @@ struct MethodChoice {
 };
 
 struct MethodRun {
+  SolveResult allocation;  // before sequencing
+  std::optional<double> milp_best_bound;  // CBC's proven bound on the optimum, when the MILP ran and found one
   SolveResult result;
   std::vector<double> convergence;  // GA/EGA: best fitness so far per generation (the paper's Fig. 4)
 };
 
 // Runs the chosen allocation, then the sequencing, with one generator seeded by `choice.seed`; records
-// every option and the seed in result.method. Throws std::invalid_argument on invalid options.
-MethodRun solve_with(const Instance& instance, const TravelMatrices& travel, const MethodChoice& choice);
+// every option and the seed in result.method. A time limit counts from `started`. Throws
+// std::invalid_argument on invalid options.
+MethodRun solve_with(const Instance& instance, const TravelMatrices& travel, const MethodChoice& choice,
+                     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now());
 
 const std::vector<std::string>& allocation_names();
+
+// "cmaes" for the paper's pipeline (ega, ga, kmeans, random), whose routes CMA-ES may shorten; "none" for the
+// methods that order their routes themselves (exact, milp, memetic, constructive).
+std::string default_sequencing(const std::string& allocation);
+
+// The seed as the heuristics record it: -1 (not recorded) when it does not fit their signed field.
+std::int64_t recorded_seed(std::uint64_t seed);
 
 }  // namespace rescueplan::app

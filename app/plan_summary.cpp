@@ -1,5 +1,6 @@
 #include "app/plan_summary.h"
 
+#include <cmath>
 #include <fmt/format.h>
 
 namespace rescueplan::app {
@@ -27,6 +28,22 @@ void print_plan_summary(const Instance& instance, const Plan& plan, double runti
     out << fmt::format("  {:<10} {:>5} {:>9.1f} {:>11.3f} {:>6.1f} min {:>6.1f}%  {}\n", r.vehicle, r.tasks.size(),
                        r.load_kg, r.distance_m / 1000.0, r.duration_s / 60.0,
                        std::isfinite(range) && range > 0 ? 100.0 * r.distance_m / range : 0.0, tasks);
+  }
+  if (plan.certificate) {
+    // The allocation's proof beside the plan's own figures: what the paths and the speed profile add.
+    const Certificate& c = *plan.certificate;
+    const bool makespan = c.objective == "makespan";
+    const double scale = makespan ? 1.0 / 60.0 : 1e-3;
+    const char* unit = makespan ? "min" : "km";
+    const auto figure = [&](double v) { return std::isfinite(v) ? fmt::format("{:.2f} {}", v * scale, unit) : std::string("none"); };
+    out << fmt::format("  certificate ({} model): {} {}, lower bound {} ({}), gap {}\n", c.model, c.objective,
+                       figure(c.objective_value), figure(c.lower_bound), c.lower_bound_name,
+                       std::isfinite(c.gap_pct) ? fmt::format("{:.2f} %", c.gap_pct) : std::string("unknown"));
+    const double own = makespan ? plan.summary.makespan_s : plan.summary.total_distance_m;
+    if (std::isfinite(c.objective_value))
+      out << fmt::format("  this plan's {} {} is {:+.2f} {} from the certificate's (paths{})\n", c.objective, figure(own),
+                         (own - c.objective_value) * scale, unit,
+                         find_method(plan.method, "smoothing") && method("smoothing") != "none" ? ", smoothing and speed profile" : "");
   }
   for (const Violation& v : plan.violations) out << "  violation: " << v.code << " " << v.vehicle << " " << v.message << "\n";
 }

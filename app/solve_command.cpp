@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/certificate_step.h"
 #include "app/commands.h"
 #include "app/methods.h"
 #include "heuristics/rrt/rrt_legs.h"
@@ -60,16 +61,30 @@ void add_solve_command(CLI::App& app, Action& run) {
   smoothing_choice->add_to(*cmd);
   cmd->callback([&run, input, opt, out, picture, curvature, smooth, smoothing_choice] {
     run = [input, opt, out, picture, curvature, smooth, smoothing_choice] {
+      // The time limit covers the whole command, reading the scenario included.
+      const auto started = std::chrono::steady_clock::now();
       require_picture_path(*picture, "--picture");
       require_picture_path(*curvature, "--curvature-picture");
       require_writable_folder(*out);
       const Instance instance = input->load();
-      const auto started = std::chrono::steady_clock::now();
       Progress progress(started);
       const TravelMatrices travel = travel_matrices(instance, opt->distance_model());
       progress.say(fmt::format("{} distance matrices", opt->distances));
-      const MethodRun run = solve_with(instance, travel, *opt);
-      progress.say(fmt::format("allocation {}, sequencing {}", opt->allocation, opt->sequencing));
+      const MethodRun run = solve_with(instance, travel, *opt, started);
+      const std::string sequencing = opt->sequencing.empty() ? default_sequencing(opt->allocation) : opt->sequencing;
+      progress.say(fmt::format("allocation {}, sequencing {}", opt->allocation, sequencing));
+      CertificateInput proof;
+      proof.objective = opt->objective == "distance" ? exact::Objective::distance : exact::Objective::makespan;
+      proof.allocation = &run.allocation;
+      proof.final = &run.result;
+      proof.proven_optimal_here = opt->allocation == "exact" && opt->distance_model() == DistanceModel::geodesic &&
+                                  run.allocation.status == PlanStatus::optimal;
+      if (opt->distance_model() == DistanceModel::geodesic) proof.extra_bound = run.milp_best_bound;
+      const Certificate certificate =
+          opt->distance_model() == DistanceModel::geodesic
+              ? certify(instance, travel, proof)
+              : certify(instance, travel_matrices(instance, DistanceModel::geodesic), proof);
+      progress.say(fmt::format("certificate: {}", certificate.lower_bound_name));
       std::unique_ptr<LegPaths> legs;
       heuristics::RrtLegs* rrt = nullptr;
       if (opt->paths == "rrt") {
@@ -82,6 +97,7 @@ void add_solve_command(CLI::App& app, Action& run) {
         legs = geodesic_legs(instance);
       }
       Plan plan = build_plan(instance, run.result, *legs);
+      plan.certificate = certificate;
       progress.say(fmt::format("{} paths", opt->paths));
       if (*smooth == "ceres") {
         plan = smooth_safely(instance, plan, smoothing_choice->options).plan;

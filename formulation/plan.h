@@ -2,6 +2,7 @@
 // The plan: the immutable value that every method returns and every tool reads (FORMATS.md, "Plan").
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -18,7 +19,8 @@ const char* to_string(PlanStatus status);
 std::optional<PlanStatus> plan_status_from_string(const std::string& s);
 
 // One option of the method that made a plan, recorded so that the plan can be reproduced.
-using MethodValue = std::variant<std::string, double, std::int64_t, bool>;
+// A seed above 2^63 - 1 is kept as std::uint64_t; every other integer as std::int64_t.
+using MethodValue = std::variant<std::string, double, std::int64_t, bool, std::uint64_t>;
 using MethodRecord = std::vector<std::pair<std::string, MethodValue>>;
 
 struct Route {
@@ -47,9 +49,23 @@ struct Violation {
   std::string message;  // one line for a person
 };
 
+// What is proven about the allocation a plan was built from, in the model the proof holds in (geodesic
+// travel, constant speed): its objective value, the best valid lower bound on the optimum, and the gap
+// between them. It is not recomputed after smoothing: the plan's summary then holds the smoothed figures
+// and the certificate the allocation's (docs/formats.md, "Certificate").
+struct Certificate {
+  std::string objective;     // "makespan" (seconds) or "distance" (metres)
+  std::string model = "geodesic";
+  double objective_value = std::numeric_limits<double>::quiet_NaN();  // NaN: no feasible allocation
+  double lower_bound = std::numeric_limits<double>::quiet_NaN();      // NaN: none known; may be +infinity
+  std::string lower_bound_name;  // "optimum (exact DP)" or the bound's name
+  double gap_pct = std::numeric_limits<double>::quiet_NaN();          // 100 (value - bound) / bound
+};
+
 struct Plan {
   std::string scenario;
   MethodRecord method;
+  std::optional<Certificate> certificate;  // written as method.certificate
   PlanStatus status = PlanStatus::feasible;
   std::string reason;  // why, when infeasible or timeout
   PlanSummary summary;

@@ -1,5 +1,9 @@
 #include "formulation/plan_io.h"
 
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
 #include "formulation/atomic_file.h"
 #include "formulation/input_error.h"
 #include "formulation/json_fields.h"
@@ -13,6 +17,8 @@ using ojson = nlohmann::ordered_json;
 MethodValue read_method_value(const json& j, const std::string& field) {
   if (j.is_string()) return j.get<std::string>();
   if (j.is_boolean()) return j.get<bool>();
+  if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
+    return j.get<std::uint64_t>();
   if (j.is_number_integer()) return j.get<std::int64_t>();
   if (j.is_number()) return as_number(j, field);
   // Nested values are kept as their JSON text so that nothing a foreign tool recorded is lost.
@@ -49,14 +55,57 @@ Route read_route(const json& r, const std::string& path) {
   return route;
 }
 
+// A number, or null for "none" (NaN), or the strings "inf" for an infeasibility proof.
+double certificate_number(const json& c, const std::string& key) {
+  const std::string path = "method.certificate";
+  const json& v = required(c, path, key);
+  if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+  if (v.is_string() && v.get<std::string>() == "inf") return std::numeric_limits<double>::infinity();
+  return as_number(v, join(path, key));
+}
+
+Certificate read_certificate(const json& c) {
+  const std::string path = "method.certificate";
+  require_object(c, path);
+  Certificate cert;
+  cert.objective = string(c, path, "objective");
+  if (cert.objective != "makespan" && cert.objective != "distance")
+    throw InvalidInstance(join(path, "objective"), "unknown value \"" + cert.objective + "\" (expected makespan or distance)");
+  cert.model = string(c, path, "model");
+  cert.objective_value = certificate_number(c, "objective_value");
+  cert.lower_bound = certificate_number(c, "lower_bound");
+  cert.lower_bound_name = string(c, path, "lower_bound_name");
+  cert.gap_pct = certificate_number(c, "gap_pct");
+  return cert;
+}
+
+ojson certificate_number_json(double v) {
+  if (std::isnan(v)) return nullptr;
+  if (std::isinf(v)) return "inf";
+  return v;
+}
+
+ojson certificate_json(const Certificate& c) {
+  return ojson{{"objective", c.objective},
+               {"model", c.model},
+               {"objective_value", certificate_number_json(c.objective_value)},
+               {"lower_bound", certificate_number_json(c.lower_bound)},
+               {"lower_bound_name", c.lower_bound_name},
+               {"gap_pct", certificate_number_json(c.gap_pct)}};
+}
+
 Plan read_plan_json(const json& root) {
   require_object(root, "");
   Plan plan;
   plan.scenario = member(root, "scenario") ? string(root, "", "scenario") : "";
   if (const json* m = member(root, "method")) {
     require_object(*m, "method");
-    for (auto it = m->begin(); it != m->end(); ++it)
-      plan.method.emplace_back(it.key(), read_method_value(it.value(), "method." + it.key()));
+    for (auto it = m->begin(); it != m->end(); ++it) {
+      if (it.key() == "certificate")
+        plan.certificate = read_certificate(it.value());
+      else
+        plan.method.emplace_back(it.key(), read_method_value(it.value(), "method." + it.key()));
+    }
   }
   const std::string status = string(root, "", "status");
   const auto parsed = plan_status_from_string(status);
@@ -109,6 +158,7 @@ std::string plan_to_json(const Plan& plan) {
   root["scenario"] = plan.scenario;
   ojson method = ojson::object();
   for (const auto& [k, v] : plan.method) method[k] = method_value_json(v);
+  if (plan.certificate) method["certificate"] = certificate_json(*plan.certificate);
   root["method"] = method;
   root["status"] = to_string(plan.status);
   if (!plan.reason.empty()) root["reason"] = plan.reason;

@@ -83,14 +83,14 @@ GapReport gap_report(const Instance& instance, const TravelMatrices& travel, con
         report.reference_name = "lower bound: " + b.name;
       }
   }
-  for (GapRow& row : report.rows) {
-    const double v = objective_value(row, options.objective);
-    if (std::isfinite(v) && std::isfinite(report.reference) && report.reference > 0.0)
-      row.gap_pct = 100.0 * (v - report.reference) / report.reference;
-    else if (std::isfinite(v) && report.reference == 0.0 && v == 0.0)
-      row.gap_pct = 0.0;
-  }
+  for (GapRow& row : report.rows) row.gap_pct = gap_percent(objective_value(row, options.objective), report.reference);
   return report;
+}
+
+double gap_percent(double value, double reference) {
+  if (std::isfinite(value) && std::isfinite(reference) && reference > 0.0) return 100.0 * (value - reference) / reference;
+  if (std::isfinite(value) && reference == 0.0 && value == 0.0) return 0.0;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string render_table(const GapReport& r) {

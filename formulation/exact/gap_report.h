@@ -43,6 +43,10 @@ struct GapReport {
   std::string reference_name;      // "optimum (exact)" or the bound's name
 };
 
+// The one gap formula: 100 (value - reference) / reference; 0 when both are 0; NaN when either is not finite
+// or the reference is not positive otherwise.
+double gap_percent(double value, double reference);
+
 // Runs the methods (unknown names throw std::invalid_argument) and the lower bounds.
 GapReport gap_report(const Instance& instance, const TravelMatrices& travel, const GapOptions& options);
 

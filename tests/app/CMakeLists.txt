@@ -2,6 +2,7 @@
 add_executable(app_tests
   cli_test.cpp
   pipeline_test.cpp
+  solve_options_test.cpp
 )
 target_link_libraries(app_tests PRIVATE rescueplan::formulation nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(app_tests PRIVATE

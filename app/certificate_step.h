@@ -1,0 +1,27 @@
+#pragma once
+// The certificate a plan carries (formulation/plan.h, docs/formats.md): the allocation's objective in the
+// geodesic model beside the best proof about the optimum there, the exact DP's optimum where it ran, else the
+// best valid lower bound.
+
+#include <optional>
+
+#include "formulation/assignment.h"
+#include "formulation/exact/objective.h"
+#include "formulation/instance.h"
+#include "formulation/plan.h"
+#include "formulation/travel_matrices.h"
+
+namespace rescueplan::app {
+
+struct CertificateInput {
+  exact::Objective objective = exact::Objective::makespan;
+  const SolveResult* allocation = nullptr;  // the allocation's result, before sequencing
+  const SolveResult* final = nullptr;       // after sequencing: the routes the plan follows
+  bool proven_optimal_here = false;  // the allocation is the exact DP's proven optimum under `geodesic`
+  std::optional<double> extra_bound;  // a further valid bound under `geodesic` (CBC's), when there is one
+};
+
+// `geodesic` must be the geodesic matrices of `instance`.
+Certificate certify(const Instance& instance, const TravelMatrices& geodesic, const CertificateInput& input);
+
+}  // namespace rescueplan::app

@@ -1,0 +1,103 @@
+#include "app/solve_options_cli.h"
+
+#include <fmt/format.h>
+
+#include "app/seed_option.h"
+#include "pipeline/methods.h"
+
+namespace rescueplan::app {
+
+void add_method_options(CLI::App& command, pipeline::SolveOptions& o) {
+  using namespace pipeline;
+  command
+      .add_option_function<std::string>(
+          "--allocation", [&o](const std::string& name) { o.allocation = *allocation_from_name(name); },
+          "task allocation method")
+      ->check(CLI::IsMember(allocation_names()))
+      ->default_str(name_of(o.allocation));
+  command
+      .add_option_function<std::string>(
+          "--sequencing",
+          [&o](const std::string& name) { o.sequencing = name == "cmaes" ? Sequencing::cmaes : Sequencing::none; },
+          "none, or cmaes (random-key CMA-ES per vehicle); default cmaes after ega, ga, kmeans and random, "
+          "none after exact, milp, memetic and constructive, which order their routes themselves")
+      ->check(CLI::IsMember({"none", "cmaes"}));
+  command
+      .add_option_function<std::string>(
+          "--paths", [&o](const std::string& name) { o.paths = name == "rrt" ? LegKind::rrt : LegKind::geodesic; },
+          "geodesic (exact), or rrt (OMPL Informed-RRT* per leg)")
+      ->check(CLI::IsMember({"geodesic", "rrt"}))
+      ->default_str(name_of(o.paths));
+  command.add_option("--rrt-iterations", o.rrt.iterations, "RRT*: iterations per leg (reproducible); 0: use --rrt-time")
+      ->capture_default_str();
+  command.add_option("--rrt-time", o.rrt.time_budget_s, "RRT*: seconds per leg when --rrt-iterations is 0 (not reproducible)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command
+      .add_option_function<std::string>(
+          "--objective", [&o](const std::string& name) { o.objective = *objective_from_string(name); },
+          "makespan or distance")
+      ->check(CLI::IsMember({"makespan", "distance"}))
+      ->default_str(to_string(o.objective));
+  command
+      .add_option_function<std::string>(
+          "--distances",
+          [&o](const std::string& name) {
+            o.distances = name == "euclidean" ? DistanceModel::euclidean : DistanceModel::geodesic;
+          },
+          "what allocation sees: geodesic, or euclidean (the paper's Eq. 5)")
+      ->check(CLI::IsMember({"geodesic", "euclidean"}))
+      ->default_str(o.distances == DistanceModel::euclidean ? "euclidean" : "geodesic");
+  add_seed_option(command, o.seed);
+  command.add_option("--time-limit", o.time_limit_s,
+                     "seconds for the whole command, 0 for none: the allocation (ga, ega, memetic, milp) gets what is "
+                     "left after reading the scenario and the distance matrices; sequencing, paths and smoothing are "
+                     "bounded by their own iteration budgets, not by this (a run it stops is not reproducible)")
+      ->check(CLI::NonNegativeNumber);
+  // The GA and the EGA keep their own defaults (docs/heuristics.md); an option given sets both.
+  const auto both = [&o](auto field) {
+    return [&o, field](const auto& value) {
+      o.ga.*field = value;
+      o.ega.ga.*field = value;
+    };
+  };
+  command.add_option_function<int>("--population", both(&heuristics::GaOptions::population), "GA/EGA population size")
+      ->default_str(std::to_string(o.ga.population));
+  command
+      .add_option_function<int>(
+          "--generations", [&o](int g) { o.ga.stop.max_generations = o.ega.ga.stop.max_generations = g; },
+          "GA/EGA generations (G)")
+      ->default_str(std::to_string(o.ga.stop.max_generations));
+  command.add_option_function<int>("--tournament", both(&heuristics::GaOptions::tournament_size), "GA/EGA tournament size")
+      ->default_str(std::to_string(o.ga.tournament_size));
+  command
+      .add_option_function<double>("--crossover-rate", both(&heuristics::GaOptions::crossover_rate),
+                                   "GA/EGA PMX crossover probability")
+      ->default_str(fmt::format("{}", o.ga.crossover_rate));
+  command
+      .add_option_function<double>("--mutation-rate", both(&heuristics::GaOptions::mutation_rate),
+                                   "GA mutation probability; EGA: mu0")
+      ->default_str(fmt::format("GA {}, EGA {}", o.ga.mutation_rate, o.ega.ga.mutation_rate));
+  command.add_option("--alpha", o.ega.alpha, "EGA mutation decay: mu(g) = mu0 exp(-alpha g / G)")->capture_default_str();
+  command.add_option("--elite", o.ega.elite_percent, "EGA elite share E, percent")->capture_default_str();
+  command.add_option("--memetic-iterations", o.memetic.max_iterations, "memetic: offspring before it stops")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_option("--memetic-stall", o.memetic.max_iterations_no_improvement,
+                     "memetic: offspring without improvement before it stops")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_option("--cmaes-sigma", o.cmaes.sigma0, "CMA-ES initial step in key space")->capture_default_str();
+}
+
+void add_smoothing_options(CLI::App& command, smoothing::PlanSmoothingOptions& options) {
+  command.add_option("--smooth-spacing", options.smoothing.spacing_m, "smoothing: waypoint spacing, m")->capture_default_str();
+  command.add_option("--accel", options.longitudinal_accel_mps2, "speed profile: longitudinal acceleration limit, m/s^2")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  command.add_option("--lateral-accel", options.lateral_accel_mps2, "speed profile: lateral acceleration limit, m/s^2")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  command.add_option("--air-turn-radius", options.air_min_turn_radius_m, "smoothing: turning radius limit for air vehicles, m")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+}
+
+}  // namespace rescueplan::app

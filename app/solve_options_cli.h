@@ -1,0 +1,19 @@
+#pragma once
+// The command-line options of the planning commands (solve, gap, bench paper), mapped onto the pipeline's
+// plain option structs, with the pipeline's defaults shown in --help.
+
+#include <CLI/CLI.hpp>
+
+#include "pipeline/solve_options.h"
+#include "smoothing/plan_smoothing.h"
+
+namespace rescueplan::app {
+
+// --allocation, --sequencing, --paths, RRT*, --objective, --distances, --seed, --time-limit and every GA,
+// EGA, memetic and CMA-ES option. `options` must outlive the parse.
+void add_method_options(CLI::App& command, pipeline::SolveOptions& options);
+
+// --smooth-spacing, --accel, --lateral-accel, --air-turn-radius.
+void add_smoothing_options(CLI::App& command, smoothing::PlanSmoothingOptions& options);
+
+}  // namespace rescueplan::app
