@@ -11,16 +11,16 @@
 
 #include "app/charts.h"
 #include "app/commands.h"
-#include "app/methods.h"
+#include "app/solve_options_cli.h"
 #include "app/plan_picture.h"
-#include "formulation/leg_paths.h"
 #include "formulation/plan_builder.h"
 #include "formulation/route_cost.h"
 #include "formulation/atomic_file.h"
 #include "formulation/exact/exact_dp.h"
 #include "formulation/exact/lower_bounds.h"
 #include "formulation/scenario_generator.h"
-#include "heuristics/genetic_algorithm.h"
+#include "paths/geodesic_legs.h"
+#include "pipeline/methods.h"
 
 namespace rescueplan::app {
 namespace {
@@ -41,7 +41,7 @@ struct BenchOptions {
   std::string out;
   int seeds = 10;
   std::string settings = "15,30,60";
-  MethodChoice choice;  // GA/EGA/CMA-ES options and the distances the allocation sees
+  pipeline::SolveOptions choice;  // GA/EGA/CMA-ES options and the distances the allocation sees
 };
 
 struct Stats {
@@ -94,7 +94,7 @@ void draw_sequencing_figure(const Instance& instance, const TravelMatrices& geod
       best = v;
     }
   }
-  const auto legs = geodesic_legs(instance);
+  const auto legs = paths::geodesic_legs(instance);
   for (const auto& [result, name] : {std::pair{&before, "before"}, std::pair{&after, "after"}}) {
     SolveResult one = *result;
     for (std::size_t v = 0; v < one.assignment.routes.size(); ++v)
@@ -116,7 +116,8 @@ int run_bench(const BenchOptions& o) {
   }
   fs::create_directories(o.out);
 
-  const std::vector<std::string> allocations{"random", "kmeans", "ga", "ega"};
+  using pipeline::Allocation;
+  const std::vector<Allocation> allocations{Allocation::random, Allocation::kmeans, Allocation::ga, Allocation::ega};
   std::vector<Run> runs;
   std::map<std::string, std::vector<double>> convergence_sum;  // per setting, EGA best fitness per generation
   std::map<std::string, std::map<std::string, int>> bound_names;  // per setting, which bound was best how often
@@ -132,36 +133,37 @@ int run_bench(const BenchOptions& o) {
       g.seed = seed;
       const Instance instance = generate_scenario(g);
       const TravelMatrices geodesic = travel_matrices(instance, DistanceModel::geodesic);
-      const TravelMatrices seen = travel_matrices(instance, o.choice.distance_model());
+      const TravelMatrices seen = travel_matrices(instance, o.choice.distances);
 
-      for (const std::string& a : allocations) {
+      for (const Allocation allocation : allocations) {
+        const std::string a = pipeline::name_of(allocation);
         // The paper's pipeline: allocation by total distance (Eq. 5), then CMA-ES; each measured before and
         // after sequencing, by the exact geodesic distances.
-        MethodChoice c = o.choice;
-        c.allocation = a;
-        c.objective = "distance";
+        pipeline::SolveOptions c = o.choice;
+        c.allocation = allocation;
+        c.objective = pipeline::Objective::distance;
         c.seed = seed;
-        c.sequencing = "none";
-        const MethodRun before = solve_with(instance, seen, c);
+        c.sequencing = pipeline::Sequencing::none;
+        const pipeline::MethodRun before = pipeline::run_method(instance, seen, c);
         runs.push_back(measure(instance, geodesic, label, seed, a, before.result));
-        c.sequencing = "cmaes";
-        const MethodRun after = solve_with(instance, seen, c);
+        c.sequencing = pipeline::Sequencing::cmaes;
+        const pipeline::MethodRun after = pipeline::run_method(instance, seen, c);
         runs.push_back(measure(instance, geodesic, label, seed, a + "+cmaes", after.result));
-        if (a == "ega" && k == 1 && &setting == &settings.front())
+        if (allocation == Allocation::ega && k == 1 && &setting == &settings.front())
           draw_sequencing_figure(instance, geodesic, before.result, after.result, o.out);
-        if (a == "ega") {
+        if (allocation == Allocation::ega) {
           if (curve.size() < before.convergence.size()) curve.resize(before.convergence.size(), 0.0);
           for (std::size_t i = 0; i < before.convergence.size(); ++i) curve[i] += before.convergence[i] / o.seeds;
         }
       }
-      MethodChoice m = o.choice;
+      pipeline::SolveOptions m = o.choice;
       m.seed = seed;
-      m.allocation = "ega";
-      m.objective = "makespan";
-      runs.push_back(measure(instance, geodesic, label, seed, "ega-makespan+cmaes", solve_with(instance, seen, m).result));
-      m.allocation = "memetic";
-      m.sequencing = "none";
-      runs.push_back(measure(instance, geodesic, label, seed, "memetic", solve_with(instance, geodesic, m).result));
+      m.allocation = Allocation::ega;
+      m.objective = pipeline::Objective::makespan;
+      runs.push_back(measure(instance, geodesic, label, seed, "ega-makespan+cmaes", pipeline::run_method(instance, seen, m).result));
+      m.allocation = Allocation::memetic;
+      m.sequencing = pipeline::Sequencing::none;
+      runs.push_back(measure(instance, geodesic, label, seed, "memetic", pipeline::run_method(instance, geodesic, m).result));
 
       if (instance.num_tasks() <= 16) {
         exact::ExactDpOptions e;
@@ -238,8 +240,8 @@ int run_bench(const BenchOptions& o) {
   std::vector<BarGroup> fig3, fig5;
   for (const Setting& s : settings) {
     BarGroup g3{s.label(), {}, {}}, g5{s.label(), {}, {}};
-    for (const std::string& a : allocations) {
-      const Stats st = stats(runs, s.label(), a + "+cmaes", &Run::distance_m);
+    for (const Allocation a : allocations) {
+      const Stats st = stats(runs, s.label(), std::string(pipeline::name_of(a)) + "+cmaes", &Run::distance_m);
       g3.values.push_back(st.mean / 1000);
       g3.errors.push_back(st.sd / 1000);
     }
@@ -280,7 +282,7 @@ void add_bench_command(CLI::App& app, Action& run) {
   paper->add_option("--seeds", o->seeds, "scenarios (and method seeds) 1..N per setting")->check(CLI::Range(1, 1000))->capture_default_str();
   paper->add_option("--settings", o->settings, "task counts, comma-separated (60+ get 20 UAV + 10 UGV, else 10 + 5)")
       ->capture_default_str();
-  o->choice.add_to(*paper);
+  add_method_options(*paper, o->choice);
   paper->callback([&run, o] { run = [o] { return run_bench(*o); }; });
 }
 

@@ -10,11 +10,12 @@
 #include "app/plan_picture.h"
 #include "app/plan_summary.h"
 #include "app/scenario_input.h"
-#include "app/smoothing_step.h"
+#include "app/solve_options_cli.h"
 #include "formulation/atomic_file.h"
 #include "formulation/plan_io.h"
 #include "smoothing/ipopt_cross_check.h"
-#include "app/validation_step.h"
+#include "pipeline/plan_status.h"
+#include "pipeline/smooth_safely.h"
 
 namespace rescueplan::app {
 
@@ -25,7 +26,7 @@ void add_smooth_command(CLI::App& app, Action& run) {
   auto cross_check = std::make_shared<bool>(false);
   auto picture = std::make_shared<std::string>();
   auto curvature = std::make_shared<std::string>();
-  auto choice = std::make_shared<SmoothingChoice>();
+  auto choice = std::make_shared<smoothing::PlanSmoothingOptions>();
   CLI::App* cmd = app.add_subcommand("smooth", "smooth the paths of a plan with Ceres and add a speed profile");
   input->add_to(*cmd);
   cmd->add_option("plan", *plan_path, "plan JSON (FORMATS.md)")->required();
@@ -33,7 +34,7 @@ void add_smooth_command(CLI::App& app, Action& run) {
   cmd->add_flag("--cross-check", *cross_check, "also solve each route with Ipopt (hard constraints) and compare");
   cmd->add_option("--picture", *picture, "map of the smoothed plan, .png or .svg");
   cmd->add_option("--curvature-picture", *curvature, "curvature along the UGV paths against their limits, .png or .svg");
-  choice->add_to(*cmd);
+  add_smoothing_options(*cmd, *choice);
   cmd->callback([&run, input, plan_path, out, cross_check, picture, curvature, choice] {
     run = [input, plan_path, out, cross_check, picture, curvature, choice] {
       require_picture_path(*picture, "--picture");
@@ -45,14 +46,14 @@ void add_smooth_command(CLI::App& app, Action& run) {
       if (!before.valid())
         std::cerr << "note: the input plan has " << before.violations.size() << " violation(s), first: "
                   << validation::format_violation(before.violations.front()) << "\n";
-      SmoothingStep step = smooth_safely(instance, plan, choice->options);
-      const validation::ValidationReport after = apply_validation(instance, step.plan);
+      pipeline::SmoothingStep step = pipeline::smooth_safely(instance, plan, *choice);
+      const validation::ValidationReport after = pipeline::apply_validation(instance, step.plan);
       for (const std::string& line : step.report) std::cout << line << "\n";
       if (*cross_check)
         for (const Route& route : plan.routes) {
           if (route.tasks.empty()) continue;
           const auto result = smoothing::cross_check_with_ipopt(
-              smoothing::smoothing_input(instance, route, choice->options), choice->options.smoothing);
+              smoothing::smoothing_input(instance, route, *choice), choice->smoothing);
           std::cout << fmt::format("cross-check {}: Ceres objective {:.6g} ({:.3f} s), Ipopt {:.6g} ({:.3f} s, {}), "
                                    "largest waypoint difference {:.3g} m\n",
                                    route.vehicle, result.ceres_objective, result.ceres_time_s, result.ipopt_objective,

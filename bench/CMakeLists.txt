@@ -23,5 +23,5 @@ target_compile_definitions(memetic_bench PRIVATE RESCUEPLAN_SHARED_DIR="${PROJEC
 rescueplan_warnings(memetic_bench)
 
 add_executable(rrt_bench rrt/rrt_bench.cpp)
-target_link_libraries(rrt_bench PRIVATE rescueplan::heuristics rescueplan::formulation fmt::fmt)
+target_link_libraries(rrt_bench PRIVATE rescueplan::paths rescueplan::formulation fmt::fmt)
 rescueplan_warnings(rrt_bench)

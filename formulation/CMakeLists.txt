@@ -13,7 +13,6 @@ add_library(rescueplan_formulation STATIC
   exact/route_table.cpp
   exact/walk_bound.cpp
   instance.cpp
-  leg_paths.cpp
   load_instance.cpp
   plan.cpp
   plan_builder.cpp

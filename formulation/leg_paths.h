@@ -1,8 +1,6 @@
 #pragma once
-// The paths a vehicle follows between consecutive stops: exact geodesics per vehicle kind, written as
-// clearance-safe polylines (geometry's circumscribed-polygon sampling). Built once per instance.
-
-#include <memory>
+// The paths a vehicle follows between consecutive stops, as the plan builder asks for them. The
+// implementations (exact geodesics, OMPL Informed-RRT*) are the paths stage: paths/.
 
 #include "formulation/instance.h"
 #include "geometry/polyline.h"
@@ -16,8 +14,5 @@ class LegPaths {
   // Throws std::runtime_error when the pair is unreachable for this kind.
   virtual geometry::Polyline leg(VehicleKind kind, std::size_t from, std::size_t to) const = 0;
 };
-
-// Geodesic legs; straight lines for instances with fixed distances (benchmark files, no obstacles).
-std::unique_ptr<LegPaths> geodesic_legs(const Instance& instance);
 
 }  // namespace rescueplan

@@ -1,5 +1,5 @@
-# rescueplan::heuristics: allocation (Random, K-Means, GA, EGA), sequencing (CMA-ES over random keys) and
-# Informed-RRT* leg paths (rrt/, OMPL kept private: no OMPL type in any public header).
+# rescueplan::heuristics: allocation (Random, K-Means, GA, EGA, memetic) and sequencing (CMA-ES over random
+# keys). Informed-RRT* leg paths are the paths stage: paths/.
 add_library(rescueplan_heuristics STATIC
   chromosome.cpp
   cmaes.cpp
@@ -32,7 +32,6 @@ add_library(rescueplan_heuristics STATIC
   repair.cpp
   reverse_within_route.cpp
   routes.cpp
-  rrt/rrt_legs.cpp
   sequencing.cpp
   solve_result.cpp
   swap_between_vehicles.cpp
@@ -41,5 +40,5 @@ add_library(rescueplan::heuristics ALIAS rescueplan_heuristics)
 target_include_directories(rescueplan_heuristics PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(rescueplan_heuristics
   PUBLIC rescueplan::formulation Eigen3::Eigen
-  PRIVATE fmt::fmt rescueplan::ompl)
+  PRIVATE fmt::fmt)
 rescueplan_warnings(rescueplan_heuristics)

@@ -15,20 +15,20 @@
 #include <string>
 #include <vector>
 
-#include "formulation/leg_paths.h"
+#include "paths/geodesic_legs.h"
 #include "formulation/load_instance.h"
 #include "formulation/scenario_generator.h"
 #include "geometry/obstacle_field.h"
 #include "geometry/shortest_paths.h"
-#include "heuristics/rrt/rrt_legs.h"
+#include "paths/rrt_legs.h"
 
 namespace {
 
 using rescueplan::Instance;
 using rescueplan::VehicleKind;
-using rescueplan::heuristics::LegStatus;
-using rescueplan::heuristics::RrtLegs;
-using rescueplan::heuristics::RrtOptions;
+using rescueplan::paths::LegStatus;
+using rescueplan::paths::RrtLegs;
+using rescueplan::paths::RrtOptions;
 
 struct Leg {
   VehicleKind kind;
@@ -105,7 +105,7 @@ void bench_scene(const std::string& title, const Instance& instance, std::uint64
   // The exact geodesic for the same legs: graph build, then each leg as geodesic_legs() returns it (the
   // geodesic's arcs written as a clearance-safe polyline, so slightly longer than the exact length).
   auto t = std::chrono::steady_clock::now();
-  const auto exact = rescueplan::geodesic_legs(instance);
+  const auto exact = rescueplan::paths::geodesic_legs(instance);
   const double build_s = seconds_since(t);
   const rescueplan::geometry::ShortestPaths air(instance.blocking_discs(VehicleKind::air)),
       ground(instance.blocking_discs(VehicleKind::ground));

@@ -6,7 +6,7 @@
 #include <functional>
 
 #include "formulation/constructive_check.h"
-#include "formulation/leg_paths.h"
+#include "paths/geodesic_legs.h"
 #include "formulation/plan_builder.h"
 #include "formulation/random.h"
 #include "formulation/scenario_generator.h"
@@ -29,7 +29,7 @@ Plan planned(const Instance& instance) {
   const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
   SolveResult result;
   result.assignment.routes = constructive_assignment(instance, travel).routes;
-  return build_plan(instance, result, *geodesic_legs(instance));
+  return build_plan(instance, result, *paths::geodesic_legs(instance));
 }
 
 VehicleKind kind_of(const Instance& instance, const Route& r) {

@@ -6,11 +6,11 @@
 #include "formulation/plan.h"
 #include "validation/validate.h"
 
-namespace rescueplan::app {
+namespace rescueplan::pipeline {
 
 // Writes the violations into the plan; an invalid plan becomes "infeasible" with the first violation as
 // the reason, and a plan that was infeasible only by an earlier validation and is now valid becomes
 // "feasible" again. Returns the report.
 validation::ValidationReport apply_validation(const Instance& instance, Plan& plan);
 
-}  // namespace rescueplan::app
+}  // namespace rescueplan::pipeline

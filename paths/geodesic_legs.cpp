@@ -1,11 +1,11 @@
-#include "formulation/leg_paths.h"
+#include "paths/geodesic_legs.h"
 
 #include <stdexcept>
 
 #include "geometry/sampling.h"
 #include "geometry/shortest_paths.h"
 
-namespace rescueplan {
+namespace rescueplan::paths {
 namespace {
 
 class GeodesicLegs final : public LegPaths {
@@ -36,4 +36,4 @@ class GeodesicLegs final : public LegPaths {
 
 std::unique_ptr<LegPaths> geodesic_legs(const Instance& instance) { return std::make_unique<GeodesicLegs>(instance); }
 
-}  // namespace rescueplan
+}  // namespace rescueplan::paths

@@ -1,4 +1,4 @@
-#include "app/certificate_step.h"
+#include "pipeline/certificate.h"
 
 #include <cmath>
 #include <limits>
@@ -6,12 +6,12 @@
 #include "formulation/exact/gap_report.h"
 #include "formulation/exact/lower_bounds.h"
 
-namespace rescueplan::app {
+namespace rescueplan::pipeline {
 namespace {
 
-double value_of(const AssignmentCost& cost, exact::Objective objective) {
+double value_of(const AssignmentCost& cost, Objective objective) {
   if (!cost.feasible) return std::numeric_limits<double>::quiet_NaN();
-  return objective == exact::Objective::makespan ? cost.makespan_s : cost.total_distance_m;
+  return objective == Objective::makespan ? cost.makespan_s : cost.total_distance_m;
 }
 
 }  // namespace
@@ -26,7 +26,7 @@ Certificate certify(const Instance& instance, const TravelMatrices& geodesic, co
     c.lower_bound_name = "optimum (exact DP)";
   } else {
     exact::LowerBoundOptions options;
-    options.objective = input.objective;
+    options.objective = exact_objective(input.objective);
     if (std::isfinite(c.objective_value)) options.upper_bound = c.objective_value;
     const exact::LowerBoundReport bounds = exact::lower_bounds(instance, geodesic, options);
     c.lower_bound = bounds.best.value;
@@ -40,4 +40,4 @@ Certificate certify(const Instance& instance, const TravelMatrices& geodesic, co
   return c;
 }
 
-}  // namespace rescueplan::app
+}  // namespace rescueplan::pipeline

@@ -1,4 +1,4 @@
-#include "app/smoothing_step.h"
+#include "pipeline/smooth_safely.h"
 
 #include <fmt/format.h>
 #include <set>
@@ -6,7 +6,7 @@
 #include "formulation/evaluate.h"
 #include "validation/validate.h"
 
-namespace rescueplan::app {
+namespace rescueplan::pipeline {
 namespace {
 
 // The violations of one route that concern safety or feasibility of the path itself.
@@ -28,16 +28,6 @@ bool less_safe(const std::multiset<std::string>& before, const std::multiset<std
 
 }  // namespace
 
-void SmoothingChoice::add_to(CLI::App& command) {
-  command.add_option("--smooth-spacing", options.smoothing.spacing_m, "smoothing: waypoint spacing, m")->capture_default_str();
-  command.add_option("--accel", options.longitudinal_accel_mps2, "speed profile: longitudinal acceleration limit, m/s^2")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  command.add_option("--lateral-accel", options.lateral_accel_mps2, "speed profile: lateral acceleration limit, m/s^2")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  command.add_option("--air-turn-radius", options.air_min_turn_radius_m, "smoothing: turning radius limit for air vehicles, m")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
-}
-
 SmoothingStep smooth_safely(const Instance& instance, const Plan& plan, const smoothing::PlanSmoothingOptions& options) {
   smoothing::PlanSmoothing smoothed = smoothing::smooth_plan(instance, plan, options);
   SmoothingStep step{smoothed.plan, {}};
@@ -57,4 +47,4 @@ SmoothingStep smooth_safely(const Instance& instance, const Plan& plan, const sm
   return step;
 }
 
-}  // namespace rescueplan::app
+}  // namespace rescueplan::pipeline

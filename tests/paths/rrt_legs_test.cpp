@@ -10,9 +10,9 @@
 
 #include "formulation/load_instance.h"
 #include "geometry/obstacle_field.h"
-#include "heuristics/rrt/rrt_legs.h"
+#include "paths/rrt_legs.h"
 
-namespace rescueplan::heuristics {
+namespace rescueplan::paths {
 namespace {
 
 using geometry::Point;
@@ -226,4 +226,4 @@ TEST(RemoveRedundantWaypoints, KeepsOnlyTheCornersTheObstaclesNeed) {
 }
 
 }  // namespace
-}  // namespace rescueplan::heuristics
+}  // namespace rescueplan::paths

@@ -5,18 +5,11 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "formulation/instance.h"
 #include "formulation/plan.h"
 #include "smoothing/plan_smoothing.h"
 
-namespace rescueplan::app {
-
-struct SmoothingChoice {
-  smoothing::PlanSmoothingOptions options;
-  void add_to(CLI::App& command);
-};
+namespace rescueplan::pipeline {
 
 struct SmoothingStep {
   Plan plan;
@@ -25,4 +18,4 @@ struct SmoothingStep {
 
 SmoothingStep smooth_safely(const Instance& instance, const Plan& plan, const smoothing::PlanSmoothingOptions& options);
 
-}  // namespace rescueplan::app
+}  // namespace rescueplan::pipeline

@@ -1,8 +1,8 @@
-#include "app/validation_step.h"
+#include "pipeline/plan_status.h"
 
 #include <fmt/format.h>
 
-namespace rescueplan::app {
+namespace rescueplan::pipeline {
 namespace {
 constexpr const char* kByValidator = "the validator found ";
 }
@@ -22,4 +22,4 @@ validation::ValidationReport apply_validation(const Instance& instance, Plan& pl
   return report;
 }
 
-}  // namespace rescueplan::app
+}  // namespace rescueplan::pipeline

@@ -6,22 +6,22 @@
 #include <optional>
 
 #include "formulation/assignment.h"
-#include "formulation/exact/objective.h"
 #include "formulation/instance.h"
 #include "formulation/plan.h"
 #include "formulation/travel_matrices.h"
+#include "pipeline/objective.h"
 
-namespace rescueplan::app {
+namespace rescueplan::pipeline {
 
 struct CertificateInput {
-  exact::Objective objective = exact::Objective::makespan;
+  Objective objective = Objective::makespan;
   const SolveResult* allocation = nullptr;  // the allocation's result, before sequencing
   const SolveResult* final = nullptr;       // after sequencing: the routes the plan follows
-  bool proven_optimal_here = false;  // the allocation is the exact DP's proven optimum under `geodesic`
-  std::optional<double> extra_bound;  // a further valid bound under `geodesic` (CBC's), when there is one
+  bool proven_optimal_here = false;  // `allocation` is the exact DP's proven optimum under the geodesic matrices
+  std::optional<double> extra_bound;  // a further valid bound under the geodesic matrices (CBC's), if any
 };
 
 // `geodesic` must be the geodesic matrices of `instance`.
 Certificate certify(const Instance& instance, const TravelMatrices& geodesic, const CertificateInput& input);
 
-}  // namespace rescueplan::app
+}  // namespace rescueplan::pipeline

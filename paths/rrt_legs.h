@@ -25,7 +25,7 @@
 #include "geometry/obstacle_field.h"
 #include "geometry/polyline.h"
 
-namespace rescueplan::heuristics {
+namespace rescueplan::paths {
 
 struct RrtOptions {
   // Per-leg stop condition: exactly one budget applies. iterations > 0: stop after that many planner
@@ -123,4 +123,4 @@ std::unique_ptr<LegPaths> rrt_legs(const Instance& instance, const RrtOptions& o
 // stays clear, and gets no longer (triangle inequality). Deterministic.
 geometry::Polyline remove_redundant_waypoints(const geometry::Polyline& path, const geometry::ObstacleField& field);
 
-}  // namespace rescueplan::heuristics
+}  // namespace rescueplan::paths

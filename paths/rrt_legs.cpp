@@ -1,4 +1,4 @@
-#include "heuristics/rrt/rrt_legs.h"
+#include "paths/rrt_legs.h"
 
 #include <fmt/format.h>
 
@@ -27,7 +27,7 @@
 
 #include "geometry/shortest_paths.h"
 
-namespace rescueplan::heuristics {
+namespace rescueplan::paths {
 namespace {
 
 namespace ob = ompl::base;
@@ -372,4 +372,4 @@ std::unique_ptr<LegPaths> rrt_legs(const Instance& instance, const RrtOptions& o
   return std::make_unique<RrtLegs>(instance, options);
 }
 
-}  // namespace rescueplan::heuristics
+}  // namespace rescueplan::paths

@@ -1,0 +1,91 @@
+#include "pipeline/solve.h"
+
+#include <fmt/format.h>
+#include <optional>
+
+#include "formulation/plan_builder.h"
+#include "heuristics/solve_result.h"
+#include "pipeline/certificate.h"
+#include "pipeline/legs.h"
+#include "pipeline/plan_status.h"
+#include "pipeline/smooth_safely.h"
+
+namespace rescueplan::pipeline {
+namespace {
+
+// Times one stage and hands its report to the observer.
+class Stages {
+ public:
+  Stages(std::vector<StageReport>& reports, const StageObserver& observer) : reports_(reports), observer_(observer) {}
+  void start() { started_ = Clock::now(); }
+  void done(const std::string& name, std::string text) {
+    reports_.push_back({name, std::chrono::duration<double>(Clock::now() - started_).count(), std::move(text)});
+    if (observer_) observer_(reports_.back());
+    started_ = Clock::now();
+  }
+
+ private:
+  std::vector<StageReport>& reports_;
+  const StageObserver& observer_;
+  Clock::time_point started_ = Clock::now();
+};
+
+}  // namespace
+
+Solved solve(const Instance& instance, const SolveOptions& options, const StageObserver& observer,
+             Clock::time_point started) {
+  Solved out;
+  Stages stages(out.stages, observer);
+  const bool geodesic_seen = options.distances == DistanceModel::geodesic;
+
+  stages.start();
+  const TravelMatrices travel = travel_matrices(instance, options.distances);
+  stages.done("geometry", fmt::format("{} distance matrices", geodesic_seen ? "geodesic" : "euclidean"));
+
+  const auto allocation_started = Clock::now();
+  Rng rng(options.seed);
+  MethodRun run = allocate(instance, travel, options, rng, started);
+  stages.done("allocation", fmt::format("{}: {}", name_of(options.allocation), heuristics::brief_report(run.result)));
+  sequence(instance, travel, options, rng, run);
+  run.result.runtime_s = std::chrono::duration<double>(Clock::now() - allocation_started).count();
+  record_method(options, run.result);
+  stages.done("sequencing", name_of(sequencing_of(options)));
+
+  // The proof is about the geodesic model, whatever the allocation saw.
+  CertificateInput proof;
+  proof.objective = options.objective;
+  proof.allocation = &run.allocation;
+  proof.final = &run.result;
+  proof.proven_optimal_here =
+      options.allocation == Allocation::exact && geodesic_seen && run.allocation.status == PlanStatus::optimal;
+  if (geodesic_seen) proof.extra_bound = run.milp_best_bound;
+  const Certificate certificate = geodesic_seen ? certify(instance, travel, proof)
+                                                : certify(instance, travel_matrices(instance, DistanceModel::geodesic), proof);
+  stages.done("certificate", fmt::format("lower bound: {}", certificate.lower_bound_name));
+
+  Plan plan;
+  {
+    const ChosenLegs legs(instance, options);
+    plan = build_plan(instance, run.result, legs.legs());
+    out.rrt_legs = legs.rrt_reports();
+  }
+  plan.certificate = certificate;
+  stages.done("paths", name_of(options.paths));
+
+  if (options.smoothing == Smoothing::ceres) {
+    SmoothingStep step = smooth_safely(instance, plan, options.smoothing_options);
+    plan = std::move(step.plan);
+    out.smoothing_report = std::move(step.report);
+    stages.done("smoothing", fmt::format("ceres, {} route(s)", plan.routes.size()));
+  } else {
+    stages.done("smoothing", "none");
+  }
+
+  const validation::ValidationReport verdict = apply_validation(instance, plan);
+  stages.done("validation", verdict.valid() ? std::string("valid")
+                                            : fmt::format("{} violation(s)", verdict.violations.size()));
+  out.plan = std::move(plan);
+  return out;
+}
+
+}  // namespace rescueplan::pipeline

@@ -1,0 +1,5 @@
+# The paths stage: Informed-RRT* legs (`ctest -R paths` for the module, `-R RrtLegs` for the RRT* cases).
+rescueplan_add_test(paths_tests
+  rrt_legs_test.cpp
+  LIBS rescueplan::paths rescueplan::formulation
+)
