@@ -9,7 +9,6 @@ add_library(rescueplan_formulation STATIC
   instance.cpp
   json_document.cpp
   known_fields.cpp
-  leg_paths.cpp
   load_instance.cpp
   obvious_infeasibility.cpp
   plan.cpp

@@ -3,5 +3,5 @@ rescueplan_add_test(validation_tests
   fixture_test.cpp
   route_checks_test.cpp
   separation_test.cpp
-  LIBS rescueplan::validation rescueplan::formulation
+  LIBS rescueplan::validation rescueplan::formulation rescueplan::paths
 )
