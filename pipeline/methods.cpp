@@ -8,6 +8,7 @@
 #include "formulation/constructive_check.h"
 #include "formulation/exact/exact_dp.h"
 #include "formulation/exact/milp.h"
+#include "formulation/obvious_infeasibility.h"
 #include "heuristics/genetic_algorithm.h"
 #include "heuristics/memetic/memetic.h"
 #include "heuristics/random_allocation.h"
@@ -168,6 +169,19 @@ Sequencing sequencing_of(const SolveOptions& options) {
 MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const SolveOptions& options, Rng& rng,
                    Clock::time_point started) {
   MethodRun run;
+  // An instance that cannot have a plan gets its infeasible plan at once, with the reason, whatever the
+  // method: a search would only run to its limit (or, unbounded, for ever) and could not name the cause.
+  run.infeasible_on_its_face = obvious_infeasibility(instance, travel);
+  if (!run.infeasible_on_its_face.empty()) {
+    SolveResult& r = run.result;
+    r.status = PlanStatus::infeasible;
+    for (const std::string& why : run.infeasible_on_its_face) r.reason += (r.reason.empty() ? "" : "; ") + why;
+    r.assignment.routes.assign(instance.vehicles().size(), {});
+    r.cost = assignment_cost(instance, travel, r.assignment);
+    set_method(r.method, "allocation", std::string(name_of(options.allocation)));
+    run.allocation = run.result;
+    return run;
+  }
   method_of(options.allocation).run({instance, travel, options, rng, allocation_budget_s(options, started)}, run);
   run.allocation = run.result;
   return run;
@@ -175,7 +189,7 @@ MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const
 
 void sequence(const Instance& instance, const TravelMatrices& travel, const SolveOptions& options, Rng& rng,
               MethodRun& run) {
-  if (sequencing_of(options) != Sequencing::cmaes) return;
+  if (sequencing_of(options) != Sequencing::cmaes || !run.infeasible_on_its_face.empty()) return;
   heuristics::SequencingOptions o = options.cmaes;
   o.seed = recorded_seed(options.seed);
   run.result = heuristics::sequence_solution(instance, travel, run.result, o, rng);

@@ -59,9 +59,14 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
   proof.proven_optimal_here =
       options.allocation == Allocation::exact && geodesic_seen && run.allocation.status == PlanStatus::optimal;
   if (geodesic_seen) proof.extra_bound = run.milp_best_bound;
-  const Certificate certificate = geodesic_seen ? certify(instance, travel, proof)
-                                                : certify(instance, travel_matrices(instance, DistanceModel::geodesic), proof);
-  stages.done("certificate", fmt::format("lower bound: {}", certificate.lower_bound_name));
+  std::optional<Certificate> certificate;
+  if (run.infeasible_on_its_face.empty()) {
+    certificate = geodesic_seen ? certify(instance, travel, proof)
+                                : certify(instance, travel_matrices(instance, DistanceModel::geodesic), proof);
+    stages.done("certificate", fmt::format("lower bound: {}", certificate->lower_bound_name));
+  } else {
+    stages.done("certificate", "none: no plan can exist");
+  }
 
   Plan plan;
   {

@@ -214,5 +214,24 @@ TEST_F(Hostile, CheckSaysWhyNoPlanCanExist) {
   EXPECT_EQ(valid.out.find("infeasible on its face"), std::string::npos) << valid.out;
 }
 
+// Every method, on a task no vehicle can reach (walled in by no-fly discs) and on a fleet that cannot carry
+// the demand: an infeasible plan naming the cause, exit 1, at once (the memetic used to search until its
+// limit, or for ever; ega, ga, kmeans and random stopped with exit 3 "no ground path").
+TEST_F(Hostile, EveryMethodWritesAnInfeasiblePlanNamingWhyAtOnce) {
+  const std::string regression = test_data("regressions/memetic-time-limit-infeasible-30.json").string();
+  for (const std::string method : {"constructive", "exact", "milp", "random", "kmeans", "ga", "ega", "memetic"}) {
+    for (const auto& [scenario, cause] : {std::pair{scenario_fixture("ValidEnclosedTask").string(), std::string("task T1")},
+                                          std::pair{regression, std::string("total demand 196.56 kg")}}) {
+      const fs::path out = dir / (method + ".plan.json");
+      const Result r = run({"solve", scenario, "--allocation", method, "--out", out.string()}, 30);
+      ASSERT_EQ(r.exit_code, 1) << method << " on " << scenario << ": " << r.err;
+      const std::string plan = slurp(out);
+      EXPECT_NE(plan.find("\"status\": \"infeasible\""), std::string::npos) << method << ": " << plan.substr(0, 500);
+      EXPECT_NE(plan.find(cause), std::string::npos) << method << ": " << plan.substr(0, 500);
+      fs::remove(out);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rescueplan
