@@ -1,4 +1,4 @@
-// `rescueplan distances`: the geodesic distance matrix of one vehicle kind (FORMATS.md, "Distance matrix").
+// `rescueplan distances`: the geodesic distance matrix of one vehicle kind (docs/formats.md, "Distance matrix").
 
 #include <fmt/format.h>
 #include <iostream>

@@ -29,7 +29,7 @@ void add_smooth_command(CLI::App& app, Action& run) {
   auto choice = std::make_shared<smoothing::PlanSmoothingOptions>();
   CLI::App* cmd = app.add_subcommand("smooth", "smooth the paths of a plan with Ceres and add a speed profile");
   input->add_to(*cmd);
-  cmd->add_option("plan", *plan_path, "plan JSON (FORMATS.md)")->required();
+  cmd->add_option("plan", *plan_path, "plan JSON (docs/formats.md)")->required();
   cmd->add_option("--out", *out, "smoothed plan to write")->required();
   cmd->add_flag("--cross-check", *cross_check, "also solve each route with Ipopt (hard constraints) and compare");
   cmd->add_option("--picture", *picture, "map of the smoothed plan, .png or .svg");

@@ -27,7 +27,7 @@ void add_solve_command(CLI::App& app, Action& run) {
   CLI::App* cmd = app.add_subcommand("solve", "plan a mission: allocate, sequence, build paths, validate, write");
   input->add_to(*cmd);
   add_method_options(*cmd, *options);
-  cmd->add_option("--out", *out, "plan file to write (FORMATS.md)");
+  cmd->add_option("--out", *out, "plan file to write (docs/formats.md)");
   cmd->add_option("--picture", *picture, "map of the plan, .png or .svg");
   cmd->add_option("--curvature-picture", *curvature, "curvature along the UGV paths against their limits, .png or .svg");
   cmd->add_option_function<std::string>(

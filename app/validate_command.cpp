@@ -25,7 +25,7 @@ void add_validate_command(CLI::App& app, Action& run) {
   auto as_json = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("validate", "check a plan against a scenario: exit 0 valid, 1 violations, 2 unreadable");
   input->add_to(*cmd);
-  cmd->add_option("plan", *plan_path, "plan JSON (FORMATS.md)")->required();
+  cmd->add_option("plan", *plan_path, "plan JSON (docs/formats.md)")->required();
   cmd->add_flag("--json", *as_json, "print the report as JSON");
   cmd->callback([&run, input, plan_path, as_json] {
     run = [input, plan_path, as_json] {

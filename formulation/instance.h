@@ -72,7 +72,7 @@ struct Vehicle {
   std::size_t type = 0;  // index into vehicle_types()
 };
 
-// Thrown when a scenario breaks the contract of FORMATS.md. `field()` is the JSON path of the offending
+// Thrown when a scenario breaks the contract of docs/formats.md. `field()` is the JSON path of the offending
 // value (for example "tasks[3].position"); `what()` is "<field>: <problem>".
 class InvalidInstance : public std::invalid_argument {
  public:
@@ -105,7 +105,7 @@ class Instance {
     std::optional<FixedDistances> fixed_distances;
   };
 
-  // Validates everything FORMATS.md requires; throws InvalidInstance naming the field.
+  // Validates everything docs/formats.md requires; throws InvalidInstance naming the field.
   explicit Instance(Data data);
 
   const std::string& name() const { return data_.name; }

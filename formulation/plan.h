@@ -1,5 +1,5 @@
 #pragma once
-// The plan: the immutable value that every method returns and every tool reads (FORMATS.md, "Plan").
+// The plan: the immutable value that every method returns and every tool reads (docs/formats.md, "Plan").
 
 #include <cstdint>
 #include <limits>

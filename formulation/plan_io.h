@@ -7,12 +7,12 @@
 
 namespace rescueplan {
 
-// Reads a plan file of FORMATS.md: its structure only, without the scenario (the validator checks the rest).
+// Reads a plan file (docs/formats.md): its structure only, without the scenario (the validator checks the rest).
 // Throws InputError "<file>: <field>: <problem>".
 Plan read_plan(const std::filesystem::path& path);
 Plan parse_plan(const std::string& text, const std::string& source);
 
-// The plan as FORMATS.md JSON, fields in the documented order. Deterministic: same plan, same bytes.
+// The plan as JSON (docs/formats.md), fields in the documented order. Deterministic: same plan, same bytes.
 std::string plan_to_json(const Plan& plan);
 
 }  // namespace rescueplan

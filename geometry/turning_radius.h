@@ -3,7 +3,7 @@
 // (docs/validation.md). A polyline is drivable with turning radius R when every vertex of turning angle
 // theta can be replaced by a circular fillet of radius R, which takes R tan(theta / 2) of each adjacent
 // segment: for every segment the two ends' needs fit in its length. A circumscribed polygon of a circle
-// of radius R meets this exactly, so geodesic arcs written as FORMATS.md says pass for their own radius.
+// of radius R meets this exactly, so geodesic arcs written as docs/formats.md says pass for their own radius.
 
 #include <span>
 #include <vector>

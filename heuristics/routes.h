@@ -1,6 +1,6 @@
 #pragma once
 // The internal, mutable form of an assignment that the heuristics edit: one task-index route per vehicle of
-// instance.vehicles(). Converted to the Assignment value at the end (STYLE point 3).
+// instance.vehicles(). Converted to the Assignment value at the end.
 
 #include <cstddef>
 #include <span>

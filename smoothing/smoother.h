@@ -1,5 +1,5 @@
 #pragma once
-// Path smoothing for one vehicle (issue 6): resample the route into waypoints, optimise the free ones with
+// Path smoothing for one vehicle: resample the route into waypoints, optimise the free ones with
 // Ceres (smoothness, length, pull to the reference, clearance and curvature penalties under continuation),
 // then check the result exactly and keep the unsmoothed path on any leg that could not be smoothed safely.
 // See docs/smoothing.md.

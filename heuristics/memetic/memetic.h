@@ -1,5 +1,5 @@
 #pragma once
-// A makespan-aware memetic solver for the heterogeneous fleet (issue 8): HGS-CVRP's hybrid genetic search
+// A makespan-aware memetic solver for the heterogeneous fleet: HGS-CVRP's hybrid genetic search
 // (Vidal 2022) on giant tours, decoded by an exact heterogeneous split (split.h) and improved by the local
 // search of local_search.h under penalties with adaptive weights (cost_evaluator.h), with diversity
 // management (population.h) and restarts. docs/heuristics.md, "Memetic".

@@ -1,5 +1,5 @@
 #pragma once
-// The mutable solution the memetic local search edits (STYLE point 3): one route per vehicle of the
+// The mutable solution the memetic local search edits: one route per vehicle of the
 // instance, with prefix sums (forward and backward length, load, service) so that moves are evaluated in
 // O(1) by the route's own matrix, and the three longest durations so that the makespan after a move on one
 // or two routes is known in O(1). Converted to Routes (0-based task indices) at the end.

@@ -35,7 +35,7 @@ TEST(TurningRadius, ReversalAdmitsNothing) {
 }
 
 TEST(TurningRadius, CircumscribedPolygonOfAnArcAdmitsTheArcRadius) {
-  // A geodesic written as FORMATS.md says: tangent line, arc of radius 100 as a circumscribed polygon,
+  // A geodesic written as docs/formats.md says: tangent line, arc of radius 100 as a circumscribed polygon,
   // tangent line. The measure must accept radius 100 (up to rounding) and nothing much larger.
   Path path;
   path.from = {-300, 100};
