@@ -74,8 +74,14 @@ void check_turns_at_tasks(const Route& route, const std::vector<std::size_t>& ve
     if (v == 0 || v + 1 >= route.path.size()) continue;
     const geometry::Point u = route.path[v] - route.path[v - 1], w = route.path[v + 1] - route.path[v];
     const double theta = std::atan2(std::abs(geometry::cross(u, w)), geometry::dot(u, w));
-    const double miss = theta >= std::numbers::pi - 1e-12 ? std::numeric_limits<double>::infinity()
-                                                          : radius * (1.0 / std::cos(theta / 2.0) - 1.0);
+    // A reversal admits no radius at all (the vehicle would pass infinitely far): its amount is the whole
+    // radius, so that it stays a number a plan file can hold.
+    if (theta >= std::numbers::pi - 1e-12) {
+      out.violation("curvature", route.vehicle, fmt::format("path[{}]", v), radius,
+                    fmt::format("the path reverses at a task point: no turning radius admits that (minimum {:g} m)", radius));
+      continue;
+    }
+    const double miss = radius * (1.0 / std::cos(theta / 2.0) - 1.0);
     if (miss > o.task_pass_tolerance_m)
       out.violation("curvature", route.vehicle, fmt::format("path[{}]", v), miss,
                     fmt::format("the path turns by {:.1f} deg at a task point: with turning radius {:g} m the vehicle "
