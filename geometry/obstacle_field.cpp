@@ -43,6 +43,17 @@ std::vector<std::size_t> ObstacleField::blocking(Point a, Point b) const {
   return out;
 }
 
+std::vector<std::size_t> ObstacleField::near(Point p, double distance) const {
+  std::vector<std::size_t> out;
+  // A disc whose boundary is within `distance` of p has its bounding box within `distance` of p in both
+  // coordinates.
+  const Box box{{p.x - distance, p.y - distance}, {p.x + distance, p.y + distance}};
+  index_->for_each_near(box, [&](int k) { out.push_back(static_cast<std::size_t>(k)); });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 double ObstacleField::clearance(Point p) const { return clearance(p, p); }
 
 double ObstacleField::clearance(Point a, Point b) const {

@@ -30,6 +30,11 @@ class ObstacleField {
   // obstacles a segment that is not clear runs into. Exact, as is_clear.
   std::vector<std::size_t> blocking(Point a, Point b) const;
 
+  // Candidates for "which discs come within `distance` of p": every disc whose boundary does (and possibly
+  // a few just beyond it, from the index's cells), as increasing indices into discs(). Callers test each
+  // with their own criterion; the point is not to test all discs.
+  std::vector<std::size_t> near(Point p, double distance) const;
+
   // Distance to the nearest disc boundary (metres), negative inside a disc; +infinity without discs.
   // Floating point: use is_clear for yes/no decisions.
   double clearance(Point p) const;

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 
 #include <ceres/ceres.h>
 
+#include "geometry/obstacle_field.h"
 #include "smoothing/cost_terms.h"
 #include "smoothing/turn_loops.h"
 
@@ -24,6 +26,21 @@ double curvature_g(std::span<const Point> w, std::size_t i, double radius) {
   if (i > 0) need += terms::half_turn_tangent(pa, pb, pc);
   if (i + 2 < n) need += terms::half_turn_tangent(pb, pc, pd);
   return radius * need - terms::segment_length(pb, pc);
+}
+
+// The discs that may come within `distance` of waypoint i or of the midpoint of segment i (increasing), so
+// that the terms are selected in the same order as by a scan of every disc, at a cost that does not grow
+// with the number of discs on the map.
+std::vector<std::size_t> candidates(const geometry::ObstacleField& field, std::span<const Point> w, std::size_t i,
+                                    double distance) {
+  std::vector<std::size_t> out = field.near(w[i], distance);
+  if (i + 1 < w.size()) {
+    const std::vector<std::size_t> mid = field.near(0.5 * (w[i] + w[i + 1]), distance);
+    std::vector<std::size_t> both;
+    std::set_union(out.begin(), out.end(), mid.begin(), mid.end(), std::back_inserter(both));
+    out = std::move(both);
+  }
+  return out;
 }
 
 }  // namespace
@@ -89,8 +106,10 @@ void select_clearance_terms(WaypointProblem& problem, std::span<const Point> w, 
                             double margin, double search) {
   problem.point_terms.clear();
   problem.midpoint_terms.clear();
+  const geometry::ObstacleField field(std::vector<geometry::Disc>(discs.begin(), discs.end()));
   for (std::size_t i = 0; i < w.size(); ++i) {
-    for (const geometry::Disc& d : discs) {
+    for (const std::size_t k : candidates(field, w, i, margin + search)) {
+      const geometry::Disc& d = discs[k];
       const double target = d.radius + margin;
       if (!problem.fixed[i] && geometry::distance(w[i], d.center) < target + search)
         problem.point_terms.push_back({i, d.center, target});
@@ -104,9 +123,11 @@ void select_clearance_terms(WaypointProblem& problem, std::span<const Point> w, 
 Violations measure_violations(const WaypointProblem& problem, std::span<const Point> w,
                               std::span<const geometry::Disc> discs, double margin) {
   Violations v;
+  const geometry::ObstacleField field(std::vector<geometry::Disc>(discs.begin(), discs.end()));
   for (std::size_t i = 0; i < w.size(); ++i) {
     if (problem.fixed[i] && (i + 1 == w.size() || problem.fixed[i + 1])) continue;
-    for (const geometry::Disc& d : discs) {
+    for (const std::size_t k : candidates(field, w, i, margin)) {
+      const geometry::Disc& d = discs[k];
       const double target = d.radius + margin;
       if (!problem.fixed[i]) v.clearance_m = std::max(v.clearance_m, target - geometry::distance(w[i], d.center));
       if (i + 1 < w.size())

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -65,6 +66,14 @@ TEST(ObstacleField, AgreesWithTheUnindexedPredicatesOnRandomSegments) {
     for (std::size_t d = 0; d < discs.size(); ++d)
       if (!segment_is_clear(a, b, std::span(&discs[d], 1))) entered.push_back(d);
     ASSERT_EQ(field.blocking(a, b), entered) << k;
+    // near() is a candidate list: it holds every disc whose boundary is within the distance, in order.
+    const double within = k % 3 == 0 ? 0.0 : 40.0;
+    const std::vector<std::size_t> candidates = field.near(a, within);
+    ASSERT_TRUE(std::is_sorted(candidates.begin(), candidates.end())) << k;
+    for (std::size_t d = 0; d < discs.size(); ++d) {
+      if (distance(a, discs[d].center) - discs[d].radius >= within) continue;
+      ASSERT_TRUE(std::binary_search(candidates.begin(), candidates.end(), d)) << k << ", disc " << d;
+    }
   }
 }
 
