@@ -51,8 +51,9 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o) {
   add_seed_option(command, o.seed);
   command.add_option("--time-limit", o.time_limit_s,
                      "seconds for the whole command, 0 for none: the allocation (ga, ega, memetic, milp) gets what is "
-                     "left after reading the scenario and the distance matrices; sequencing, paths and smoothing are "
-                     "bounded by their own iteration budgets, not by this (a run it stops is not reproducible)")
+                     "left after reading the scenario and the distance matrices; sequencing, the certificate's lower "
+                     "bounds, paths and smoothing run after it with their own budgets, not bounded by this (a run it "
+                     "stops is not reproducible)")
       ->check(CLI::NonNegativeNumber);
   // The GA and the EGA keep their own defaults (docs/heuristics.md); an option given sets both.
   const auto both = [&o](auto field) {
