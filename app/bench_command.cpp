@@ -1,6 +1,7 @@
 // `rescueplan bench paper`: the paper's experiments (Table 1, Figs. 3-5) over many seeds, with the exact
 // optimum or a valid lower bound beside every heuristic.
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -111,7 +112,11 @@ int run_bench(const BenchOptions& o) {
   std::vector<Setting> settings;
   for (std::size_t at = 0; at < o.settings.size();) {
     const std::size_t comma = std::min(o.settings.find(',', at), o.settings.size());
-    const int n = std::stoi(o.settings.substr(at, comma - at));
+    const std::string item = o.settings.substr(at, comma - at);
+    int n = 0;
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), n);
+    if (error != std::errc() || end != item.data() + item.size() || n < 1 || static_cast<std::size_t>(n) > max_tasks)
+      throw std::invalid_argument(fmt::format("--settings: \"{}\" is not a task count from 1 to {}", item.substr(0, 20), max_tasks));
     settings.push_back(n >= 60 ? Setting{n, 20, 10} : Setting{n, 10, 5});  // the paper's fleets
     at = comma + 1;
   }

@@ -200,6 +200,14 @@ TEST_F(Hostile, MessagesStayShort) {
   expect_refused(run({"check", long_id}), "more characters)");
 }
 
+TEST_F(Hostile, BenchSettingThatIsNoTaskCountIsRefused) {
+  for (const std::string bad : {"99999999999", "15,x", "0", "15,,30"}) {
+    const Result r = run({"bench", "paper", "--out", (dir / "bench").string(), "--seeds", "1", "--settings", bad}, 30);
+    expect_refused(r, "--settings");
+  }
+  EXPECT_FALSE(fs::exists(dir / "bench" / "table1.csv"));
+}
+
 // --- infeasible on its face ----------------------------------------------------------------------------
 
 TEST_F(Hostile, CheckSaysWhyNoPlanCanExist) {
