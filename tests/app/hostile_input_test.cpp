@@ -205,7 +205,7 @@ TEST_F(Hostile, BenchSettingThatIsNoTaskCountIsRefused) {
     const Result r = run({"bench", "paper", "--out", (dir / "bench").string(), "--seeds", "1", "--settings", bad}, 30);
     expect_refused(r, "--settings");
   }
-  EXPECT_FALSE(fs::exists(dir / "bench" / "table1.csv"));
+  EXPECT_FALSE(fs::exists(dir / "bench"));  // refused before the folder is made
 }
 
 // --- infeasible on its face ----------------------------------------------------------------------------
