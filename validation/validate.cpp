@@ -72,7 +72,7 @@ void check_turns_at_tasks(const Route& route, const std::vector<std::size_t>& ve
     // A reversal admits no radius at all (the vehicle would pass infinitely far): its amount is the whole
     // radius, so that it stays a number a plan file can hold.
     if (theta >= std::numbers::pi - 1e-12) {
-      out.violation("curvature", route.vehicle, fmt::format("path[{}]", v), radius,
+      out.violation(ViolationCode::curvature, route.vehicle, fmt::format("path[{}]", v), radius,
                     fmt::format("the path reverses at a task point: no turning radius admits that (minimum {:g} m)", radius));
       continue;
     }
