@@ -213,7 +213,11 @@ void record_method(const SolveOptions& options, SolveResult& result) {
     set_method(record, "rrt.range_factor", options.rrt.range_factor);
     set_method(record, "rrt.goal_bias", options.rrt.goal_bias);
   }
-  for (auto& [k, v] : result.method) set_method(record, k, v);
+  // The method's own entries follow; where it names a key the pipeline already recorded (the time limit it
+  // was given is what was left of the command's), the command's own option is what reproduces the run.
+  for (auto& [k, v] : result.method)
+    if (std::none_of(record.begin(), record.end(), [&](const auto& entry) { return entry.first == k; }))
+      set_method(record, k, v);
   result.method = std::move(record);
 }
 

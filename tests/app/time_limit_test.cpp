@@ -16,8 +16,11 @@ using nlohmann::json;
 
 constexpr double setup_allowance_s = 1.5;
 
-// No plan exists (the fleet carries 175 of the 196.6 kg asked): the memetic search never finds a feasible
-// solution to settle on, and its local search used to cycle past any limit.
+// A fleet that can carry its load: the memetic search runs until the limit (its local search used to cycle
+// past any limit on such 30-task fleets, at large penalty weights).
+const std::string kFeasible30 = test_data("regressions/memetic-time-limit-feasible-30.json").string();
+// No plan exists (the fleet carries 175 of the 196.6 kg asked): there the memetic used to run for minutes
+// past a 15 s limit; now no method searches at all, the plan says why at once.
 const std::string kInfeasible30 = test_data("regressions/memetic-time-limit-infeasible-30.json").string();
 const std::string kPaper15 = std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/paper-15.json";
 
@@ -32,15 +35,27 @@ class TimeLimit : public Command {
   Result result;
 };
 
-TEST_F(TimeLimit, MemeticOnAnInfeasibleFleetStopsAtTheLimit) {
+TEST_F(TimeLimit, MemeticStopsAtTheLimit) {
   const double limit_s = 3.0;
   const std::string plan = (dir / "plan.json").string();
-  const double wall_s = timed({"solve", kInfeasible30, "--allocation", "memetic", "--time-limit", "3", "--smooth",
+  const double wall_s = timed({"solve", kFeasible30, "--allocation", "memetic", "--time-limit", "3", "--smooth",
                                "none", "--out", plan});
-  EXPECT_EQ(result.exit_code, 1) << result.err;  // an infeasible plan is written
+  EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_LE(wall_s, 1.1 * limit_s + setup_allowance_s);
   const json p = json::parse(slurp(plan));
   EXPECT_EQ(p["method"]["stop_reason"], "time_limit");
+  EXPECT_EQ(p["method"]["time_limit_s"], 3.0);
+}
+
+TEST_F(TimeLimit, MemeticOnAnInfeasibleFleetWritesItsInfeasiblePlanAtOnce) {
+  const std::string plan = (dir / "plan.json").string();
+  const double wall_s = timed({"solve", kInfeasible30, "--allocation", "memetic", "--time-limit", "15", "--smooth",
+                               "none", "--out", plan});
+  EXPECT_EQ(result.exit_code, 1) << result.err;  // an infeasible plan is written
+  EXPECT_LE(wall_s, setup_allowance_s + 1.0);
+  const json p = json::parse(slurp(plan));
+  EXPECT_EQ(p["status"], "infeasible");
+  EXPECT_NE(p["reason"].get<std::string>().find("exceeds what the whole fleet can carry"), std::string::npos) << p["reason"];
 }
 
 // CBC's own limit is read at its main tree's nodes only; the deadline handler stops root cuts and heuristics.
