@@ -14,7 +14,10 @@ namespace {
 using namespace app_testing;
 using nlohmann::json;
 
-constexpr double setup_allowance_s = 1.5;
+// Reading the scenario, the geodesics, and the stages after the allocation that --time-limit does not bound
+// (solve --help: the certificate's lower bounds, paths, validation, writing): about 0.5-1 s on paper-15
+// alone on the machine, twice that with a build beside it.
+constexpr double setup_allowance_s = 2.5;
 
 // A fleet that can carry its load: the memetic search runs until the limit (its local search used to cycle
 // past any limit on such 30-task fleets, at large penalty weights).
