@@ -73,14 +73,6 @@ void check_outputs(const std::vector<NamedPath>& inputs, const std::vector<Named
   }
 }
 
-void require_writable_folder(const std::string& path, const std::string& option) {
-  check_outputs({}, {{option, path}});
-}
-
-void require_picture_path(const std::string& path, const std::string& option) {
-  check_outputs({}, {{option, path, OutputKind::picture}});
-}
-
 void refuse_empty_output_paths(CLI::App& app) {
   for (CLI::App* command : app.get_subcommands({})) {
     for (const char* name : {"--out", "--picture", "--curvature-picture"}) {

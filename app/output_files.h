@@ -32,10 +32,6 @@ struct NamedPath {
 //   links and hard links), or the same as another output.
 void check_outputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
 
-// check_outputs for one file or picture, kept for callers that check one path at a time.
-void require_writable_folder(const std::string& path, const std::string& option = "");
-void require_picture_path(const std::string& path, const std::string& option);
-
 // Makes every output option of every subcommand of `app` (--out, --picture, --curvature-picture) refuse an
 // empty value: `--out ""` would otherwise mean "no output" and exit 0 having written nothing.
 void refuse_empty_output_paths(CLI::App& app);
