@@ -16,6 +16,7 @@ add_library(rescueplan_formulation STATIC
   plan_io.cpp
   scenario_generator.cpp
   scenario_io.cpp
+  sortie_schedule.cpp
   termination.cpp
   travel_matrices.cpp
 )

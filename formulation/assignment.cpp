@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
-#include "formulation/route_cost.h"
+#include "formulation/sortie_schedule.h"
 
 namespace rescueplan {
 
@@ -29,16 +29,44 @@ AssignmentCost assignment_cost(const Instance& instance, const TravelMatrices& t
       ++served[t];
     }
     if (!cost.feasible) continue;
-    const double length = route_length(m, route);
-    const double load = route_load(instance, route);
-    if (load > type.payload_kg) fail(fmt::format("{}: load {:g} kg exceeds payload {:g} kg", vehicle.name, load, type.payload_kg));
-    if (!(length <= type.range_m)) fail(fmt::format("{}: route {:.1f} m exceeds range {:g} m", vehicle.name, length, type.range_m));
-    cost.total_distance_m += length;
-    cost.makespan_s = std::max(cost.makespan_s, route_duration(instance, type, m, route));
+    const std::span<const std::size_t> sizes = a.sorties_of(v);
+    std::size_t cut_total = 0;
+    for (std::size_t s : sizes) cut_total += s;
+    if (!sizes.empty() && (cut_total != route.size() || std::count(sizes.begin(), sizes.end(), 0u) > 0)) {
+      fail(fmt::format("{}: sorties of {} tasks in all for a route of {}", vehicle.name, cut_total, route.size()));
+      continue;
+    }
+    const SortieSchedule s = schedule_sorties(instance, type, m, route, sizes);
+    if (const auto why = schedule_violation(instance, type, s)) fail(fmt::format("{}: {}", vehicle.name, *why));
+    cost.total_distance_m += s.distance_m;
+    cost.makespan_s = std::max(cost.makespan_s, s.duration_s);
+    cost.weighted_latency_s += s.weighted_latency_s;
+    cost.late_tasks += s.late_tasks;
   }
   for (std::size_t t = 0; t < served.size(); ++t)
     if (served[t] != 1) fail(fmt::format("task {} served {} times", instance.tasks()[t].id, served[t]));
   return cost;
+}
+
+double objective_value(const AssignmentCost& cost, Objective objective) {
+  switch (objective) {
+    case Objective::makespan: return cost.makespan_s;
+    case Objective::distance: return cost.total_distance_m;
+    case Objective::latency: return cost.weighted_latency_s;
+  }
+  return cost.makespan_s;
+}
+
+Assignment with_best_sortie_cuts(const Instance& instance, const TravelMatrices& travel, Assignment a,
+                                 Objective objective) {
+  a.sortie_sizes.resize(a.routes.size());
+  for (std::size_t v = 0; v < a.routes.size() && v < instance.vehicles().size(); ++v) {
+    const VehicleType& type = instance.vehicle_types()[instance.vehicles()[v].type];
+    if (!a.sortie_sizes[v].empty() || type.sorties == 1 || a.routes[v].empty()) continue;
+    if (const auto cut = best_sortie_cut(instance, type, travel.of(type.kind), a.routes[v], objective))
+      a.sortie_sizes[v] = cut->sortie_sizes;
+  }
+  return a;
 }
 
 }  // namespace rescueplan

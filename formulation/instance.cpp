@@ -98,6 +98,11 @@ Instance::Instance(Data data) : data_(std::move(data)) {
     require_at_most(t.energy_per_meter, max_energy_per_meter, "J/m", at("vehicle_types", k, "energy_per_meter"));
     require_non_negative(t.min_turn_radius_m, at("vehicle_types", k, "min_turn_radius"));
     require_at_most(t.min_turn_radius_m, max_length_m, "m", at("vehicle_types", k, "min_turn_radius"));
+    if (t.sorties < 1 || t.sorties > max_sorties)
+      throw InvalidInstance(at("vehicle_types", k, "sorties"),
+                            fmt::format("must be an integer between 1 and {}, got {}", max_sorties, t.sorties));
+    require_non_negative(t.turnaround_s, at("vehicle_types", k, "turnaround"));
+    require_at_most(t.turnaround_s, max_time_s, "s", at("vehicle_types", k, "turnaround"));
     fleet += t.count;
   }
   if (fleet == 0) throw InvalidInstance("vehicle_types", "no vehicles at all: every count is 0");
@@ -118,6 +123,13 @@ Instance::Instance(Data data) : data_(std::move(data)) {
     require_at_most(t.demand_kg, max_mass_kg, "kg", at("tasks", k, "demand"));
     require_non_negative(t.service_time_s, at("tasks", k, "service_time"));
     require_at_most(t.service_time_s, max_time_s, "s", at("tasks", k, "service_time"));
+    require_non_negative(t.priority, at("tasks", k, "priority"));
+    require_at_most(t.priority, max_priority, "", at("tasks", k, "priority"));
+    if (t.has_deadline()) {
+      require_finite(t.deadline_s, at("tasks", k, "deadline"));
+      require_positive(t.deadline_s, at("tasks", k, "deadline"));
+      require_at_most(t.deadline_s, max_time_s, "s", at("tasks", k, "deadline"));
+    }
     bool carried = false;
     for (const VehicleType& v : d.vehicle_types) carried = carried || (v.count > 0 && t.demand_kg <= v.payload_kg);
     if (!carried)
@@ -143,6 +155,18 @@ Instance::Instance(Data data) : data_(std::move(data)) {
   for (std::size_t k = 0; k < d.vehicle_types.size(); ++k)
     for (int i = 1; i <= d.vehicle_types[k].count; ++i)
       vehicles_.push_back({fmt::format("{}-{}", d.vehicle_types[k].name, i), k});
+}
+
+bool Instance::has_deadlines() const {
+  for (const Task& t : data_.tasks)
+    if (t.has_deadline()) return true;
+  return false;
+}
+
+bool Instance::has_multiple_sorties() const {
+  for (const VehicleType& v : data_.vehicle_types)
+    if (v.sorties > 1) return true;
+  return false;
 }
 
 std::optional<std::size_t> Instance::task_index(const std::string& id) const {

@@ -2,6 +2,7 @@
 // The mission scenario: immutable once built, validated in its constructor. Nothing downstream re-checks it.
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -36,6 +37,13 @@ inline constexpr double max_time_s = 1e9;
 // The largest demand or finite payload, in kg, and energy per metre, in J/m.
 inline constexpr double max_mass_kg = 1e12;
 inline constexpr double max_energy_per_meter = 1e9;
+// The most base-to-base trips of one vehicle: every method's work grows with them.
+inline constexpr int max_sorties = 1000;
+// The largest triage priority: priority times arrival time stays far below overflow.
+inline constexpr double max_priority = 1e6;
+
+// A task without a deadline may be reached at any time.
+inline constexpr double no_deadline = std::numeric_limits<double>::infinity();
 
 // Which vehicle kinds an obstacle stops. Air vehicles fly over "ground" obstacles (rubble, flooding).
 enum class Blocks { all, ground };
@@ -53,6 +61,10 @@ struct Task {
   Point position;
   double demand_kg = 0.0;
   double service_time_s = 0.0;
+  double priority = 1.0;            // triage weight in the latency objective (e.g. 9 critical, 3, 1 minor)
+  double deadline_s = no_deadline;  // latest arrival; a hard constraint under every objective
+
+  bool has_deadline() const { return deadline_s != no_deadline; }
 };
 
 struct VehicleType {
@@ -64,6 +76,8 @@ struct VehicleType {
   double payload_kg = 0.0;
   double energy_per_meter = 1.0;
   double min_turn_radius_m = 0.0;  // 0: no limit
+  int sorties = 1;                 // base-to-base trips per vehicle; range and payload hold per sortie
+  double turnaround_s = 0.0;       // time at the base between two sorties (battery swap, reload)
 };
 
 // One vehicle of the fleet, named "<type>-<k>", k = 1..count.
@@ -118,6 +132,11 @@ class Instance {
   const std::vector<Vehicle>& vehicles() const { return vehicles_; }
   const std::optional<FixedDistances>& fixed_distances() const { return data_.fixed_distances; }
   const Data& data() const { return data_; }
+
+  // Whether any task has a deadline; whether any type may fly more than one sortie (docs/formats.md,
+  // "Medical mission fields"). Methods that cannot honour these say so instead of ignoring them.
+  bool has_deadlines() const;
+  bool has_multiple_sorties() const;
 
   std::size_t num_tasks() const { return data_.tasks.size(); }
   // The point of location index i: 0 the base, 1..n the tasks.

@@ -18,6 +18,12 @@ std::optional<PlanStatus> plan_status_from_string(const std::string& s) {
   return std::nullopt;
 }
 
+std::vector<std::vector<std::string>> sorties_of(const Route& route) {
+  if (!route.sorties.empty()) return route.sorties;
+  if (route.tasks.empty()) return {};
+  return {route.tasks};
+}
+
 void set_method(MethodRecord& method, const std::string& key, MethodValue value) {
   for (auto& [k, v] : method)
     if (k == key) {

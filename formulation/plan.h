@@ -29,7 +29,11 @@ struct Route {
   double distance_m = 0.0;
   double duration_s = 0.0;
   double load_kg = 0.0;
-  geometry::Polyline path;                   // base -> tasks in order -> base
+  // The tasks cut into sorties, in order, concatenating to `tasks`; empty: one sortie. The path returns to
+  // the base between two sorties.
+  std::vector<std::vector<std::string>> sorties;
+  std::optional<std::vector<double>> arrivals;  // one per task: when the vehicle reaches it (docs/formats.md)
+  geometry::Polyline path;                   // base -> tasks in order (base between sorties) -> base
   std::optional<std::vector<double>> times;  // per path point, where a speed profile was computed
   std::vector<std::string> notes;            // what a stage wants the reader to know (a leg left unsmoothed)
 };
@@ -38,6 +42,9 @@ struct PlanSummary {
   double makespan_s = 0.0;
   double total_distance_m = 0.0;
   double energy_j = 0.0;
+  // The medical mission figures; absent in plans written before they existed (and then not checked).
+  std::optional<double> weighted_latency_s;  // sum over tasks of priority x arrival
+  std::optional<int> late_tasks;             // tasks reached after their deadline
 };
 
 // A constraint violation found by the validator, recorded in the plan that carries it.
@@ -72,6 +79,9 @@ struct Plan {
   std::vector<Route> routes;
   std::vector<Violation> violations;
 };
+
+// The route's sorties as written, or its tasks as one sortie when it has none (nothing when it has no tasks).
+std::vector<std::vector<std::string>> sorties_of(const Route& route);
 
 // Sets (or replaces) one entry of a method record, keeping the order of first insertion.
 void set_method(MethodRecord& method, const std::string& key, MethodValue value);

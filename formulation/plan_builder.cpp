@@ -25,9 +25,21 @@ Plan build_plan(const Instance& instance, const SolveResult& result, const LegPa
       route.path.insert(route.path.end(), leg.begin() + 1, leg.end());
       at = next;
     };
+    const std::span<const std::size_t> sizes = result.assignment.sorties_of(v);
+    std::size_t in_sortie = 0, sortie = 0;
     for (std::size_t t : tasks) {
+      if (!sizes.empty() && sortie < sizes.size() && in_sortie == sizes[sortie]) {
+        append(0);  // back to the base between two sorties
+        ++sortie;
+        in_sortie = 0;
+      }
       route.tasks.push_back(instance.tasks()[t].id);
+      if (sizes.size() > 1) {
+        if (in_sortie == 0) route.sorties.emplace_back();
+        route.sorties.back().push_back(route.tasks.back());
+      }
       append(t + 1);
+      ++in_sortie;
     }
     append(0);
     plan.routes.push_back(std::move(route));

@@ -8,7 +8,8 @@
 
 namespace rescueplan {
 
-// Idle vehicles are omitted. The status and reason come from the result; the method record from it too.
+// A route the assignment cuts into several sorties returns to the base between them and lists them in
+// Route::sorties. Idle vehicles are omitted. The status and reason come from the result; the method record from it too.
 Plan build_plan(const Instance& instance, const SolveResult& result, const LegPaths& legs);
 
 }  // namespace rescueplan

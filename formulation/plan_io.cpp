@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <fmt/format.h>
 #include <limits>
 
 #include "formulation/atomic_file.h"
@@ -41,6 +42,22 @@ Route read_route(const json& r, const std::string& path) {
   route.distance_m = number(r, path, "distance_m");
   route.duration_s = number(r, path, "duration_s");
   route.load_kg = number(r, path, "load_kg");
+  if (member(r, "sorties")) {
+    const json& sorties = array(r, path, "sorties");
+    for (std::size_t k = 0; k < sorties.size(); ++k) {
+      const std::string at = index(join(path, "sorties"), k);
+      if (!sorties[k].is_array()) throw InvalidInstance(at, std::string("expected an array of task ids, got ") + type_name(sorties[k]));
+      std::vector<std::string> ids;
+      for (std::size_t i = 0; i < sorties[k].size(); ++i) ids.push_back(as_string(sorties[k][i], index(at, i)));
+      route.sorties.push_back(std::move(ids));
+    }
+  }
+  if (member(r, "arrivals")) {
+    const json& arrivals = array(r, path, "arrivals");
+    std::vector<double> a;
+    for (std::size_t i = 0; i < arrivals.size(); ++i) a.push_back(as_number(arrivals[i], index(join(path, "arrivals"), i)));
+    route.arrivals = std::move(a);
+  }
   const json& points = array(r, path, "path");
   for (std::size_t i = 0; i < points.size(); ++i) route.path.push_back(as_point(points[i], index(join(path, "path"), i)));
   if (member(r, "times")) {
@@ -116,8 +133,16 @@ Plan read_plan_json(const json& root) {
   if (member(root, "reason")) plan.reason = string(root, "", "reason");
   const json& summary = required(root, "", "summary");
   require_object(summary, "summary");
-  plan.summary = {number(summary, "summary", "makespan_s"), number(summary, "summary", "total_distance_m"),
-                  number(summary, "summary", "energy_j")};
+  plan.summary.makespan_s = number(summary, "summary", "makespan_s");
+  plan.summary.total_distance_m = number(summary, "summary", "total_distance_m");
+  plan.summary.energy_j = number(summary, "summary", "energy_j");
+  plan.summary.weighted_latency_s = optional_number(summary, "summary", "weighted_latency_s");
+  if (member(summary, "late_tasks")) {
+    const long long late = integer(summary, "summary", "late_tasks");
+    if (late < 0 || late > static_cast<long long>(max_tasks))
+      throw InvalidInstance("summary.late_tasks", fmt::format("must be between 0 and {}, got {}", max_tasks, late));
+    plan.summary.late_tasks = static_cast<int>(late);
+  }
   const json& routes = array(root, "", "routes");
   for (std::size_t k = 0; k < routes.size(); ++k) plan.routes.push_back(read_route(routes[k], index("routes", k)));
   if (member(root, "violations")) {
@@ -166,6 +191,8 @@ std::string plan_to_json(const Plan& plan) {
   root["summary"] = ojson{{"makespan_s", plan.summary.makespan_s},
                           {"total_distance_m", plan.summary.total_distance_m},
                           {"energy_j", plan.summary.energy_j}};
+  if (plan.summary.weighted_latency_s) root["summary"]["weighted_latency_s"] = *plan.summary.weighted_latency_s;
+  if (plan.summary.late_tasks) root["summary"]["late_tasks"] = *plan.summary.late_tasks;
   ojson routes = ojson::array();
   for (const Route& r : plan.routes) {
     ojson route = ojson::object();
@@ -174,6 +201,8 @@ std::string plan_to_json(const Plan& plan) {
     route["distance_m"] = r.distance_m;
     route["duration_s"] = r.duration_s;
     route["load_kg"] = r.load_kg;
+    if (!r.sorties.empty()) route["sorties"] = r.sorties;
+    if (r.arrivals) route["arrivals"] = *r.arrivals;
     ojson path = ojson::array();
     for (const auto& p : r.path) path.push_back(ojson::array({p.x, p.y}));
     route["path"] = path;

@@ -56,8 +56,11 @@ Instance::Data read_data(const json& root, const std::string& default_name) {
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     const std::string path = index("tasks", k);
     require_object(tasks[k], path);
-    d.tasks.push_back({string(tasks[k], path, "id"), point(tasks[k], path, "position"),
-                       number_or(tasks[k], path, "demand", 0.0), number_or(tasks[k], path, "service_time", 0.0)});
+    Task t{string(tasks[k], path, "id"), point(tasks[k], path, "position"),
+           number_or(tasks[k], path, "demand", 0.0), number_or(tasks[k], path, "service_time", 0.0)};
+    t.priority = number_or(tasks[k], path, "priority", 1.0);
+    t.deadline_s = number_or(tasks[k], path, "deadline", no_deadline);
+    d.tasks.push_back(std::move(t));
   }
 
   const json& types = array(root, "", "vehicle_types");
@@ -77,6 +80,14 @@ Instance::Data read_data(const json& root, const std::string& default_name) {
     t.payload_kg = number(v, path, "payload");
     t.energy_per_meter = number_or(v, path, "energy_per_meter", 1.0);
     t.min_turn_radius_m = number_or(v, path, "min_turn_radius", 0.0);
+    if (member(v, "sorties")) {
+      const long long sorties = integer(v, path, "sorties");
+      if (sorties < 1 || sorties > max_sorties)
+        throw InvalidInstance(join(path, "sorties"),
+                              fmt::format("must be an integer between 1 and {}, got {}", max_sorties, sorties));
+      t.sorties = static_cast<int>(sorties);
+    }
+    t.turnaround_s = number_or(v, path, "turnaround", 0.0);
     d.vehicle_types.push_back(std::move(t));
   }
   return d;
@@ -111,15 +122,25 @@ std::string scenario_to_json(const Instance& instance) {
     obstacles.push_back(ojson{{"center", point_json(o.center)}, {"radius", o.radius_m}, {"blocks", to_string(o.blocks)}});
   root["obstacles"] = obstacles;
   ojson tasks = ojson::array();
-  for (const Task& t : instance.tasks())
-    tasks.push_back(ojson{{"id", t.id}, {"position", point_json(t.position)}, {"demand", t.demand_kg},
-                     {"service_time", t.service_time_s}});
+  // The mission fields are written only where they differ from their defaults, so that a scenario of the
+  // paper's model reads and writes exactly as before they existed.
+  for (const Task& t : instance.tasks()) {
+    ojson task{{"id", t.id}, {"position", point_json(t.position)}, {"demand", t.demand_kg},
+               {"service_time", t.service_time_s}};
+    if (t.priority != 1.0) task["priority"] = t.priority;
+    if (t.has_deadline()) task["deadline"] = t.deadline_s;
+    tasks.push_back(std::move(task));
+  }
   root["tasks"] = tasks;
   ojson types = ojson::array();
-  for (const VehicleType& v : instance.vehicle_types())
-    types.push_back(ojson{{"name", v.name}, {"kind", to_string(v.kind)}, {"count", v.count}, {"speed", v.speed_mps},
-                     {"range", v.range_m}, {"payload", v.payload_kg}, {"energy_per_meter", v.energy_per_meter},
-                     {"min_turn_radius", v.min_turn_radius_m}});
+  for (const VehicleType& v : instance.vehicle_types()) {
+    ojson type{{"name", v.name}, {"kind", to_string(v.kind)}, {"count", v.count}, {"speed", v.speed_mps},
+               {"range", v.range_m}, {"payload", v.payload_kg}, {"energy_per_meter", v.energy_per_meter},
+               {"min_turn_radius", v.min_turn_radius_m}};
+    if (v.sorties != 1) type["sorties"] = v.sorties;
+    if (v.turnaround_s != 0.0) type["turnaround"] = v.turnaround_s;
+    types.push_back(std::move(type));
+  }
   root["vehicle_types"] = types;
   require_finite_numbers(root, "scenario");
   return root.dump(2) + "\n";

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "formulation/evaluate.h"
+#include "formulation/tolerance.h"
 #include "geometry/clearance.h"
 #include "geometry/turning_radius.h"
 #include "validation/clearance_check.h"
@@ -149,6 +150,54 @@ void check_times(const Route& route, const VehicleType& type, const ValidationOp
   }
 }
 
+// The sorties: consistent with the tasks, no more than the type allows, each closed at the base.
+void check_sorties(const Instance& instance, const Route& route, const VehicleType& type, const RouteMetrics& m,
+                   Reporter& out) {
+  if (!sorties_consistent(route)) {
+    out.violation(ViolationCode::sorties_invalid, route.vehicle, "sorties", 0.0,
+                  "the sorties do not cut the route's tasks, in order, into non-empty parts");
+    return;
+  }
+  const std::size_t sorties = sorties_of(route).size();
+  if (sorties > static_cast<std::size_t>(type.sorties))
+    out.violation(ViolationCode::sorties_exceeded, route.vehicle, "sorties", static_cast<double>(sorties - type.sorties),
+                  fmt::format("{} sorties, more than the {} a {} vehicle may fly", sorties, type.sorties, type.name));
+  // Every task on the path but some base return missing: the path does not close a sortie.
+  if (!m.stops_located && sorties > 1) {
+    Route tasks_only = route;
+    tasks_only.sorties.clear();
+    if (evaluate_route(instance, tasks_only).stops_located)
+      out.violation(ViolationCode::sortie_not_closed, route.vehicle, "path", 0.0,
+                    "the path does not return to the base between two sorties");
+  }
+}
+
+// Arrivals against deadlines, and the reported arrivals against the recomputed ones.
+void check_arrivals(const Instance& instance, const Route& route, const RouteMetrics& m, const ValidationOptions& o,
+                    Reporter& out) {
+  if (!m.stops_located) return;
+  for (std::size_t i = 0; i < route.tasks.size() && i < m.arrivals_s.size(); ++i) {
+    const Task& task = instance.tasks()[*instance.task_index(route.tasks[i])];
+    if (!within_limit(m.arrivals_s[i], task.deadline_s))
+      out.violation(ViolationCode::deadline_missed, route.vehicle, task.id, m.arrivals_s[i] - task.deadline_s,
+                    fmt::format("{} is reached at {:.1f} s, {:.1f} s after its deadline of {:g} s", task.id, m.arrivals_s[i],
+                                m.arrivals_s[i] - task.deadline_s, task.deadline_s));
+  }
+  if (!route.arrivals) return;
+  if (route.arrivals->size() != route.tasks.size()) {
+    out.violation(ViolationCode::arrivals_mismatch, route.vehicle, "arrivals", 0.0,
+                  fmt::format("{} arrivals for {} tasks", route.arrivals->size(), route.tasks.size()));
+    return;
+  }
+  for (std::size_t i = 0; i < route.tasks.size(); ++i)
+    if (differs((*route.arrivals)[i], m.arrivals_s[i], o)) {
+      out.violation(ViolationCode::arrivals_mismatch, route.vehicle, route.tasks[i], (*route.arrivals)[i] - m.arrivals_s[i],
+                    fmt::format("{} reports arrival {:g} s at {}, recomputed {:g} s", route.vehicle, (*route.arrivals)[i],
+                                route.tasks[i], m.arrivals_s[i]));
+      return;  // the first is enough: every later arrival usually shifts with it
+    }
+}
+
 // The checks of one route that need no other route: its path and times, and, when every task is known, its
 // payload, range and reported numbers. Returns the recomputed metrics then, else nothing.
 std::optional<RouteMetrics> check_route(const Instance& instance, const Route& route, const VehicleType& type,
@@ -159,13 +208,28 @@ std::optional<RouteMetrics> check_route(const Instance& instance, const Route& r
     if (!instance.task_index(id)) return std::nullopt;
 
   const RouteMetrics m = evaluate_route(instance, route);
+  check_sorties(instance, route, type, m, out);
   const LimitCheck limits = check_limits(type, m);
+  const bool several = m.sortie_load_kg.size() > 1;
   if (!limits.payload)
-    out.violation(ViolationCode::payload_exceeded, route.vehicle, "", m.load_kg - type.payload_kg,
-                  fmt::format("load {:g} kg exceeds payload {:g} kg", m.load_kg, type.payload_kg));
-  if (!limits.range)
-    out.violation(ViolationCode::range_exceeded, route.vehicle, "path", m.distance_m - type.range_m,
-                  fmt::format("path {:.1f} m exceeds range {:g} m", m.distance_m, type.range_m));
+    for (std::size_t k = 0; k < m.sortie_load_kg.size(); ++k)
+      if (!within_limit(m.sortie_load_kg[k], type.payload_kg))
+        out.violation(ViolationCode::payload_exceeded, route.vehicle, several ? fmt::format("sortie {}", k + 1) : "",
+                      m.sortie_load_kg[k] - type.payload_kg,
+                      several ? fmt::format("sortie {} load {:g} kg exceeds payload {:g} kg", k + 1, m.sortie_load_kg[k], type.payload_kg)
+                              : fmt::format("load {:g} kg exceeds payload {:g} kg", m.sortie_load_kg[k], type.payload_kg));
+  if (!limits.range) {
+    if (m.sortie_distance_m.empty())
+      out.violation(ViolationCode::range_exceeded, route.vehicle, "path", m.distance_m - type.range_m,
+                    fmt::format("path {:.1f} m exceeds range {:g} m", m.distance_m, type.range_m));
+    for (std::size_t k = 0; k < m.sortie_distance_m.size(); ++k)
+      if (!within_limit(m.sortie_distance_m[k], type.range_m))
+        out.violation(ViolationCode::range_exceeded, route.vehicle, several ? fmt::format("sortie {}", k + 1) : "path",
+                      m.sortie_distance_m[k] - type.range_m,
+                      several ? fmt::format("sortie {} flies {:.1f} m, beyond the range {:g} m", k + 1, m.sortie_distance_m[k], type.range_m)
+                              : fmt::format("path {:.1f} m exceeds range {:g} m", m.sortie_distance_m[k], type.range_m));
+  }
+  check_arrivals(instance, route, m, o, out);
   const std::pair<const char*, std::pair<double, double>> claims[] = {
       {"distance_m", {route.distance_m, m.distance_m}},
       {"duration_s", {route.duration_s, m.duration_s}},
@@ -201,6 +265,9 @@ ValidationReport validate_plan(const Instance& instance, const Plan& plan, const
   std::map<std::string, int> routes_of_vehicle;
   PlanSummary actual;
   bool summary_computable = true;
+  double latency = 0.0;
+  int late = 0;
+  bool timing_known = true;
 
   for (const Route& route : plan.routes) {
     const auto v = instance.vehicle_index(route.vehicle);
@@ -229,6 +296,9 @@ ValidationReport validate_plan(const Instance& instance, const Plan& plan, const
     actual.makespan_s = std::max(actual.makespan_s, m->duration_s);
     actual.total_distance_m += m->distance_m;
     actual.energy_j += m->energy_j;
+    latency += m->weighted_latency_s;
+    late += m->late_tasks;
+    timing_known = timing_known && m->stops_located;
   }
 
   for (const Task& t : instance.tasks())
@@ -244,6 +314,13 @@ ValidationReport validate_plan(const Instance& instance, const Plan& plan, const
       if (differs(values.first, values.second, o))
         out.violation(ViolationCode::summary_mismatch, "", std::string("summary.") + field, values.first - values.second,
                       fmt::format("summary reports {} = {:g}, recomputed {:g}", field, values.first, values.second));
+    // Plans written before the mission fields existed do not report them; nothing to compare then.
+    if (timing_known && plan.summary.weighted_latency_s && differs(*plan.summary.weighted_latency_s, latency, o))
+      out.violation(ViolationCode::summary_mismatch, "", "summary.weighted_latency_s", *plan.summary.weighted_latency_s - latency,
+                    fmt::format("summary reports weighted_latency_s = {:g}, recomputed {:g}", *plan.summary.weighted_latency_s, latency));
+    if (timing_known && plan.summary.late_tasks && *plan.summary.late_tasks != late)
+      out.violation(ViolationCode::summary_mismatch, "", "summary.late_tasks", *plan.summary.late_tasks - late,
+                    fmt::format("summary reports late_tasks = {}, recomputed {}", *plan.summary.late_tasks, late));
   }
 
   // Separation: warnings only.

@@ -6,7 +6,7 @@
 namespace rescueplan::validation {
 namespace {
 
-constexpr std::array<std::pair<ViolationCode, std::string_view>, 15> kNames{{
+constexpr std::array<std::pair<ViolationCode, std::string_view>, 20> kNames{{
     {ViolationCode::task_missing, "task-missing"},
     {ViolationCode::task_duplicated, "task-duplicated"},
     {ViolationCode::task_unknown, "task-unknown"},
@@ -21,6 +21,11 @@ constexpr std::array<std::pair<ViolationCode, std::string_view>, 15> kNames{{
     {ViolationCode::curvature, "curvature"},
     {ViolationCode::summary_mismatch, "summary-mismatch"},
     {ViolationCode::times_invalid, "times-invalid"},
+    {ViolationCode::deadline_missed, "deadline-missed"},
+    {ViolationCode::sorties_exceeded, "sorties-exceeded"},
+    {ViolationCode::sortie_not_closed, "sortie-not-closed"},
+    {ViolationCode::sorties_invalid, "sorties-invalid"},
+    {ViolationCode::arrivals_mismatch, "arrivals-mismatch"},
     {ViolationCode::separation, "separation"},
 }};
 

@@ -25,6 +25,11 @@ enum class ViolationCode {
   curvature,
   summary_mismatch,
   times_invalid,
+  deadline_missed,    // a task reached after its deadline
+  sorties_exceeded,   // more sorties than the vehicle's type may fly
+  sortie_not_closed,  // the path does not return to the base between two sorties
+  sorties_invalid,    // the route's sorties do not concatenate to its tasks
+  arrivals_mismatch,  // the reported arrivals are not the recomputed ones
   separation,  // a warning, never a violation
 };
 

@@ -90,7 +90,7 @@ TEST_F(Evaluator, RecomputedMetricsOverwriteWrongClaims) {
     r.duration_s = 2.0;
     r.load_kg = 3.0;
   }
-  plan.summary = {99.0, 98.0, 97.0};
+  plan.summary = {99.0, 98.0, 97.0, {}, {}};
   const Plan fixed = with_recomputed_metrics(instance, plan);
   EXPECT_DOUBLE_EQ(fixed.routes[0].distance_m, 1600.0);
   EXPECT_DOUBLE_EQ(fixed.routes[0].duration_s, 250.0);

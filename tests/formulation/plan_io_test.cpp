@@ -21,7 +21,7 @@ Plan full_plan() {
   set_method(plan.method, "warm_start", true);
   plan.status = PlanStatus::infeasible;
   plan.reason = "T3 is out of range";
-  plan.summary = {250.125, 2800.5, 5000.75};
+  plan.summary = {250.125, 2800.5, 5000.75, {}, {}};
   Route a;
   a.vehicle = "uav-1";
   a.tasks = {"T1", "T2"};

@@ -232,7 +232,7 @@ TEST(Repair, FixesPayloadAndRangeWhenPossible) {
   std::iota(routes[0].begin(), routes[0].end(), std::size_t{0});
   EXPECT_FALSE(all_routes_fit(instance, travel, routes));
   EXPECT_TRUE(repair_routes(instance, travel, routes));
-  EXPECT_TRUE(assignment_cost(instance, travel, Assignment{routes}).feasible);
+  EXPECT_TRUE(assignment_cost(instance, travel, Assignment{routes, {}}).feasible);
 }
 
 }  // namespace
