@@ -11,6 +11,7 @@
 #include "formulation/constructive_check.h"
 #include "formulation/input_error.h"
 #include "formulation/obvious_infeasibility.h"
+#include "formulation/tolerance.h"
 
 namespace rescueplan::app {
 namespace {
@@ -37,13 +38,15 @@ void print_report(const Instance& instance, DistanceModel model, std::ostream& o
                      blocks_all, blocks_ground);
   out << "  fleet\n";
   for (const VehicleType& t : instance.vehicle_types())
-    out << fmt::format("    {:<10} {:>3} x {:<6} {:7.2f} km/h  range {:<10} payload {}\n", t.name, t.count,
-                       to_string(t.kind), t.speed_mps * 3.6, limit(t.range_m, "m"), limit(t.payload_kg, "kg"));
+    out << fmt::format("    {:<10} {:>3} x {:<6} {:7.2f} km/h  range {:<10} payload {}{}\n", t.name, t.count,
+                       to_string(t.kind), t.speed_mps * 3.6, limit(t.range_m, "m"), limit(t.payload_kg, "kg"),
+                       t.sorties > 1 ? fmt::format("  {} sorties, turnaround {:g} s", t.sorties, t.turnaround_s) : "");
 
   const auto servable = servable_types(instance, travel);
   out << fmt::format("  who can serve each task alone (payload, and the {} round trip within range):\n",
                      model == DistanceModel::geodesic ? "geodesic" : "straight-line");
-  int unservable = 0;
+  int unservable = 0, unreachable_in_time = 0;
+  const std::vector<double> earliest = earliest_arrivals(instance, travel);
   for (std::size_t k = 0; k < instance.num_tasks(); ++k) {
     const Task& t = instance.tasks()[k];
     std::string types;
@@ -53,8 +56,21 @@ void print_report(const Instance& instance, DistanceModel model, std::ostream& o
       ++unservable;
     }
     const double d = travel.ground(0, k + 1);
-    out << fmt::format("    {:<6} demand {:6.1f} kg  at {:7.0f} m  -> {}\n", shortened(t.id, 60), t.demand_kg, d, types);
+    // The earliest arrival any type could make alone, against the deadline: the triage question "can
+    // anyone get there in time?" answered before planning.
+    std::string timing = std::isfinite(earliest[k]) ? fmt::format("  earliest {:7.1f} s", earliest[k]) : "";
+    if (t.priority != 1.0) timing += fmt::format("  priority {:g}", t.priority);
+    if (t.has_deadline()) {
+      const bool in_time = std::isfinite(earliest[k]) && within_limit(earliest[k], t.deadline_s);
+      timing += fmt::format("  deadline {:g} s{}", t.deadline_s, in_time || !std::isfinite(earliest[k]) ? "" : "  CANNOT BE MET");
+      if (!in_time && std::isfinite(earliest[k])) ++unreachable_in_time;
+    }
+    out << fmt::format("    {:<6} demand {:6.1f} kg  at {:7.0f} m  -> {}{}\n", shortened(t.id, 60), t.demand_kg, d, types,
+                       timing);
   }
+  if (unreachable_in_time > 0)
+    out << fmt::format("  warning: {} task(s) whose deadline no vehicle can meet, even on a direct trip\n",
+                       unreachable_in_time);
   const ConstructiveResult c = constructive_assignment(instance, travel);
   out << fmt::format("  constructive assignment: {}\n",
                      c.feasible ? "serves every task (the scenario is feasible)" : "fails: " + c.reason);

@@ -21,6 +21,11 @@ void add_generate_command(CLI::App& app, Action& run) {
   add_seed_option(*cmd, options->seed);
   cmd->add_option("--ugv-turn-radius", options->ugv_min_turn_radius_m, "UGV min_turn_radius, m (0: none)")
       ->capture_default_str();
+  cmd->add_flag("--mission", options->mission,
+               "medical mission fields: triage priorities 9/3/1, deadlines for the critical tasks and half the "
+               "serious ones (2.5-5 x the fastest direct trip), sorties 4 (UAV) / 3 (UGV), turnaround 300 s / 600 s");
+  cmd->add_option("--uav-sorties", options->uav_sorties, "with --mission: sorties per UAV")->capture_default_str();
+  cmd->add_option("--ugv-sorties", options->ugv_sorties, "with --mission: sorties per UGV")->capture_default_str();
   cmd->add_option("--name", options->name, "scenario name (default generated-<tasks>-s<seed>)");
   cmd->add_option("--out", *out, "output file (default: standard output)");
   cmd->callback([&run, options, out] {

@@ -36,8 +36,8 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o) {
   command
       .add_option_function<std::string>(
           "--objective", [&o](const std::string& name) { o.objective = *objective_from_string(name); },
-          "makespan or distance")
-      ->check(CLI::IsMember({"makespan", "distance"}))
+          "makespan, distance or latency (sum of priority x arrival); deadlines hold under each")
+      ->check(CLI::IsMember({"makespan", "distance", "latency"}))
       ->default_str(to_string(o.objective));
   command
       .add_option_function<std::string>(

@@ -1,9 +1,12 @@
 #include "formulation/obvious_infeasibility.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 
 #include "formulation/input_error.h"
+#include "formulation/tolerance.h"
 
 namespace rescueplan {
 namespace {
@@ -12,14 +15,11 @@ namespace {
 // instance whose demand equals the fleet's capacity.
 constexpr double capacity_tolerance = 1e-9;
 
-// One sortie per vehicle until the model has vehicles that return to the base to reload.
-constexpr double sorties_per_vehicle = 1.0;
-
 std::string fleet_capacity_reason(const Instance& instance) {
   double demand = 0.0;
   for (const Task& t : instance.tasks()) demand += t.demand_kg;
   double capacity = 0.0;
-  for (const VehicleType& v : instance.vehicle_types()) capacity += v.count * v.payload_kg * sorties_per_vehicle;
+  for (const VehicleType& v : instance.vehicle_types()) capacity += v.count * v.payload_kg * v.sorties;
   if (!(demand > capacity * (1.0 + capacity_tolerance) + capacity_tolerance)) return {};
   return fmt::format("total demand {:g} kg exceeds what the whole fleet can carry, {:g} kg (count x payload x sorties "
                      "over the vehicle types)",
@@ -41,6 +41,16 @@ std::string why_not_alone(const Instance& instance, const TravelMatrices& travel
 
 }  // namespace
 
+std::vector<double> earliest_arrivals(const Instance& instance, const TravelMatrices& travel) {
+  const bool judge_range = !instance.fixed_distances().has_value();
+  std::vector<double> earliest(instance.num_tasks(), std::numeric_limits<double>::infinity());
+  for (std::size_t t = 0; t < instance.num_tasks(); ++t)
+    for (const VehicleType& type : instance.vehicle_types())
+      if (type.count > 0 && why_not_alone(instance, travel, type, t, judge_range).empty())
+        earliest[t] = std::min(earliest[t], travel.of(type.kind)(0, t + 1) / type.speed_mps);
+  return earliest;
+}
+
 std::vector<std::string> obvious_infeasibility(const Instance& instance, const TravelMatrices& travel) {
   std::vector<std::string> reasons;
   if (std::string r = fleet_capacity_reason(instance); !r.empty()) reasons.push_back(std::move(r));
@@ -60,6 +70,16 @@ std::vector<std::string> obvious_infeasibility(const Instance& instance, const T
     if (!served)
       reasons.push_back(fmt::format("task {} (demand {:g} kg) cannot be served by any vehicle type alone ({})",
                                     shortened(instance.tasks()[t].id, 60), instance.tasks()[t].demand_kg, why));
+  }
+  if (judge_range && instance.has_deadlines()) {
+    const std::vector<double> earliest = earliest_arrivals(instance, travel);
+    for (std::size_t t = 0; t < instance.num_tasks(); ++t) {
+      const Task& task = instance.tasks()[t];
+      if (std::isfinite(earliest[t]) && !within_limit(earliest[t], task.deadline_s))
+        reasons.push_back(fmt::format("task {} has deadline {:g} s, but no vehicle can reach it before {:.1f} s, even "
+                                      "on a direct trip from the base",
+                                      shortened(task.id, 60), task.deadline_s, earliest[t]));
+    }
   }
   return reasons;
 }

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "formulation/constructive_check.h"
+#include "formulation/obvious_infeasibility.h"
+#include "formulation/travel_matrices.h"
 
 namespace rescueplan {
 namespace {
@@ -68,6 +70,90 @@ Instance::Data draw(const GeneratorOptions& opt, Rng& rng) {
   return d;
 }
 
+// Priorities, deadlines, sorties and turnarounds on a drawn scenario. A deadline is a multiple of the
+// earliest arrival any type could make alone (formulation/obvious_infeasibility.h), rounded to 10 s.
+Instance::Data with_mission_fields(Instance::Data d, const GeneratorOptions& opt, Rng& rng) {
+  d.vehicle_types[0].sorties = opt.uav_sorties;
+  d.vehicle_types[0].turnaround_s = opt.uav_turnaround_s;
+  d.vehicle_types[1].sorties = opt.ugv_sorties;
+  d.vehicle_types[1].turnaround_s = opt.ugv_turnaround_s;
+  const Instance plain(d);
+  const std::vector<double> earliest = earliest_arrivals(plain, travel_matrices(plain, DistanceModel::geodesic));
+  for (std::size_t k = 0; k < d.tasks.size(); ++k) {
+    Task& t = d.tasks[k];
+    const double u = rng.uniform();
+    const bool critical = u < opt.critical_share;
+    const bool serious = !critical && u < opt.critical_share + opt.serious_share;
+    t.priority = critical ? 9.0 : serious ? 3.0 : 1.0;
+    const bool due = critical || (serious && rng.bernoulli(0.5));
+    const double factor = rng.uniform(opt.deadline_factor_min, opt.deadline_factor_max);
+    if (due && std::isfinite(earliest[k])) t.deadline_s = std::max(10.0, std::ceil(factor * earliest[k] / 10.0) * 10.0);
+  }
+  return d;
+}
+
+// A witness that a mission scenario has a plan: tasks taken earliest deadline first, each appended to the
+// open sortie of some vehicle or starting its next sortie, wherever it is reached soonest within payload and
+// range per sortie, the sortie count and its deadline (appending never delays a task already placed).
+bool greedy_sorties_serve_all(const Instance& instance) {
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+  std::vector<std::size_t> order(instance.num_tasks());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return instance.tasks()[a].deadline_s < instance.tasks()[b].deadline_s;
+  });
+  struct Open {
+    int flown = 0;             // sorties started
+    std::size_t at = 0;        // matrix index of the last stop (0: none yet)
+    double clock = 0.0;        // when it leaves that stop
+    double length = 0.0;       // of the open sortie so far
+    double load = 0.0;
+  };
+  const auto& vehicles = instance.vehicles();
+  std::vector<Open> open(vehicles.size());
+  for (std::size_t t : order) {
+    const Task& task = instance.tasks()[t];
+    std::size_t chosen = vehicles.size();
+    bool chosen_new = false;
+    double chosen_arrival = 0.0;
+    for (std::size_t v = 0; v < vehicles.size(); ++v) {
+      const VehicleType& type = instance.vehicle_types()[vehicles[v].type];
+      const DistanceMatrix& m = travel.of(type.kind);
+      const Open& o = open[v];
+      auto consider = [&](bool fresh, double start, std::size_t from, double length, double load) {
+        const double arrival = start + m(from, t + 1) / type.speed_mps;
+        if (!(load + task.demand_kg <= type.payload_kg) || !(length + m(from, t + 1) + m(t + 1, 0) <= type.range_m) ||
+            !(arrival <= task.deadline_s))
+          return;
+        if (chosen == vehicles.size() || arrival < chosen_arrival) {
+          chosen = v;
+          chosen_new = fresh;
+          chosen_arrival = arrival;
+        }
+      };
+      if (o.flown > 0) consider(false, o.clock, o.at, o.length, o.load);
+      if (o.flown < type.sorties) {
+        const double back = o.flown == 0 ? 0.0 : o.clock + m(o.at, 0) / type.speed_mps + type.turnaround_s;
+        consider(true, back, 0, 0.0, 0.0);
+      }
+    }
+    if (chosen == vehicles.size()) return false;
+    const VehicleType& type = instance.vehicle_types()[vehicles[chosen].type];
+    const DistanceMatrix& m = travel.of(type.kind);
+    Open& o = open[chosen];
+    if (chosen_new) {
+      ++o.flown;
+      o.at = 0;
+      o.length = o.load = 0.0;
+    }
+    o.length += m(o.at, t + 1);
+    o.load += task.demand_kg;
+    o.at = t + 1;
+    o.clock = chosen_arrival + task.service_time_s;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string GeneratorOptions::invalid_reason() const {
@@ -80,6 +166,15 @@ std::string GeneratorOptions::invalid_reason() const {
   if (obstacles > 200) return "--obstacles must be at most 200";
   if (tasks > 5000) return "--tasks must be at most 5000";
   if (!(ugv_min_turn_radius_m >= 0.0)) return "--ugv-turn-radius must be >= 0";
+  if (mission) {
+    if (uav_sorties < 1 || ugv_sorties < 1 || uav_sorties > max_sorties || ugv_sorties > max_sorties)
+      return fmt::format("sorties must be between 1 and {}", max_sorties);
+    if (!(uav_turnaround_s >= 0.0) || !(ugv_turnaround_s >= 0.0)) return "turnarounds must be >= 0";
+    if (!(critical_share >= 0.0 && serious_share >= 0.0 && critical_share + serious_share <= 1.0))
+      return "the critical and serious shares must be >= 0 and sum to at most 1";
+    if (!(deadline_factor_min >= 1.0 && deadline_factor_max >= deadline_factor_min))
+      return "deadline factors must satisfy 1 <= min <= max";
+  }
   return "";
 }
 
@@ -88,6 +183,11 @@ Instance generate_scenario(const GeneratorOptions& options) {
   Rng rng(options.seed);
   constexpr int attempts = 200;
   for (int attempt = 0; attempt < attempts; ++attempt) {
+    if (options.mission) {
+      const Instance instance(with_mission_fields(draw(options, rng), options, rng));
+      if (greedy_sorties_serve_all(instance)) return instance;
+      continue;
+    }
     Instance instance(draw(options, rng));
     if (constructive_assignment(instance).feasible) return instance;
   }

@@ -30,6 +30,7 @@ add_library(rescueplan_heuristics STATIC
   relocate_task.cpp
   repair.cpp
   reverse_within_route.cpp
+  route_score.cpp
   routes.cpp
   sequencing.cpp
   solve_result.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "formulation/route_cost.h"
+#include "heuristics/route_score.h"
 
 namespace rescueplan::heuristics {
 
@@ -20,7 +21,32 @@ void Penalties::record(MethodRecord& method, const std::string& prefix) const {
   set_method(method, prefix + "penalty_per_m", per_m);
 }
 
+namespace {
+
+// The mission rule (heuristics/route_score.h): every route cut into sorties and timed; the routes' values
+// combined as the objective combines them, and their penalties added.
+struct MissionValue {
+  double objective = 0.0;
+  double penalty = 0.0;
+};
+
+MissionValue mission_value(const Instance& instance, const TravelMatrices& travel, const Routes& routes,
+                           Objective objective, const Penalties& penalties) {
+  MissionValue out;
+  for (std::size_t v = 0; v < routes.size(); ++v) {
+    const RouteScore score =
+        score_route(instance, type_of(instance, v), matrix_of(instance, travel, v), routes[v], objective, penalties);
+    const double value = route_objective(score.schedule, objective);
+    out.objective = objective == Objective::makespan ? std::max(out.objective, value) : out.objective + value;
+    out.penalty += score.penalty;
+  }
+  return out;
+}
+
+}  // namespace
+
 double objective_value(const Instance& instance, const TravelMatrices& travel, const Routes& routes, Objective objective) {
+  if (needs_mission_timing(instance, objective)) return mission_value(instance, travel, routes, objective, {}).objective;
   double total = 0.0;
   double makespan = 0.0;
   for (std::size_t v = 0; v < routes.size(); ++v) {
@@ -36,6 +62,10 @@ double objective_value(const Instance& instance, const TravelMatrices& travel, c
 
 double penalised_fitness(const Instance& instance, const TravelMatrices& travel, const Routes& routes,
                          Objective objective, const Penalties& penalties) {
+  if (needs_mission_timing(instance, objective)) {
+    const MissionValue m = mission_value(instance, travel, routes, objective, penalties);
+    return m.objective + m.penalty;
+  }
   double penalty = 0.0;
   for (std::size_t v = 0; v < routes.size(); ++v) {
     const VehicleType& type = type_of(instance, v);

@@ -1,6 +1,7 @@
 #pragma once
 // The genetic algorithms' fitness: the objective plus penalties for payload and range violations (lower is
-// better). With the default weights any infeasible assignment scores worse than any feasible one of a
+// better); with sorties, deadlines or the latency objective, each route's best cut into sorties and
+// penalties for sorties, deadlines and per-sortie limits (heuristics/route_score.h). With the default weights any infeasible assignment scores worse than any feasible one of a
 // realistic size (objective below 1e7 m or s).
 
 #include <string>

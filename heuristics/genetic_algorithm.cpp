@@ -165,7 +165,8 @@ EvolutionResult evolve(const Instance& instance, const TravelMatrices& travel, c
   out.evaluations = evolution.evaluations();
   set_method(method, "generations_run", std::int64_t{out.generations});
   set_method(method, "stop_reason", out.stop_reason);
-  out.result = make_solve_result(instance, travel, std::move(best.routes), std::move(method), elapsed_s());
+  out.result = make_solve_result(instance, travel, std::move(best.routes), std::move(method), elapsed_s(), "",
+                               options.objective);
   if (out.result.status == PlanStatus::infeasible && out.stop_reason == "time_limit") {
     out.result.status = PlanStatus::timeout;
     out.result.reason = fmt::format("time limit {:g} s hit after {} generations; best: {}", stop.time_limit_s,

@@ -64,6 +64,7 @@ SolveResult allocate_kmeans(const Instance& instance, const TravelMatrices& trav
   std::stable_sort(by_demand.begin(), by_demand.end(), [&](std::size_t a, std::size_t b) { return demand[a] > demand[b]; });
 
   std::vector<bool> used(num_vehicles, false);
+  const bool mission = instance.has_multiple_sorties() || instance.has_deadlines();
   for (std::size_t c : by_demand) {
     std::size_t chosen = num_vehicles;
     double chosen_payload = 0.0, chosen_length = 0.0;
@@ -72,10 +73,11 @@ SolveResult allocate_kmeans(const Instance& instance, const TravelMatrices& trav
     for (std::size_t v = 0; v < num_vehicles; ++v) {
       if (used[v]) continue;
       const VehicleType& type = type_of(instance, v);
-      if (demand[c] > type.payload_kg) continue;
+      // With several sorties or deadlines a cluster fits when some cut of its route keeps every rule.
+      if (!mission && demand[c] > type.payload_kg) continue;
       std::vector<std::size_t> route = nearest_neighbour_order(matrix_of(instance, travel, v), clusters[c]);
       const double length = route_length(matrix_of(instance, travel, v), route);
-      if (!(length <= type.range_m)) continue;
+      if (mission ? !route_fits(instance, travel, v, route) : !(length <= type.range_m)) continue;
       if (chosen == num_vehicles || type.payload_kg < chosen_payload ||
           (type.payload_kg == chosen_payload && length < chosen_length)) {
         chosen = v;

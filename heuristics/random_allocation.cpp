@@ -29,7 +29,8 @@ SolveResult allocate_random(const Instance& instance, const TravelMatrices& trav
   rng.shuffle(order);
 
   std::string context;
-  std::vector<std::size_t> carriers, in_range;
+  std::vector<std::size_t> carriers, in_range, extended;
+  const bool mission = instance.has_multiple_sorties() || instance.has_deadlines();
   for (std::size_t task : order) {
     const double demand = instance.tasks()[task].demand_kg;
     carriers.clear();
@@ -38,6 +39,15 @@ SolveResult allocate_random(const Instance& instance, const TravelMatrices& trav
     for (std::size_t v = 0; v < num_vehicles; ++v) {
       const VehicleType& type = type_of(instance, v);
       if (type.payload_kg - load[v] > type_of(instance, most_room).payload_kg - load[most_room]) most_room = v;
+      if (mission) {
+        // Several sorties or deadlines: whether some cut of the longer route keeps every rule.
+        if (demand > type.payload_kg) continue;
+        carriers.push_back(v);
+        extended.assign(routes[v].begin(), routes[v].end());
+        extended.push_back(task);
+        if (route_fits(instance, travel, v, extended)) in_range.push_back(v);
+        continue;
+      }
       if (load[v] + demand > type.payload_kg) continue;
       carriers.push_back(v);
       const double added = insertion_delta(matrix_of(instance, travel, v), routes[v], routes[v].size(), task);

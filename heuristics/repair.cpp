@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "formulation/route_cost.h"
+#include "heuristics/routes.h"
 
 namespace rescueplan::heuristics {
 namespace {
@@ -50,12 +51,20 @@ Insertion cheapest_insertion(const Instance& instance, const TravelMatrices& tra
   for (std::size_t v = 0; v < routes.size(); ++v) {
     const VehicleType& type = type_of(instance, v);
     if (carriable && demand > type.payload_kg) continue;
-    if (must_fit && route_load(instance, routes[v]) + demand > type.payload_kg) continue;
+    const bool mission = type.sorties > 1 || instance.has_deadlines();
+    if (must_fit && !mission && route_load(instance, routes[v]) + demand > type.payload_kg) continue;
     const DistanceMatrix& m = matrix_of(instance, travel, v);
     const double length = route_length(m, routes[v]);
+    std::vector<std::size_t> with;
     for (std::size_t pos = 0; pos <= routes[v].size(); ++pos) {
       const double delta = insertion_delta(m, routes[v], pos, task);
-      if (must_fit && !(length + delta <= type.range_m)) continue;
+      if (must_fit && !mission && !(length + delta <= type.range_m)) continue;
+      if (must_fit && mission) {
+        if (best.found && !(delta < best.delta)) continue;  // only a better place is worth the cut's test
+        with.assign(routes[v].begin(), routes[v].end());
+        with.insert(with.begin() + static_cast<std::ptrdiff_t>(pos), task);
+        if (!route_fits(instance, travel, v, with)) continue;
+      }
       if (!best.found || delta < best.delta) best = {v, pos, delta, true};
     }
   }
@@ -66,16 +75,23 @@ Insertion cheapest_insertion(const Instance& instance, const TravelMatrices& tra
 
 bool repair_routes(const Instance& instance, const TravelMatrices& travel, Routes& routes) {
   std::vector<std::size_t> removed;
+  const bool mission = instance.has_multiple_sorties() || instance.has_deadlines();
   for (std::size_t v = 0; v < routes.size(); ++v) {
     const VehicleType& type = type_of(instance, v);
     const DistanceMatrix& m = matrix_of(instance, travel, v);
     auto& route = routes[v];
-    while (!route.empty() && route_load(instance, route) > type.payload_kg) {
+    while (!route.empty() && !mission && route_load(instance, route) > type.payload_kg) {
       const std::size_t i = heaviest(instance, route);
       removed.push_back(route[i]);
       route.erase(route.begin() + static_cast<std::ptrdiff_t>(i));
     }
-    while (!route.empty() && !(route_length(m, route) <= type.range_m)) {
+    while (!route.empty() && !(route_length(m, route) <= type.range_m) && !mission) {
+      const std::size_t i = best_removal(m, route);
+      removed.push_back(route[i]);
+      route.erase(route.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+    // With several sorties or deadlines: remove until some cut into sorties keeps every rule.
+    while (!route.empty() && mission && !route_fits(instance, travel, v, route)) {
       const std::size_t i = best_removal(m, route);
       removed.push_back(route[i]);
       route.erase(route.begin() + static_cast<std::ptrdiff_t>(i));

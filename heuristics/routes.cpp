@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "formulation/route_cost.h"
+#include "formulation/sortie_schedule.h"
 
 namespace rescueplan::heuristics {
 
@@ -20,6 +21,9 @@ double insertion_delta(const DistanceMatrix& m, std::span<const std::size_t> rou
 bool route_fits(const Instance& instance, const TravelMatrices& travel, std::size_t vehicle,
                 std::span<const std::size_t> route) {
   const VehicleType& type = type_of(instance, vehicle);
+  // With several sorties or deadlines, a route fits when some cut into sorties keeps every rule.
+  if (type.sorties > 1 || instance.has_deadlines())
+    return best_sortie_cut(instance, type, matrix_of(instance, travel, vehicle), route, Objective::makespan).has_value();
   if (route_load(instance, route) > type.payload_kg) return false;
   return route_length(matrix_of(instance, travel, vehicle), route) <= type.range_m;
 }

@@ -25,7 +25,8 @@ inline const DistanceMatrix& matrix_of(const Instance& instance, const TravelMat
 // when unreachable (never NaN).
 double insertion_delta(const DistanceMatrix& m, std::span<const std::size_t> route, std::size_t pos, std::size_t task);
 
-// Payload and range of `vehicle` hold for `route`.
+// Payload and range of `vehicle` hold for `route`; with several sorties or deadlines, some cut of the route
+// into sorties keeps range and payload per sortie, the sortie count and every deadline.
 bool route_fits(const Instance& instance, const TravelMatrices& travel, std::size_t vehicle,
                 std::span<const std::size_t> route);
 

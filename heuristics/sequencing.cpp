@@ -10,6 +10,7 @@
 #include "formulation/route_cost.h"
 #include "formulation/termination.h"
 #include "heuristics/random_keys.h"
+#include "heuristics/route_score.h"
 #include "heuristics/routes.h"
 #include "heuristics/solve_result.h"
 
@@ -48,9 +49,15 @@ void SequencingOptions::record(MethodRecord& method, const std::string& prefix) 
 
 RouteSequence sequence_route(const DistanceMatrix& m, std::span<const std::size_t> route,
                              const SequencingOptions& options, Rng& rng) {
+  return sequence_route_by([&m](std::span<const std::size_t> order) { return route_length(m, order); }, route, options,
+                           rng);
+}
+
+RouteSequence sequence_route_by(const OrderCost& cost, std::span<const std::size_t> route,
+                                const SequencingOptions& options, Rng& rng) {
   RouteSequence out;
   out.tasks.assign(route.begin(), route.end());
-  out.length_before = out.length_after = route_length(m, route);
+  out.length_before = out.length_after = cost(route);
   const std::size_t n = route.size();
   if (n < 2) return out;
 
@@ -75,7 +82,7 @@ RouteSequence sequence_route(const DistanceMatrix& m, std::span<const std::size_
       fitness.clear();
       for (const auto& x : xs) {
         const std::vector<std::size_t> order = decode_random_keys(std::span<const double>(x.data(), n));
-        const double length = route_length(m, apply_order(route, order));
+        const double length = cost(apply_order(route, order));
         if (length < best_length) {
           best_length = length;
           best_order = order;
@@ -90,7 +97,7 @@ RouteSequence sequence_route(const DistanceMatrix& m, std::span<const std::size_
   }
   if (!best_order.empty() && best_length < out.length_before) {
     out.tasks = apply_order(route, best_order);
-    out.length_after = route_length(m, out.tasks);
+    out.length_after = cost(out.tasks);
   }
   return out;
 }
@@ -104,9 +111,17 @@ SequencingResult sequence_with_cmaes(const Instance& instance, const TravelMatri
   const auto start = std::chrono::steady_clock::now();
   SequencingResult out;
   out.assignment.routes.resize(assignment.routes.size());
+  const bool mission = needs_mission_timing(instance, options.objective);
   for (std::size_t v = 0; v < assignment.routes.size(); ++v) {
     Rng route_rng(rng.next());
-    out.routes.push_back(sequence_route(matrix_of(instance, travel, v), assignment.routes[v], options, route_rng));
+    const DistanceMatrix& m = matrix_of(instance, travel, v);
+    const VehicleType& type = type_of(instance, v);
+    const OrderCost mission_cost = [&](std::span<const std::size_t> order) {
+      const RouteScore score = score_route(instance, type, m, order, options.objective, Penalties{});
+      return route_objective(score.schedule, options.objective) + score.penalty;
+    };
+    out.routes.push_back(mission ? sequence_route_by(mission_cost, assignment.routes[v], options, route_rng)
+                                 : sequence_route(m, assignment.routes[v], options, route_rng));
     out.assignment.routes[v] = out.routes.back().tasks;
     out.evaluations += out.routes.back().evaluations;
   }
@@ -122,7 +137,7 @@ SolveResult sequence_solution(const Instance& instance, const TravelMatrices& tr
   options.record(method, "cmaes.");
   set_method(method, "cmaes.evaluations_run", sequenced.evaluations);
   SolveResult out = make_solve_result(instance, travel, std::move(sequenced.assignment.routes), std::move(method),
-                                      result.runtime_s + sequenced.runtime_s);
+                                      result.runtime_s + sequenced.runtime_s, "", options.objective);
   if (result.status == PlanStatus::timeout && out.status == PlanStatus::infeasible) {
     out.status = result.status;
     out.reason = result.reason;

@@ -3,11 +3,13 @@
 // route. The allocation is kept; only visiting orders change, and a route is never made longer.
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "formulation/assignment.h"
+#include "formulation/objective.h"
 #include "formulation/random.h"
 #include "heuristics/cmaes.h"
 
@@ -28,6 +30,10 @@ struct SequencingOptions {
     return c;
   }();
   std::int64_t seed = -1;  // recorded only (the Rng passed in must come from it); -1: not recorded
+  // What a route's order is scored by. In the paper's model (one sortie, no deadlines) every objective
+  // is served by the shortest route; with sorties, deadlines or latency, each order is cut into sorties and
+  // scored by the objective with penalties (heuristics/route_score.h).
+  Objective objective = Objective::makespan;
 
   std::string invalid_reason() const;
   void record(MethodRecord& method, const std::string& prefix) const;
@@ -35,7 +41,7 @@ struct SequencingOptions {
 
 struct RouteSequence {
   std::vector<std::size_t> tasks;  // the new visiting order (the input one when nothing shorter was found)
-  double length_before = 0.0;
+  double length_before = 0.0;  // the route's cost: its length in the paper's model, else its mission score
   double length_after = 0.0;
   std::int64_t evaluations = 0;
 };
@@ -45,6 +51,11 @@ struct RouteSequence {
 // Deterministic for a given generator state.
 RouteSequence sequence_route(const DistanceMatrix& m, std::span<const std::size_t> route,
                              const SequencingOptions& options, Rng& rng);
+
+// The same search under any cost of an order (lower is better).
+using OrderCost = std::function<double(std::span<const std::size_t>)>;
+RouteSequence sequence_route_by(const OrderCost& cost, std::span<const std::size_t> route,
+                                const SequencingOptions& options, Rng& rng);
 
 struct SequencingResult {
   Assignment assignment;  // same tasks per vehicle, new orders

@@ -5,9 +5,10 @@
 namespace rescueplan::heuristics {
 
 SolveResult make_solve_result(const Instance& instance, const TravelMatrices& travel, Routes routes,
-                              MethodRecord method, double runtime_s, const std::string& context) {
+                              MethodRecord method, double runtime_s, const std::string& context, Objective objective) {
   SolveResult result;
   result.assignment.routes = std::move(routes);
+  result.assignment = with_best_sortie_cuts(instance, travel, std::move(result.assignment), objective);
   result.cost = assignment_cost(instance, travel, result.assignment);
   result.runtime_s = runtime_s;
   result.method = std::move(method);

@@ -8,10 +8,12 @@
 
 namespace rescueplan::heuristics {
 
-// Costs `routes` with assignment_cost(); status feasible, or infeasible with the first violation as reason
-// (prefixed by `context` when given, for example why a method could not respect a constraint).
+// Cuts each route into sorties (with_best_sortie_cuts, for `objective`) and costs the routes with
+// assignment_cost(); status feasible, or infeasible with the first violation as reason (prefixed by
+// `context` when given, for example why a method could not respect a constraint).
 SolveResult make_solve_result(const Instance& instance, const TravelMatrices& travel, Routes routes,
-                              MethodRecord method, double runtime_s, const std::string& context = "");
+                              MethodRecord method, double runtime_s, const std::string& context = "",
+                              Objective objective = Objective::makespan);
 
 // One line: status, total distance, makespan, runtime, and the reason when not feasible.
 std::string brief_report(const SolveResult& result);

@@ -38,13 +38,22 @@ struct Context {
   double budget_s;
 };
 
+// The methods that only allocate and order (random, k-means, constructive) cut their routes into sorties for
+// the run's objective, not for the makespan their own code assumes; feasibility does not depend on it.
+void cut_for_objective(const Context& c, SolveResult& r) {
+  r.assignment.sortie_sizes.clear();
+  r.assignment = with_best_sortie_cuts(c.instance, c.travel, std::move(r.assignment), c.options.objective);
+  r.cost = assignment_cost(c.instance, c.travel, r.assignment);
+}
+
 void run_constructive(const Context& c, MethodRun& run) {
   const ConstructiveResult made = constructive_assignment(c.instance, c.travel);
   SolveResult& r = run.result;
   r.assignment.routes = made.routes;
-  r.status = made.feasible ? PlanStatus::feasible : PlanStatus::infeasible;
-  r.reason = made.reason;
-  r.cost = assignment_cost(c.instance, c.travel, r.assignment);
+  cut_for_objective(c, r);
+  // The constructive pass checks one sortie per route and no deadlines; the cost of its cut routes decides.
+  r.status = r.cost.feasible ? PlanStatus::feasible : PlanStatus::infeasible;
+  r.reason = r.cost.feasible ? "" : (made.reason.empty() ? r.cost.reason : made.reason);
   set_method(r.method, "allocation", std::string("constructive"));
 }
 
@@ -79,12 +88,14 @@ void run_random(const Context& c, MethodRun& run) {
   heuristics::RandomOptions o;
   o.seed = recorded_seed(c.options.seed);
   run.result = heuristics::allocate_random(c.instance, c.travel, o, c.rng);
+  cut_for_objective(c, run.result);
 }
 
 void run_kmeans(const Context& c, MethodRun& run) {
   heuristics::KMeansOptions o = c.options.kmeans;
   o.seed = recorded_seed(c.options.seed);
   run.result = heuristics::allocate_kmeans(c.instance, c.travel, o, c.rng);
+  cut_for_objective(c, run.result);
 }
 
 void run_ga(const Context& c, MethodRun& run) {
@@ -192,6 +203,7 @@ void sequence(const Instance& instance, const TravelMatrices& travel, const Solv
   if (sequencing_of(options) != Sequencing::cmaes || !run.infeasible_on_its_face.empty()) return;
   heuristics::SequencingOptions o = options.cmaes;
   o.seed = recorded_seed(options.seed);
+  o.objective = options.objective;
   run.result = heuristics::sequence_solution(instance, travel, run.result, o, rng);
 }
 

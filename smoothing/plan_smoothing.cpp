@@ -37,29 +37,44 @@ SmoothingInput smoothing_input(const Instance& instance, const Route& route, con
   in.path = route.path;
   in.fixed_indices = {0};
   in.service_times_s = {0.0};
+  // The stops to hold fixed: every task, and the base between two sorties, where the vehicle spends its
+  // turnaround (so the speed profile's times include it, as the timing rule of docs/formats.md does).
+  struct Stop {
+    std::string name;
+    geometry::Point position;
+    double service_s;
+  };
+  std::vector<Stop> stops;
+  const auto sorties = sorties_consistent(route) ? sorties_of(route) : std::vector<std::vector<std::string>>{route.tasks};
+  for (std::size_t s = 0; s < sorties.size(); ++s) {
+    if (s > 0) stops.push_back({"the base between sorties", instance.base(), type.turnaround_s});
+    for (const std::string& id : sorties[s]) {
+      const auto k = instance.task_index(id);
+      if (!k) throw std::invalid_argument(fmt::format("route of {}: unknown task \"{}\"", route.vehicle, id));
+      stops.push_back({"task " + id, instance.tasks()[*k].position, instance.tasks()[*k].service_time_s});
+    }
+  }
+  if (sorties.size() > 1) in.max_length_m = type.range_m * static_cast<double>(sorties.size());
   std::size_t segment = 0;
-  for (const std::string& id : route.tasks) {
-    const auto k = instance.task_index(id);
-    if (!k) throw std::invalid_argument(fmt::format("route of {}: unknown task \"{}\"", route.vehicle, id));
-    const Task& task = instance.tasks()[*k];
+  for (const Stop& stop : stops) {
     bool found = false;
     for (; segment + 1 < in.path.size() && !found; ++segment) {
       const geometry::Point a = in.path[segment], b = in.path[segment + 1];
-      if (geometry::distance_to_segment(task.position, a, b) > kOnPath_m) continue;
-      // The task is met at the segment's end, or inside it, where it becomes a vertex. (Its start is the
+      if (geometry::distance_to_segment(stop.position, a, b) > kOnPath_m) continue;
+      // The stop is met at the segment's end, or inside it, where it becomes a vertex. (Its start is the
       // previous fixed point, or the end of a segment already passed.)
       const std::size_t at = segment + 1;
-      if (geometry::distance(task.position, b) > kOnPath_m)
-        in.path.insert(in.path.begin() + static_cast<std::ptrdiff_t>(at), task.position);
-      in.path[at] = task.position;  // exactly the task, so the smoother holds it there
+      if (geometry::distance(stop.position, b) > kOnPath_m)
+        in.path.insert(in.path.begin() + static_cast<std::ptrdiff_t>(at), stop.position);
+      in.path[at] = stop.position;  // exactly the stop, so the smoother holds it there
       in.fixed_indices.push_back(at);
-      in.service_times_s.push_back(task.service_time_s);
+      in.service_times_s.push_back(stop.service_s);
       segment = at;
       found = true;
     }
     if (!found)
-      throw std::invalid_argument(fmt::format("route of {}: task {} is not on its path (run rescueplan validate)",
-                                              route.vehicle, id));
+      throw std::invalid_argument(fmt::format("route of {}: {} is not on its path (run rescueplan validate)",
+                                              route.vehicle, stop.name));
   }
   if (in.path.size() < 2 || in.fixed_indices.back() == in.path.size() - 1)
     throw std::invalid_argument(fmt::format("route of {}: the path must return to the base after its last task", route.vehicle));

@@ -171,7 +171,7 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
     for (std::size_t v = 0; v < routes.size(); ++v)
       for (std::size_t node : chosen->routes[v]) routes[v].push_back(node - 1);
   const std::string context = chosen ? "" : "memetic: no giant tour could be split onto the fleet";
-  out.result = make_solve_result(instance, travel, std::move(routes), std::move(method), elapsed(), context);
+  out.result = make_solve_result(instance, travel, std::move(routes), std::move(method), elapsed(), context, options.objective);
   if (out.result.status == PlanStatus::infeasible && out.stop_reason == "time_limit") out.result.status = PlanStatus::timeout;
   return out;
 }

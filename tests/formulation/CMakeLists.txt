@@ -10,5 +10,6 @@ rescueplan_add_test(formulation_tests
   random_test.cpp
   scenario_generator_test.cpp
   scenario_io_test.cpp
+  sortie_schedule_test.cpp
   LIBS rescueplan::formulation
 )
