@@ -40,6 +40,12 @@ inline constexpr std::array scenario_refusals{
     ScenarioRefusal{"NoVehicles", "vehicle_types", "no vehicles at all: every count is 0"},
     ScenarioRefusal{"EmptyFleet", "vehicle_types", "no vehicle types: the fleet is empty"},
     ScenarioRefusal{"DemandExceedsEveryPayload", "tasks[2].demand", "60 kg exceeds the payload of every vehicle type"},
+    // The medical mission fields (docs/formats.md).
+    ScenarioRefusal{"NegativePriority", "tasks[1].priority", "must be >= 0, got -1"},
+    ScenarioRefusal{"ZeroDeadline", "tasks[0].deadline", "must be > 0, got 0"},
+    ScenarioRefusal{"FractionalSorties", "vehicle_types[0].sorties", "expected an integer, got 2.5"},
+    ScenarioRefusal{"ZeroSorties", "vehicle_types[1].sorties", "must be an integer between 1 and 1000, got 0"},
+    ScenarioRefusal{"NegativeTurnaround", "vehicle_types[0].turnaround", "must be >= 0, got -30"},
     // Hostile inputs (docs/robustness.md).
     ScenarioRefusal{"DuplicateKeyRadius", "obstacles[0].radius", "duplicate key"},
     ScenarioRefusal{"DuplicateKeyTasks", "tasks", "duplicate key"},

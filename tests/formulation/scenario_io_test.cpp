@@ -66,6 +66,32 @@ TEST(ScenarioRefusal, BaseInsideOnlyTheInflatedObstacleIsRefused) { expect_refus
 TEST(ScenarioRefusal, NoVehiclesWhenEveryCountIsZero) { expect_refused("NoVehicles"); }
 TEST(ScenarioRefusal, EmptyFleetHasNoVehicleTypes) { expect_refused("EmptyFleet"); }
 TEST(ScenarioRefusal, DemandExceedingEveryPayloadNamesTheTask) { expect_refused("DemandExceedsEveryPayload"); }
+TEST(ScenarioRefusal, NegativePriorityMustBeNonNegative) { expect_refused("NegativePriority"); }
+TEST(ScenarioRefusal, ZeroDeadlineMustBePositive) { expect_refused("ZeroDeadline"); }
+TEST(ScenarioRefusal, FractionalSortiesMustBeAnInteger) { expect_refused("FractionalSorties"); }
+TEST(ScenarioRefusal, ZeroSortiesIsOutOfRange) { expect_refused("ZeroSorties"); }
+TEST(ScenarioRefusal, NegativeTurnaroundMustBeNonNegative) { expect_refused("NegativeTurnaround"); }
+
+TEST(ScenarioMissionFields, ReadWriteAndReadAgainKeepThem) {
+  const Instance first = read_scenario(testing::test_data("validation/MissionScenario.json"));
+  EXPECT_DOUBLE_EQ(first.tasks()[3].priority, 9.0);
+  EXPECT_DOUBLE_EQ(first.tasks()[2].deadline_s, 400.0);
+  EXPECT_FALSE(first.tasks()[0].has_deadline());
+  EXPECT_EQ(first.vehicle_types()[0].sorties, 3);
+  EXPECT_DOUBLE_EQ(first.vehicle_types()[0].turnaround_s, 60.0);
+  const Instance again = parse_scenario(scenario_to_json(first), "again.json");
+  for (std::size_t k = 0; k < first.num_tasks(); ++k) {
+    EXPECT_EQ(again.tasks()[k].priority, first.tasks()[k].priority);
+    EXPECT_EQ(again.tasks()[k].deadline_s, first.tasks()[k].deadline_s);
+  }
+  EXPECT_EQ(again.vehicle_types()[0].sorties, 3);
+  EXPECT_EQ(again.vehicle_types()[0].turnaround_s, 60.0);
+}
+
+TEST(ScenarioMissionFields, AScenarioOfThePapersModelIsWrittenWithoutThem) {
+  const std::string json = scenario_to_json(read_scenario(scenario_fixture("Valid")));
+  for (const char* key : {"priority", "deadline", "sorties", "turnaround"}) EXPECT_EQ(json.find(key), std::string::npos) << key;
+}
 
 // A fixture added to the folder without an entry in the table would go untested.
 TEST(ScenarioRefusal, EveryFixtureOtherThanValidIsListed) {

@@ -1,4 +1,5 @@
 rescueplan_add_test(pipeline_tests
+  mission_test.cpp
   solve_test.cpp
   LIBS rescueplan::pipeline
 )
