@@ -9,6 +9,7 @@ add_executable(rescueplan
   generate_command.cpp
   main.cpp
   output_files.cpp
+  picture_file.cpp
   plan_picture.cpp
   plan_summary.cpp
   scenario_input.cpp
@@ -16,6 +17,7 @@ add_executable(rescueplan
   smooth_command.cpp
   solve_command.cpp
   solve_options_cli.cpp
+  timeline_picture.cpp
   validate_command.cpp
 )
 target_link_libraries(rescueplan PRIVATE

@@ -8,7 +8,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "formulation/atomic_file.h"
+#include "app/picture_file.h"
 
 namespace rescueplan::app {
 namespace {
@@ -21,31 +21,8 @@ struct Rgb {
 constexpr Rgb kPalette[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
                             {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50}};
 
-cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
 void render(const std::filesystem::path& file, const std::function<void(cairo_t*)>& draw) {
-  std::string bytes;
-  const std::string ext = file.extension().string();
-  cairo_surface_t* surface = nullptr;
-  if (ext == ".png")
-    surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(kWidth), static_cast<int>(kHeight));
-  else if (ext == ".svg")
-    surface = cairo_svg_surface_create_for_stream(append, &bytes, kWidth, kHeight);
-  else
-    throw std::invalid_argument(file.string() + ": a chart must end in .png or .svg");
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  draw(cr);
-  cairo_destroy(cr);
-  if (ext == ".png") cairo_surface_write_to_png_stream(surface, append, &bytes);
-  cairo_surface_finish(surface);
-  cairo_surface_destroy(surface);
-  write_file_atomically(file, bytes);
+  write_picture(file, kWidth, kHeight, "a chart", draw);
 }
 
 void text(cairo_t* cr, double x, double y, const std::string& s, double size, bool centred = false) {

@@ -1,14 +1,15 @@
 #include "app/plan_picture.h"
 
-#include <cairo-svg.h>
 #include <cairo.h>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "formulation/atomic_file.h"
+#include "app/picture_file.h"
 
 namespace rescueplan::app {
 namespace {
@@ -65,6 +66,17 @@ void draw_obstacles(const Canvas& c, const Instance& instance) {
   }
 }
 
+// The path cut where it passes the base between two sorties (exactly: the planner and the smoother put the
+// base there as a vertex).
+std::vector<geometry::Polyline> sortie_paths(const Route& r, geometry::Point base) {
+  std::vector<geometry::Polyline> pieces{{}};
+  for (std::size_t i = 0; i < r.path.size(); ++i) {
+    pieces.back().push_back(r.path[i]);
+    if (i > 0 && i + 1 < r.path.size() && geometry::distance(r.path[i], base) < 1e-6) pieces.push_back({r.path[i]});
+  }
+  return pieces;
+}
+
 void draw_routes(const Canvas& c, const Instance& instance, const Plan& plan) {
   cairo_t* cr = c.cr();
   cairo_set_line_width(cr, 2.0);
@@ -74,29 +86,65 @@ void draw_routes(const Canvas& c, const Instance& instance, const Plan& plan) {
     const VehicleType* type = instance.type_of_vehicle(r.vehicle);
     const bool ground = type && type->kind == VehicleKind::ground;
     const double dash[] = {8.0, 5.0};
-    cairo_set_dash(cr, dash, ground ? 2 : 0, 0);
-    colour(cr, kPalette[k % std::size(kPalette)]);
-    // Points closer than a pixel to the last one drawn add nothing but break the dash pattern.
-    double last_x = c.x(r.path[0].x), last_y = c.y(r.path[0].y);
-    cairo_move_to(cr, last_x, last_y);
-    for (std::size_t i = 1; i < r.path.size(); ++i) {
-      const double x = c.x(r.path[i].x), y = c.y(r.path[i].y);
-      if (std::hypot(x - last_x, y - last_y) < 1.0 && i + 1 < r.path.size()) continue;
-      cairo_line_to(cr, x, y);
-      last_x = x;
-      last_y = y;
+    const std::vector<geometry::Polyline> sorties =
+        r.sorties.size() > 1 ? sortie_paths(r, instance.base()) : std::vector<geometry::Polyline>{r.path};
+    for (std::size_t s = 0; s < sorties.size(); ++s) {
+      const geometry::Polyline& path = sorties[s];
+      if (path.empty()) continue;
+      cairo_set_dash(cr, dash, ground ? 2 : 0, 0);
+      // Later sorties of the same vehicle fade, so that each can be told apart.
+      colour(cr, kPalette[k % std::size(kPalette)], 1.0 - 0.45 * static_cast<double>(s) / static_cast<double>(sorties.size()));
+      // Points closer than a pixel to the last one drawn add nothing but break the dash pattern.
+      double last_x = c.x(path[0].x), last_y = c.y(path[0].y);
+      cairo_move_to(cr, last_x, last_y);
+      for (std::size_t i = 1; i < path.size(); ++i) {
+        const double x = c.x(path[i].x), y = c.y(path[i].y);
+        if (std::hypot(x - last_x, y - last_y) < 1.0 && i + 1 < path.size()) continue;
+        cairo_line_to(cr, x, y);
+        last_x = x;
+        last_y = y;
+      }
+      cairo_stroke(cr);
+      if (sorties.size() > 1) {
+        // The sortie's number at its farthest point from the base.
+        geometry::Point far = path[0];
+        for (const geometry::Point& p : path)
+          if (geometry::distance(p, instance.base()) > geometry::distance(far, instance.base())) far = p;
+        cairo_set_dash(cr, nullptr, 0, 0);
+        text(cr, c.x(far.x) + 4, c.y(far.y) + 14, fmt::format("{}#{}", r.vehicle, s + 1), 9.0);
+      }
     }
-    cairo_stroke(cr);
   }
   cairo_set_dash(cr, nullptr, 0, 0);
 }
 
+// Triage colours: critical (priority >= 9) red, serious (>= 3) orange, other yellow-green.
+Rgb priority_colour(double priority) {
+  if (priority >= 9.0) return {0.80, 0.00, 0.00};
+  if (priority >= 3.0) return {1.00, 0.55, 0.00};
+  return {0.45, 0.70, 0.10};
+}
+
+bool has_priorities(const Instance& instance) {
+  for (const Task& t : instance.tasks())
+    if (t.priority != 1.0) return true;
+  return false;
+}
+
 void draw_stops(const Canvas& c, const Instance& instance) {
   cairo_t* cr = c.cr();
+  const bool triage = has_priorities(instance);
   for (const Task& t : instance.tasks()) {
-    cairo_arc(cr, c.x(t.position.x), c.y(t.position.y), 4.0, 0, 2 * std::numbers::pi);
-    colour(cr, {0.8, 0.0, 0.0});
+    cairo_arc(cr, c.x(t.position.x), c.y(t.position.y), triage ? 5.0 : 4.0, 0, 2 * std::numbers::pi);
+    colour(cr, triage ? priority_colour(t.priority) : Rgb{0.8, 0.0, 0.0});
     cairo_fill(cr);
+    if (t.has_deadline()) {
+      // A ring: this task has a deadline.
+      cairo_set_line_width(cr, 1.5);
+      cairo_arc(cr, c.x(t.position.x), c.y(t.position.y), 8.0, 0, 2 * std::numbers::pi);
+      colour(cr, {0, 0, 0});
+      cairo_stroke(cr);
+    }
     colour(cr, {0, 0, 0});
     text(cr, c.x(t.position.x) + 6, c.y(t.position.y) - 6, t.id, 11.0);
   }
@@ -149,7 +197,10 @@ void draw_legend(cairo_t* cr, const Instance& instance, const Plan& plan) {
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
     colour(cr, {0, 0, 0});
-    text(cr, x + 38, y, fmt::format("{} ({} tasks)", r.vehicle, r.tasks.size()), 12.0);
+    text(cr, x + 38, y,
+         r.sorties.size() > 1 ? fmt::format("{} ({} tasks, {} sorties)", r.vehicle, r.tasks.size(), r.sorties.size())
+                              : fmt::format("{} ({} tasks)", r.vehicle, r.tasks.size()),
+         12.0);
     y += 17;
   }
   y += 10;
@@ -166,12 +217,31 @@ void draw_legend(cairo_t* cr, const Instance& instance, const Plan& plan) {
   text(cr, x + 20, y, "blocks ground only", 12.0);
   y += 17;
   text(cr, x, y, "solid: UAV, dashed: UGV", 12.0);
+  if (has_priorities(instance) || instance.has_deadlines()) {
+    y += 24;
+    for (const auto& [p, label] : {std::pair{9.0, "critical (priority 9+)"}, std::pair{3.0, "serious (3+)"}, std::pair{1.0, "minor"}}) {
+      cairo_arc(cr, x + 7, y - 4, 5.0, 0, 2 * std::numbers::pi);
+      colour(cr, priority_colour(p));
+      cairo_fill(cr);
+      colour(cr, {0, 0, 0});
+      text(cr, x + 20, y, label, 12.0);
+      y += 17;
+    }
+    cairo_set_line_width(cr, 1.5);
+    cairo_new_path(cr);  // the ring alone, not joined to the end of the text before it
+    cairo_arc(cr, x + 7, y - 4, 8.0, 0, 2 * std::numbers::pi);
+    cairo_stroke(cr);
+    text(cr, x + 20, y, "ring: has a deadline", 12.0);
+    if (plan.summary.weighted_latency_s) {
+      y += 20;
+      text(cr, x, y, fmt::format("weighted latency {:.1f} min", *plan.summary.weighted_latency_s / 60.0), 12.0);
+      y += 16;
+      text(cr, x, y, fmt::format("late tasks {}", plan.summary.late_tasks.value_or(0)), 12.0);
+    }
+  }
 }
 
 void draw(cairo_t* cr, const Instance& instance, const Plan& plan) {
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   const Canvas c(cr, instance.bounds());
   cairo_rectangle(cr, c.x(instance.bounds().min.x), c.y(instance.bounds().max.y),
                   c.x(instance.bounds().max.x) - c.x(instance.bounds().min.x),
@@ -186,35 +256,10 @@ void draw(cairo_t* cr, const Instance& instance, const Plan& plan) {
   draw_legend(cr, instance, plan);
 }
 
-cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
 }  // namespace
 
 void draw_plan(const Instance& instance, const Plan& plan, const std::filesystem::path& file) {
-  const std::string ext = file.extension().string();
-  std::string bytes;
-  if (ext == ".png") {
-    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(kSize + kLegend),
-                                                          static_cast<int>(kSize));
-    cairo_t* cr = cairo_create(surface);
-    draw(cr, instance, plan);
-    cairo_destroy(cr);
-    cairo_surface_write_to_png_stream(surface, append, &bytes);
-    cairo_surface_destroy(surface);
-  } else if (ext == ".svg") {
-    cairo_surface_t* surface = cairo_svg_surface_create_for_stream(append, &bytes, kSize + kLegend, kSize);
-    cairo_t* cr = cairo_create(surface);
-    draw(cr, instance, plan);
-    cairo_destroy(cr);
-    cairo_surface_finish(surface);
-    cairo_surface_destroy(surface);
-  } else {
-    throw std::invalid_argument(file.string() + ": --picture must end in .png or .svg");
-  }
-  write_file_atomically(file, bytes);
+  write_picture(file, kSize + kLegend, kSize, "--picture", [&](cairo_t* cr) { draw(cr, instance, plan); });
 }
 
 }  // namespace rescueplan::app

@@ -8,6 +8,7 @@
 #include "app/curvature_chart.h"
 #include "app/output_files.h"
 #include "app/plan_picture.h"
+#include "app/timeline_picture.h"
 #include "app/plan_summary.h"
 #include "app/scenario_input.h"
 #include "app/solve_options_cli.h"
@@ -25,6 +26,7 @@ void add_smooth_command(CLI::App& app, Action& run) {
   auto out = std::make_shared<std::string>();
   auto cross_check = std::make_shared<bool>(false);
   auto picture = std::make_shared<std::string>();
+  auto timeline = std::make_shared<std::string>();
   auto curvature = std::make_shared<std::string>();
   auto choice = std::make_shared<smoothing::PlanSmoothingOptions>();
   CLI::App* cmd = app.add_subcommand("smooth", "smooth the paths of a plan with Ceres and add a speed profile");
@@ -33,11 +35,12 @@ void add_smooth_command(CLI::App& app, Action& run) {
   cmd->add_option("--out", *out, "smoothed plan to write")->required();
   cmd->add_flag("--cross-check", *cross_check, "also solve each route with Ipopt (hard constraints) and compare");
   cmd->add_option("--picture", *picture, "map of the smoothed plan, .png or .svg");
+  cmd->add_option("--timeline-picture", *timeline, "Gantt chart: one row per vehicle, sorties, arrivals, deadlines; .png or .svg");
   cmd->add_option("--curvature-picture", *curvature, "curvature along the UGV paths against their limits, .png or .svg");
   add_smoothing_options(*cmd, *choice);
-  cmd->callback([&run, input, plan_path, out, cross_check, picture, curvature, choice] {
-    run = [input, plan_path, out, cross_check, picture, curvature, choice] {
-      check_outputs({{"", input->path}, {"", *plan_path}}, {{"--out", *out}, {"--picture", *picture, OutputKind::picture}, {"--curvature-picture", *curvature, OutputKind::picture}});
+  cmd->callback([&run, input, plan_path, out, cross_check, picture, timeline, curvature, choice] {
+    run = [input, plan_path, out, cross_check, picture, timeline, curvature, choice] {
+      check_outputs({{"", input->path}, {"", *plan_path}}, {{"--out", *out}, {"--picture", *picture, OutputKind::picture}, {"--timeline-picture", *timeline, OutputKind::picture}, {"--curvature-picture", *curvature, OutputKind::picture}});
       const Instance instance = input->load();
       const Plan plan = read_plan(*plan_path);
       const validation::ValidationReport before = validation::validate_plan(instance, plan);
@@ -59,6 +62,7 @@ void add_smooth_command(CLI::App& app, Action& run) {
         }
       write_file_atomically(*out, plan_to_json(step.plan));
       if (!picture->empty()) draw_plan(instance, step.plan, *picture);
+      if (!timeline->empty()) draw_timeline(instance, step.plan, *timeline);
       if (!curvature->empty()) draw_curvature(instance, step.plan, *curvature);
       print_plan_summary(instance, step.plan, 0.0, std::cout);
       std::cout << "plan written to " << *out << "\n";

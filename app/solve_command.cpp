@@ -9,6 +9,7 @@
 #include "app/curvature_chart.h"
 #include "app/output_files.h"
 #include "app/plan_picture.h"
+#include "app/timeline_picture.h"
 #include "app/plan_summary.h"
 #include "app/scenario_input.h"
 #include "app/solve_options_cli.h"
@@ -23,12 +24,14 @@ void add_solve_command(CLI::App& app, Action& run) {
   auto options = std::make_shared<pipeline::SolveOptions>();
   auto out = std::make_shared<std::string>();
   auto picture = std::make_shared<std::string>();
+  auto timeline = std::make_shared<std::string>();
   auto curvature = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a mission: allocate, sequence, build paths, validate, write");
   input->add_to(*cmd);
   add_method_options(*cmd, *options);
   cmd->add_option("--out", *out, "plan file to write (docs/formats.md)");
   cmd->add_option("--picture", *picture, "map of the plan, .png or .svg");
+  cmd->add_option("--timeline-picture", *timeline, "Gantt chart: one row per vehicle, sorties, arrivals, deadlines; .png or .svg");
   cmd->add_option("--curvature-picture", *curvature, "curvature along the UGV paths against their limits, .png or .svg");
   cmd->add_option_function<std::string>(
          "--smooth",
@@ -39,11 +42,11 @@ void add_solve_command(CLI::App& app, Action& run) {
       ->check(CLI::IsMember({"ceres", "none"}))
       ->default_str("ceres");
   add_smoothing_options(*cmd, options->smoothing_options);
-  cmd->callback([&run, input, options, out, picture, curvature] {
-    run = [input, options, out, picture, curvature] {
+  cmd->callback([&run, input, options, out, picture, timeline, curvature] {
+    run = [input, options, out, picture, timeline, curvature] {
       // The time limit covers the whole command, reading the scenario included.
       const auto started = std::chrono::steady_clock::now();
-      check_outputs({{"", input->path}}, {{"--out", *out}, {"--picture", *picture, OutputKind::picture},
+      check_outputs({{"", input->path}}, {{"--out", *out}, {"--picture", *picture, OutputKind::picture}, {"--timeline-picture", *timeline, OutputKind::picture},
                                            {"--curvature-picture", *curvature, OutputKind::picture}});
       const Instance instance = input->load();
       // Stage times on stderr, so that a long run shows where it is while stdout stays the plan's summary.
@@ -56,6 +59,7 @@ void add_solve_command(CLI::App& app, Action& run) {
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       if (!out->empty()) write_file_atomically(*out, plan_to_json(plan));
       if (!picture->empty()) draw_plan(instance, plan, *picture);
+      if (!timeline->empty()) draw_timeline(instance, plan, *timeline);
       if (!curvature->empty()) draw_curvature(instance, plan, *curvature);
       print_plan_summary(instance, plan, seconds, std::cout);
       for (const paths::LegReport& r : solved.rrt_legs) std::cout << "  rrt leg " << paths::brief_report(r) << "\n";

@@ -134,13 +134,22 @@ RouteMetrics evaluate_route(const Instance& instance, const Route& route) {
   // Sortie loads always; sortie distances and arrivals where the stops are known.
   double service_s = 0.0, clock_extra_s = 0.0, sortie_start_arc = 0.0;
   const bool timed = route.times && !route.times->empty() && route.times->size() == route.path.size() && places;
+  // The time of a place on the path, by the speed profile's times.
+  const auto time_at = [&route](const StopPlace& p) {
+    const auto& t = *route.times;
+    return p.fraction >= 1.0 ? t[p.segment + 1] : t[p.segment] + p.fraction * (t[p.segment + 1] - t[p.segment]);
+  };
   m.sortie_load_kg.push_back(0.0);
+  if (m.stops_located && !route.tasks.empty()) m.sortie_start_s.push_back(0.0);
   for (std::size_t i = 0; i < stops.size(); ++i) {
     if (stops[i] == base_stop) {
       m.sortie_load_kg.push_back(0.0);
       if (m.stops_located) {
         m.sortie_distance_m.push_back(stop_arc[i] - sortie_start_arc);
         sortie_start_arc = stop_arc[i];
+        const double back = timed ? time_at((*places)[i]) : stop_arc[i] / type.speed_mps + service_s + clock_extra_s;
+        m.sortie_end_s.push_back(back);
+        m.sortie_start_s.push_back(back + type.turnaround_s);
       }
       clock_extra_s += type.turnaround_s;
       continue;
@@ -150,9 +159,7 @@ RouteMetrics evaluate_route(const Instance& instance, const Route& route) {
     if (m.stops_located) {
       double arrival = 0.0;
       if (timed) {
-        const StopPlace& p = (*places)[i];
-        const auto& t = *route.times;
-        arrival = p.fraction >= 1.0 ? t[p.segment + 1] : t[p.segment] + p.fraction * (t[p.segment + 1] - t[p.segment]);
+        arrival = time_at((*places)[i]);
       } else {
         arrival = stop_arc[i] / type.speed_mps + service_s + clock_extra_s;
       }
@@ -167,6 +174,7 @@ RouteMetrics evaluate_route(const Instance& instance, const Route& route) {
   for (double load : m.sortie_load_kg) m.load_kg = std::max(m.load_kg, load);
   m.duration_s = route.times && !route.times->empty() ? route.times->back()
                                                      : m.distance_m / type.speed_mps + service_s + clock_extra_s;
+  if (m.stops_located && !route.tasks.empty()) m.sortie_end_s.push_back(m.duration_s);
   return m;
 }
 

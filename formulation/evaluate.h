@@ -21,6 +21,9 @@ struct RouteMetrics {
   std::vector<double> arrivals_s;
   double weighted_latency_s = 0.0;
   int late_tasks = 0;
+  // Per sortie, when it leaves the base and when it is back (before the turnaround); empty like arrivals_s.
+  std::vector<double> sortie_start_s;
+  std::vector<double> sortie_end_s;
   bool stops_located = true;  // every task and every base return between sorties found along the path
 };
 

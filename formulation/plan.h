@@ -61,7 +61,7 @@ struct Violation {
 // between them. It is not recomputed after smoothing: the plan's summary then holds the smoothed figures
 // and the certificate the allocation's (docs/formats.md, "Certificate").
 struct Certificate {
-  std::string objective;     // "makespan" (seconds) or "distance" (metres)
+  std::string objective;     // "makespan" (seconds), "distance" (metres) or "latency" (seconds)
   std::string model = "geodesic";
   double objective_value = std::numeric_limits<double>::quiet_NaN();  // NaN: no feasible allocation
   double lower_bound = std::numeric_limits<double>::quiet_NaN();      // NaN: none known; may be +infinity

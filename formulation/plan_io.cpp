@@ -9,6 +9,7 @@
 #include "formulation/input_error.h"
 #include "formulation/json_fields.h"
 #include "formulation/known_fields.h"
+#include "formulation/objective.h"
 
 namespace rescueplan {
 namespace {
@@ -76,7 +77,11 @@ Route read_route(const json& r, const std::string& path) {
 // A number, or null for "none" (NaN), or the strings "inf" for an infeasibility proof.
 double certificate_number(const json& c, const std::string& key) {
   const std::string path = "method.certificate";
-  const json& v = required(c, path, key);
+  // null is written for "none" and must be read back as such, so it is not the missing field that
+  // `required` (which takes null for absent) would report.
+  const auto it = c.find(key);
+  if (it == c.end()) throw InvalidInstance(join(path, key), "required field is missing");
+  const json& v = *it;
   if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
   if (v.is_string() && v.get<std::string>() == "inf") return std::numeric_limits<double>::infinity();
   return as_number(v, join(path, key));
@@ -87,8 +92,9 @@ Certificate read_certificate(const json& c) {
   require_object(c, path);
   Certificate cert;
   cert.objective = string(c, path, "objective");
-  if (cert.objective != "makespan" && cert.objective != "distance")
-    throw InvalidInstance(join(path, "objective"), "unknown value \"" + cert.objective + "\" (expected makespan or distance)");
+  if (!objective_from_string(cert.objective))
+    throw InvalidInstance(join(path, "objective"),
+                          "unknown value \"" + cert.objective + "\" (expected makespan, distance or latency)");
   cert.model = string(c, path, "model");
   cert.objective_value = certificate_number(c, "objective_value");
   cert.lower_bound = certificate_number(c, "lower_bound");

@@ -2,6 +2,7 @@
 // writes is one the independent validator accepts; same inputs and seed give the same bytes; bad input exits
 // 2 and leaves no file.
 
+#include <fstream>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -86,6 +87,48 @@ TEST_F(SolveCommand, SameSeedGivesTheSameBytes) {
     ASSERT_EQ(rescueplan(b).exit_code, 0);
     EXPECT_EQ(slurp(dir / "a.json"), slurp(dir / "b.json"));
   }
+}
+
+TEST_F(SolveCommand, MissionScenarioUnderLatencyWritesSortiesArrivalsAndATimeline) {
+  const std::string scenario = validation_data("MissionScenario.json");
+  const std::string plan = (dir / "plan.json").string();
+  const Result solved = rescueplan({"solve", scenario, "--objective", "latency", "--out", plan, "--picture",
+                                    (dir / "map.svg").string(), "--timeline-picture", (dir / "timeline.png").string()});
+  ASSERT_EQ(solved.exit_code, 0) << solved.err;
+  EXPECT_NE(solved.out.find("weighted latency"), std::string::npos) << solved.out;
+  EXPECT_EQ(rescueplan({"validate", scenario, plan}).exit_code, 0);
+  const json p = json::parse(slurp(plan));
+  EXPECT_EQ(p["method"]["objective"], "latency");
+  EXPECT_EQ(p["summary"]["late_tasks"], 0);
+  ASSERT_TRUE(p["routes"][0].contains("sorties"));
+  EXPECT_GE(p["routes"][0]["sorties"].size(), 2u);
+  EXPECT_EQ(p["routes"][0]["arrivals"].size(), p["routes"][0]["tasks"].size());
+  EXPECT_GT(fs::file_size(dir / "timeline.png"), 1000u);
+  EXPECT_GT(fs::file_size(dir / "map.svg"), 1000u);
+}
+
+TEST_F(SolveCommand, ADeadlineNoVehicleCanMeetGivesAnInfeasiblePlanNamingIt) {
+  // T3 lies 150 s from the base by the only drone; a deadline of 100 s cannot be met on any trip.
+  json s = json::parse(slurp(validation_data("MissionScenario.json")));
+  s["tasks"][2]["deadline"] = 100;
+  const std::string scenario = (dir / "impossible.json").string();
+  std::ofstream(scenario) << s.dump();
+  const std::string plan = (dir / "plan.json").string();
+  const Result solved = rescueplan({"solve", scenario, "--out", plan});
+  EXPECT_EQ(solved.exit_code, 1) << solved.err;
+  const json p = json::parse(slurp(plan));
+  EXPECT_EQ(p["status"], "infeasible");
+  EXPECT_NE(p["reason"].get<std::string>().find("T3 has deadline 100 s"), std::string::npos) << p["reason"];
+  const Result checked = rescueplan({"check", scenario});
+  EXPECT_NE(checked.out.find("CANNOT BE MET"), std::string::npos) << checked.out;
+}
+
+TEST_F(SolveCommand, BadTimelinePictureExtensionExitsTwoAndWritesNothing) {
+  const Result r = rescueplan({"solve", kPaper15, "--out", (dir / "plan.json").string(), "--timeline-picture",
+                               (dir / "timeline.gif").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--timeline-picture"), std::string::npos) << r.err;
+  EXPECT_TRUE(files_in_dir().empty());
 }
 
 TEST_F(SolveCommand, BadPictureExtensionExitsTwoAndWritesNothing) {

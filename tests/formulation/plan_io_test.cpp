@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "formulation/input_error.h"
 #include "formulation/plan_io.h"
 #include "tests/formulation/test_data.h"
@@ -21,7 +23,7 @@ Plan full_plan() {
   set_method(plan.method, "warm_start", true);
   plan.status = PlanStatus::infeasible;
   plan.reason = "T3 is out of range";
-  plan.summary = {250.125, 2800.5, 5000.75, {}, {}};
+  plan.summary = {250.125, 2800.5, 5000.75, 1234.5, 1};
   Route a;
   a.vehicle = "uav-1";
   a.tasks = {"T1", "T2"};
@@ -37,7 +39,16 @@ Plan full_plan() {
   b.load_kg = 10.0;
   b.path = {{0, 0}, {-300, 0.3}, {0, -400}, {0, 0}};
   b.times = std::vector<double>{0.0, 70.0, 180.0, 333.0};
+  b.arrivals = std::vector<double>{70.0};
+  a.sorties = {{"T1"}, {"T2"}};
+  a.arrivals = std::vector<double>{50.0, 190.25};
   plan.routes = {a, b};
+  // A certificate with no bound and no gap: written as null, read back as none.
+  Certificate c;
+  c.objective = "latency";
+  c.objective_value = 1234.5;
+  c.lower_bound_name = "none";
+  plan.certificate = c;
   plan.violations.push_back({"range-exceeded", "ugv-1", "T3", 12.5, "ugv-1 travels 12.5 m beyond its range"});
   return plan;
 }
@@ -50,6 +61,15 @@ void expect_same_plan(const Plan& x, const Plan& y) {
   EXPECT_EQ(x.summary.makespan_s, y.summary.makespan_s);
   EXPECT_EQ(x.summary.total_distance_m, y.summary.total_distance_m);
   EXPECT_EQ(x.summary.energy_j, y.summary.energy_j);
+  EXPECT_EQ(x.summary.weighted_latency_s, y.summary.weighted_latency_s);
+  EXPECT_EQ(x.summary.late_tasks, y.summary.late_tasks);
+  ASSERT_EQ(x.certificate.has_value(), y.certificate.has_value());
+  if (x.certificate) {
+    EXPECT_EQ(x.certificate->objective, y.certificate->objective);
+    EXPECT_EQ(x.certificate->objective_value, y.certificate->objective_value);
+    EXPECT_EQ(std::isnan(x.certificate->lower_bound), std::isnan(y.certificate->lower_bound));
+    EXPECT_EQ(std::isnan(x.certificate->gap_pct), std::isnan(y.certificate->gap_pct));
+  }
   ASSERT_EQ(x.routes.size(), y.routes.size());
   for (std::size_t k = 0; k < x.routes.size(); ++k) {
     SCOPED_TRACE("route " + std::to_string(k));
@@ -60,6 +80,8 @@ void expect_same_plan(const Plan& x, const Plan& y) {
     EXPECT_EQ(x.routes[k].load_kg, y.routes[k].load_kg);
     EXPECT_EQ(x.routes[k].path, y.routes[k].path);
     EXPECT_EQ(x.routes[k].times, y.routes[k].times);
+    EXPECT_EQ(x.routes[k].sorties, y.routes[k].sorties);
+    EXPECT_EQ(x.routes[k].arrivals, y.routes[k].arrivals);
   }
   ASSERT_EQ(x.violations.size(), y.violations.size());
   for (std::size_t k = 0; k < x.violations.size(); ++k) {
