@@ -1,6 +1,7 @@
 # The `rescueplan` command: one file per subcommand; the planning itself is rescueplan::pipeline.
 add_executable(rescueplan
   bench_command.cpp
+  bench_mission.cpp
   charts.cpp
   check_command.cpp
   curvature_chart.cpp

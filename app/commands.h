@@ -13,6 +13,8 @@ using Action = std::function<int()>;
 void add_gap_command(CLI::App& app, Action& run);
 void add_generate_command(CLI::App& app, Action& run);
 void add_bench_command(CLI::App& app, Action& run);
+// `bench mission`, a subcommand of `bench` (app/bench_mission.cpp).
+void add_bench_mission_command(CLI::App& bench, Action& run);
 void add_check_command(CLI::App& app, Action& run);
 void add_distances_command(CLI::App& app, Action& run);
 void add_smooth_command(CLI::App& app, Action& run);
