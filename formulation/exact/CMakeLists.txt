@@ -11,6 +11,7 @@ add_library(rescueplan_exact STATIC
   milp_cbc.cpp
   milp_model.cpp
   route_table.cpp
+  vehicle_plans.cpp
   set_partitioning_bound.cpp
   walk_bound.cpp
 )

@@ -10,6 +10,7 @@
 
 #include "formulation/exact/held_karp.h"
 #include "formulation/exact/route_table.h"
+#include "formulation/exact/vehicle_plans.h"
 
 namespace rescueplan::exact {
 namespace {
@@ -82,10 +83,9 @@ std::vector<std::uint8_t> fewest_routes(const TypeRoutes& type, std::size_t full
 }
 
 // Can the fleet serve every task with routes of duration at most `limit`?
-bool coverable(const RouteTable& table, double limit) {
-  const std::size_t full = std::size_t{1} << table.num_tasks();
+bool coverable(const std::vector<TypeRoutes>& types, std::size_t n, double limit) {
+  const std::size_t full = std::size_t{1} << n;
   const std::size_t all = full - 1;
-  const auto& types = table.types();
   // ok[s]: the types seen so far can serve exactly s within their counts.
   std::vector<char> ok(full, 0);
   for (std::size_t k = 0; k < types.size(); ++k) {
@@ -116,10 +116,9 @@ struct Partition {
 };
 
 // The lexicographically least (distance, makespan) partition with route durations at most `limit`.
-Partition best_partition(const RouteTable& table, double limit) {
-  const std::size_t full = std::size_t{1} << table.num_tasks();
+Partition best_partition(const std::vector<TypeRoutes>& types, std::size_t n, double limit) {
+  const std::size_t full = std::size_t{1} << n;
   const std::size_t all = full - 1;
-  const auto& types = table.types();
   std::vector<TypeTable> tables;
   std::vector<Key> best;                    // best[s]: types 0..k serve exactly s
   std::vector<std::vector<TaskMask>> split;  // split[k][s]: the part of s left to types before k
@@ -179,6 +178,114 @@ std::string infeasibility_reason(const Instance& instance, const RouteTable& tab
                      fleet.empty() ? "no vehicles" : fleet);
 }
 
+// The mission model's reasons: the same two cases, with deadlines and sorties named.
+std::string mission_infeasibility_reason(const Instance& instance, const VehiclePlans& plans) {
+  for (std::size_t t = 0; t < instance.num_tasks(); ++t) {
+    if (plans.servable() >> t & 1) continue;
+    const Task& task = instance.tasks()[t];
+    return task.has_deadline()
+               ? fmt::format("no vehicle can serve {}: no sortie through it within payload and range reaches it by "
+                             "its deadline {:g} s", task.id, task.deadline_s)
+               : fmt::format("no vehicle can serve {}: no sortie through it within payload and range", task.id);
+  }
+  std::string fleet;
+  for (const TypePlans& type : plans.types()) {
+    const VehicleType& t = instance.vehicle_types()[type.type];
+    fleet += fmt::format("{}{} {} ({} sortie{} each)", fleet.empty() ? "" : " and ", t.count, t.name, t.sorties,
+                         t.sorties == 1 ? "" : "s");
+  }
+  return fmt::format("the fleet ({}) cannot serve every task: no partition into its vehicles' sorties respects "
+                     "payload, range{}", fleet.empty() ? "no vehicles" : fleet,
+                     instance.has_deadlines() ? " and the deadlines" : "");
+}
+
+// Per type, each subset's best plan of duration at most `limit` (least cost, then least duration), as the
+// partition DP's columns; `chosen[slot][s]` is that plan's index in plans.types()[slot].plans[s].
+std::vector<TypeRoutes> columns_at(const VehiclePlans& plans, double limit, std::vector<std::vector<std::size_t>>& chosen) {
+  std::vector<TypeRoutes> columns;
+  chosen.assign(plans.types().size(), {});
+  for (std::size_t slot = 0; slot < plans.types().size(); ++slot) {
+    const TypePlans& type = plans.types()[slot];
+    TypeRoutes c;
+    c.type = type.type;
+    c.max_routes = type.max_vehicles;
+    c.length_m.assign(type.plans.size(), inf);
+    c.duration_s.assign(type.plans.size(), inf);
+    chosen[slot].assign(type.plans.size(), 0);
+    for (std::size_t s = 0; s < type.plans.size(); ++s)
+      for (std::size_t i = 0; i < type.plans[s].size(); ++i) {
+        const VehiclePlan& p = type.plans[s][i];
+        if (!(p.duration_s <= limit)) continue;
+        if (p.cost < c.length_m[s] || (p.cost == c.length_m[s] && p.duration_s < c.duration_s[s])) {
+          c.length_m[s] = p.cost;
+          c.duration_s[s] = p.duration_s;
+          chosen[slot][s] = i;
+        }
+      }
+    columns.push_back(std::move(c));
+  }
+  return columns;
+}
+
+// Sorties, deadlines or latency (docs/exact.md, "Sorties, deadlines and latency"): per type the best
+// single-vehicle plans of every subset (vehicle_plans.h), then the same partition DP as the paper model's
+// with a vehicle's whole plan as its column: min-max of durations for makespan (bisection), min-sum of
+// distance or of weighted latency otherwise, the other objective breaking ties as in the paper model.
+void solve_mission(const Instance& instance, const TravelMatrices& travel, Objective objective, SolveResult& result,
+                   PlanStatus& status, std::string& reason) {
+  const std::size_t n = instance.num_tasks();
+  const VehiclePlans plans(instance, travel, objective);
+  const TaskMask all = static_cast<TaskMask>((std::size_t{1} << n) - 1);
+  status = PlanStatus::infeasible;
+  reason = mission_infeasibility_reason(instance, plans);
+  if (plans.servable() != all) return;
+  double limit = inf;
+  std::vector<std::vector<std::size_t>> chosen;
+  if (objective == Objective::makespan && n > 0) {
+    std::vector<double> candidates;
+    for (const TypePlans& type : plans.types())
+      for (std::size_t s = 1; s < type.plans.size(); ++s)
+        for (const VehiclePlan& p : type.plans[s]) candidates.push_back(p.duration_s);
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    // Coverage at T asks only whether each subset has a plan of duration <= T: its fastest, the front's first.
+    std::vector<TypeRoutes> shortest = columns_at(plans, inf, chosen);
+    for (std::size_t slot = 0; slot < shortest.size(); ++slot)
+      for (std::size_t s = 0; s < shortest[slot].duration_s.size(); ++s) {
+        const auto& front = plans.types()[slot].plans[s];
+        shortest[slot].duration_s[s] = front.empty() ? inf : front.front().duration_s;
+      }
+    if (!coverable(shortest, n, candidates.back())) return;
+    std::size_t lo = 0, hi = candidates.size() - 1;  // invariant: coverable at candidates[hi]
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (coverable(shortest, n, candidates[mid]))
+        hi = mid;
+      else
+        lo = mid + 1;
+    }
+    limit = candidates[hi];
+  }
+  const std::vector<TypeRoutes> columns = columns_at(plans, limit, chosen);
+  const Partition best = best_partition(columns, n, limit);
+  if (best.key.distance == inf) return;
+  result.assignment.sortie_sizes.assign(instance.vehicles().size(), {});
+  for (std::size_t slot = 0; slot < columns.size(); ++slot) {
+    const TypePlans& type = plans.types()[slot];
+    const bool single = instance.vehicle_types()[type.type].sorties == 1;
+    std::size_t next = 0;
+    for (TaskMask r : best.routes[slot]) {
+      while (instance.vehicles()[next].type != type.type) ++next;
+      std::vector<std::size_t> sizes;
+      plans.read_back(slot, type.plans[r][chosen[slot][r]], result.assignment.routes[next], sizes);
+      if (!single) result.assignment.sortie_sizes[next] = std::move(sizes);
+      ++next;
+    }
+  }
+  status = PlanStatus::optimal;
+  reason.clear();
+}
+
 }  // namespace
 
 std::string ExactDpOptions::invalid_reason() const {
@@ -212,6 +319,16 @@ SolveResult solve_exact_dp(const Instance& instance, const TravelMatrices& trave
     return result;
   };
 
+  if (instance.has_multiple_sorties() || instance.has_deadlines() || options.objective == Objective::latency) {
+    PlanStatus status;
+    std::string reason;
+    solve_mission(instance, travel, options.objective, result, status, reason);
+    result = finish(status, std::move(reason));
+    if (status == PlanStatus::optimal && !result.cost.feasible)
+      throw std::logic_error("exact DP: built an infeasible assignment: " + result.cost.reason);
+    return result;
+  }
+
   const RouteTable table(instance, travel);
   if (table.servable() != table.all_tasks()) return finish(PlanStatus::infeasible, infeasibility_reason(instance, table));
 
@@ -224,18 +341,18 @@ SolveResult solve_exact_dp(const Instance& instance, const TravelMatrices& trave
         if (type.duration_s[s] < inf) candidates.push_back(type.duration_s[s]);
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-    if (!coverable(table, candidates.back())) return finish(PlanStatus::infeasible, infeasibility_reason(instance, table));
+    if (!coverable(table.types(), n, candidates.back())) return finish(PlanStatus::infeasible, infeasibility_reason(instance, table));
     std::size_t lo = 0, hi = candidates.size() - 1;  // invariant: coverable at candidates[hi]
     while (lo < hi) {
       const std::size_t mid = lo + (hi - lo) / 2;
-      if (coverable(table, candidates[mid]))
+      if (coverable(table.types(), n, candidates[mid]))
         hi = mid;
       else
         lo = mid + 1;
     }
     limit = candidates[hi];
   }
-  const Partition best = best_partition(table, limit);
+  const Partition best = best_partition(table.types(), n, limit);
   if (best.key.distance == inf) return finish(PlanStatus::infeasible, infeasibility_reason(instance, table));
 
   for (std::size_t slot = 0; slot < table.types().size(); ++slot) {

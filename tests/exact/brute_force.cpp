@@ -1,12 +1,15 @@
 #include "brute_force.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <fmt/format.h>
 #include <limits>
 #include <numeric>
 #include <vector>
 
 #include "formulation/random.h"
+#include "formulation/sortie_schedule.h"
 
 namespace rescueplan::exact::testing {
 namespace {
@@ -101,6 +104,146 @@ std::optional<BruteValue> brute_force(const Instance& instance, const TravelMatr
                                                 : std::pair(b.distance_m, b.makespan_s);
       };
       if (!best || key(value) < key(*best)) best = value;
+    }
+    std::size_t t = 0;
+    while (t < n && ++owner[t] == v) owner[t++] = 0;
+    if (t == n) break;
+  }
+  return best;
+}
+
+}  // namespace rescueplan::exact::testing
+
+namespace rescueplan::exact::testing {
+namespace {
+
+// Every plan of one vehicle of `type` for each subset, reduced to those not dominated in (duration,
+// distance, latency).
+std::vector<std::vector<MissionValue>> all_plans(const Instance& instance, const VehicleType& type,
+                                                 const DistanceMatrix& m) {
+  const std::size_t n = instance.num_tasks();
+  std::vector<std::vector<MissionValue>> plans(std::size_t{1} << n);
+  plans[0] = {MissionValue{}};
+  for (std::size_t s = 1; s < plans.size(); ++s) {
+    std::vector<std::size_t> order;
+    for (std::size_t t = 0; t < n; ++t)
+      if (s >> t & 1) order.push_back(t);
+    const std::size_t k = order.size();
+    do {
+      for (std::size_t cuts = 0; cuts < std::size_t{1} << (k - 1); ++cuts) {
+        if (std::popcount(cuts) + 1 > type.sorties) continue;
+        std::vector<std::size_t> sizes{1};
+        for (std::size_t gap = 0; gap + 1 < k; ++gap) {
+          if (cuts >> gap & 1)
+            sizes.push_back(1);
+          else
+            ++sizes.back();
+        }
+        const SortieSchedule plan = schedule_sorties(instance, type, m, order, sizes);
+        if (schedule_violation(instance, type, plan) || !std::isfinite(plan.distance_m)) continue;
+        const MissionValue v{plan.duration_s, plan.distance_m, plan.weighted_latency_s};
+        const auto dominates = [](const MissionValue& a, const MissionValue& b) {
+          return a.makespan_s <= b.makespan_s && a.distance_m <= b.distance_m && a.latency_s <= b.latency_s;
+        };
+        auto& front = plans[s];
+        if (std::any_of(front.begin(), front.end(), [&](const MissionValue& f) { return dominates(f, v); })) continue;
+        std::erase_if(front, [&](const MissionValue& f) { return dominates(v, f); });
+        front.push_back(v);
+      }
+    } while (std::next_permutation(order.begin(), order.end()));
+  }
+  return plans;
+}
+
+}  // namespace
+
+Case random_mission_case(std::uint64_t seed, std::size_t tasks, bool perturb) {
+  Case c = random_case(seed, tasks, perturb);
+  Rng rng(seed * 7919 + 13);
+  Instance::Data d = c.instance.data();
+  d.name = fmt::format("mission-{}-s{}", tasks, seed);
+  double fastest = 0.0;
+  for (const VehicleType& t : d.vehicle_types) fastest = std::max(fastest, t.speed_mps);
+  for (std::size_t k = 0; k < d.tasks.size(); ++k) {
+    Task& t = d.tasks[k];
+    t.priority = std::array{9.0, 3.0, 1.0}[rng.below(3)];
+    if (rng.bernoulli(0.5)) t.deadline_s = rng.uniform(0.9, 3.0) * c.travel.air(0, k + 1) / fastest + 1.0;
+  }
+  for (VehicleType& t : d.vehicle_types) {
+    t.sorties = 1 + static_cast<int>(rng.below(3));
+    t.turnaround_s = rng.bernoulli(0.3) ? 0.0 : rng.uniform(0.0, 300.0);
+  }
+  c.instance = Instance(std::move(d));
+  return c;
+}
+
+MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices& travel) {
+  const std::size_t n = instance.num_tasks();
+  const auto& vehicles = instance.vehicles();
+  const std::size_t v = vehicles.size();
+  std::vector<std::vector<std::vector<MissionValue>>> plans;  // by type
+  for (const VehicleType& type : instance.vehicle_types()) plans.push_back(all_plans(instance, type, travel.of(type.kind)));
+  MissionOptima best;
+  const auto offer = [&](Objective o, const MissionValue& value) {
+    const auto key = [o](const MissionValue& b) {
+      switch (o) {
+        case Objective::makespan: return std::pair(b.makespan_s, b.distance_m);
+        case Objective::distance: return std::pair(b.distance_m, b.makespan_s);
+        case Objective::latency: return std::pair(b.latency_s, b.makespan_s);
+      }
+      return std::pair(0.0, 0.0);
+    };
+    auto& slot = best.of[static_cast<int>(o)];
+    if (!slot || key(value) < key(*slot)) slot = value;
+  };
+  std::vector<std::size_t> owner(n, 0);  // an odometer over v^n assignments
+  for (;;) {
+    std::vector<unsigned> mask(v, 0);
+    for (std::size_t t = 0; t < n; ++t) mask[owner[t]] |= 1u << t;
+    std::vector<const std::vector<MissionValue>*> fronts;
+    bool ok = true;
+    for (std::size_t k = 0; k < v && ok; ++k) {
+      fronts.push_back(&plans[vehicles[k].type][mask[k]]);
+      ok = !fronts.back()->empty();
+    }
+    if (ok) {
+      // Distance and latency add over vehicles: each vehicle's least (cost, duration) plan.
+      for (Objective o : {Objective::distance, Objective::latency}) {
+        MissionValue total;
+        for (const auto* front : fronts) {
+          const MissionValue* pick = nullptr;
+          for (const MissionValue& p : *front) {
+            const double cost = o == Objective::distance ? p.distance_m : p.latency_s;
+            const double best_cost = pick ? (o == Objective::distance ? pick->distance_m : pick->latency_s) : 0.0;
+            if (!pick || cost < best_cost || (cost == best_cost && p.makespan_s < pick->makespan_s)) pick = &p;
+          }
+          total.makespan_s = std::max(total.makespan_s, pick->makespan_s);
+          total.distance_m += pick->distance_m;
+          total.latency_s += pick->latency_s;
+        }
+        offer(o, total);
+      }
+      // Makespan: for each duration T some plan has, each vehicle's least distance within T.
+      for (const auto* of : fronts)
+        for (const MissionValue& limit : *of) {
+          MissionValue total;
+          bool fits = true;
+          for (const auto* front : fronts) {
+            const MissionValue* pick = nullptr;
+            for (const MissionValue& p : *front)
+              if (p.makespan_s <= limit.makespan_s &&
+                  (!pick || p.distance_m < pick->distance_m ||
+                   (p.distance_m == pick->distance_m && p.makespan_s < pick->makespan_s)))
+                pick = &p;
+            if (!pick) {
+              fits = false;
+              break;
+            }
+            total.makespan_s = std::max(total.makespan_s, pick->makespan_s);
+            total.distance_m += pick->distance_m;
+          }
+          if (fits) offer(Objective::makespan, total);
+        }
     }
     std::size_t t = 0;
     while (t < n && ++owner[t] == v) owner[t++] = 0;

@@ -30,4 +30,24 @@ struct BruteValue {
 // nullopt when no assignment respects payload and range.
 std::optional<BruteValue> brute_force(const Instance& instance, const TravelMatrices& travel, Objective objective);
 
+// The mission model on top of random_case(seed, tasks, perturb): priorities 9 / 3 / 1, a deadline on about
+// half the tasks (0.9 to 3 times the fastest direct arrival, so that some cannot be met), 1-3 sorties per
+// type and turnarounds of 0-300 s.
+Case random_mission_case(std::uint64_t seed, std::size_t tasks, bool perturb);
+
+struct MissionValue {
+  double makespan_s = 0.0;
+  double distance_m = 0.0;
+  double latency_s = 0.0;
+};
+
+// The lexicographic optimum of each objective (makespan, distance, latency, indexed by the enum; ties as in
+// formulation/objective.h) over every assignment of tasks to vehicles, every order of each vehicle's tasks and
+// every cut of that order into at most its type's sorties, each timed by schedule_sorties and checked by
+// schedule_violation; nullopt when nothing is feasible.
+struct MissionOptima {
+  std::optional<MissionValue> of[3];
+};
+MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices& travel);
+
 }  // namespace rescueplan::exact::testing
