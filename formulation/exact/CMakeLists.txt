@@ -6,6 +6,7 @@ add_library(rescueplan_exact STATIC
   exact_dp.cpp
   gap_report.cpp
   held_karp.cpp
+  latency_bound.cpp
   lower_bounds.cpp
   milp.cpp
   milp_cbc.cpp
@@ -13,6 +14,7 @@ add_library(rescueplan_exact STATIC
   route_table.cpp
   vehicle_plans.cpp
   set_partitioning_bound.cpp
+  sortie_workload_bound.cpp
   walk_bound.cpp
 )
 add_library(rescueplan::exact ALIAS rescueplan_exact)

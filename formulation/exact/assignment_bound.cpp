@@ -18,8 +18,9 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 double assignment_bound(const std::vector<TypeData>& types, const std::vector<Task>& tasks) {
   const std::size_t n = tasks.size();
   if (n == 0) return 0.0;
+  // Base copies stand for sorties: a vehicle may fly up to its type's sorties, each a route here.
   double fleet = 0.0;
-  for (const TypeData& t : types) fleet += t.type->count;
+  for (const TypeData& t : types) fleet += static_cast<double>(t.type->count) * t.type->sorties;
   const std::size_t copies = static_cast<std::size_t>(std::min<double>(fleet, static_cast<double>(n)));
   if (copies == 0) return inf;
   const std::size_t N = n + copies;

@@ -12,7 +12,8 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 // The distinct-vehicles bound (makespan), docs/exact.md: for a task set I, either two tasks of I share a
-// vehicle (makespan >= the least pair duration over I) or they are all on distinct vehicles (makespan >= the
+// vehicle (makespan >= the least pair duration over I, in one sortie or, where the type may fly several, in
+// two with the turnaround between) or they are all on distinct vehicles (makespan >= the
 // least T at which I can be matched to distinct vehicles able to serve each alone within T). Sets are found
 // greedily as independent sets of the "can share a route within T" graph that violate Hall's condition;
 // singletons give the round-trip bound, so the result is never below it.
@@ -26,13 +27,17 @@ double distinct_vehicles_bound(const std::vector<TypeData>& types, const std::ve
       if (detail::serves_alone(t.closed, t.type->payload_kg, t.type->range_m, tasks[i], i))
         alone[i * nk + k] = (t.closed(0, i + 1) + t.closed(i + 1, 0)) / t.type->speed_mps + tasks[i].service_time_s;
     }
-  std::vector<double> pair(n * n, inf);  // least duration of any route serving both i and j
+  std::vector<double> pair(n * n, inf);  // least duration of any vehicle serving both i and j
   std::vector<double> thresholds;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
       double best = inf;
-      for (const TypeData& t : types)
+      for (std::size_t k = 0; k < nk; ++k) {
+        const TypeData& t = types[k];
         best = std::min(best, pair_tour(t, tasks, i, j) / t.type->speed_mps + tasks[i].service_time_s + tasks[j].service_time_s);
+        // A vehicle that may fly two sorties can serve them one per sortie, the turnaround between.
+        if (t.type->sorties > 1) best = std::min(best, alone[i * nk + k] + alone[j * nk + k] + t.type->turnaround_s);
+      }
       pair[i * n + j] = pair[j * n + i] = best;
       if (std::isfinite(best) && best >= floor) thresholds.push_back(best);
     }

@@ -10,8 +10,10 @@
 #include "formulation/exact/bound_types.h"
 #include "formulation/exact/distinct_vehicles_bound.h"
 #include "formulation/exact/held_karp.h"
+#include "formulation/exact/latency_bound.h"
 #include "formulation/exact/serves_alone.h"
 #include "formulation/exact/set_partitioning_bound.h"
+#include "formulation/exact/sortie_workload_bound.h"
 #include "formulation/exact/walk_bound.h"
 
 namespace rescueplan::exact {
@@ -75,9 +77,15 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
       round_trip = std::max(round_trip, trip + tasks[t].service_time_s);
       work += entry + tasks[t].service_time_s;
     }
+    // Lowered by 1e-12 relative: the evaluator times a route leg by leg, which may round above these sums.
+    round_trip *= 1.0 - 1e-12;
     add(round_trip, "round-trip");
-    add(n == 0 ? 0.0 : work / fleet, "workload");
+    add(n == 0 ? 0.0 : work / fleet * (1.0 - 1e-12), "workload");
     add(detail::distinct_vehicles_bound(type_data(), tasks, round_trip), "distinct-vehicles");
+    add(detail::sortie_workload_bound(type_data(), tasks), "sortie workload");
+  } else if (options.objective == Objective::latency) {
+    add(detail::earliest_arrival_bound(type_data(), tasks), "earliest arrival");
+    add(detail::positional_latency_bound(type_data(), tasks), "positional assignment (Hungarian, dual)");
   } else {
     // Cheapest entry: every task is entered once and the base at least once, by some eligible type.
     double entries = 0.0, home = n == 0 ? 0.0 : inf;
@@ -96,14 +104,16 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
     std::vector<detail::WalkType> walk_types;
     for (std::size_t slot = 0; slot < types.size(); ++slot) {
       const VehicleType& type = instance.vehicle_types()[types[slot]];
-      walk_types.push_back({&closed[slot], type.payload_kg, type.range_m, type.count});
+      // Routes are sorties: a vehicle may fly its type's sorties.
+      walk_types.push_back({&closed[slot], type.payload_kg, type.range_m, type.count * type.sorties});
     }
     const double floor = std::max(report.bounds[0].value, report.bounds[1].value);
     add(detail::walk_lagrangian_bound(walk_types, tasks, std::isfinite(floor) ? floor : 0.0, options.upper_bound),
         "walk relaxation (Lagrangian)");
   }
 
-  if (n > 0 && n <= options.max_enumerated_tasks) {
+  // The set-partitioning LP is a makespan or distance bound: latency has none.
+  if (n > 0 && n <= options.max_enumerated_tasks && options.objective != Objective::latency) {
     const double cheap = std::max(report.bounds[0].value, report.bounds[1].value);
     add(detail::set_partitioning_bound(instance, travel, options.objective, cheap, options.upper_bound),
         "set-partitioning LP (Ipopt, Lagrangian dual)");

@@ -14,7 +14,7 @@
 namespace rescueplan::exact {
 
 struct LowerBound {
-  double value = 0.0;  // seconds (makespan) or metres (distance); +infinity proves infeasibility
+  double value = 0.0;  // seconds (makespan, latency) or metres (distance); +infinity proves infeasibility
   std::string name;
 };
 
@@ -34,9 +34,11 @@ struct LowerBoundReport {
   LowerBound best;                 // the largest of them
 };
 
-// For any size: round-trip, workload and distinct-vehicles (makespan), or cheapest-entry, assignment and
-// the walk relaxation (distance); up to options.max_enumerated_tasks tasks also the set-partitioning LP
-// bound by Ipopt. docs/exact.md says why each is valid.
+// For any size: round-trip, workload, distinct-vehicles and sortie workload (makespan), cheapest-entry,
+// assignment and the walk relaxation (distance), or earliest arrival and positional assignment (latency);
+// up to options.max_enumerated_tasks tasks also the set-partitioning LP bound by Ipopt (makespan and
+// distance). Valid with sorties, turnarounds and deadlines (which only constrain the optimum further).
+// docs/exact.md says why each is valid.
 LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& travel, const LowerBoundOptions& options);
 
 }  // namespace rescueplan::exact

@@ -181,14 +181,16 @@ double solve_lagrangian(const ColumnLp& lp) {
   return best;
 }
 
-// Set-partitioning rows: task i covered once (rows 0..n-1), at most max_routes routes of each type.
-ColumnLp partition_rows(const RouteTable& table) {
+// Set-partitioning rows: task i covered once (rows 0..n-1), at most min(count x sorties, n) routes of each
+// type: a route is a sortie, and a vehicle may fly its type's sorties (deadlines and turnarounds relaxed).
+ColumnLp partition_rows(const Instance& instance, const RouteTable& table) {
   ColumnLp lp;
   lp.row_lo.assign(table.num_tasks(), 1.0);
   lp.row_hi.assign(table.num_tasks(), 1.0);
   for (const TypeRoutes& type : table.types()) {
+    const VehicleType& t = instance.vehicle_types()[type.type];
     lp.row_lo.push_back(-inf);
-    lp.row_hi.push_back(type.max_routes);
+    lp.row_hi.push_back(std::min(static_cast<double>(t.count) * t.sorties, static_cast<double>(table.num_tasks())));
   }
   return lp;
 }
@@ -211,8 +213,8 @@ void add_routes(ColumnLp& lp, const RouteTable& table, double limit, bool with_c
 
 // Is the LP relaxation with only routes of duration <= limit certainly infeasible? Phase one: a slack of
 // cost 1 per task row; a Lagrangian bound > 0 on its optimum is a certificate.
-bool certainly_infeasible(const RouteTable& table, double limit) {
-  ColumnLp lp = partition_rows(table);
+bool certainly_infeasible(const Instance& instance, const RouteTable& table, double limit) {
+  ColumnLp lp = partition_rows(instance, table);
   add_routes(lp, table, limit, false);
   for (std::size_t t = 0; t < table.num_tasks(); ++t) {
     lp.rows_of.push_back({static_cast<int>(t)});
@@ -227,7 +229,7 @@ double set_partitioning_bound(const Instance& instance, const TravelMatrices& tr
                               double upper_bound) {
   const RouteTable table(instance, travel);
   if (objective == Objective::distance) {
-    ColumnLp lp = partition_rows(table);
+    ColumnLp lp = partition_rows(instance, table);
     add_routes(lp, table, inf, true);
     return solve_lagrangian(lp);
   } else {
@@ -239,7 +241,13 @@ double set_partitioning_bound(const Instance& instance, const TravelMatrices& tr
         if (type.duration_s[s] < inf) durations.push_back(type.duration_s[s]);
     std::sort(durations.begin(), durations.end());
     durations.erase(std::unique(durations.begin(), durations.end()), durations.end());
-    std::size_t lo = static_cast<std::size_t>(std::lower_bound(durations.begin(), durations.end(), cheap) - durations.begin());
+    // With one sortie per vehicle the optimum is a route duration, so it is at least the first duration
+    // from `cheap` on. With several it is a sum of sorties and turnarounds, between route durations: the
+    // bisection then starts at the shortest route.
+    std::size_t lo = instance.has_multiple_sorties()
+                         ? 0
+                         : static_cast<std::size_t>(std::lower_bound(durations.begin(), durations.end(), cheap) -
+                                                    durations.begin());
     std::size_t top = durations.empty() ? 0 : durations.size() - 1;
     const auto above = std::upper_bound(durations.begin(), durations.end(), upper_bound);
     if (above != durations.begin()) top = std::min(top, static_cast<std::size_t>(above - durations.begin()) - 1);
@@ -250,12 +258,14 @@ double set_partitioning_bound(const Instance& instance, const TravelMatrices& tr
       top = std::max(top, lo);
       while (lo < top) {
         const std::size_t mid = lo + (top - lo) / 2;
-        if (certainly_infeasible(table, durations[mid]))
+        if (certainly_infeasible(instance, table, durations[mid]))
           lo = mid + 1;
         else
           top = mid;
       }
-      return durations[lo];
+      // Lowered by 1e-12 relative: the evaluator times a route leg by leg (formulation/sortie_schedule.h),
+      // which may round above the table's length / speed + service.
+      return durations[lo] * (1.0 - 1e-12);
     }
   }
 }

@@ -12,6 +12,7 @@ rescueplan_add_test(exact_tests
   SLOW Milp.AgreesWithDpAndBruteForceOnRandomScenarios
        ExactDpMission.MatchesBruteForceWithPrioritiesDeadlinesAndSorties
        LowerBounds.NeverExceedTheOptimum
+       LowerBounds.NeverExceedTheMissionOptimum
        LowerBounds.WalkRelaxationNeverExceedsTheOptimumUnderTightRanges
        LowerBounds.SetPartitioningBoundOnTwelveToFifteenTasks
        LowerBounds.PaperThirtyAndSixtyGetTheSizeFreeBounds

@@ -156,3 +156,69 @@ TEST(LowerBounds, WalkRelaxationStaysBelowPublishedCvrpOptima) {
 
 }  // namespace
 }  // namespace rescueplan::exact
+
+namespace rescueplan::exact {
+namespace {
+
+// Every bound of every objective against the DP's proven optimum on mission scenarios: priorities,
+// deadlines, 1-3 sorties and turnarounds (tests/exact/brute_force.h).
+TEST(LowerBounds, NeverExceedTheMissionOptimum) {
+  int compared = 0, positional_lifts = 0, sortie_workload_lifts = 0;
+  for (std::uint64_t seed = 700; seed < 820; ++seed) {
+    const auto c = testing::random_mission_case(seed, 4 + seed % 4, seed % 2 == 0);
+    for (Objective o : {Objective::makespan, Objective::distance, Objective::latency}) {
+      const SolveResult dp = solve_exact_dp(c.instance, c.travel, {o});
+      LowerBoundOptions options{o};
+      options.max_enumerated_tasks = seed % 6 == 0 ? 16 : 0;  // the set-partitioning LP on a sixth of them
+      const LowerBoundReport report = lower_bounds(c.instance, c.travel, options);
+      ASSERT_FALSE(report.bounds.empty());
+      if (dp.status != PlanStatus::optimal) continue;
+      ++compared;
+      const double optimum = objective_value(dp.cost, o);
+      for (const LowerBound& b : report.bounds)
+        EXPECT_LE(b.value, optimum) << c.instance.name() << " " << to_string(o) << " " << b.name;
+      if (o == Objective::latency) {
+        const double early = named(report, "earliest arrival").value, pos = named(report, "positional").value;
+        EXPECT_GE(pos, early * (1 - 1e-9)) << c.instance.name();
+        positional_lifts += pos > early * (1 + 1e-9);
+      } else if (o == Objective::makespan) {
+        sortie_workload_lifts += named(report, "sortie workload").value > named(report, "workload").value * (1 + 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(compared, 150);
+  EXPECT_GT(positional_lifts, 10);  // not vacuous
+  EXPECT_GT(sortie_workload_lifts, 10);
+}
+
+// One vehicle, two tasks too heavy to share a sortie: the optimum flies two. Bounds derived for one sortie
+// per vehicle said otherwise (assignment: one base copy per vehicle, so the two tasks had to be joined;
+// distinct-vehicles: two tasks that cannot share a route on one vehicle, +infinity; set-partitioning: one
+// route per vehicle, infeasible; walk: one walk per vehicle).
+TEST(LowerBounds, StayValidWhenAVehicleFliesSeveralSorties) {
+  Instance::Data d;
+  d.name = "two-sorties";
+  d.bounds = {{-1000.0, -1000.0}, {1000.0, 1000.0}};
+  d.base = {0.0, 0.0};
+  d.tasks.push_back({"minor", {600.0, 0.0}, 3.0, 0.0, 1.0});
+  d.tasks.push_back({"critical", {-300.0, 0.0}, 3.0, 0.0, 9.0});
+  d.vehicle_types.push_back({"uav", VehicleKind::air, 1, 10.0, 5000.0, 4.0, 1.0, 0.0, 2, 100.0});
+  const Instance instance(std::move(d));
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::euclidean);
+  for (Objective o : {Objective::makespan, Objective::distance, Objective::latency}) {
+    const SolveResult dp = solve_exact_dp(instance, travel, {o});
+    ASSERT_EQ(dp.status, PlanStatus::optimal) << dp.reason;
+    const double optimum = objective_value(dp.cost, o);
+    const LowerBoundReport report = lower_bounds(instance, travel, {o});
+    for (const LowerBound& b : report.bounds) {
+      EXPECT_LE(b.value, optimum) << to_string(o) << " " << b.name;
+      EXPECT_TRUE(std::isfinite(b.value)) << to_string(o) << " " << b.name;
+    }
+  }
+  // The sortie workload sees both sorties: entries of 30 and 60 s, two legs home of at least 30 s and the
+  // 100 s turnaround, 250 s (the optimum flies 280 s).
+  EXPECT_NEAR(named(lower_bounds(instance, travel, {Objective::makespan}), "sortie workload").value, 250.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace rescueplan::exact
