@@ -11,7 +11,7 @@ namespace {
 
 double value_of(const AssignmentCost& cost, Objective objective) {
   if (!cost.feasible) return std::numeric_limits<double>::quiet_NaN();
-  return objective == Objective::makespan ? cost.makespan_s : cost.total_distance_m;
+  return objective_value(cost, objective);
 }
 
 }  // namespace

@@ -23,8 +23,9 @@ exact::GapRow heuristic_row(const Instance& instance, const TravelMatrices& trav
   row.reason = cost.feasible ? run.result.reason : cost.reason;
   row.makespan_s = cost.makespan_s;
   row.total_distance_m = cost.total_distance_m;
+  row.weighted_latency_s = cost.weighted_latency_s;
   row.runtime_s = run.result.runtime_s;
-  const double value = options.objective == Objective::makespan ? cost.makespan_s : cost.total_distance_m;
+  const double value = objective_value(cost, options.objective);
   row.gap_pct = cost.feasible ? exact::gap_percent(value, report.reference) : std::nan("");
   return row;
 }

@@ -13,13 +13,20 @@
 namespace rescueplan::exact {
 namespace {
 
-double objective_value(const GapRow& row, Objective o) { return o == Objective::makespan ? row.makespan_s : row.total_distance_m; }
+double objective_value(const GapRow& row, Objective o) {
+  switch (o) {
+    case Objective::makespan: return row.makespan_s;
+    case Objective::distance: return row.total_distance_m;
+    case Objective::latency: return row.weighted_latency_s;
+  }
+  return row.makespan_s;
+}
 
 GapRow row_of(const std::string& method, const SolveResult& r) {
   const bool solved = r.status == PlanStatus::optimal || r.status == PlanStatus::feasible;
   const double none = std::numeric_limits<double>::quiet_NaN();
-  return {method, solved ? r.cost.makespan_s : none, solved ? r.cost.total_distance_m : none, r.status, r.reason, none,
-          r.runtime_s};
+  return {method,   solved ? r.cost.makespan_s : none, solved ? r.cost.total_distance_m : none,
+          solved ? r.cost.weighted_latency_s : none, r.status, r.reason, none, r.runtime_s};
 }
 
 std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : std::string(); }
@@ -45,7 +52,7 @@ GapReport gap_report(const Instance& instance, const TravelMatrices& travel, con
   for (const std::string& method : options.methods) {
     if (method == "exact") {
       if (instance.num_tasks() > options.max_exact_tasks) {
-        GapRow skipped{"exact-dp", NAN, NAN, PlanStatus::timeout,
+        GapRow skipped{"exact-dp", NAN, NAN, NAN, PlanStatus::timeout,
                        fmt::format("skipped: {} tasks exceed the exact limit of {}", instance.num_tasks(), options.max_exact_tasks),
                        NAN, 0.0};
         report.rows.push_back(skipped);
@@ -56,6 +63,8 @@ GapReport gap_report(const Instance& instance, const TravelMatrices& travel, con
       const SolveResult r = solve_exact_dp(instance, travel, dp);
       report.rows.push_back(row_of("exact-dp", r));
       if (r.status == PlanStatus::optimal) report.optimum = objective_value(report.rows.back(), options.objective);
+    } else if (const std::string why = milp_unsupported(instance, options.objective); !why.empty()) {
+      report.rows.push_back({"milp-cbc", NAN, NAN, NAN, PlanStatus::timeout, "skipped: " + why, NAN, 0.0});
     } else {
       MilpOptions m;
       m.objective = options.objective;
@@ -97,11 +106,12 @@ double gap_percent(double value, double reference) {
 std::string render_table(const GapReport& r) {
   std::string out = fmt::format("scenario {}, objective {}, gaps to the {} ({:.2f})\n", r.scenario, to_string(r.objective),
                                 r.reference_name, r.reference);
-  out += fmt::format("{:<16} {:>12} {:>14} {:<11} {:>8} {:>9}\n", "method", "makespan_s", "distance_m", "status", "gap_%",
-                     "time_s");
+  out += fmt::format("{:<16} {:>12} {:>14} {:>14} {:<11} {:>8} {:>9}\n", "method", "makespan_s", "distance_m",
+                     "latency_s", "status", "gap_%", "time_s");
   for (const GapRow& row : r.rows) {
-    out += fmt::format("{:<16} {:>12} {:>14} {:<11} {:>8} {:>9.3f}{}\n", row.method, number(row.makespan_s),
-                       number(row.total_distance_m), to_string(row.status), number(row.gap_pct), row.runtime_s,
+    out += fmt::format("{:<16} {:>12} {:>14} {:>14} {:<11} {:>8} {:>9.3f}{}\n", row.method, number(row.makespan_s),
+                       number(row.total_distance_m), number(row.weighted_latency_s), to_string(row.status),
+                       number(row.gap_pct), row.runtime_s,
                        row.reason.empty() ? "" : "  (" + row.reason + ")");
   }
   out += "lower bounds:\n";
@@ -110,10 +120,12 @@ std::string render_table(const GapReport& r) {
 }
 
 std::string render_csv(const GapReport& r) {
-  std::string out = "method,makespan_s,total_distance_m,status,gap_pct,gap_to,runtime_s\n";
+  // weighted_latency_s last: the columns before it keep their places for readers by position.
+  std::string out = "method,makespan_s,total_distance_m,status,gap_pct,gap_to,runtime_s,weighted_latency_s\n";
   for (const GapRow& row : r.rows)
-    out += fmt::format("{},{},{},{},{},\"{}\",{:.3f}\n", row.method, number(row.makespan_s), number(row.total_distance_m),
-                       to_string(row.status), number(row.gap_pct), r.reference_name, row.runtime_s);
+    out += fmt::format("{},{},{},{},{},\"{}\",{:.3f},{}\n", row.method, number(row.makespan_s),
+                       number(row.total_distance_m), to_string(row.status), number(row.gap_pct), r.reference_name,
+                       row.runtime_s, number(row.weighted_latency_s));
   return out;
 }
 
@@ -123,7 +135,8 @@ std::string render_json(const GapReport& r) {
   json rows = json::array(), bounds = json::array();
   for (const GapRow& row : r.rows)
     rows.push_back({{"method", row.method}, {"makespan_s", num(row.makespan_s)},
-                    {"total_distance_m", num(row.total_distance_m)}, {"status", to_string(row.status)},
+                    {"total_distance_m", num(row.total_distance_m)},
+                    {"weighted_latency_s", num(row.weighted_latency_s)}, {"status", to_string(row.status)},
                     {"reason", row.reason}, {"gap_pct", num(row.gap_pct)}, {"runtime_s", row.runtime_s}});
   for (const LowerBound& b : r.bounds) bounds.push_back({{"name", b.name}, {"value", num(b.value)}});
   json out = {{"scenario", r.scenario}, {"objective", to_string(r.objective)}, {"rows", rows}, {"lower_bounds", bounds},

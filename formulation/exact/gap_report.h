@@ -1,5 +1,6 @@
 #pragma once
-// The method table behind `rescueplan gap`: each exact method's makespan, distance, status, run time and its
+// The method table behind `rescueplan gap`: each exact method's makespan, distance, weighted latency, status,
+// run time and its
 // gap to the proven optimum, or else to the best valid lower bound (named), with CSV and JSON renderers.
 
 #include <optional>
@@ -27,6 +28,7 @@ struct GapRow {
   std::string method;
   double makespan_s = 0.0;
   double total_distance_m = 0.0;
+  double weighted_latency_s = 0.0;  // sum of priority x arrival
   PlanStatus status = PlanStatus::feasible;
   std::string reason;
   double gap_pct = 0.0;    // 100 (value - reference) / reference, for the objective; NaN without a solution

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "formulation/exact/milp_cbc.h"
 #include "formulation/exact/milp_model.h"
@@ -21,8 +22,30 @@ std::string MilpOptions::invalid_reason() const {
   return {};
 }
 
+std::string milp_unsupported(const Instance& instance, Objective objective) {
+  std::vector<std::string> missing;
+  if (objective == Objective::latency) missing.push_back("the latency objective");
+  for (const VehicleType& type : instance.vehicle_types())
+    if (type.sorties > 1 && type.count > 0) {
+      missing.push_back(fmt::format("several sorties per vehicle ({} may fly {})", type.name, type.sorties));
+      break;
+    }
+  for (const Task& task : instance.tasks())
+    if (task.has_deadline()) {
+      missing.push_back(fmt::format("deadlines ({} has one)", task.id));
+      break;
+    }
+  if (missing.empty()) return {};
+  std::string list;
+  for (std::size_t i = 0; i < missing.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == missing.size() ? " and " : ", ") + missing[i];
+  return "the compact MILP does not model " + list + "; use the exact DP (--allocation exact) instead";
+}
+
 MilpResult solve_milp(const Instance& instance, const TravelMatrices& travel, const MilpOptions& options) {
   if (const std::string why = options.invalid_reason(); !why.empty()) throw std::invalid_argument("MILP: " + why);
+  if (const std::string why = milp_unsupported(instance, options.objective); !why.empty())
+    throw std::invalid_argument("MILP: " + why);
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   MilpResult result;

@@ -42,8 +42,13 @@ struct MilpResult {
   int nodes = 0;            // branch-and-bound nodes of the first phase
 };
 
+// What of the instance or objective the compact MILP does not model (the mission model's sorties and
+// deadlines, the latency objective), in words naming it; empty when it models everything asked.
+std::string milp_unsupported(const Instance& instance, Objective objective);
+
 // Method record: "allocation": "milp-cbc", "objective", "time_limit_s" (when > 0), "milp.max_nodes" (when
-// > 0), "milp.seed". Throws std::invalid_argument for invalid options.
+// > 0), "milp.seed". Throws std::invalid_argument for invalid options, and for what milp_unsupported names
+// (never a wrong "optimal" for a model it does not solve).
 MilpResult solve_milp(const Instance& instance, const TravelMatrices& travel, const MilpOptions& options);
 
 }  // namespace rescueplan::exact

@@ -21,7 +21,7 @@ TEST(GapReport, ExactAndMilpRowsMeasuredAgainstTheOptimum) {
   for (const LowerBound& b : r.bounds) EXPECT_LE(b.value, *r.optimum * (1 + 1e-9)) << b.name;
 
   const std::string csv = render_csv(r);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "method,makespan_s,total_distance_m,status,gap_pct,gap_to,runtime_s");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "method,makespan_s,total_distance_m,status,gap_pct,gap_to,runtime_s,weighted_latency_s");
   const auto json = nlohmann::json::parse(render_json(r));
   EXPECT_EQ(json["rows"].size(), 2u);
   EXPECT_EQ(json["objective"], "makespan");

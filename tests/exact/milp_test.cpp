@@ -57,6 +57,32 @@ TEST(Milp, RejectsInvalidOptions) {
   EXPECT_THROW(solve_milp(c.instance, c.travel, options), std::invalid_argument);
 }
 
+// The compact MILP models one route per vehicle, no deadlines, makespan and distance: for anything else it
+// refuses, naming what it does not model, instead of proving "optimal" a plan of another problem.
+TEST(Milp, RefusesWhatItDoesNotModelNamingIt) {
+  const auto paper = testing::random_case(11, 4, false);
+  EXPECT_TRUE(milp_unsupported(paper.instance, Objective::makespan).empty());
+  const auto expect_refusal = [](const testing::Case& c, Objective o, const std::string& named) {
+    MilpOptions options;
+    options.objective = o;
+    try {
+      solve_milp(c.instance, c.travel, options);
+      ADD_FAILURE() << "expected std::invalid_argument naming " << named;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(named), std::string::npos) << e.what();
+    }
+  };
+  expect_refusal(paper, Objective::latency, "latency objective");
+  Instance::Data d = paper.instance.data();
+  d.vehicle_types[1].sorties = 2;
+  const testing::Case sorties{Instance(d), paper.travel};
+  expect_refusal(sorties, Objective::distance, "several sorties per vehicle (ugv may fly 2)");
+  d.vehicle_types[1].sorties = 1;
+  d.tasks[2].deadline_s = 1e4;
+  const testing::Case deadline{Instance(d), paper.travel};
+  expect_refusal(deadline, Objective::makespan, "deadlines (T3 has one)");
+}
+
 // Stopped by the node budget, not the clock: two runs give the same incumbent, bound and routes, and the
 // budget is recorded. (It used to stop at a hidden 60 s of wall clock, so runs differed.)
 TEST(Milp, ANodeBudgetStopsItReproducibly) {

@@ -2,11 +2,14 @@
 // knows every method by name; the status follows the validator; gap rows share one formula.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "formulation/exact/exact_dp.h"
 #include "formulation/load_instance.h"
+#include "pipeline/certificate.h"
 #include "pipeline/gap.h"
 #include "pipeline/methods.h"
 #include "pipeline/solve.h"
@@ -50,6 +53,54 @@ TEST(PipelineGap, HeuristicRowsUseTheReportsFormula) {
   for (const exact::GapRow& row : report.rows)
     EXPECT_DOUBLE_EQ(row.gap_pct, exact::gap_percent(row.makespan_s, report.reference)) << row.method;
   EXPECT_TRUE(any_solved(report));
+}
+
+// The fixture with triage priorities 9 / 3 / 1, so that the weighted latency differs from any other measure.
+Instance prioritised() {
+  Instance::Data d = fixture().data();
+  for (std::size_t t = 0; t < d.tasks.size(); ++t) d.tasks[t].priority = std::array{9.0, 3.0, 1.0}[t % 3];
+  return Instance(std::move(d));
+}
+
+// Objective latency: the optimum, the gaps and the bounds are weighted latencies (they were distances), and
+// the MILP, which does not model latency, is skipped with the reason.
+TEST(PipelineGap, LatencyIsMeasuredAsWeightedLatency) {
+  GapSettings settings;
+  settings.methods = {"exact", "milp"};
+  settings.heuristics.objective = Objective::latency;
+  const exact::GapReport report = gap(prioritised(), settings);
+  ASSERT_EQ(report.rows.size(), 2u);
+  ASSERT_TRUE(report.optimum.has_value());
+  EXPECT_EQ(*report.optimum, report.rows[0].weighted_latency_s);
+  EXPECT_NE(report.rows[0].weighted_latency_s, report.rows[0].total_distance_m);
+  EXPECT_EQ(report.rows[0].gap_pct, 0.0);
+  EXPECT_NE(report.rows[1].reason.find("latency"), std::string::npos) << report.rows[1].reason;
+  std::vector<std::string> names;
+  for (const exact::LowerBound& b : report.bounds) {
+    names.push_back(b.name);
+    EXPECT_LE(b.value, *report.optimum) << b.name;
+  }
+  EXPECT_NE(std::find(names.begin(), names.end(), "earliest arrival"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "positional assignment (Hungarian, dual)"), names.end());
+}
+
+TEST(PipelineCertificate, LatencyCertifiesTheWeightedLatency) {
+  const Instance instance = prioritised();
+  const TravelMatrices geodesic = travel_matrices(instance, DistanceModel::geodesic);
+  const SolveResult optimum = exact::solve_exact_dp(instance, geodesic, {Objective::latency});
+  ASSERT_EQ(optimum.status, PlanStatus::optimal) << optimum.reason;
+  CertificateInput input;
+  input.objective = Objective::latency;
+  input.allocation = &optimum;
+  input.final = &optimum;
+  const Certificate bound = certify(instance, geodesic, input);
+  EXPECT_EQ(bound.objective_value, optimum.cost.weighted_latency_s);
+  EXPECT_LE(bound.lower_bound, bound.objective_value);
+  EXPECT_GE(bound.gap_pct, 0.0);
+  input.proven_optimal_here = true;
+  const Certificate proven = certify(instance, geodesic, input);
+  EXPECT_EQ(proven.lower_bound, optimum.cost.weighted_latency_s);
+  EXPECT_EQ(proven.gap_pct, 0.0);
 }
 
 }  // namespace
