@@ -115,8 +115,12 @@ double positional_latency_bound(const std::vector<TypeData>& types, const std::v
   const std::size_t n = tasks.size();
   if (n == 0) return 0.0;
   // Columns: per type, min(count, n) vehicles x positions 1..n. A task at position j of a vehicle of type k
-  // arrives no earlier than its direct trip, nor than the entries and services of the j - 1 tasks before it
-  // (at least the j - 1 least of entry + service over the type's tasks) plus its own entry.
+  // arrives no earlier than (docs/exact.md, "Positional assignment"):
+  //   its direct trip;
+  //   the entries and services of the j - 1 tasks before it (at least the j - 1 least of entry + service
+  //   over the type's tasks) plus its own entry;
+  //   for j >= 2, the bound at position j - 1 of the task i just before it, plus i's service and the way
+  //   from i to it (through the base when i ended the previous sortie: no shorter on the closed matrix).
   std::vector<std::vector<double>> slot_cost;  // by column: per task, the arrival bound
   for (const TypeData& k : types) {
     const Arrivals a = arrivals_of(k, tasks);
@@ -126,11 +130,21 @@ double positional_latency_bound(const std::vector<TypeData>& types, const std::v
     std::sort(work.begin(), work.end());
     const std::size_t vehicles = std::min<std::size_t>(static_cast<std::size_t>(std::max(k.type->count, 0)), n);
     double before = 0.0;  // the least work of j - 1 tasks
+    std::vector<double> previous;  // the bound of each task at position j - 1
     for (std::size_t j = 1; j <= std::min(n, work.size()); ++j) {
       std::vector<double> column(n, inf);
-      for (std::size_t t = 0; t < n; ++t)
-        if (std::isfinite(a.direct[t])) column[t] = std::max(a.direct[t], before + a.entry[t]);
+      for (std::size_t t = 0; t < n; ++t) {
+        if (!std::isfinite(a.direct[t])) continue;
+        column[t] = std::max(a.direct[t], before + a.entry[t]);
+        if (j == 1) continue;
+        double via = inf;
+        for (std::size_t i = 0; i < n; ++i)
+          if (i != t && std::isfinite(previous[i]))
+            via = std::min(via, previous[i] + tasks[i].service_time_s + k.closed(i + 1, t + 1) / k.type->speed_mps);
+        column[t] = std::max(column[t], via);
+      }
       for (std::size_t v = 0; v < vehicles; ++v) slot_cost.push_back(column);
+      previous = column;
       before += work[j - 1];
     }
   }
