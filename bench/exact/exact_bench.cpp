@@ -3,7 +3,10 @@
 //   exact_bench [MILP_SECONDS=60]
 //   exact_bench bounds     the lower bounds only: generated 8-15 tasks against the DP optimum (no MILP), then
 //                          paper-15/30/60 (geodesic matrices) with every bound named
+//   exact_bench mission    the mission model: 12 tasks, 3 UAV + 2 UGV with 3 sorties each, priorities and
+//                          deadlines (mission_like below), proven optimal for each objective, with every bound
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fmt/format.h>
@@ -14,6 +17,7 @@
 #include "formulation/exact/lower_bounds.h"
 #include "formulation/exact/milp.h"
 #include "formulation/load_instance.h"
+#include "formulation/random.h"
 #include "formulation/scenario_generator.h"
 
 using namespace rescueplan;
@@ -21,9 +25,7 @@ using namespace rescueplan::exact;
 
 namespace {
 
-double value_of(const SolveResult& r, Objective o) {
-  return o == Objective::makespan ? r.cost.makespan_s : r.cost.total_distance_m;
-}
+double value_of(const SolveResult& r, Objective o) { return objective_value(r.cost, o); }
 
 Instance paper_like(int tasks, std::uint64_t seed) {
   GeneratorOptions g;
@@ -64,6 +66,83 @@ void run(const Instance& instance, const TravelMatrices& travel, Objective o, do
              milp.root_bound, gap, milp.nodes, milp.solve.runtime_s, optimum);
 }
 
+// The generated obstacle-free scenario with the mission model's fields, drawn from `seed`: priorities 9 / 3 / 1
+// (a fifth, a third, the rest), a deadline on every third task at twice the fastest direct arrival plus 10
+// minutes, 3 sorties per vehicle, turnarounds of 300 s (air) and 600 s (ground), and payloads scaled by
+// `payload_share` of the generator's (0.6: the load needs several sorties; 1: more subsets fit a sortie,
+// so the DP's tables are fuller), ranges by `range_share` (3: nearly every subset is one sortie's worth of
+// range, the DP's hardest case).
+Instance mission_like(int tasks, int uavs, int ugvs, std::uint64_t seed, double payload_share, double range_share) {
+  GeneratorOptions g;
+  g.tasks = tasks;
+  g.uavs = uavs;
+  g.ugvs = ugvs;
+  g.obstacles = 0;
+  g.seed = seed;
+  g.name = fmt::format("mission-like-{}-s{}-p{:g}-r{:g}", tasks, seed, payload_share, range_share);
+  Instance::Data d = generate_scenario(g).data();
+  Rng rng(seed);
+  double fastest = 0.0;
+  for (const VehicleType& t : d.vehicle_types) fastest = std::max(fastest, t.speed_mps);
+  double heaviest = 0.0;
+  for (const Task& t : d.tasks) heaviest = std::max(heaviest, t.demand_kg);
+  for (std::size_t k = 0; k < d.tasks.size(); ++k) {
+    Task& t = d.tasks[k];
+    const double u = rng.uniform(0.0, 1.0);
+    t.priority = u < 0.2 ? 9.0 : u < 0.5 ? 3.0 : 1.0;
+    if (k % 3 == 0) t.deadline_s = 2.0 * geometry::distance(d.base, t.position) / fastest + 600.0;
+  }
+  for (VehicleType& t : d.vehicle_types) {
+    t.sorties = 3;
+    t.turnaround_s = t.kind == VehicleKind::air ? 300.0 : 600.0;
+    t.payload_kg *= payload_share;
+    t.range_m *= range_share;
+  }
+  // Every task stays within some payload: the heaviest fits the largest.
+  double largest = 0.0;
+  for (const VehicleType& t : d.vehicle_types) largest = std::max(largest, t.payload_kg);
+  if (largest < heaviest)
+    for (VehicleType& t : d.vehicle_types)
+      if (t.payload_kg == largest) t.payload_kg = heaviest;
+  return Instance(std::move(d));
+}
+
+void mission_run(const Instance& instance) {
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::euclidean);
+  for (Objective o : {Objective::makespan, Objective::distance, Objective::latency}) {
+    const SolveResult dp = solve_exact_dp(instance, travel, {o});
+    std::size_t sorties = 0, vehicles = 0;
+    for (std::size_t v = 0; v < dp.assignment.routes.size(); ++v) {
+      if (dp.assignment.routes[v].empty()) continue;
+      ++vehicles;
+      sorties += std::max<std::size_t>(1, dp.assignment.sorties_of(v).size());
+    }
+    fmt::print("{:<30} {:<8} exact-dp  {:<10} makespan {:10.2f} s  distance {:10.2f} m  latency {:12.2f} s  "
+               "{} sorties on {} vehicles  time {:7.3f} s\n",
+               instance.name(), to_string(o), to_string(dp.status), dp.cost.makespan_s, dp.cost.total_distance_m,
+               dp.cost.weighted_latency_s, sorties, vehicles, dp.runtime_s);
+    if (dp.status != PlanStatus::optimal) continue;
+    const double optimum = value_of(dp, o);
+    const auto start = std::chrono::steady_clock::now();
+    LowerBoundOptions lb{o};
+    lb.upper_bound = optimum;
+    const LowerBoundReport bounds = lower_bounds(instance, travel, lb);
+    const double lb_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const LowerBound& b : bounds.bounds)
+      fmt::print("{:<22} {:<8}   bound {:<46} {:12.2f}  bound/opt {:.4f}\n", instance.name(), to_string(o), b.name,
+                 b.value, b.value / optimum);
+    fmt::print("{:<22} {:<8}   bounds time {:.3f} s, best: {}\n", instance.name(), to_string(o), lb_time, bounds.best.name);
+  }
+}
+
+int mission_protocol() {
+  for (std::uint64_t seed : {1, 2, 3})
+    for (double payload_share : {0.6, 1.0}) mission_run(mission_like(12, 3, 2, seed, payload_share, 1.0));
+  mission_run(mission_like(12, 3, 2, 1, 1.0, 3.0));
+  mission_run(mission_like(12, 3, 2, 1, 10.0, 10.0));
+  return 0;
+}
+
 }  // namespace
 
 void bounds_only(const Instance& instance, const TravelMatrices& travel, Objective o) {
@@ -96,6 +175,7 @@ int bounds_protocol() {
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "bounds") return bounds_protocol();
+  if (argc > 1 && std::string(argv[1]) == "mission") return mission_protocol();
   const double milp_seconds = argc > 1 ? std::atof(argv[1]) : 60.0;
   fmt::print("exact_bench: MILP time limit {:g} s\n", milp_seconds);
   for (const char* file : {"E-n13-k4.vrp", "P-n16-k8.vrp"}) {
