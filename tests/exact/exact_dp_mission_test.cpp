@@ -103,5 +103,19 @@ TEST(ExactDpMission, ServesTwoSortiesInTheOrderLatencyPrefers) {
   EXPECT_EQ(solve_exact_dp(Instance(std::move(one)), travel, {Objective::latency}).status, PlanStatus::infeasible);
 }
 
+// The mission model's label stores grow as 2^n n: beyond 16 tasks it refuses, naming the limit, even when
+// the paper model's limit (max_tasks, up to 20) would admit the instance.
+TEST(ExactDpMission, RefusesMoreTasksThanItsLimitNamingIt) {
+  const auto c = testing::random_mission_case(5, 17, false);
+  ExactDpOptions options{Objective::latency};
+  options.max_tasks = 20;
+  try {
+    solve_exact_dp(c.instance, c.travel, options);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("limit of 16 of the mission model"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace rescueplan::exact
