@@ -19,6 +19,7 @@ include(cmake/Sanitizers.cmake)
 include(cmake/Warnings.cmake)
 
 # Modules in data-flow order; each links only modules before it.
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(formulation)
 add_subdirectory(heuristics)

@@ -22,7 +22,7 @@ add_library(rescueplan_formulation STATIC
 add_library(rescueplan::formulation ALIAS rescueplan_formulation)
 target_include_directories(rescueplan_formulation PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(rescueplan_formulation
-  PUBLIC rescueplan::geometry fmt::fmt
+  PUBLIC rescueplan::core rescueplan::geometry fmt::fmt
   PRIVATE nlohmann_json::nlohmann_json)
 rescueplan_warnings(rescueplan_formulation)
 

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/random.h"
 #include "formulation/instance.h"
-#include "formulation/random.h"
 
 namespace rescueplan {
 

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "heuristics/routes.h"
 
 namespace rescueplan::heuristics {

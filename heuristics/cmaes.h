@@ -20,7 +20,7 @@
 
 #include <Eigen/Dense>
 
-#include "formulation/random.h"
+#include "core/random.h"
 
 namespace rescueplan::heuristics {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/random.h"
 #include "formulation/assignment.h"
-#include "formulation/random.h"
 #include "heuristics/genetic_options.h"
 
 namespace rescueplan::heuristics {

@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
+#include "core/random.h"
 #include "formulation/instance.h"
-#include "formulation/random.h"
 
 namespace rescueplan::heuristics {
 

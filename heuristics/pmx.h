@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <utility>
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "heuristics/chromosome.h"
 
 namespace rescueplan::heuristics {

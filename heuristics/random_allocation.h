@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/random.h"
 #include "formulation/assignment.h"
-#include "formulation/random.h"
 
 namespace rescueplan::heuristics {
 

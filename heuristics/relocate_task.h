@@ -2,7 +2,7 @@
 // Mutation: move one task to a random position of another vehicle's route, so route sizes change (swaps
 // alone would keep them).
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "heuristics/routes.h"
 
 namespace rescueplan::heuristics {

@@ -1,7 +1,7 @@
 #pragma once
 // Mutation: reverse a stretch of one vehicle's route (the paper's "rearranging the local task order").
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "heuristics/routes.h"
 
 namespace rescueplan::heuristics {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/random.h"
 #include "formulation/assignment.h"
-#include "formulation/random.h"
 #include "heuristics/cmaes.h"
 
 namespace rescueplan::heuristics {

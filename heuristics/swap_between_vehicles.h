@@ -2,7 +2,7 @@
 // Mutation: exchange one task of one vehicle with one task of another (the paper's "swapping tasks between
 // different vehicles"). Route sizes stay the same.
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "heuristics/routes.h"
 
 namespace rescueplan::heuristics {

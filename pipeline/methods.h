@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "core/random.h"
 #include "formulation/assignment.h"
 #include "formulation/instance.h"
-#include "formulation/random.h"
 #include "formulation/travel_matrices.h"
 #include "pipeline/solve_options.h"
 

@@ -31,6 +31,7 @@ function(rescueplan_add_test name)
   endif()
 endfunction()
 
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(formulation)
 add_subdirectory(exact)

@@ -3,9 +3,9 @@
 // seed), points uniformly in free space. See docs/BENCHMARKS.md.
 #include <benchmark/benchmark.h>
 
-#include <random>
 #include <vector>
 
+#include "core/random.h"
 #include "geometry/clearance.h"
 #include "geometry/obstacle_field.h"
 #include "geometry/shortest_paths.h"
@@ -19,11 +19,10 @@ constexpr std::uint64_t kSeed = 20240601;
 constexpr double kMap = 20000.0;
 
 std::vector<Disc> random_discs(int count) {
-  std::mt19937_64 rng(kSeed);
-  std::uniform_real_distribution<double> coordinate(0.0, kMap), radius(100.0, 500.0);
+  rescueplan::Rng rng(kSeed);
   std::vector<Disc> discs;
   for (int attempt = 0; static_cast<int>(discs.size()) < count; ++attempt) {
-    const Disc d{{coordinate(rng), coordinate(rng)}, radius(rng)};
+    const Disc d{{rng.uniform(0.0, kMap), rng.uniform(0.0, kMap)}, rng.uniform(100.0, 500.0)};
     bool overlaps = false;
     for (const Disc& e : discs) overlaps = overlaps || distance(d.center, e.center) < d.radius + e.radius;
     if (!overlaps || attempt > 100 * count) discs.push_back(d);  // "non-overlapping-ish"
@@ -32,12 +31,11 @@ std::vector<Disc> random_discs(int count) {
 }
 
 std::vector<Point> random_points(const std::vector<Disc>& discs, int count) {
-  std::mt19937_64 rng(kSeed + 1);
-  std::uniform_real_distribution<double> coordinate(0.0, kMap);
+  rescueplan::Rng rng(kSeed + 1);
   const rescueplan::geometry::ObstacleField field(discs);
   std::vector<Point> points;
   while (static_cast<int>(points.size()) < count) {
-    const Point p{coordinate(rng), coordinate(rng)};
+    const Point p{rng.uniform(0.0, kMap), rng.uniform(0.0, kMap)};
     if (field.is_clear(p)) points.push_back(p);
   }
   return points;

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "formulation/random.h"
+#include "core/random.h"
 
 namespace rescueplan::heuristics::memetic {
 

@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "formulation/termination.h"
 #include "heuristics/memetic/cost_evaluator.h"
 #include "heuristics/memetic/search_solution.h"

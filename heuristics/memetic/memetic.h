@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/random.h"
 #include "formulation/assignment.h"
-#include "formulation/random.h"
 #include "heuristics/memetic/memetic_options.h"
 
 namespace rescueplan::heuristics::memetic {

@@ -11,7 +11,7 @@
 #include <set>
 #include <vector>
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "heuristics/memetic/cost_evaluator.h"
 #include "heuristics/memetic/search_solution.h"
 

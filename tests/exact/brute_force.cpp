@@ -6,7 +6,7 @@
 #include <numeric>
 #include <vector>
 
-#include "formulation/random.h"
+#include "core/random.h"
 
 namespace rescueplan::exact::testing {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <numeric>
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "formulation/route_cost.h"
 
 namespace rescueplan::exact {

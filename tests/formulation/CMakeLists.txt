@@ -1,5 +1,5 @@
 # Tests of rescueplan::formulation: scenario, plan and benchmark readers and writers, the evaluator, the
-# generator and its random source, and the refusals of hostile input.
+# generator, and the refusals of hostile input.
 rescueplan_add_test(formulation_tests
   atomic_file_test.cpp
   benchmark_io_test.cpp
@@ -7,7 +7,6 @@ rescueplan_add_test(formulation_tests
   hostile_input_test.cpp
   obvious_infeasibility_test.cpp
   plan_io_test.cpp
-  random_test.cpp
   scenario_generator_test.cpp
   scenario_io_test.cpp
   LIBS rescueplan::formulation

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "formulation/random.h"
+#include "core/random.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 

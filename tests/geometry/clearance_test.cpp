@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 #include <vector>
 
+#include "core/random.h"
 #include "geometry/obstacle_field.h"
 
 namespace rescueplan::geometry {
@@ -47,16 +47,16 @@ TEST(ObstacleField, WithoutDiscsEverythingIsClear) {
 }
 
 TEST(ObstacleField, AgreesWithTheUnindexedPredicatesOnRandomSegments) {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> coordinate(0.0, 1000.0), radius(5.0, 60.0);
+  Rng rng(7);
+  const auto coordinate = [&rng] { return rng.uniform(0.0, 1000.0); };
   std::vector<Disc> discs;
-  for (int k = 0; k < 60; ++k) discs.push_back({{coordinate(rng), coordinate(rng)}, radius(rng)});
+  for (int k = 0; k < 60; ++k) discs.push_back({{coordinate(), coordinate()}, rng.uniform(5.0, 60.0)});
   const ObstacleField field(discs);
-  std::uniform_real_distribution<double> wide(-200.0, 1200.0);
+  const auto wide = [&rng] { return rng.uniform(-200.0, 1200.0); };
   for (int k = 0; k < 3000; ++k) {
-    const Point a{wide(rng), wide(rng)};
+    const Point a{wide(), wide()};
     // Short, long, axis-parallel and degenerate segments.
-    Point b{wide(rng), wide(rng)};
+    Point b{wide(), wide()};
     if (k % 4 == 1) b = {a.x + 30.0, a.y - 10.0};
     if (k % 4 == 2) b = {a.x, b.y};
     if (k % 4 == 3 && k % 8 == 3) b = a;

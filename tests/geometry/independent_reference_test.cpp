@@ -6,9 +6,9 @@
 
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <vector>
 
+#include "core/random.h"
 #include "geometry/clearance.h"
 #include "geometry/shortest_paths.h"
 
@@ -44,13 +44,13 @@ double polygon_visibility_distance(const std::vector<Disc>& discs, Point a, Poin
 
 TEST(IndependentReference, GeodesicMatchesPolygonVisibilityGraphOnOverlappingScenes) {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> coordinate(0.0, 1000.0), radius(40.0, 160.0);
+    Rng rng(seed);
+    const auto coordinate = [&rng] { return rng.uniform(0.0, 1000.0); };
     std::vector<Disc> discs;
-    for (int k = 0; k < 6; ++k) discs.push_back({{coordinate(rng), coordinate(rng)}, radius(rng)});
+    for (int k = 0; k < 6; ++k) discs.push_back({{coordinate(), coordinate()}, rng.uniform(40.0, 160.0)});
     std::vector<Point> points;
     while (points.size() < 3) {
-      const Point p{coordinate(rng), coordinate(rng)};
+      const Point p{coordinate(), coordinate()};
       if (segment_is_clear(p, p, discs)) points.push_back(p);
     }
     const DistanceMatrix m = ShortestPaths(discs).distance_matrix(points);

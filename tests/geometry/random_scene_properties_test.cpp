@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 #include <vector>
 
+#include "core/random.h"
 #include "geometry/clearance.h"
 #include "geometry/obstacles.h"
 #include "geometry/sampling.h"
@@ -22,15 +22,15 @@ struct Scene {
 
 // Discs of radius 10..80 in a 1 km square (so they overlap often), points where no ground disc is.
 Scene random_scene(std::uint64_t seed, int disc_count, int point_count) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> coordinate(0.0, 1000.0), radius(10.0, 80.0), unit(0.0, 1.0);
+  Rng rng(seed);
+  const auto coordinate = [&rng] { return rng.uniform(0.0, 1000.0); };
   Scene scene;
   scene.safety_distance = 5.0;
   for (int k = 0; k < disc_count; ++k)
-    scene.obstacles.push_back({{{coordinate(rng), coordinate(rng)}, radius(rng)}, unit(rng) < 0.5});
+    scene.obstacles.push_back({{{coordinate(), coordinate()}, rng.uniform(10.0, 80.0)}, rng.bernoulli(0.5)});
   const auto ground = blocking_discs(scene.obstacles, scene.safety_distance, VehicleKind::ground);
   while (static_cast<int>(scene.points.size()) < point_count) {
-    const Point p{coordinate(rng), coordinate(rng)};
+    const Point p{coordinate(), coordinate()};
     if (segment_is_clear(p, p, ground)) scene.points.push_back(p);
   }
   return scene;

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "formulation/scenario_generator.h"
 #include "formulation/travel_matrices.h"
 #include "heuristics/memetic/cost_evaluator.h"

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <functional>
 
+#include "core/random.h"
 #include "formulation/constructive_check.h"
 #include "paths/geodesic_legs.h"
 #include "formulation/plan_builder.h"
-#include "formulation/random.h"
 #include "formulation/scenario_generator.h"
 #include "validation/validate.h"
 

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "formulation/random.h"
+#include "core/random.h"
 
 namespace rescueplan {
 namespace {
