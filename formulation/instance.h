@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "formulation/distance_matrix.h"
+#include "core/distance_matrix.h"
 #include "geometry/point.h"
 #include "geometry/vehicle_kind.h"
 

@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-#include "formulation/distance_matrix.h"
+#include "core/distance_matrix.h"
 #include "formulation/instance.h"
 
 namespace rescueplan {

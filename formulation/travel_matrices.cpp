@@ -24,11 +24,7 @@ TravelMatrices travel_matrices(const Instance& instance, DistanceModel model) {
   std::vector<geometry::Point> points;
   for (std::size_t i = 0; i <= instance.num_tasks(); ++i) points.push_back(instance.location(i));
   auto geodesic = [&](VehicleKind kind) {
-    const geometry::DistanceMatrix g = geometry::ShortestPaths(instance.blocking_discs(kind)).distance_matrix(points);
-    DistanceMatrix m(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i)
-      for (std::size_t j = 0; j < points.size(); ++j) m(i, j) = g(i, j);
-    return m;
+    return geometry::ShortestPaths(instance.blocking_discs(kind)).distance_matrix(points);
   };
   return {geodesic(VehicleKind::air), geodesic(VehicleKind::ground)};
 }

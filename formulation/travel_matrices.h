@@ -2,7 +2,7 @@
 // One travel-distance matrix per vehicle kind (PyVRP's routing profiles): every method reads distances here,
 // never a kind flag inside its loops.
 
-#include "formulation/distance_matrix.h"
+#include "core/distance_matrix.h"
 #include "formulation/instance.h"
 
 namespace rescueplan {

@@ -13,7 +13,7 @@ add_library(rescueplan_geometry STATIC
   visibility_graph.cpp
   geodesic_search.cpp
   shortest_paths.cpp
-  distance_matrix.cpp
+  geodesic_matrix.cpp
   sampling.cpp
   turning_radius.cpp
 )

@@ -9,8 +9,10 @@
 // graph is shared by all queries and never copied.
 
 #include <limits>
+#include <span>
 #include <vector>
 
+#include "core/distance_matrix.h"
 #include "geometry/path.h"
 #include "geometry/visibility_graph.h"
 
@@ -52,5 +54,9 @@ Route best_route(const VisibilityGraph& graph, const QueryPoint& source, const Q
 
 Path build_path(const VisibilityGraph& graph, const QueryPoint& source, const QueryPoint& target,
                 const SearchTree& tree, const Route& route);
+
+// All pairwise geodesic lengths among `points`: every point attached once, one Dijkstra per point filling
+// its row to the right, the rest by symmetry (docs/geometry.md, "Matrix").
+DistanceMatrix geodesic_matrix(const VisibilityGraph& graph, std::span<const Point> points);
 
 }  // namespace rescueplan::geometry::detail

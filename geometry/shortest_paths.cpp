@@ -29,7 +29,7 @@ std::optional<double> ShortestPaths::distance(Point from, Point to) const {
 }
 
 DistanceMatrix ShortestPaths::distance_matrix(std::span<const Point> points) const {
-  return DistanceMatrix::compute(graph_, points);
+  return detail::geodesic_matrix(*graph_, points);
 }
 
 GraphStatistics ShortestPaths::statistics() const {

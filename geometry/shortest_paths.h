@@ -4,6 +4,7 @@
 //   ShortestPaths paths(blocking_discs(obstacles, safety, VehicleKind::ground));   // graph built once
 //   std::optional<Path> p = paths.path(a, b);                                    // nullopt: unreachable
 //   DistanceMatrix m = paths.distance_matrix(points);                            // base + tasks
+//   std::optional<Path> q = paths.path(points[i], points[j]);                    // the path behind m(i, j)
 //
 // Method, conventions and tolerances: docs/geometry.md.
 
@@ -13,7 +14,7 @@
 #include <span>
 #include <vector>
 
-#include "geometry/distance_matrix.h"
+#include "core/distance_matrix.h"
 #include "geometry/obstacle_field.h"
 #include "geometry/path.h"
 #include "geometry/point.h"
@@ -41,7 +42,9 @@ class ShortestPaths {
   // The geodesic itself: segments and arcs from exactly `from` to exactly `to`.
   std::optional<Path> path(Point from, Point to) const;
 
-  // All pairwise geodesic lengths among `points` (one Dijkstra per point over the shared graph).
+  // All pairwise geodesic lengths among `points` (one Dijkstra per point over the shared graph), in metres,
+  // +infinity when unreachable. Exactly symmetric; the diagonal is 0 except for a point strictly inside a
+  // disc, which reaches nothing. The path behind m(i, j) is path(points[i], points[j]).
   DistanceMatrix distance_matrix(std::span<const Point> points) const;
 
   // The validity checker for the same disc set.

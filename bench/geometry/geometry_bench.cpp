@@ -62,7 +62,7 @@ void BM_DistanceMatrix(benchmark::State& state) {
   for (auto _ : state) {
     const auto matrix = paths.distance_matrix(points);
     unreachable = 0;
-    for (double d : matrix.values()) unreachable += rescueplan::geometry::is_reachable(d) ? 0 : 1;
+    for (double d : matrix.values()) unreachable += rescueplan::is_reachable(d) ? 0 : 1;
     benchmark::DoNotOptimize(matrix);
   }
   state.counters["unreachable"] = static_cast<double>(unreachable);

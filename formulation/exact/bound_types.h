@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "formulation/distance_matrix.h"
+#include "core/distance_matrix.h"
 #include "formulation/instance.h"
 
 namespace rescueplan::exact::detail {

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "formulation/distance_matrix.h"
+#include "core/distance_matrix.h"
 
 namespace rescueplan::exact {
 

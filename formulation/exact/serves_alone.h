@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "formulation/distance_matrix.h"
+#include "core/distance_matrix.h"
 #include "formulation/instance.h"
 
 namespace rescueplan::exact::detail {

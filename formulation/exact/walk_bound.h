@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "formulation/distance_matrix.h"
+#include "core/distance_matrix.h"
 #include "formulation/instance.h"
 
 namespace rescueplan::exact::detail {

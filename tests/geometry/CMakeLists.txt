@@ -2,7 +2,7 @@ rescueplan_add_test(geometry_tests
   obstacles_test.cpp
   clearance_test.cpp
   shortest_paths_test.cpp
-  distance_matrix_test.cpp
+  geodesic_matrix_test.cpp
   sampling_test.cpp
   random_scene_properties_test.cpp
   independent_reference_test.cpp

@@ -58,7 +58,7 @@ TEST(IndependentReference, GeodesicMatchesPolygonVisibilityGraphOnOverlappingSce
       for (std::size_t j = i + 1; j < points.size(); ++j) {
         const double reference = polygon_visibility_distance(discs, points[i], points[j], 90);
         if (!std::isfinite(reference)) {
-          EXPECT_FALSE(m.is_reachable(i, j)) << "seed " << seed;
+          EXPECT_FALSE(m.reachable(i, j)) << "seed " << seed;
           continue;
         }
         EXPECT_LE(m(i, j), reference + 1e-9) << "seed " << seed << " pair " << i << "," << j;

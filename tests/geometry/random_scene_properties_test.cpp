@@ -78,8 +78,8 @@ TEST_P(RandomScene, MatrixSatisfiesTheTriangleInequality) {
   for (std::size_t i = 0; i < m.size(); ++i)
     for (std::size_t j = 0; j < m.size(); ++j)
       for (std::size_t k = 0; k < m.size(); ++k)
-        if (m.is_reachable(i, j) && m.is_reachable(j, k)) {
-          ASSERT_TRUE(m.is_reachable(i, k));
+        if (m.reachable(i, j) && m.reachable(j, k)) {
+          ASSERT_TRUE(m.reachable(i, k));
           EXPECT_LE(m(i, k), m(i, j) + m(j, k) + kSlack);
         }
 }
@@ -89,19 +89,20 @@ TEST_P(RandomScene, AirIsNeverLongerThanGround) {
   const DistanceMatrix ground = ShortestPaths(ground_discs_).distance_matrix(scene_.points);
   for (std::size_t i = 0; i < air.size(); ++i)
     for (std::size_t j = 0; j < air.size(); ++j) {
-      if (ground.is_reachable(i, j)) {
-        ASSERT_TRUE(air.is_reachable(i, j));
+      if (ground.reachable(i, j)) {
+        ASSERT_TRUE(air.reachable(i, j));
         EXPECT_LE(air(i, j), ground(i, j) + kSlack);
       }
     }
 }
 
 TEST_P(RandomScene, PathsMatchTheMatrixAndEndAtTheQueryPoints) {
-  const DistanceMatrix m = ShortestPaths(ground_discs_).distance_matrix(scene_.points);
+  const ShortestPaths paths(ground_discs_);
+  const DistanceMatrix m = paths.distance_matrix(scene_.points);
   for (std::size_t i = 0; i < m.size(); ++i)
     for (std::size_t j = 0; j < m.size(); ++j) {
-      const auto path = m.path(i, j);
-      ASSERT_EQ(path.has_value(), m.is_reachable(i, j));
+      const auto path = paths.path(scene_.points[i], scene_.points[j]);
+      ASSERT_EQ(path.has_value(), m.reachable(i, j));
       if (!path) continue;
       EXPECT_NEAR(length(*path), m(i, j), kSlack);
       EXPECT_EQ(path->from, scene_.points[i]);
@@ -124,7 +125,7 @@ TEST_P(RandomScene, SampledPolylinesAreClearAndWithinTheLengthTolerance) {
     const SamplingOptions options;  // 1e-3 relative per arc
     for (std::size_t i = 0; i < m.size(); ++i)
       for (std::size_t j = i + 1; j < m.size(); ++j) {
-        const auto path = m.path(i, j);
+        const auto path = paths.path(scene_.points[i], scene_.points[j]);
         if (!path) continue;
         const Polyline polyline = sample(*path, paths.field(), options);
         EXPECT_EQ(polyline.front(), scene_.points[i]);

@@ -1,5 +1,4 @@
-#include "geometry/distance_matrix.h"
-
+// ShortestPaths::distance_matrix: every entry agrees with the single queries, and the paths behind it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +10,7 @@
 namespace rescueplan::geometry {
 namespace {
 
-TEST(DistanceMatrix, MatchesSingleQueriesAndMarksUnreachablePairs) {
+TEST(GeodesicMatrix, MatchesSingleQueriesAndMarksUnreachablePairs) {
   std::vector<Disc> discs = {{{0, 0}, 1}, {{4, 0}, 1}};
   // A closed ring of overlapping discs around (20, 0) makes its centre unreachable from outside.
   for (int k = 0; k < 8; ++k)
@@ -23,13 +22,13 @@ TEST(DistanceMatrix, MatchesSingleQueriesAndMarksUnreachablePairs) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     for (std::size_t j = 0; j < points.size(); ++j) {
       const auto single = paths.distance(points[i], points[j]);
-      ASSERT_EQ(single.has_value(), matrix.is_reachable(i, j)) << i << "," << j;
+      ASSERT_EQ(single.has_value(), matrix.reachable(i, j)) << i << "," << j;
       if (single) {
         EXPECT_NEAR(*single, matrix(i, j), 1e-9) << i << "," << j;
       }
       EXPECT_EQ(matrix(i, j), matrix(j, i));
-      const auto path = matrix.path(i, j);
-      ASSERT_EQ(path.has_value(), matrix.is_reachable(i, j));
+      const auto path = paths.path(points[i], points[j]);
+      ASSERT_EQ(path.has_value(), matrix.reachable(i, j));
       if (path) {
         EXPECT_NEAR(length(*path), matrix(i, j), 1e-9) << i << "," << j;
         EXPECT_EQ(path->from, points[i]);
@@ -38,22 +37,22 @@ TEST(DistanceMatrix, MatchesSingleQueriesAndMarksUnreachablePairs) {
     }
   }
   // (0, 0.5) is inside the first disc: it reaches nothing, not even itself.
-  EXPECT_FALSE(matrix.is_reachable(4, 4));
-  EXPECT_FALSE(matrix.is_reachable(0, 4));
+  EXPECT_FALSE(matrix.reachable(4, 4));
+  EXPECT_FALSE(matrix.reachable(0, 4));
   EXPECT_EQ(matrix(0, 4), std::numeric_limits<double>::infinity());
   // The ring's centre reaches the other pocket point, and nothing outside.
   EXPECT_NEAR(matrix(3, 5), std::sqrt(0.5), 1e-12);
-  EXPECT_FALSE(matrix.is_reachable(0, 3));
+  EXPECT_FALSE(matrix.reachable(0, 3));
   EXPECT_DOUBLE_EQ(matrix(0, 0), 0.0);
 }
 
-TEST(DistanceMatrix, EmptyAndSinglePointMatrices) {
+TEST(GeodesicMatrix, EmptyAndSinglePointMatrices) {
   const ShortestPaths paths({{{0, 0}, 1}});
   EXPECT_EQ(paths.distance_matrix({}).size(), 0u);
   const std::vector<Point> one = {{5, 5}};
   const DistanceMatrix matrix = paths.distance_matrix(one);
   EXPECT_DOUBLE_EQ(matrix(0, 0), 0.0);
-  EXPECT_THROW(matrix(0, 1), std::out_of_range);
+  EXPECT_THROW(matrix.at(0, 1), std::out_of_range);
 }
 
 }  // namespace
