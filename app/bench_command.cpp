@@ -18,6 +18,7 @@
 #include "formulation/plan_builder.h"
 #include "formulation/route_cost.h"
 #include "formulation/atomic_file.h"
+#include "formulation/geometry_profiles.h"
 #include "formulation/exact/exact_dp.h"
 #include "formulation/exact/lower_bounds.h"
 #include "formulation/scenario_generator.h"
@@ -138,8 +139,9 @@ int run_bench(const BenchOptions& o) {
       g.ugvs = setting.ugvs;
       g.seed = seed;
       const Instance instance = generate_scenario(g);
-      const TravelMatrices geodesic = travel_matrices(instance, DistanceModel::geodesic);
-      const TravelMatrices seen = travel_matrices(instance, o.choice.distances);
+      const GeometryProfiles profiles(instance);
+      const TravelMatrices geodesic = travel_matrices(instance, profiles, DistanceModel::geodesic);
+      const TravelMatrices seen = travel_matrices(instance, profiles, o.choice.distances);
 
       for (const Allocation allocation : allocations) {
         const std::string a = pipeline::name_of(allocation);

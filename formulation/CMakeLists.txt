@@ -6,6 +6,7 @@ add_library(rescueplan_formulation STATIC
   benchmark_io.cpp
   constructive_check.cpp
   evaluate.cpp
+  geometry_profiles.cpp
   instance.cpp
   json_document.cpp
   known_fields.cpp

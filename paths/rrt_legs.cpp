@@ -25,8 +25,6 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "geometry/shortest_paths.h"
-
 namespace rescueplan::paths {
 namespace {
 
@@ -187,13 +185,12 @@ geometry::Polyline remove_redundant_waypoints(const geometry::Polyline& path, co
 }
 
 struct RrtLegs::Impl {
+  Impl(const Instance& inst, const GeometryProfiles& given, RrtOptions opts)
+      : instance(inst), options(std::move(opts)), profiles(given) {}
+  // Owns its profiles.
   Impl(const Instance& inst, RrtOptions opts)
-      : instance(inst),
-        options(std::move(opts)),
-        air(inst.blocking_discs(VehicleKind::air)),
-        ground(inst.blocking_discs(VehicleKind::ground)) {}
-
-  const geometry::ShortestPaths& paths(VehicleKind kind) const { return kind == VehicleKind::air ? air : ground; }
+      : instance(inst), options(std::move(opts)), owned(std::make_unique<const GeometryProfiles>(inst)),
+        profiles(*owned) {}
 
   // Runs InformedRRT* from a to b; on success `report` gets status solved and the RRT* path is returned.
   geometry::Polyline run_rrt(const geometry::ObstacleField& field, geometry::Point a, geometry::Point b,
@@ -202,8 +199,8 @@ struct RrtLegs::Impl {
 
   const Instance& instance;
   const RrtOptions options;
-  const geometry::ShortestPaths air;
-  const geometry::ShortestPaths ground;
+  const std::unique_ptr<const GeometryProfiles> owned;
+  const GeometryProfiles& profiles;
 
   mutable std::mutex cache_mutex;
   mutable std::map<std::tuple<int, std::size_t, std::size_t>, RrtLeg> cache;
@@ -294,9 +291,9 @@ RrtLeg RrtLegs::Impl::plan(VehicleKind kind, std::size_t from, std::size_t to) c
     return finish();
   }
 
-  const geometry::ShortestPaths& exact = paths(kind);
-  const geometry::ObstacleField& field = exact.field();
-  report.geodesic_length_m = exact.distance(a, b).value_or(kInfinity);
+  const KindGeometry& profile = profiles.of(kind);
+  const geometry::ObstacleField& field = profile.field();
+  report.geodesic_length_m = profile.paths().distance(a, b).value_or(kInfinity);
 
   if (!field.is_clear(a) || !field.is_clear(b)) {
     report.status = LegStatus::infeasible;
@@ -331,6 +328,11 @@ RrtLeg RrtLegs::Impl::plan(VehicleKind kind, std::size_t from, std::size_t to) c
     report.reason = "post-processed path fails the exact segment test (internal error)";
   }
   return finish();
+}
+
+RrtLegs::RrtLegs(const Instance& instance, const GeometryProfiles& profiles, RrtOptions options) {
+  if (const std::string reason = options.invalid_reason(); !reason.empty()) throw std::invalid_argument(reason);
+  impl_ = std::make_unique<Impl>(instance, profiles, std::move(options));
 }
 
 RrtLegs::RrtLegs(const Instance& instance, RrtOptions options) {

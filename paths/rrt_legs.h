@@ -7,7 +7,7 @@
 // is reported as unsolved and leg() throws UnsolvedLeg: there is no fallback and never a colliding segment.
 //
 //   RrtOptions options;  options.iterations = 5000;  options.seed = 7;        // reproducible
-//   RrtLegs legs(instance, options);
+//   RrtLegs legs(instance, profiles, options);                                // or (instance, options)
 //   geometry::Polyline p = legs.leg(VehicleKind::ground, 0, 3);               // throws UnsolvedLeg
 //   for (const LegReport& r : legs.reports()) ...                            // gap to the exact geodesic
 //
@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "formulation/geometry_profiles.h"
 #include "formulation/instance.h"
 #include "formulation/leg_paths.h"
 #include "geometry/obstacle_field.h"
@@ -93,7 +94,10 @@ struct RrtLeg {
 
 class RrtLegs final : public LegPaths {
  public:
-  // Throws std::invalid_argument(options.invalid_reason()). Keeps a reference to `instance`.
+  // Throws std::invalid_argument(options.invalid_reason()). Keeps references to `instance` and `profiles`
+  // (validity and the exact geodesic of each leg are asked of the kind's profile).
+  RrtLegs(const Instance& instance, const GeometryProfiles& profiles, RrtOptions options);
+  // The same with profiles of its own (built here).
   RrtLegs(const Instance& instance, RrtOptions options);
   ~RrtLegs() override;
   RrtLegs(const RrtLegs&) = delete;

@@ -4,15 +4,15 @@
 
 namespace rescueplan::pipeline {
 
-ChosenLegs::ChosenLegs(const Instance& instance, const SolveOptions& options) {
+ChosenLegs::ChosenLegs(const Instance& instance, const GeometryProfiles& profiles, const SolveOptions& options) {
   if (options.paths == LegKind::rrt) {
     paths::RrtOptions o = options.rrt;
     o.seed = options.seed;
-    auto made = std::make_unique<paths::RrtLegs>(instance, o);
+    auto made = std::make_unique<paths::RrtLegs>(instance, profiles, o);
     rrt_ = made.get();
     legs_ = std::move(made);
   } else {
-    legs_ = paths::geodesic_legs(instance);
+    legs_ = paths::geodesic_legs(instance, profiles);
   }
 }
 

@@ -1,9 +1,11 @@
 #pragma once
-// The paths stage's choice of legs: exact geodesics, or OMPL Informed-RRT* seeded by the run's seed.
+// The paths stage's choice of legs: exact geodesics, or OMPL Informed-RRT* seeded by the run's seed, both
+// over the geometry profiles the run built once.
 
 #include <memory>
 #include <vector>
 
+#include "formulation/geometry_profiles.h"
 #include "formulation/instance.h"
 #include "formulation/leg_paths.h"
 #include "paths/rrt_legs.h"
@@ -13,7 +15,8 @@ namespace rescueplan::pipeline {
 
 class ChosenLegs {
  public:
-  ChosenLegs(const Instance& instance, const SolveOptions& options);
+  // Keeps references to `instance` and `profiles`.
+  ChosenLegs(const Instance& instance, const GeometryProfiles& profiles, const SolveOptions& options);
   const LegPaths& legs() const { return *legs_; }
   // Every RRT* leg asked for, solved or not; empty for geodesic legs.
   std::vector<paths::LegReport> rrt_reports() const;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <optional>
 
+#include "formulation/geometry_profiles.h"
 #include "formulation/plan_builder.h"
 #include "heuristics/solve_result.h"
 #include "pipeline/certificate.h"
@@ -38,8 +39,11 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
   Stages stages(out.stages, observer);
   const bool geodesic_seen = options.distances == DistanceModel::geodesic;
 
+  // Each kind's graph and geodesic matrix, built once: the allocation (geodesic model), the certificate
+  // (always in the geodesic model) and the legs all read them.
   stages.start();
-  const TravelMatrices travel = travel_matrices(instance, options.distances);
+  const GeometryProfiles profiles(instance);
+  const TravelMatrices travel = travel_matrices(instance, profiles, options.distances);
   stages.done("geometry", fmt::format("{} distance matrices", geodesic_seen ? "geodesic" : "euclidean"));
 
   const auto allocation_started = Clock::now();
@@ -62,7 +66,7 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
   std::optional<Certificate> certificate;
   if (run.infeasible_on_its_face.empty()) {
     certificate = geodesic_seen ? certify(instance, travel, proof)
-                                : certify(instance, travel_matrices(instance, DistanceModel::geodesic), proof);
+                                : certify(instance, travel_matrices(instance, profiles, DistanceModel::geodesic), proof);
     stages.done("certificate", fmt::format("lower bound: {}", certificate->lower_bound_name));
   } else {
     stages.done("certificate", "none: no plan can exist");
@@ -70,7 +74,7 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
 
   Plan plan;
   {
-    const ChosenLegs legs(instance, options);
+    const ChosenLegs legs(instance, profiles, options);
     plan = build_plan(instance, run.result, legs.legs());
     out.rrt_legs = legs.rrt_reports();
   }

@@ -1,6 +1,7 @@
 #pragma once
-// One planning run, stage by stage: geometry (the distance matrices the allocation sees), allocation,
-// sequencing, certificate, paths, smoothing, validation. Returns the plan and what each stage did.
+// One planning run, stage by stage: geometry (each vehicle kind's graph and matrix, built once, and the
+// distance matrices the allocation sees), allocation, sequencing, certificate, paths, smoothing,
+// validation. Returns the plan and what each stage did.
 //
 //   pipeline::SolveOptions options;                 // the `rescueplan solve` defaults
 //   options.allocation = pipeline::Allocation::exact;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "paths/geodesic_legs.h"
+#include "formulation/geometry_profiles.h"
 #include "formulation/load_instance.h"
 #include "formulation/scenario_generator.h"
 #include "geometry/obstacle_field.h"
@@ -105,10 +106,11 @@ void bench_scene(const std::string& title, const Instance& instance, std::uint64
   // The exact geodesic for the same legs: graph build, then each leg as geodesic_legs() returns it (the
   // geodesic's arcs written as a clearance-safe polyline, so slightly longer than the exact length).
   auto t = std::chrono::steady_clock::now();
-  const auto exact = rescueplan::paths::geodesic_legs(instance);
-  const double build_s = seconds_since(t);
   const rescueplan::geometry::ShortestPaths air(instance.blocking_discs(VehicleKind::air)),
       ground(instance.blocking_discs(VehicleKind::ground));
+  const double build_s = seconds_since(t);
+  const rescueplan::GeometryProfiles profiles(instance);
+  const auto exact = rescueplan::paths::geodesic_legs(instance, profiles);
   std::vector<double> exact_times, polyline_gaps;
   for (const Leg& leg : blocked) {
     t = std::chrono::steady_clock::now();
