@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "formulation/distance_matrix.h"
+#include "core/distance_matrix.h"
 #include "formulation/instance.h"
 #include "formulation/objective.h"
 

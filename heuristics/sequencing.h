@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "core/random.h"
 #include "formulation/assignment.h"
 #include "formulation/objective.h"
-#include "formulation/random.h"
 #include "heuristics/cmaes.h"
 
 namespace rescueplan::heuristics {

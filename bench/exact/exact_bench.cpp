@@ -17,7 +17,7 @@
 #include "formulation/exact/lower_bounds.h"
 #include "formulation/exact/milp.h"
 #include "formulation/load_instance.h"
-#include "formulation/random.h"
+#include "core/random.h"
 #include "formulation/scenario_generator.h"
 
 using namespace rescueplan;

@@ -8,7 +8,7 @@
 #include <numeric>
 #include <vector>
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "formulation/sortie_schedule.h"
 
 namespace rescueplan::exact::testing {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <optional>
 
-#include "formulation/random.h"
+#include "core/random.h"
 #include "formulation/sortie_schedule.h"
 #include "formulation/travel_matrices.h"
 

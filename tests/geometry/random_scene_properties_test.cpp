@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
 #include <vector>
 
+#include "core/random.h"
 #include "geometry/clearance.h"
 #include "geometry/obstacles.h"
 #include "geometry/sampling.h"
@@ -22,15 +22,15 @@ struct Scene {
 
 // Discs of radius 10..80 in a 1 km square (so they overlap often), points where no ground disc is.
 Scene random_scene(std::uint64_t seed, int disc_count, int point_count) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> coordinate(0.0, 1000.0), radius(10.0, 80.0), unit(0.0, 1.0);
+  Rng rng(seed);
+  const auto coordinate = [&rng] { return rng.uniform(0.0, 1000.0); };
   Scene scene;
   scene.safety_distance = 5.0;
   for (int k = 0; k < disc_count; ++k)
-    scene.obstacles.push_back({{{coordinate(rng), coordinate(rng)}, radius(rng)}, unit(rng) < 0.5});
+    scene.obstacles.push_back({{{coordinate(), coordinate()}, rng.uniform(10.0, 80.0)}, rng.bernoulli(0.5)});
   const auto ground = blocking_discs(scene.obstacles, scene.safety_distance, VehicleKind::ground);
   while (static_cast<int>(scene.points.size()) < point_count) {
-    const Point p{coordinate(rng), coordinate(rng)};
+    const Point p{coordinate(), coordinate()};
     if (segment_is_clear(p, p, ground)) scene.points.push_back(p);
   }
   return scene;
@@ -78,8 +78,8 @@ TEST_P(RandomScene, MatrixSatisfiesTheTriangleInequality) {
   for (std::size_t i = 0; i < m.size(); ++i)
     for (std::size_t j = 0; j < m.size(); ++j)
       for (std::size_t k = 0; k < m.size(); ++k)
-        if (m.is_reachable(i, j) && m.is_reachable(j, k)) {
-          ASSERT_TRUE(m.is_reachable(i, k));
+        if (m.reachable(i, j) && m.reachable(j, k)) {
+          ASSERT_TRUE(m.reachable(i, k));
           EXPECT_LE(m(i, k), m(i, j) + m(j, k) + kSlack);
         }
 }
@@ -89,19 +89,20 @@ TEST_P(RandomScene, AirIsNeverLongerThanGround) {
   const DistanceMatrix ground = ShortestPaths(ground_discs_).distance_matrix(scene_.points);
   for (std::size_t i = 0; i < air.size(); ++i)
     for (std::size_t j = 0; j < air.size(); ++j) {
-      if (ground.is_reachable(i, j)) {
-        ASSERT_TRUE(air.is_reachable(i, j));
+      if (ground.reachable(i, j)) {
+        ASSERT_TRUE(air.reachable(i, j));
         EXPECT_LE(air(i, j), ground(i, j) + kSlack);
       }
     }
 }
 
 TEST_P(RandomScene, PathsMatchTheMatrixAndEndAtTheQueryPoints) {
-  const DistanceMatrix m = ShortestPaths(ground_discs_).distance_matrix(scene_.points);
+  const ShortestPaths paths(ground_discs_);
+  const DistanceMatrix m = paths.distance_matrix(scene_.points);
   for (std::size_t i = 0; i < m.size(); ++i)
     for (std::size_t j = 0; j < m.size(); ++j) {
-      const auto path = m.path(i, j);
-      ASSERT_EQ(path.has_value(), m.is_reachable(i, j));
+      const auto path = paths.path(scene_.points[i], scene_.points[j]);
+      ASSERT_EQ(path.has_value(), m.reachable(i, j));
       if (!path) continue;
       EXPECT_NEAR(length(*path), m(i, j), kSlack);
       EXPECT_EQ(path->from, scene_.points[i]);
@@ -124,7 +125,7 @@ TEST_P(RandomScene, SampledPolylinesAreClearAndWithinTheLengthTolerance) {
     const SamplingOptions options;  // 1e-3 relative per arc
     for (std::size_t i = 0; i < m.size(); ++i)
       for (std::size_t j = i + 1; j < m.size(); ++j) {
-        const auto path = m.path(i, j);
+        const auto path = paths.path(scene_.points[i], scene_.points[j]);
         if (!path) continue;
         const Polyline polyline = sample(*path, paths.field(), options);
         EXPECT_EQ(polyline.front(), scene_.points[i]);
