@@ -12,6 +12,7 @@ add_library(rescueplan_heuristics STATIC
   memetic/local_search.cpp
   memetic/memetic.cpp
   memetic/memetic_options.cpp
+  memetic/mission_route.cpp
   memetic/or_opt.cpp
   memetic/population.cpp
   memetic/relocate.cpp

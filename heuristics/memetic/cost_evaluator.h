@@ -2,8 +2,11 @@
 // The search cost of the memetic solver, apart from the data (SearchData) and the random state:
 //   cost = primary + tie_weight * secondary + load_weight * (kg over payload) + range_weight * (m over range)
 // summed over routes for the penalties, where (primary, secondary) is (makespan_s, total_distance_m) for the
-// makespan objective and (total_distance_m, makespan_s) for total_distance. The weights are adapted by the
-// solver; a feasible solution's cost does not depend on them.
+// makespan objective, (total_distance_m, makespan_s) for total_distance and (weighted latency, makespan_s)
+// for latency (the cumulative cost of Ngueveu, Prins and Wolfler Calvo's memetic algorithm for the
+// cumulative CVRP, weighted by priority). Under the mission model "m over range" also counts lateness and
+// sorties beyond the count (mission_route.h). The weights are adapted by the solver; a feasible solution's
+// cost does not depend on them.
 
 #include <algorithm>
 #include <cmath>
@@ -50,7 +53,8 @@ class CostEvaluator {
   }
 
   // primary + tie_weight * secondary + penalty.
-  double cost(double makespan_s, double distance_m, double penalty) const {
+  double cost(double makespan_s, double distance_m, double penalty, double latency_s = 0.0) const {
+    if (objective_ == Objective::latency) return latency_s + tie_weight_ * makespan_s + penalty;
     return objective_ == Objective::makespan ? makespan_s + tie_weight_ * distance_m + penalty
                                              : distance_m + tie_weight_ * makespan_s + penalty;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "heuristics/memetic/or_opt.h"
 #include "heuristics/memetic/relocate.h"
@@ -31,21 +32,35 @@ class Search {
   // One improving move involving task u and its neighbour v, applied; false when none.
   bool try_pair(std::size_t u, std::size_t v) {
     std::size_t ru = s_.route_of(u), i = s_.position_of(u), rv = s_.route_of(v), j = s_.position_of(v);
-    if (accept(relocate_.evaluate(s_, ce_, ru, i, rv, j))) return relocate_.apply(s_, ru, i, rv, j), true;
-    if (accept(relocate_.evaluate(s_, ce_, ru, i, rv, j - 1))) return relocate_.apply(s_, ru, i, rv, j - 1), true;
-    if (accept(swap_.evaluate(s_, ce_, ru, i, rv, j))) return swap_.apply(s_, ru, i, rv, j), true;
+    if (attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j); },
+                [&] { relocate_.apply(s_, ru, i, rv, j); }))
+      return true;
+    if (attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j - 1); },
+                [&] { relocate_.apply(s_, ru, i, rv, j - 1); }))
+      return true;
+    if (attempt(ru, rv, [&] { return swap_.evaluate(s_, ce_, ru, i, rv, j); }, [&] { swap_.apply(s_, ru, i, rv, j); }))
+      return true;
     for (std::size_t len : {std::size_t{2}, std::size_t{3}})
       for (bool rev : {false, true})
-        if (OrOpt::valid(s_, ru, i, len, rv, j) && accept(oropt_.evaluate(s_, ce_, ru, i, len, rv, j, rev)))
-          return oropt_.apply(s_, ru, i, len, rv, j, rev), true;
+        if (OrOpt::valid(s_, ru, i, len, rv, j) &&
+            attempt(ru, rv, [&] { return oropt_.evaluate(s_, ce_, ru, i, len, rv, j, rev); },
+                    [&] { oropt_.apply(s_, ru, i, len, rv, j, rev); }))
+          return true;
     if (ru == rv) {
-      if (i < j && accept(two_opt_.evaluate(s_, ce_, ru, i + 1, j))) return two_opt_.apply(s_, ru, i + 1, j), true;
-      if (j < i && accept(two_opt_.evaluate(s_, ce_, ru, j + 1, i))) return two_opt_.apply(s_, ru, j + 1, i), true;
+      if (i < j && attempt(ru, ru, [&] { return two_opt_.evaluate(s_, ce_, ru, i + 1, j); },
+                           [&] { two_opt_.apply(s_, ru, i + 1, j); }))
+        return true;
+      if (j < i && attempt(ru, ru, [&] { return two_opt_.evaluate(s_, ce_, ru, j + 1, i); },
+                           [&] { two_opt_.apply(s_, ru, j + 1, i); }))
+        return true;
     } else {
       // u followed by v's successor; v followed by u's successor (or u's predecessor followed by v).
-      if (accept(two_opt_star_.evaluate(s_, ce_, ru, i, rv, j))) return two_opt_star_.apply(s_, ru, i, rv, j), true;
-      if (accept(two_opt_star_.evaluate(s_, ce_, ru, i - 1, rv, j - 1)))
-        return two_opt_star_.apply(s_, ru, i - 1, rv, j - 1), true;
+      if (attempt(ru, rv, [&] { return two_opt_star_.evaluate(s_, ce_, ru, i, rv, j); },
+                  [&] { two_opt_star_.apply(s_, ru, i, rv, j); }))
+        return true;
+      if (attempt(ru, rv, [&] { return two_opt_star_.evaluate(s_, ce_, ru, i - 1, rv, j - 1); },
+                  [&] { two_opt_star_.apply(s_, ru, i - 1, rv, j - 1); }))
+        return true;
     }
     return false;
   }
@@ -65,7 +80,8 @@ class Search {
       } else if (route.profile->matrix == kind && route.profile->type == kind_type) {
         continue;  // same type: the granular moves cover it
       }
-      if (accept(transfer_.evaluate(s_, ce_, ru, i, r))) return transfer_.apply(s_, ru, i, r), true;
+      if (attempt(ru, r, [&] { return transfer_.evaluate(s_, ce_, ru, i, r); }, [&] { transfer_.apply(s_, ru, i, r); }))
+        return true;
     }
     return false;
   }
@@ -75,17 +91,36 @@ class Search {
     for (std::size_t r = 0; r < s_.num_routes() && !should_stop(); ++r) {
       const std::size_t k = s_.route(r).size();
       if (k < 3 || k > static_cast<std::size_t>(o_.held_karp_max_tasks)) continue;
-      if (accept(reseq_.evaluate(s_, ce_, r))) {
-        reseq_.apply(s_, r);
-        any = true;
-      }
+      if (attempt(r, r, [&] { return reseq_.evaluate(s_, ce_, r); }, [&] { reseq_.apply(s_, r); })) any = true;
     }
     return any;
   }
 
-  bool accept(double delta) {
+  // A move on routes r1 and r2 (may be equal): by its O(1) delta in the paper model, applied when it improves;
+  // under the mission model applied, re-scored exactly (the changed routes' best cuts), and undone unless it
+  // improves, since the sortie cut and the arrival-weighted cost of a route have no O(1) delta here.
+  template <class Evaluate, class Apply>
+  bool attempt(std::size_t r1, std::size_t r2, Evaluate evaluate, Apply apply) {
+    if (!s_.data().mission()) {
+      if (!accept(evaluate())) return false;
+      apply();
+      return true;
+    }
+    const double before = s_.cost(ce_);
+    const SearchRoute saved1 = s_.route(r1);
+    std::optional<SearchRoute> saved2;
+    if (r2 != r1) saved2 = s_.route(r2);
+    apply();
+    if (accept(s_.cost(ce_) - before, before)) return true;
+    s_.restore_route(r1, saved1);
+    if (saved2) s_.restore_route(r2, *saved2);
+    return false;
+  }
+
+  bool accept(double delta) { return accept(delta, s_.cost(ce_)); }
+  bool accept(double delta, double cost) {
     ++stats.evaluations;
-    const double scale = std::abs(s_.cost(ce_));  // +infinity while a route has an unreachable leg
+    const double scale = std::abs(cost);  // +infinity while a route has an unreachable leg
     if (delta < -improvement_tolerance * (std::isfinite(scale) ? std::max(1.0, scale) : 1.0)) {
       ++stats.moves;
       return true;

@@ -11,6 +11,7 @@
 #include "heuristics/memetic/local_search.h"
 #include "heuristics/memetic/population.h"
 #include "heuristics/memetic/split.h"
+#include "heuristics/route_score.h"
 #include "heuristics/solve_result.h"
 
 namespace rescueplan::heuristics::memetic {
@@ -25,7 +26,9 @@ class PenaltyManager {
   PenaltyManager(const SearchData& data, const MemeticOptions& o) : target_(o.target_feasible) {
     // Cost units per metre: 1 for distance, the slowest vehicle's seconds per metre for makespan; a kg over
     // payload initially costs a round trip to the farthest task per heaviest demand (HGS: maxDist/maxDemand).
+    // Latency: a metre of delay costs the slowest vehicle's seconds per metre for the most urgent task.
     unit_ = o.objective == Objective::distance ? 1.0 : 1.0 / data.min_speed();
+    if (o.objective == Objective::latency) unit_ *= std::max(data.max_priority(), 1.0);
     range_weight_ = unit_;
     const double demand = data.max_demand() > 0.0 ? data.max_demand() : 1.0;
     load_weight_ = std::clamp(2.0 * unit_ * data.max_distance() / demand, 0.1 * unit_, 1e5 * unit_);
@@ -63,7 +66,9 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
-  const SearchData data(instance, travel, options.granular_neighbours);
+  const std::optional<Objective> mission =
+      needs_mission_timing(instance, options.objective) ? std::optional(options.objective) : std::nullopt;
+  const SearchData data(instance, travel, options.granular_neighbours, mission);
   PenaltyManager penalties(data, options);
   const LocalSearchOptions ls_options{options.held_karp_max_tasks};
   const CostEvaluator exact(options.objective, options.tie_weight, 0.0, 0.0);  // compares feasible solutions

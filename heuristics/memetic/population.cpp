@@ -7,7 +7,7 @@ namespace rescueplan::heuristics::memetic {
 
 Individual::Individual(const SearchSolution& s)
     : makespan_s(s.makespan()), distance_m(s.total_distance()), load_excess_kg(s.load_excess()),
-      range_excess_m(s.range_excess()), feasible(s.feasible()) {
+      range_excess_m(s.range_excess()), latency_s(s.latency()), feasible(s.feasible()) {
   const std::size_t n = s.data().num_tasks();
   succ.assign(n + 1, 0);
   pred.assign(n + 1, 0);

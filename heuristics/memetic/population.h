@@ -22,12 +22,12 @@ struct Individual {
 
   std::vector<std::vector<std::size_t>> routes;  // task nodes per vehicle
   std::vector<std::size_t> giant;                // the routes concatenated
-  double makespan_s = 0.0, distance_m = 0.0, load_excess_kg = 0.0, range_excess_m = 0.0;
+  double makespan_s = 0.0, distance_m = 0.0, load_excess_kg = 0.0, range_excess_m = 0.0, latency_s = 0.0;
   bool feasible = true;
   std::vector<std::size_t> succ, pred, type;  // per task node; 0 is the base
 
   double cost(const CostEvaluator& ce) const {
-    return ce.cost(makespan_s, distance_m, ce.penalty(load_excess_kg, range_excess_m));
+    return ce.cost(makespan_s, distance_m, ce.penalty(load_excess_kg, range_excess_m), latency_s);
   }
 };
 

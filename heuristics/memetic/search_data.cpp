@@ -6,7 +6,9 @@
 
 namespace rescueplan::heuristics::memetic {
 
-SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours) {
+SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours,
+                       std::optional<Objective> mission)
+    : instance_(&instance), mission_(mission) {
   const std::size_t n = instance.num_tasks();
   demand_.assign(n + 1, 0.0);
   service_.assign(n + 1, 0.0);
@@ -14,6 +16,7 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
     demand_[t + 1] = instance.tasks()[t].demand_kg;
     service_[t + 1] = instance.tasks()[t].service_time_s;
     max_demand_ = std::max(max_demand_, demand_[t + 1]);
+    max_priority_ = t == 0 ? instance.tasks()[t].priority : std::max(max_priority_, instance.tasks()[t].priority);
   }
   const auto& types = instance.vehicle_types();
   min_speed_ = types.empty() ? 1.0 : types.front().speed_mps;

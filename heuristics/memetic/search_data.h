@@ -5,9 +5,11 @@
 // Nodes are matrix indices: 0 the base, task t is node t + 1.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "formulation/instance.h"
+#include "formulation/objective.h"
 #include "formulation/travel_matrices.h"
 
 namespace rescueplan::heuristics::memetic {
@@ -23,7 +25,15 @@ struct VehicleProfile {
 class SearchData {
  public:
   // `neighbours`: per task, that many nearest other tasks by the smaller of the kinds' distances.
-  SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours);
+  // `mission`: the objective when routes are timed by the mission model (heuristics/route_score.h,
+  // needs_mission_timing): each route is then scored by its best cut into sorties (mission_route.h).
+  SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours,
+             std::optional<Objective> mission = std::nullopt);
+
+  const Instance& instance() const { return *instance_; }
+  bool mission() const { return mission_.has_value(); }
+  Objective mission_objective() const { return mission_.value_or(Objective::makespan); }
+  double max_priority() const { return max_priority_; }
 
   std::size_t num_tasks() const { return demand_.size() - 1; }
   std::size_t num_vehicles() const { return vehicles_.size(); }
@@ -46,7 +56,9 @@ class SearchData {
   std::vector<int> type_counts_;
   std::vector<std::vector<std::size_t>> vehicles_of_type_;
   std::vector<std::vector<std::size_t>> neighbours_;
-  double max_demand_ = 0.0, max_distance_ = 0.0, min_speed_ = 1.0;
+  double max_demand_ = 0.0, max_distance_ = 0.0, min_speed_ = 1.0, max_priority_ = 1.0;
+  const Instance* instance_;
+  std::optional<Objective> mission_;
 };
 
 }  // namespace rescueplan::heuristics::memetic

@@ -52,6 +52,22 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
     route_of_[r.nodes[i]] = ri;
     position_of_[r.nodes[i]] = i;
   }
+  if (data_->mission()) {
+    const Instance& instance = data_->instance();
+    r.mission = score_mission_route(instance, instance.vehicle_types()[r.profile->type], m,
+                                    std::span(r.nodes).subspan(1, k - 2), data_->mission_objective(),
+                                    2.0 * data_->max_distance());
+  }
+  refresh_totals();
+}
+
+void SearchSolution::restore_route(std::size_t ri, const SearchRoute& saved) {
+  SearchRoute& r = routes_[ri];
+  r = saved;
+  for (std::size_t i = 1; i + 1 < r.nodes.size(); ++i) {
+    route_of_[r.nodes[i]] = ri;
+    position_of_[r.nodes[i]] = i;
+  }
   refresh_totals();
 }
 
@@ -61,8 +77,21 @@ std::vector<std::size_t> SearchSolution::tasks_of(std::size_t r) const {
 }
 
 void SearchSolution::refresh_totals() {
-  total_distance_ = load_excess_ = range_excess_ = 0.0;
+  total_distance_ = load_excess_ = range_excess_ = latency_ = 0.0;
   top_ = {};
+  if (data_->mission()) {
+    for (std::size_t i = 0; i < routes_.size(); ++i) {
+      const MissionRouteScore& ms = routes_[i].mission;
+      total_distance_ += ms.distance_m;
+      latency_ += ms.weighted_latency_s;
+      load_excess_ += ms.load_excess_kg;
+      range_excess_ += ms.time_excess_m;
+      Top t{ms.duration_s, i};
+      for (auto& slot : top_)
+        if (slot.route == no_route || t.duration > slot.duration) std::swap(slot, t);
+    }
+    return;
+  }
   for (std::size_t i = 0; i < routes_.size(); ++i) {
     const SearchRoute& r = routes_[i];
     const RouteStats s = r.stats();

@@ -2,7 +2,9 @@
 // The mutable solution the memetic local search edits: one route per vehicle of the
 // instance, with prefix sums (forward and backward length, load, service) so that moves are evaluated in
 // O(1) by the route's own matrix, and the three longest durations so that the makespan after a move on one
-// or two routes is known in O(1). Converted to Routes (0-based task indices) at the end.
+// or two routes is known in O(1). Under the mission model each route also caches its mission score
+// (mission_route.h), the totals come from those, and the O(1) deltas do not apply (local_search.cpp
+// re-scores the changed routes instead). Converted to Routes (0-based task indices) at the end.
 
 #include <array>
 #include <cstddef>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "heuristics/memetic/cost_evaluator.h"
+#include "heuristics/memetic/mission_route.h"
 #include "heuristics/memetic/search_data.h"
 #include "heuristics/routes.h"
 
@@ -26,6 +29,7 @@ struct SearchRoute {
   std::vector<double> bwd;         // bwd[k]: length of nodes[k] -> ... -> nodes[0] (the reverse direction)
   std::vector<double> load;        // load[k]: demand of nodes[0..k]
   std::vector<double> service;     // service[k]: service time of nodes[0..k]
+  MissionRouteScore mission;       // under the mission model only (SearchData::mission)
 
   std::size_t size() const { return nodes.size() - 2; }  // tasks
   bool empty() const { return nodes.size() == 2; }
@@ -55,14 +59,19 @@ class SearchSolution {
   void set_route(std::size_t r, std::span<const std::size_t> tasks);
   std::vector<std::size_t> tasks_of(std::size_t r) const;
 
+  // Under the mission model: the routes' best cuts (durations with turnarounds, distances of all sorties),
+  // the excesses of mission_route.h, and the weighted latency (0 otherwise).
   double makespan() const { return top_[0].duration; }
   double total_distance() const { return total_distance_; }
   double load_excess() const { return load_excess_; }
   double range_excess() const { return range_excess_; }
+  double latency() const { return latency_; }
   bool feasible() const { return load_excess_ <= 0.0 && range_excess_ <= 0.0; }
   double cost(const CostEvaluator& ce) const {
-    return ce.cost(makespan(), total_distance_, ce.penalty(load_excess_, range_excess_));
+    return ce.cost(makespan(), total_distance_, ce.penalty(load_excess_, range_excess_), latency_);
   }
+  // Puts back a route copied before a change (with its caches), for moves tried and undone.
+  void restore_route(std::size_t r, const SearchRoute& saved);
   // The longest duration among routes other than r1 and r2 (0 when none).
   double max_duration_except(std::size_t r1, std::size_t r2) const;
 
@@ -87,7 +96,7 @@ class SearchSolution {
   std::vector<SearchRoute> routes_;
   std::vector<std::size_t> route_of_, position_of_;
   std::array<Top, 3> top_{};
-  double total_distance_ = 0.0, load_excess_ = 0.0, range_excess_ = 0.0;
+  double total_distance_ = 0.0, load_excess_ = 0.0, range_excess_ = 0.0, latency_ = 0.0;
 };
 
 }  // namespace rescueplan::heuristics::memetic

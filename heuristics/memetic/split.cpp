@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "heuristics/memetic/mission_route.h"
+
 namespace rescueplan::heuristics::memetic {
 
 namespace {
@@ -12,7 +14,7 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 
 struct Arc {
   std::size_t from = 0, to = 0, type = 0;  // tour positions [from, to)
-  double length = 0.0, duration = 0.0, penalty = 0.0;
+  double length = 0.0, duration = 0.0, penalty = 0.0, latency = 0.0;
   bool hard = true;  // payload and range respected
 };
 
@@ -86,23 +88,11 @@ std::optional<std::vector<const Arc*>> additive(const std::vector<Arc>& arcs, co
   return out;
 }
 
-}  // namespace
-
-std::optional<std::vector<std::vector<std::size_t>>> split_giant_tour(const SearchData& data, const CostEvaluator& ce,
-                                                                      std::span<const std::size_t> tour) {
+// The paper model: every segment [i, j) for every type, by its length, load and service time.
+void paper_arcs(const SearchData& data, const CostEvaluator& ce, std::span<const std::size_t> tour,
+                const StateSpace& st, std::vector<Arc>& arcs) {
   const std::size_t n = tour.size();
   const std::size_t types = data.num_types();
-  StateSpace st;
-  st.cap.resize(types);
-  st.stride.resize(types);
-  for (std::size_t k = 0; k < types; ++k) {
-    st.cap[k] = std::min<std::size_t>(static_cast<std::size_t>(data.type_count(k)), n);
-    st.stride[k] = st.size;
-    st.size *= st.cap[k] + 1;
-  }
-  const bool soft = ce.objective() == Objective::distance;
-
-  std::vector<Arc> arcs;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t k = 0; k < types; ++k) {
       if (st.cap[k] == 0) continue;
@@ -129,11 +119,70 @@ std::optional<std::vector<std::vector<std::size_t>>> split_giant_tour(const Sear
       }
     }
   }
+}
+
+// Under the mission model: every segment [i, j) for every type, scored by its best cut into sorties
+// (mission_route.h); "hard" when a cut keeps every limit and deadline. A segment may carry up to twice what
+// the type's sorties can (payload x sorties), as the paper model's segments may carry twice the payload.
+void mission_arcs(const SearchData& data, const CostEvaluator& ce, std::span<const std::size_t> tour,
+                  const StateSpace& st, std::vector<Arc>& arcs) {
+  const Instance& instance = data.instance();
+  const std::size_t n = tour.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < data.num_types(); ++k) {
+      if (st.cap[k] == 0) continue;
+      const VehicleProfile& p = data.type_profile(k);
+      const VehicleType& type = instance.vehicle_types()[k];
+      double load = 0.0;
+      for (std::size_t j = i; j < n; ++j) {
+        load += data.demand(tour[j]);
+        if (load > 2.0 * p.payload_kg * type.sorties && j > i) break;
+        const MissionRouteScore r = score_mission_route(instance, type, *p.matrix, tour.subspan(i, j - i + 1),
+                                                        data.mission_objective(), 2.0 * data.max_distance());
+        if (!std::isfinite(r.time_excess_m) || !std::isfinite(r.distance_m)) continue;
+        Arc a;
+        a.from = i;
+        a.to = j + 1;
+        a.type = k;
+        a.length = r.distance_m;
+        a.duration = r.duration_s;
+        a.latency = r.weighted_latency_s;
+        a.penalty = ce.penalty(r.load_excess_kg, r.time_excess_m);
+        a.hard = r.feasible;
+        arcs.push_back(a);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::optional<std::vector<std::vector<std::size_t>>> split_giant_tour(const SearchData& data, const CostEvaluator& ce,
+                                                                      std::span<const std::size_t> tour) {
+  const std::size_t n = tour.size();
+  const std::size_t types = data.num_types();
+  StateSpace st;
+  st.cap.resize(types);
+  st.stride.resize(types);
+  for (std::size_t k = 0; k < types; ++k) {
+    st.cap[k] = std::min<std::size_t>(static_cast<std::size_t>(data.type_count(k)), n);
+    st.stride[k] = st.size;
+    st.size *= st.cap[k] + 1;
+  }
+  const bool soft = ce.objective() == Objective::distance;
+
+  std::vector<Arc> arcs;
+  if (data.mission()) mission_arcs(data, ce, tour, st, arcs);
+  else paper_arcs(data, ce, tour, st, arcs);
   std::stable_sort(arcs.begin(), arcs.end(), [](const Arc& a, const Arc& b) { return a.from < b.from; });
 
   std::optional<std::vector<const Arc*>> chosen;
   if (n == 0) chosen.emplace();
-  else if (soft) {
+  else if (data.mission() && ce.objective() == Objective::latency) {
+    chosen = additive(
+        arcs, st, n, [](const Arc& a) { return a.latency + a.penalty; }, [](const Arc& a) { return a.duration; },
+        [](const Arc&) { return true; });
+  } else if (soft) {
     chosen = additive(
         arcs, st, n, [](const Arc& a) { return a.length + a.penalty; }, [](const Arc& a) { return a.duration; },
         [](const Arc&) { return true; });

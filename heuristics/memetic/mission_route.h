@@ -1,0 +1,33 @@
+#pragma once
+// What the memetic search knows of one route under the mission model (sorties, deadlines, or the latency
+// objective): the route timed by its best cut into sorties (formulation/sortie_schedule.h, exact per
+// order), or, when no cut keeps range, payload, the sortie count and every deadline, by the greedy cut of
+// heuristics/route_score.h with the amounts by which it breaks them. The amounts are kept apart from the
+// penalty weights so that the solver's adaptive weights price them (cost_evaluator.h).
+
+#include <cstddef>
+#include <span>
+
+#include "formulation/distance_matrix.h"
+#include "formulation/instance.h"
+#include "formulation/objective.h"
+
+namespace rescueplan::heuristics::memetic {
+
+struct MissionRouteScore {
+  bool feasible = true;
+  double duration_s = 0.0;          // back at the base after the last sortie
+  double distance_m = 0.0;
+  double weighted_latency_s = 0.0;  // sum of priority x arrival
+  double load_excess_kg = 0.0;      // over payload, summed over sorties
+  // Metres over range summed over sorties, plus lateness in metres at the vehicle's speed, plus one round
+  // trip to the farthest task (`sortie_excess_m`) per sortie beyond the type's count. Positive whenever the
+  // route is infeasible and not overloaded, so that "no excess" means feasible. +infinity when unreachable.
+  double time_excess_m = 0.0;
+};
+
+// `nodes`: the route's task nodes (matrix indices, task t is node t + 1), in order, without the base.
+MissionRouteScore score_mission_route(const Instance& instance, const VehicleType& type, const DistanceMatrix& m,
+                                      std::span<const std::size_t> nodes, Objective objective, double sortie_excess_m);
+
+}  // namespace rescueplan::heuristics::memetic
