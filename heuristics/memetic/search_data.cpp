@@ -52,4 +52,22 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
   }
 }
 
+std::size_t SearchData::NodesHash::operator()(const std::vector<std::size_t>& key) const {
+  std::size_t h = 1469598103934665603ull;  // FNV-1a over the words
+  for (std::size_t x : key) h = (h ^ x) * 1099511628211ull;
+  return h;
+}
+
+const MissionRouteScore& SearchData::mission_score(std::size_t type, std::span<const std::size_t> nodes) const {
+  constexpr std::size_t memo_limit = 200000;  // routes; a few tens of megabytes
+  memo_key_.assign(1, type);
+  memo_key_.insert(memo_key_.end(), nodes.begin(), nodes.end());
+  if (auto it = mission_memo_.find(memo_key_); it != mission_memo_.end()) return it->second;
+  if (mission_memo_.size() >= memo_limit) mission_memo_.clear();
+  const VehicleType& vt = instance_->vehicle_types()[type];
+  MissionRouteScore score = score_mission_route(*instance_, vt, *type_profiles_[type].matrix, nodes,
+                                                mission_objective(), 2.0 * max_distance_);
+  return mission_memo_.emplace(memo_key_, score).first->second;
+}
+
 }  // namespace rescueplan::heuristics::memetic

@@ -6,11 +6,14 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "formulation/instance.h"
 #include "formulation/objective.h"
 #include "formulation/travel_matrices.h"
+#include "heuristics/memetic/mission_route.h"
 
 namespace rescueplan::heuristics::memetic {
 
@@ -34,6 +37,10 @@ class SearchData {
   bool mission() const { return mission_.has_value(); }
   Objective mission_objective() const { return mission_.value_or(Objective::makespan); }
   double max_priority() const { return max_priority_; }
+  // score_mission_route of task nodes on a vehicle type, memoised: the local search tries the same routes
+  // again and again (every move re-tried on routes no move changed), and a best cut costs far more than a
+  // look-up. A pure function of its arguments, so the memo changes no result; cleared when it grows large.
+  const MissionRouteScore& mission_score(std::size_t type, std::span<const std::size_t> nodes) const;
 
   std::size_t num_tasks() const { return demand_.size() - 1; }
   std::size_t num_vehicles() const { return vehicles_.size(); }
@@ -59,6 +66,11 @@ class SearchData {
   double max_demand_ = 0.0, max_distance_ = 0.0, min_speed_ = 1.0, max_priority_ = 1.0;
   const Instance* instance_;
   std::optional<Objective> mission_;
+  struct NodesHash {
+    std::size_t operator()(const std::vector<std::size_t>& key) const;
+  };
+  mutable std::unordered_map<std::vector<std::size_t>, MissionRouteScore, NodesHash> mission_memo_;
+  mutable std::vector<std::size_t> memo_key_;
 };
 
 }  // namespace rescueplan::heuristics::memetic

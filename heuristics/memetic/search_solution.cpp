@@ -53,10 +53,7 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
     position_of_[r.nodes[i]] = i;
   }
   if (data_->mission()) {
-    const Instance& instance = data_->instance();
-    r.mission = score_mission_route(instance, instance.vehicle_types()[r.profile->type], m,
-                                    std::span(r.nodes).subspan(1, k - 2), data_->mission_objective(),
-                                    2.0 * data_->max_distance());
+    r.mission = data_->mission_score(r.profile->type, std::span(r.nodes).subspan(1, k - 2));
   }
   refresh_totals();
 }

@@ -137,8 +137,7 @@ void mission_arcs(const SearchData& data, const CostEvaluator& ce, std::span<con
       for (std::size_t j = i; j < n; ++j) {
         load += data.demand(tour[j]);
         if (load > 2.0 * p.payload_kg * type.sorties && j > i) break;
-        const MissionRouteScore r = score_mission_route(instance, type, *p.matrix, tour.subspan(i, j - i + 1),
-                                                        data.mission_objective(), 2.0 * data.max_distance());
+        const MissionRouteScore& r = data.mission_score(k, tour.subspan(i, j - i + 1));
         if (!std::isfinite(r.time_excess_m) || !std::isfinite(r.distance_m)) continue;
         Arc a;
         a.from = i;
