@@ -4,6 +4,7 @@
 //   memetic_bench paper [seeds] [time_s]   paper-30/60 and a tight 30-task scenario vs EGA (Eq. 5 and makespan) + CMA-ES
 //   memetic_bench cvrp  [seeds] [time_s]   CVRPLIB, total distance, rounded
 //   memetic_bench mtsp  [seeds] [time_s]   mTSPLib min-max, real distances
+//   memetic_bench mission [seeds] [time_s] mission-15/30 (sorties, deadlines), latency and makespan objectives
 // Seeds are 1..seeds; the Rng of a run is Rng(seed).
 
 #include <algorithm>
@@ -264,6 +265,46 @@ void mtsp(int seeds, double time_s) {
 
 }  // namespace
 
+// The mission model: per scenario and objective, the latency and makespan of the plans over seeds, how many
+// keep every deadline, the offspring generated and the run time.
+void mission(int seeds, double time_s) {
+  std::vector<PaperCase> cases;
+  cases.push_back({"mission-15", read_scenario("tests/data/mission/mission-15.json")});
+  cases.push_back({"mission-30", read_scenario("data/scenarios/mission-30.json")});
+  std::printf("| Scenario | Objective | Feasible | Latency mean / best / worst (s) | Makespan mean / best / worst (s) | Offspring mean | Time mean (s) |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const PaperCase& c : cases) {
+    const TravelMatrices tm = travel_matrices(c.instance, DistanceModel::geodesic);
+    for (Objective objective : {Objective::latency, Objective::makespan}) {
+      Stats latency, makespan;
+      double offspring = 0.0;
+      for (int seed = 1; seed <= seeds; ++seed) {
+        MemeticOptions o;
+        o.objective = objective;
+        o.time_limit_s = time_s;
+        o.seed = seed;
+        Rng rng(static_cast<std::uint64_t>(seed));
+        const memetic::MemeticResult m = memetic::run_memetic(c.instance, tm, o, rng);
+        const SolveResult& r = m.result;
+        const bool ok = r.status == PlanStatus::feasible;
+        latency.feasible += ok;
+        latency.mean += r.cost.weighted_latency_s / seeds;
+        latency.best = std::min(latency.best, r.cost.weighted_latency_s);
+        latency.worst = std::max(latency.worst, r.cost.weighted_latency_s);
+        makespan.mean += r.cost.makespan_s / seeds;
+        makespan.best = std::min(makespan.best, r.cost.makespan_s);
+        makespan.worst = std::max(makespan.worst, r.cost.makespan_s);
+        latency.time += r.runtime_s / seeds;
+        offspring += static_cast<double>(m.iterations) / seeds;
+      }
+      std::printf("| %s | %s | %d of %d | %.1f / %.1f / %.1f | %.1f / %.1f / %.1f | %.0f | %.2f |\n", c.label.c_str(),
+                  to_string(objective), latency.feasible, seeds, latency.mean, latency.best, latency.worst,
+                  makespan.mean, makespan.best, makespan.worst, offspring, latency.time);
+      std::fflush(stdout);
+    }
+  }
+}
+
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "small";
   const int seeds = argc > 2 ? std::stoi(argv[2]) : 10;
@@ -272,8 +313,9 @@ int main(int argc, char** argv) {
   else if (mode == "paper") paper(seeds, time_s);
   else if (mode == "cvrp") cvrp(seeds, time_s);
   else if (mode == "mtsp") mtsp(seeds, time_s);
+  else if (mode == "mission") mission(seeds, time_s);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp [seeds] [time_s]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission [seeds] [time_s]\n");
     return 2;
   }
   return 0;

@@ -87,6 +87,40 @@ double brute_force_optimum(const Instance& inst, const TravelMatrices& tm, Objec
   return served[subsets - 1];
 }
 
+// A route's mission score agrees with best_sortie_cut, and an infeasible route always carries an excess.
+TEST(MemeticMission, RouteScoreMatchesTheBestCut) {
+  int infeasible = 0, checked = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const std::optional<Instance> inst = small_mission(seed, 7);
+    if (!inst) continue;
+    const TravelMatrices tm = testing::euclidean(*inst);
+    const SearchData data(*inst, tm, 5, Objective::latency);
+    Rng rng(seed);
+    for (int k = 0; k < 20; ++k) {
+      const auto routes = testing::random_routes(data, rng);
+      for (std::size_t v = 0; v < routes.size(); ++v) {
+        const VehicleType& type = inst->vehicle_types()[inst->vehicles()[v].type];
+        std::vector<std::size_t> tasks;
+        for (std::size_t node : routes[v]) tasks.push_back(node - 1);
+        const auto cut = best_sortie_cut(*inst, type, tm.of(type.kind), tasks, Objective::latency);
+        const MissionRouteScore& score = data.mission_score(inst->vehicles()[v].type, routes[v]);
+        ++checked;
+        ASSERT_EQ(score.feasible, cut.has_value());
+        if (cut) {
+          EXPECT_DOUBLE_EQ(score.weighted_latency_s, cut->weighted_latency_s);
+          EXPECT_DOUBLE_EQ(score.duration_s, cut->duration_s);
+          EXPECT_EQ(score.load_excess_kg + score.time_excess_m, 0.0);
+        } else {
+          ++infeasible;
+          EXPECT_GT(score.load_excess_kg + score.time_excess_m, 0.0);
+        }
+      }
+    }
+  }
+  EXPECT_GT(infeasible, 0);
+  EXPECT_GT(infeasible, checked / 10) << "random routes should often break a limit or deadline";
+}
+
 // Tasks 4 to 7, seeds 1 to 24, latency and makespan, 100 offspring: the generator's tight-fleet scenarios.
 TEST(MemeticMission, NeverFeasibleWithALateTaskAndMostlyOptimal) {
   int scenarios = 0, latency_optimal = 0, makespan_optimal = 0;
