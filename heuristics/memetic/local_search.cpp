@@ -21,7 +21,14 @@ class Search {
  public:
   Search(SearchSolution& s, const CostEvaluator& ce, const LocalSearchOptions& o, const Termination& stop,
          const Progress& progress)
-      : s_(s), ce_(ce), o_(o), stop_(stop), progress_(progress) {}
+      : s_(s), ce_(ce), o_(o), stop_(stop), progress_(progress), changed_at_(s.num_routes(), 0),
+        resequenced_at_(s.num_routes(), -1) {}
+
+  // Moves applied so far (a clock), and whether routes r1 and r2 are unchanged since clock value t.
+  std::int64_t clock() const { return clock_; }
+  bool unchanged_since(std::size_t r1, std::size_t r2, std::int64_t t) const {
+    return changed_at_[r1] <= t && changed_at_[r2] <= t;
+  }
 
   // Asks the termination condition (only when it can ever hold: a clock read is not free).
   bool should_stop() {
@@ -91,6 +98,10 @@ class Search {
     for (std::size_t r = 0; r < s_.num_routes() && !should_stop(); ++r) {
       const std::size_t k = s_.route(r).size();
       if (k < 3 || k > static_cast<std::size_t>(o_.held_karp_max_tasks)) continue;
+      if (s_.data().mission()) {  // re-scoring is costly: only routes changed since their last try
+        if (changed_at_[r] <= resequenced_at_[r]) continue;
+        resequenced_at_[r] = clock_;
+      }
       if (attempt(r, r, [&] { return reseq_.evaluate(s_, ce_, r); }, [&] { reseq_.apply(s_, r); })) any = true;
     }
     return any;
@@ -104,6 +115,7 @@ class Search {
     if (!s_.data().mission()) {
       if (!accept(evaluate())) return false;
       apply();
+      changed_at_[r1] = changed_at_[r2] = ++clock_;
       return true;
     }
     const double before = s_.cost(ce_);
@@ -111,7 +123,10 @@ class Search {
     std::optional<SearchRoute> saved2;
     if (r2 != r1) saved2 = s_.route(r2);
     apply();
-    if (accept(s_.cost(ce_) - before, before)) return true;
+    if (accept(s_.cost(ce_) - before, before)) {
+      changed_at_[r1] = changed_at_[r2] = ++clock_;
+      return true;
+    }
     s_.restore_route(r1, saved1);
     if (saved2) s_.restore_route(r2, *saved2);
     return false;
@@ -143,6 +158,8 @@ class Search {
   TwoOptStar two_opt_star_;
   TransferTask transfer_;
   ResequenceRoute reseq_;
+  std::int64_t clock_ = 0;
+  std::vector<std::int64_t> changed_at_, resequenced_at_;  // per route: clock of its last change, last try
 };
 
 }  // namespace
@@ -159,12 +176,24 @@ LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const 
     neighbours[u] = s.data().neighbours(u);
     rng.shuffle(neighbours[u]);
   }
+  // Under the mission model a move costs two exact re-scorings, so, as HGS-CVRP does, the pairs (u, v) whose
+  // two routes no move changed since u's last search are skipped: their moves were all rejected then. Exact
+  // for latency and distance (sums over routes); for makespan a change elsewhere can lower the longest other
+  // route and make a rejected move improving, which this gives up. Not used in the paper model.
+  const bool skip_unchanged = s.data().mission();
+  std::vector<std::int64_t> searched_at(n + 1, -1);  // per task: the clock when its neighbourhood was searched
   for (bool improved = true; improved && !search.stats.stopped;) {
     improved = false;
     for (std::size_t u : order) {
       if (search.should_stop()) break;
-      for (std::size_t v : neighbours[u])
+      const std::int64_t last = searched_at[u];
+      const bool skip = skip_unchanged && last >= 0;
+      searched_at[u] = search.clock();
+      for (std::size_t v : neighbours[u]) {
+        if (skip && search.unchanged_since(s.route_of(u), s.route_of(v), last)) continue;
         if (search.try_pair(u, v)) improved = true;
+      }
+      if (skip && search.clock() <= last) continue;  // no route changed: every transfer was rejected then
       if (search.try_transfer(u)) improved = true;
     }
     if (!improved && !search.stats.stopped && search.resequence()) improved = true;
