@@ -121,7 +121,7 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
         if (!best || c < best->cost(exact) - 1e-9) {
           best = *ind;
           since_best = -1;
-          out.curve.push_back({elapsed(), out.iterations, ind->makespan_s, ind->distance_m});
+          out.curve.push_back({elapsed(), out.iterations, ind->makespan_s, ind->distance_m, ind->latency_s});
         }
       } else {
         const double c = ind->cost(ce);

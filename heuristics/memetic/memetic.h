@@ -2,7 +2,8 @@
 // A makespan-aware memetic solver for the heterogeneous fleet: HGS-CVRP's hybrid genetic search
 // (Vidal 2022) on giant tours, decoded by an exact heterogeneous split (split.h) and improved by the local
 // search of local_search.h under penalties with adaptive weights (cost_evaluator.h), with diversity
-// management (population.h) and restarts. docs/heuristics.md, "Memetic".
+// management (population.h) and restarts. Under the mission model (sorties, deadlines, latency) routes are
+// scored by their best sortie cut (mission_route.h). docs/heuristics.md, "Memetic".
 
 #include <cstdint>
 #include <string>
@@ -20,6 +21,7 @@ struct CurvePoint {
   std::int64_t iteration = 0;  // offspring generated before it (0: initial population)
   double makespan_s = 0.0;
   double total_distance_m = 0.0;
+  double weighted_latency_s = 0.0;  // under the mission model only (0 otherwise)
 };
 
 struct MemeticResult {

@@ -12,7 +12,8 @@ namespace rescueplan::heuristics::memetic {
 
 struct MemeticOptions {
   // makespan: min-max of route durations, ties broken by total distance; total_distance: the sum of route
-  // lengths, ties broken by makespan. The tie-break enters the search cost as tie_weight * secondary.
+  // lengths, ties broken by makespan; latency: the sum of priority x arrival, ties broken by makespan (always
+  // under the mission model, docs/heuristics.md). The tie-break enters the search cost as tie_weight * secondary.
   Objective objective = Objective::makespan;
   double tie_weight = 1e-6;  // cost units per unit of the secondary objective (s per m, or m per s)
 
