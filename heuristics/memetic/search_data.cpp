@@ -6,7 +6,9 @@
 
 namespace rescueplan::heuristics::memetic {
 
-SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours) {
+SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours,
+                       std::optional<Objective> mission)
+    : instance_(&instance), mission_(mission) {
   const std::size_t n = instance.num_tasks();
   demand_.assign(n + 1, 0.0);
   service_.assign(n + 1, 0.0);
@@ -14,6 +16,7 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
     demand_[t + 1] = instance.tasks()[t].demand_kg;
     service_[t + 1] = instance.tasks()[t].service_time_s;
     max_demand_ = std::max(max_demand_, demand_[t + 1]);
+    max_priority_ = t == 0 ? instance.tasks()[t].priority : std::max(max_priority_, instance.tasks()[t].priority);
   }
   const auto& types = instance.vehicle_types();
   min_speed_ = types.empty() ? 1.0 : types.front().speed_mps;
@@ -47,6 +50,24 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
     others.resize(k);
     neighbours_[i] = std::move(others);
   }
+}
+
+std::size_t SearchData::NodesHash::operator()(const std::vector<std::size_t>& key) const {
+  std::size_t h = 1469598103934665603ull;  // FNV-1a over the words
+  for (std::size_t x : key) h = (h ^ x) * 1099511628211ull;
+  return h;
+}
+
+const MissionRouteScore& SearchData::mission_score(std::size_t type, std::span<const std::size_t> nodes) const {
+  constexpr std::size_t memo_limit = 200000;  // routes; a few tens of megabytes
+  memo_key_.assign(1, type);
+  memo_key_.insert(memo_key_.end(), nodes.begin(), nodes.end());
+  if (auto it = mission_memo_.find(memo_key_); it != mission_memo_.end()) return it->second;
+  if (mission_memo_.size() >= memo_limit) mission_memo_.clear();
+  const VehicleType& vt = instance_->vehicle_types()[type];
+  MissionRouteScore score = score_mission_route(*instance_, vt, *type_profiles_[type].matrix, nodes,
+                                                mission_objective(), 2.0 * max_distance_);
+  return mission_memo_.emplace(memo_key_, score).first->second;
 }
 
 }  // namespace rescueplan::heuristics::memetic

@@ -5,10 +5,15 @@
 // Nodes are matrix indices: 0 the base, task t is node t + 1.
 
 #include <cstddef>
+#include <optional>
+#include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "formulation/instance.h"
+#include "formulation/objective.h"
 #include "formulation/travel_matrices.h"
+#include "heuristics/memetic/mission_route.h"
 
 namespace rescueplan::heuristics::memetic {
 
@@ -23,7 +28,19 @@ struct VehicleProfile {
 class SearchData {
  public:
   // `neighbours`: per task, that many nearest other tasks by the smaller of the kinds' distances.
-  SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours);
+  // `mission`: the objective when routes are timed by the mission model (heuristics/route_score.h,
+  // needs_mission_timing): each route is then scored by its best cut into sorties (mission_route.h).
+  SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours,
+             std::optional<Objective> mission = std::nullopt);
+
+  const Instance& instance() const { return *instance_; }
+  bool mission() const { return mission_.has_value(); }
+  Objective mission_objective() const { return mission_.value_or(Objective::makespan); }
+  double max_priority() const { return max_priority_; }
+  // score_mission_route of task nodes on a vehicle type, memoised: the local search tries the same routes
+  // again and again (every move re-tried on routes no move changed), and a best cut costs far more than a
+  // look-up. A pure function of its arguments, so the memo changes no result; cleared when it grows large.
+  const MissionRouteScore& mission_score(std::size_t type, std::span<const std::size_t> nodes) const;
 
   std::size_t num_tasks() const { return demand_.size() - 1; }
   std::size_t num_vehicles() const { return vehicles_.size(); }
@@ -46,7 +63,14 @@ class SearchData {
   std::vector<int> type_counts_;
   std::vector<std::vector<std::size_t>> vehicles_of_type_;
   std::vector<std::vector<std::size_t>> neighbours_;
-  double max_demand_ = 0.0, max_distance_ = 0.0, min_speed_ = 1.0;
+  double max_demand_ = 0.0, max_distance_ = 0.0, min_speed_ = 1.0, max_priority_ = 1.0;
+  const Instance* instance_;
+  std::optional<Objective> mission_;
+  struct NodesHash {
+    std::size_t operator()(const std::vector<std::size_t>& key) const;
+  };
+  mutable std::unordered_map<std::vector<std::size_t>, MissionRouteScore, NodesHash> mission_memo_;
+  mutable std::vector<std::size_t> memo_key_;
 };
 
 }  // namespace rescueplan::heuristics::memetic
