@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <span>
 
-#include "formulation/distance_matrix.h"
+#include "core/distance_matrix.h"
 #include "formulation/instance.h"
 #include "formulation/objective.h"
 

@@ -29,8 +29,9 @@ TEST_P(MissionPlan, IsValidOrSaysWhyNot) {
   options.smoothing = smoothing;
   options.ga.population = options.ega.ga.population = 40;
   options.ga.stop.max_generations = options.ega.ga.stop.max_generations = 40;
-  options.memetic.max_iterations = 2000;
-  options.memetic.max_iterations_no_improvement = 500;
+  // Few iterations: the test asks whether the plan keeps the rules, not how good it is (bench mission).
+  options.memetic.max_iterations = 200;
+  options.memetic.max_iterations_no_improvement = 100;
   const Plan plan = solve(instance, options).plan;
   const validation::ValidationReport verdict = validation::validate_plan(instance, plan);
   if (plan.status == PlanStatus::feasible || plan.status == PlanStatus::optimal) {
