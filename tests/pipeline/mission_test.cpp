@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <tuple>
 
@@ -86,6 +87,29 @@ TEST(MissionPlan, SortiesReturnToTheBaseAndLatencyIsTheSumOfPriorityTimesArrival
   EXPECT_NEAR(*plan.summary.weighted_latency_s, latency, 1e-6);
   // T1 and T2 (3 kg each) cannot share the 5 kg drone's sortie: at least two sorties.
   EXPECT_GE(sorties_of(plan.routes.front()).size(), 2u);
+}
+
+TEST(MissionPlan, ASmoothedPlanThatMakesATaskLateSaysSo) {
+  // T3 is reached at 310.28 s at constant speed; the speed profile (a stop at T4 for its service, then
+  // accelerating) reaches it later. With its deadline at 311 s the geodesic plan keeps it and the smoothed
+  // one cannot: the smoothed plan must count the late task and be infeasible, never hide it.
+  Instance::Data d = load_instance("tests/data/validation/MissionScenario.json").data();
+  d.tasks[2].deadline_s = 311.0;
+  const Instance instance(d);
+  SolveOptions options;
+  options.allocation = Allocation::exact;
+  options.objective = Objective::latency;
+  options.smoothing = Smoothing::none;
+  const Plan geodesic = solve(instance, options).plan;
+  ASSERT_EQ(geodesic.status, PlanStatus::optimal) << geodesic.reason;
+  ASSERT_EQ(geodesic.routes.front().tasks[1], "T3");
+  options.smoothing = Smoothing::ceres;
+  const Plan smoothed = solve(instance, options).plan;
+  ASSERT_TRUE(smoothed.summary.late_tasks.has_value());
+  EXPECT_EQ(*smoothed.summary.late_tasks, 1);
+  EXPECT_EQ(smoothed.status, PlanStatus::infeasible);
+  EXPECT_TRUE(std::any_of(smoothed.violations.begin(), smoothed.violations.end(),
+                          [](const Violation& v) { return v.code == "deadline-missed" && v.where == "T3"; }));
 }
 
 }  // namespace
