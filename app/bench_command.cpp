@@ -13,6 +13,7 @@
 #include "app/charts.h"
 #include "app/commands.h"
 #include "app/output_files.h"
+#include "app/sample_stats.h"
 #include "app/solve_options_cli.h"
 #include "app/plan_picture.h"
 #include "formulation/plan_builder.h"
@@ -62,12 +63,10 @@ Stats stats(const std::vector<Run>& runs, const std::string& setting, const std:
       else
         ++s.infeasible;
     }
-  s.n = static_cast<int>(v.size());
-  if (v.empty()) return s;
-  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-  double ss = 0;
-  for (double x : v) ss += (x - s.mean) * (x - s.mean);
-  s.sd = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0;
+  const SampleStats sample = sample_stats(v);
+  s.mean = sample.mean;
+  s.sd = sample.sd;
+  s.n = sample.n;
   return s;
 }
 

@@ -14,6 +14,7 @@
 
 #include "app/commands.h"
 #include "app/output_files.h"
+#include "app/sample_stats.h"
 #include "app/solve_options_cli.h"
 #include "formulation/atomic_file.h"
 #include "formulation/exact/lower_bounds.h"
@@ -67,12 +68,10 @@ Summary summarise(const std::vector<MissionRun>& runs, const std::string& settin
       else
         ++s.infeasible;
     }
-  s.n = static_cast<int>(v.size());
-  if (v.empty()) return s;
-  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-  double ss = 0;
-  for (double x : v) ss += (x - s.mean) * (x - s.mean);
-  s.sd = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1)) : 0.0;
+  const SampleStats sample = sample_stats(v);
+  s.mean = sample.mean;
+  s.sd = sample.sd;
+  s.n = sample.n;
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/picture_file.h"
+#include "app/triage_colour.h"
 
 namespace rescueplan::app {
 namespace {
@@ -118,11 +119,9 @@ void draw_routes(const Canvas& c, const Instance& instance, const Plan& plan) {
   cairo_set_dash(cr, nullptr, 0, 0);
 }
 
-// Triage colours: critical (priority >= 9) red, serious (>= 3) orange, other yellow-green.
 Rgb priority_colour(double priority) {
-  if (priority >= 9.0) return {0.80, 0.00, 0.00};
-  if (priority >= 3.0) return {1.00, 0.55, 0.00};
-  return {0.45, 0.70, 0.10};
+  const TriageColour c = triage_colour(priority);
+  return {c.r, c.g, c.b};
 }
 
 bool has_priorities(const Instance& instance) {

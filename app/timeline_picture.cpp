@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/picture_file.h"
+#include "app/triage_colour.h"
 #include "formulation/evaluate.h"
 
 namespace rescueplan::app {
@@ -20,9 +21,8 @@ struct Rgb {
 };
 
 Rgb priority_colour(double priority) {
-  if (priority >= 9.0) return {0.80, 0.00, 0.00};
-  if (priority >= 3.0) return {1.00, 0.55, 0.00};
-  return {0.45, 0.70, 0.10};
+  const TriageColour c = triage_colour(priority);
+  return {c.r, c.g, c.b};
 }
 
 void colour(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }

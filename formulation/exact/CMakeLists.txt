@@ -6,6 +6,7 @@ add_library(rescueplan_exact STATIC
   exact_dp.cpp
   gap_report.cpp
   held_karp.cpp
+  hungarian.cpp
   latency_bound.cpp
   lower_bounds.cpp
   milp.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "formulation/exact/hungarian.h"
 #include "formulation/exact/serves_alone.h"
 
 namespace rescueplan::exact::detail {
@@ -53,55 +54,16 @@ double assignment_bound(const std::vector<TypeData>& types, const std::vector<Ta
   const double big = 1e3 * (largest + 1.0) * static_cast<double>(N);
   for (double& c : cost)
     if (!std::isfinite(c)) c = big;
-  // Hungarian method (shortest augmenting paths with potentials), rows a, columns b, 1-based internals.
-  std::vector<double> u(N + 1, 0.0), v(N + 1, 0.0);
-  std::vector<std::size_t> match(N + 1, 0), way(N + 1, 0);
-  for (std::size_t row = 1; row <= N; ++row) {
-    match[0] = row;
-    std::size_t col0 = 0;
-    std::vector<double> minv(N + 1, inf);
-    std::vector<char> used(N + 1, 0);
-    do {
-      used[col0] = 1;
-      const std::size_t r = match[col0];
-      double delta = inf;
-      std::size_t col1 = 0;
-      for (std::size_t col = 1; col <= N; ++col)
-        if (!used[col]) {
-          const double cur = cost[(r - 1) * N + (col - 1)] - u[r] - v[col];
-          if (cur < minv[col]) {
-            minv[col] = cur;
-            way[col] = col0;
-          }
-          if (minv[col] < delta) {
-            delta = minv[col];
-            col1 = col;
-          }
-        }
-      for (std::size_t col = 0; col <= N; ++col)
-        if (used[col]) {
-          u[match[col]] += delta;
-          v[col] -= delta;
-        } else {
-          minv[col] -= delta;
-        }
-      col0 = col1;
-    } while (match[col0] != 0);
-    do {
-      const std::size_t col1 = way[col0];
-      match[col0] = match[col1];
-      col0 = col1;
-    } while (col0 != 0);
-  }
+  const std::vector<double> v = hungarian_column_potentials(cost, N, N);
   // Lagrangian dual with the column constraints relaxed: valid for every v, whatever the rounding above.
   double value = 0.0, magnitude = 0.0;
-  for (std::size_t b = 1; b <= N; ++b) {
+  for (std::size_t b = 0; b < N; ++b) {
     value += v[b];  // the Hungarian method keeps u_a + v_b <= c_ab
     magnitude += std::abs(v[b]);
   }
   for (std::size_t a = 0; a < N; ++a) {
     double least = inf;
-    for (std::size_t b = 0; b < N; ++b) least = std::min(least, cost[a * N + b] - v[b + 1]);
+    for (std::size_t b = 0; b < N; ++b) least = std::min(least, cost[a * N + b] - v[b]);
     value += least;
     magnitude += std::abs(least);
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "formulation/exact/hungarian.h"
 #include "formulation/exact/serves_alone.h"
 
 namespace rescueplan::exact::detail {
@@ -39,49 +40,11 @@ Arrivals arrivals_of(const TypeData& k, const std::vector<Task>& tasks) {
 // returning the Lagrangian dual of the column constraints at its column potentials: for every mu >= 0,
 // sum_r min_c (cost_rc + mu_c) - sum_c mu_c is a lower bound on the assignment's optimum; mu_c = -v_c.
 double assignment_dual(const std::vector<double>& cost, std::size_t rows, std::size_t cols) {
-  std::vector<double> u(rows + 1, 0.0), v(cols + 1, 0.0);
-  std::vector<std::size_t> match(cols + 1, 0), way(cols + 1, 0);
-  for (std::size_t row = 1; row <= rows; ++row) {
-    match[0] = row;
-    std::size_t col0 = 0;
-    std::vector<double> minv(cols + 1, inf);
-    std::vector<char> used(cols + 1, 0);
-    do {
-      used[col0] = 1;
-      const std::size_t r = match[col0];
-      double delta = inf;
-      std::size_t col1 = 0;
-      for (std::size_t col = 1; col <= cols; ++col)
-        if (!used[col]) {
-          const double cur = cost[(r - 1) * cols + (col - 1)] - u[r] - v[col];
-          if (cur < minv[col]) {
-            minv[col] = cur;
-            way[col] = col0;
-          }
-          if (minv[col] < delta) {
-            delta = minv[col];
-            col1 = col;
-          }
-        }
-      for (std::size_t col = 0; col <= cols; ++col)
-        if (used[col]) {
-          u[match[col]] += delta;
-          v[col] -= delta;
-        } else {
-          minv[col] -= delta;
-        }
-      col0 = col1;
-    } while (match[col0] != 0);
-    do {
-      const std::size_t col1 = way[col0];
-      match[col0] = match[col1];
-      col0 = col1;
-    } while (col0 != 0);
-  }
+  const std::vector<double> v = hungarian_column_potentials(cost, rows, cols);
   double value = 0.0, magnitude = 0.0;
   std::vector<double> mu(cols, 0.0);
   for (std::size_t c = 0; c < cols; ++c) {
-    mu[c] = std::max(0.0, -v[c + 1]);
+    mu[c] = std::max(0.0, -v[c]);
     value -= mu[c];
     magnitude += mu[c];
   }

@@ -3,6 +3,10 @@
 // 2 and leaves no file.
 
 #include <fstream>
+#include <map>
+#include <sstream>
+#include <utility>
+#include <vector>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -291,6 +295,33 @@ TEST_F(BenchCommand, PaperExperimentWritesItsTablesAndFigures) {
                         "fig5-cmaes-before-after.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_NE(r.out.find("exact (makespan optimum)"), std::string::npos) << r.out;
+}
+
+TEST_F(BenchCommand, MissionExperimentWritesEveryMethodBesideTheLatencyBound) {
+  const Result r = rescueplan({"bench", "mission", "--out", dir.string(), "--seeds", "2", "--settings", "6",
+                               "--generations", "20", "--memetic-iterations", "100"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "runs.csv"));
+  EXPECT_TRUE(fs::exists(dir / "summary.md"));
+  for (const char* method : {"constructive", "random+cmaes", "kmeans+cmaes", "ga+cmaes", "ega+cmaes", "memetic", "best lower bound"})
+    EXPECT_NE(r.out.find(std::string("| ") + method + " |"), std::string::npos) << method;
+  // Every row of runs.csv: a bound never above a feasible plan's latency on the same seed.
+  std::map<std::string, double> bound;
+  std::vector<std::pair<std::string, double>> feasible;
+  std::istringstream csv(slurp(dir / "runs.csv"));
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::string cell;
+    for (std::istringstream row(line); std::getline(row, cell, ',');) f.push_back(cell);
+    ASSERT_EQ(f.size(), 8u) << line;  // setting, seed, method, latency, makespan, late, feasible, runtime
+    const std::string seed = f[1];
+    if (f[2] == "best lower bound") bound[seed] = std::stod(f[3]);
+    else if (f[6] == "1") feasible.emplace_back(seed, std::stod(f[3]));
+  }
+  ASSERT_FALSE(feasible.empty());
+  for (const auto& [seed, latency] : feasible) EXPECT_LE(bound.at(seed), latency * (1 + 1e-9)) << "seed " << seed;
 }
 
 }  // namespace
