@@ -48,35 +48,13 @@ struct BenchOptions {
   pipeline::SolveOptions choice;  // GA/EGA/CMA-ES options and the distances the allocation sees
 };
 
-struct Stats {
-  double mean = NAN, sd = NAN;
-  int n = 0, infeasible = 0;
-};
-
-Stats stats(const std::vector<Run>& runs, const std::string& setting, const std::string& method, double Run::*field) {
-  std::vector<double> v;
-  Stats s;
-  for (const Run& r : runs)
-    if (r.setting == setting && r.method == method) {
-      if (r.feasible)
-        v.push_back(r.*field);
-      else
-        ++s.infeasible;
-    }
-  const SampleStats sample = sample_stats(v);
-  s.mean = sample.mean;
-  s.sd = sample.sd;
-  s.n = sample.n;
-  return s;
-}
-
 Run measure(const Instance& instance, const TravelMatrices& geodesic, const std::string& setting, std::uint64_t seed,
             const std::string& method, const SolveResult& result) {
   const AssignmentCost cost = assignment_cost(instance, geodesic, result.assignment);
   return {setting, method, seed, cost.makespan_s, cost.total_distance_m, result.runtime_s, cost.feasible};
 }
 
-std::string mean_sd(const Stats& s, double scale, int digits) {
+std::string mean_sd(const SampleStats& s, double scale, int digits) {
   if (s.n == 0) return "n/a";
   return fmt::format("{:.{}f} ± {:.{}f}", s.mean * scale, digits, s.sd * scale, digits);
 }
@@ -205,8 +183,8 @@ int run_bench(const BenchOptions& o) {
   for (const std::string& m : methods) {
     md += "| " + m + " |";
     for (const Setting& s : settings) {
-      const Stats ms = stats(runs, s.label(), m, &Run::makespan_s);
-      const Stats ds = stats(runs, s.label(), m, &Run::distance_m);
+      const SampleStats ms = method_stats(runs, s.label(), m, &Run::makespan_s);
+      const SampleStats ds = method_stats(runs, s.label(), m, &Run::distance_m);
       md += " " + mean_sd(ms, 1.0 / 60.0, 1) + (ms.infeasible ? fmt::format(" ({} infeasible)", ms.infeasible) : "") + " |";
       table += fmt::format("\"{}\",{},{},{},{},{},{},{}\n", s.label(), m, ms.mean / 60, ms.sd / 60, ds.mean / 1000,
                            ds.sd / 1000, ms.n, ms.infeasible);
@@ -237,7 +215,7 @@ int run_bench(const BenchOptions& o) {
   for (const std::string& m : methods) {
     if (m == "best lower bound") continue;
     md += "| " + m + " |";
-    for (const Setting& s : settings) md += " " + mean_sd(stats(runs, s.label(), m, &Run::distance_m), 1e-3, 1) + " |";
+    for (const Setting& s : settings) md += " " + mean_sd(method_stats(runs, s.label(), m, &Run::distance_m), 1e-3, 1) + " |";
     md += "\n";
   }
   write_file_atomically(fs::path(o.out) / "table1.csv", table);
@@ -248,12 +226,12 @@ int run_bench(const BenchOptions& o) {
   for (const Setting& s : settings) {
     BarGroup g3{s.label(), {}, {}}, g5{s.label(), {}, {}};
     for (const Allocation a : allocations) {
-      const Stats st = stats(runs, s.label(), std::string(pipeline::name_of(a)) + "+cmaes", &Run::distance_m);
+      const SampleStats st = method_stats(runs, s.label(), std::string(pipeline::name_of(a)) + "+cmaes", &Run::distance_m);
       g3.values.push_back(st.mean / 1000);
       g3.errors.push_back(st.sd / 1000);
     }
     for (const std::string& m : {std::string("ega"), std::string("ega+cmaes")}) {
-      const Stats st = stats(runs, s.label(), m, &Run::distance_m);
+      const SampleStats st = method_stats(runs, s.label(), m, &Run::distance_m);
       g5.values.push_back(st.mean / 1000);
       g5.errors.push_back(st.sd / 1000);
     }

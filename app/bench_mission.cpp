@@ -52,30 +52,7 @@ struct MissionBenchOptions {
   pipeline::SolveOptions choice;
 };
 
-struct Summary {
-  double mean = NAN, sd = NAN;
-  int n = 0, infeasible = 0;
-};
-
-Summary summarise(const std::vector<MissionRun>& runs, const std::string& setting, const std::string& method,
-                  double MissionRun::*field) {
-  Summary s;
-  std::vector<double> v;
-  for (const MissionRun& r : runs)
-    if (r.setting == setting && r.method == method) {
-      if (r.feasible && std::isfinite(r.*field))
-        v.push_back(r.*field);
-      else
-        ++s.infeasible;
-    }
-  const SampleStats sample = sample_stats(v);
-  s.mean = sample.mean;
-  s.sd = sample.sd;
-  s.n = sample.n;
-  return s;
-}
-
-std::string cell(const Summary& s, double scale) {
+std::string cell(const SampleStats& s, double scale) {
   if (s.n == 0) return s.infeasible ? fmt::format("none ({} infeasible)", s.infeasible) : "n/a";
   return fmt::format("{:.1f} ± {:.1f}{}", s.mean * scale, s.sd * scale,
                      s.infeasible ? fmt::format(" ({} infeasible)", s.infeasible) : "");
@@ -164,7 +141,7 @@ int run_mission_bench(const MissionBenchOptions& o) {
       md += " |";
       for (const MissionSetting& s : settings) {
         md += " ";
-        md += cell(summarise(runs, s.label(), m, field), scale);
+        md += cell(method_stats(runs, s.label(), m, field), scale);
         md += " |";
       }
       md += "\n";

@@ -1,5 +1,6 @@
 #include "formulation/instance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <set>
@@ -155,18 +156,9 @@ Instance::Instance(Data data) : data_(std::move(data)) {
   for (std::size_t k = 0; k < d.vehicle_types.size(); ++k)
     for (int i = 1; i <= d.vehicle_types[k].count; ++i)
       vehicles_.push_back({fmt::format("{}-{}", d.vehicle_types[k].name, i), k});
-}
-
-bool Instance::has_deadlines() const {
-  for (const Task& t : data_.tasks)
-    if (t.has_deadline()) return true;
-  return false;
-}
-
-bool Instance::has_multiple_sorties() const {
-  for (const VehicleType& v : data_.vehicle_types)
-    if (v.sorties > 1) return true;
-  return false;
+  has_deadlines_ = std::any_of(d.tasks.begin(), d.tasks.end(), [](const Task& t) { return t.has_deadline(); });
+  has_multiple_sorties_ =
+      std::any_of(d.vehicle_types.begin(), d.vehicle_types.end(), [](const VehicleType& v) { return v.sorties > 1; });
 }
 
 std::optional<std::size_t> Instance::task_index(const std::string& id) const {

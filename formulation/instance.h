@@ -135,8 +135,9 @@ class Instance {
 
   // Whether any task has a deadline; whether any type may fly more than one sortie (docs/formats.md,
   // "Medical mission fields"). Methods that cannot honour these say so instead of ignoring them.
-  bool has_deadlines() const;
-  bool has_multiple_sorties() const;
+  // Decided once on construction: the heuristics ask in their inner loops.
+  bool has_deadlines() const { return has_deadlines_; }
+  bool has_multiple_sorties() const { return has_multiple_sorties_; }
 
   std::size_t num_tasks() const { return data_.tasks.size(); }
   // The point of location index i: 0 the base, 1..n the tasks.
@@ -154,6 +155,8 @@ class Instance {
  private:
   Data data_;
   std::vector<Vehicle> vehicles_;
+  bool has_deadlines_ = false;
+  bool has_multiple_sorties_ = false;
 };
 
 const char* to_string(Blocks blocks);

@@ -72,13 +72,13 @@ Instance::Data draw(const GeneratorOptions& opt, Rng& rng) {
 
 // Priorities, deadlines, sorties and turnarounds on a drawn scenario. A deadline is a multiple of the
 // earliest arrival any type could make alone (formulation/obvious_infeasibility.h), rounded to 10 s.
-Instance::Data with_mission_fields(Instance::Data d, const GeneratorOptions& opt, Rng& rng) {
+// `earliest`: earliest_arrivals of the drawn scenario (its mission fields do not change them).
+Instance::Data with_mission_fields(Instance::Data d, const GeneratorOptions& opt, Rng& rng,
+                                   const std::vector<double>& earliest) {
   d.vehicle_types[0].sorties = opt.uav_sorties;
   d.vehicle_types[0].turnaround_s = opt.uav_turnaround_s;
   d.vehicle_types[1].sorties = opt.ugv_sorties;
   d.vehicle_types[1].turnaround_s = opt.ugv_turnaround_s;
-  const Instance plain(d);
-  const std::vector<double> earliest = earliest_arrivals(plain, travel_matrices(plain, DistanceModel::geodesic));
   for (std::size_t k = 0; k < d.tasks.size(); ++k) {
     Task& t = d.tasks[k];
     const double u = rng.uniform();
@@ -95,8 +95,7 @@ Instance::Data with_mission_fields(Instance::Data d, const GeneratorOptions& opt
 // A witness that a mission scenario has a plan: tasks taken earliest deadline first, each appended to the
 // open sortie of some vehicle or starting its next sortie, wherever it is reached soonest within payload and
 // range per sortie, the sortie count and its deadline (appending never delays a task already placed).
-bool greedy_sorties_serve_all(const Instance& instance) {
-  const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+bool greedy_sorties_serve_all(const Instance& instance, const TravelMatrices& travel) {
   std::vector<std::size_t> order(instance.num_tasks());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -184,8 +183,12 @@ Instance generate_scenario(const GeneratorOptions& options) {
   constexpr int attempts = 200;
   for (int attempt = 0; attempt < attempts; ++attempt) {
     if (options.mission) {
-      const Instance instance(with_mission_fields(draw(options, rng), options, rng));
-      if (greedy_sorties_serve_all(instance)) return instance;
+      // The geometry once per draw: the mission fields change no distance.
+      Instance::Data drawn = draw(options, rng);
+      const Instance plain(drawn);
+      const TravelMatrices travel = travel_matrices(plain, DistanceModel::geodesic);
+      const Instance instance(with_mission_fields(std::move(drawn), options, rng, earliest_arrivals(plain, travel)));
+      if (greedy_sorties_serve_all(instance, travel)) return instance;
       continue;
     }
     Instance instance(draw(options, rng));

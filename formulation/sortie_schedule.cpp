@@ -138,9 +138,9 @@ std::optional<SortieSchedule> best_sortie_cut(const Instance& instance, const Ve
         const double length = open_length + back;
         if (!within_limit(length, type.range_m)) continue;
         const double duration = travel_s + back / type.speed_mps;
-        // Copy: insert_pareto may grow the store and invalidate references into it.
-        const std::vector<std::size_t> from = fronts[k][i];
-        for (std::size_t li : from) {
+        // fronts[k][i] is not the front being extended (k + 1), so it may be read in place; the parent label
+        // is copied because insert_pareto may grow the store and move it.
+        for (std::size_t li : fronts[k][i]) {
           const Label parent = store[li];
           const double start = k == 0 ? 0.0 : parent.finish_s + type.turnaround_s;
           // The same comparison schedule_sorties makes, task by task, decides lateness: recheck exactly
