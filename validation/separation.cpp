@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace rescueplan::validation {
 namespace {
@@ -90,6 +91,103 @@ std::vector<Approach> close_approaches(const TimedPath& a, const TimedPath& b, g
   }
   if (in_conflict) found.push_back(worst);
   return found;
+}
+
+namespace {
+
+// One piece of a path in one grid cell, over the time the vehicle spends on the piece.
+struct CellPiece {
+  std::int64_t cx = 0, cy = 0;
+  std::size_t path = 0;
+  double t0 = 0.0, t1 = 0.0;
+};
+
+// Cuts a path into pieces no wider or taller than `max_extent` (segments longer than that are cut at
+// interpolated points, the time interpolated alike, as position_at moves) and hands each piece that leaves
+// the base zone to `emit` as its bounding box and time span.
+template <class Emit>
+void pieces_of(const TimedPath& p, geometry::Point base, double zone, double max_extent, Emit emit) {
+  if (p.points.empty()) return;
+  geometry::Point lo = p.points.front(), hi = lo;
+  double t0 = p.times.front(), t1 = t0;
+  bool away = geometry::distance(lo, base) > zone;
+  const auto flush = [&] {
+    if (away) emit(lo, hi, t0, t1);
+  };
+  const auto start = [&](geometry::Point a, double ta) {
+    lo = hi = a;
+    t0 = t1 = ta;
+    away = geometry::distance(a, base) > zone;
+  };
+  for (std::size_t i = 1; i < p.points.size(); ++i) {
+    const geometry::Point a = p.points[i - 1], b = p.points[i];
+    const double ta = p.times[i - 1], tb = p.times[i];
+    const double len = geometry::distance(a, b);
+    const auto cuts = static_cast<std::size_t>(std::max(1.0, std::ceil(len / max_extent)));
+    geometry::Point prev = a;
+    double tprev = ta;
+    for (std::size_t k = 1; k <= cuts; ++k) {
+      const double s = static_cast<double>(k) / static_cast<double>(cuts);
+      const geometry::Point q = k == cuts ? b : a + s * (b - a);
+      const double tq = k == cuts ? tb : ta + s * (tb - ta);
+      const geometry::Point nlo{std::min(lo.x, q.x), std::min(lo.y, q.y)}, nhi{std::max(hi.x, q.x), std::max(hi.y, q.y)};
+      if (nhi.x - nlo.x > max_extent || nhi.y - nlo.y > max_extent) {
+        flush();
+        start(prev, tprev);
+        lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
+        hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+      } else {
+        lo = nlo;
+        hi = nhi;
+      }
+      t1 = tq;
+      away = away || geometry::distance(q, base) > zone;  // a disc is convex: a piece with every point in it stays in it
+      prev = q;
+      tprev = tq;
+    }
+  }
+  flush();
+}
+
+}  // namespace
+
+std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vector<const TimedPath*>& paths,
+                                                                 geometry::Point base, double base_zone_m,
+                                                                 double threshold_m) {
+  // Cells several thresholds wide keep a vehicle in few cells; pieces half a cell across touch at most four.
+  const double cell = std::max(4.0 * threshold_m, 200.0);
+  // Two positions closer than the threshold have their midpoint within half of it of each, in each
+  // coordinate; the millimetre covers the rounding of interpolated points.
+  const double grow = 0.5 * threshold_m + 1e-3;
+  std::vector<CellPiece> pieces;
+  for (std::size_t k = 0; k < paths.size(); ++k)
+    pieces_of(*paths[k], base, base_zone_m, 0.5 * cell, [&](geometry::Point lo, geometry::Point hi, double t0, double t1) {
+      const auto x0 = static_cast<std::int64_t>(std::floor((lo.x - grow) / cell));
+      const auto x1 = static_cast<std::int64_t>(std::floor((hi.x + grow) / cell));
+      const auto y0 = static_cast<std::int64_t>(std::floor((lo.y - grow) / cell));
+      const auto y1 = static_cast<std::int64_t>(std::floor((hi.y + grow) / cell));
+      for (std::int64_t cx = x0; cx <= x1; ++cx)
+        for (std::int64_t cy = y0; cy <= y1; ++cy) pieces.push_back({cx, cy, k, t0, t1});
+    });
+  std::sort(pieces.begin(), pieces.end(), [](const CellPiece& a, const CellPiece& b) {
+    if (a.cx != b.cx) return a.cx < b.cx;
+    if (a.cy != b.cy) return a.cy < b.cy;
+    if (a.t0 != b.t0) return a.t0 < b.t0;
+    return a.path < b.path;
+  });
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  std::vector<const CellPiece*> active;  // pieces of the current cell whose time span may still overlap
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const CellPiece& p = pieces[i];
+    if (i == 0 || p.cx != pieces[i - 1].cx || p.cy != pieces[i - 1].cy) active.clear();
+    std::erase_if(active, [&](const CellPiece* a) { return a->t1 < p.t0; });
+    for (const CellPiece* a : active)
+      if (a->path != p.path) pairs.emplace_back(std::min(a->path, p.path), std::max(a->path, p.path));
+    active.push_back(&p);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
 }
 
 }  // namespace rescueplan::validation

@@ -3,6 +3,8 @@
 // moment, away from the base. Motion is piecewise linear in time, from `times` where the plan has them, else
 // at cruise speed with the service time spent at each task.
 
+#include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "formulation/instance.h"
@@ -27,5 +29,15 @@ struct Approach {
 };
 std::vector<Approach> close_approaches(const TimedPath& a, const TimedPath& b, geometry::Point base, double base_zone_m,
                                        double threshold_m);
+
+// The pairs (i < j) of `paths` that may come closer than `threshold_m` at some moment when both are more
+// than `base_zone_m` from the base: every pair for which close_approaches finds anything, and usually few
+// others. Each path is cut into pieces at most half a grid cell across; two pieces are compared only when
+// they share a cell (their boxes grown by half the threshold) and their time spans overlap. Time and memory
+// linear in the total number of points (plus the pairs found), where comparing all pairs grew with
+// vehicles x points and took minutes at 1,000 tasks.
+std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vector<const TimedPath*>& paths,
+                                                                 geometry::Point base, double base_zone_m,
+                                                                 double threshold_m);
 
 }  // namespace rescueplan::validation

@@ -329,19 +329,21 @@ ValidationReport validate_plan(const Instance& instance, const Plan& plan, const
     std::vector<std::pair<const Route*, TimedPath>> timed;
     for (const Route& r : plan.routes)
       if (instance.vehicle_index(r.vehicle)) timed.emplace_back(&r, timed_path(instance, r));
-    for (std::size_t i = 0; i < timed.size(); ++i)
-      for (std::size_t j = i + 1; j < timed.size(); ++j) {
-        const auto kind = [&](const Route* r) {
-          return instance.vehicle_types()[instance.vehicles()[*instance.vehicle_index(r->vehicle)].type].kind;
-        };
-        if (kind(timed[i].first) != kind(timed[j].first)) continue;
-        for (const Approach& a : close_approaches(timed[i].second, timed[j].second, instance.base(), zone,
-                                                  instance.safety_distance_m()))
-          out.warning(ViolationCode::separation, timed[i].first->vehicle + "," + timed[j].first->vehicle, fmt::format("t={:.1f}s", a.time_s),
-                      instance.safety_distance_m() - a.distance_m,
-                      fmt::format("{} and {} come {:.1f} m apart at t = {:.1f} s", timed[i].first->vehicle,
-                                  timed[j].first->vehicle, a.distance_m, a.time_s));
-      }
+    std::vector<const TimedPath*> paths;
+    for (const auto& [route, path] : timed) paths.push_back(&path);
+    const auto kind = [&](const Route* r) {
+      return instance.vehicle_types()[instance.vehicles()[*instance.vehicle_index(r->vehicle)].type].kind;
+    };
+    // In the order of the pairs (i, j), i < j, as comparing every pair would report them.
+    for (const auto& [i, j] : candidate_pairs(paths, instance.base(), zone, instance.safety_distance_m())) {
+      if (kind(timed[i].first) != kind(timed[j].first)) continue;
+      for (const Approach& a : close_approaches(timed[i].second, timed[j].second, instance.base(), zone,
+                                                instance.safety_distance_m()))
+        out.warning(ViolationCode::separation, timed[i].first->vehicle + "," + timed[j].first->vehicle, fmt::format("t={:.1f}s", a.time_s),
+                    instance.safety_distance_m() - a.distance_m,
+                    fmt::format("{} and {} come {:.1f} m apart at t = {:.1f} s", timed[i].first->vehicle,
+                                timed[j].first->vehicle, a.distance_m, a.time_s));
+    }
   }
   return report;
 }

@@ -82,9 +82,18 @@ double distinct_vehicles_bound(const std::vector<TypeData>& types, const std::ve
     return least_pair;
   };
   double best = floor;
+  constexpr int kMaxThresholds = 32;
+  int tries = 0;
   for (std::size_t i = 0; i < n; ++i) best = std::max(best, proven({i}));  // the round trips, summed as `floor` is
   for (double T : thresholds) {
     if (T < best) continue;  // a set independent at T proves more than T only; nothing to gain below best
+    // A set larger than its capacity proves more than T, so each threshold tried either raises best above
+    // it or finds no such set. Then the search stops: above T the graph has more edges and the pools are no
+    // larger, so larger sets are not to be expected, and trying every one of the n^2 / 2 pair values took
+    // hours at 1,000 tasks. For the same reason at most kMaxThresholds raise it (each try costs O(n^2)
+    // for the degrees). Stopping early only weakens the bound; it stays valid.
+    if (tries++ == kMaxThresholds) break;
+    bool found = false;
     for (std::size_t q = 0; q < subsets; ++q) {
       // Candidates: tasks served alone within T by types in q only; greedy independent set, least degree first.
       std::vector<std::size_t> pool;
@@ -103,8 +112,12 @@ double distinct_vehicles_bound(const std::vector<TypeData>& types, const std::ve
           if (pair[a * n + b] <= T) free = false;
         if (free) set.push_back(a);
       }
-      if (static_cast<double>(set.size()) > capacity[q]) best = std::max(best, proven(set));
+      if (static_cast<double>(set.size()) > capacity[q]) {
+        best = std::max(best, proven(set));
+        found = true;
+      }
     }
+    if (!found) break;
   }
   // Lowered by 1e-12 relative: a route's duration may be summed in another order than the pair's here.
   return std::max(floor, best * (1.0 - 1e-12));
