@@ -10,5 +10,5 @@ add_library(rescueplan_smoothing STATIC
 )
 add_library(rescueplan::smoothing ALIAS rescueplan_smoothing)
 target_include_directories(rescueplan_smoothing PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(rescueplan_smoothing PUBLIC rescueplan::geometry rescueplan::formulation PRIVATE fmt::fmt Ceres::ceres PkgConfig::IPOPT)
+target_link_libraries(rescueplan_smoothing PUBLIC rescueplan::geometry rescueplan::formulation PRIVATE fmt::fmt Ceres::ceres PkgConfig::IPOPT TBB::tbb)
 rescueplan_warnings(rescueplan_smoothing)

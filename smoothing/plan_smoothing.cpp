@@ -1,7 +1,13 @@
 #include "smoothing/plan_smoothing.h"
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <exception>
+#include <optional>
 #include <stdexcept>
+#include <thread>
 
 #include "formulation/evaluate.h"
 #include "geometry/clearance.h"
@@ -23,6 +29,7 @@ std::string PlanSmoothingOptions::invalid_reason() const {
   if (const std::string r = smoothing.invalid_reason(); !r.empty()) return r;
   if (!(air_min_turn_radius_m >= 0.0)) return "air_min_turn_radius_m must be >= 0";
   if (!(longitudinal_accel_mps2 > 0.0) || !(lateral_accel_mps2 > 0.0)) return "acceleration limits must be > 0";
+  if (threads < 0) return "threads must be >= 0";
   return "";
 }
 
@@ -87,10 +94,35 @@ PlanSmoothing smooth_plan(const Instance& instance, const Plan& plan, const Plan
   if (const std::string r = options.invalid_reason(); !r.empty()) throw std::invalid_argument(r);
   PlanSmoothing out;
   out.plan = plan;
-  for (Route& route : out.plan.routes) {
-    if (route.tasks.empty() || route.path.size() < 2) continue;
-    const SmoothingInput input = smoothing_input(instance, route, options);
-    SmoothingResult result = smooth_path(input, options.smoothing);
+  std::vector<Route>& routes = out.plan.routes;
+  // Each route's result and failure in its own slot, so that the plan and the first error reported (in plan
+  // order) are the same whatever the threads did first.
+  std::vector<std::optional<SmoothingResult>> results(routes.size());
+  std::vector<std::exception_ptr> errors(routes.size());
+  const auto smooth_one = [&](std::size_t k) {
+    const Route& route = routes[k];
+    if (route.tasks.empty() || route.path.size() < 2) return;
+    try {
+      results[k] = smooth_path(smoothing_input(instance, route, options), options.smoothing);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads == 1) {
+    for (std::size_t k = 0; k < routes.size(); ++k) smooth_one(k);
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, routes.size(), [&](std::size_t k) { smooth_one(k); });
+    });
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (std::size_t k = 0; k < routes.size(); ++k) {
+    if (!results[k]) continue;
+    Route& route = routes[k];
+    SmoothingResult& result = *results[k];
     route.path = result.path;
     route.times = result.times_s;
     route.notes.clear();

@@ -1,6 +1,7 @@
 #pragma once
 // Smoothing a whole plan: every route through smooth_path with its vehicle's kind, turning radius, range,
-// blocking discs and speed, the base and the tasks held fixed; a speed profile gives per-point times.
+// blocking discs and speed, the base and the tasks held fixed; a speed profile gives per-point times. Routes
+// are independent problems, smoothed in parallel (TBB) and put back in plan order.
 
 #include <string>
 #include <vector>
@@ -16,6 +17,9 @@ struct PlanSmoothingOptions {
   double air_min_turn_radius_m = 0.0;      // the configurable limit for air vehicles; 0: none
   double longitudinal_accel_mps2 = 2.0;    // speed profile limits, every vehicle
   double lateral_accel_mps2 = 2.0;
+  // Routes smoothed at once, each on its own (Ceres single-threaded per route, so the result does not
+  // depend on this); 0: one per hardware thread.
+  int threads = 0;
   std::string invalid_reason() const;
 };
 

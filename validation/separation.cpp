@@ -3,19 +3,29 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 
 namespace rescueplan::validation {
 namespace {
 
-geometry::Point position_at(const TimedPath& p, double t) {
-  if (t <= p.times.front()) return p.points.front();
-  if (t >= p.times.back()) return p.points.back();
-  const auto it = std::upper_bound(p.times.begin(), p.times.end(), t);
-  const std::size_t j = static_cast<std::size_t>(it - p.times.begin());
-  const double t0 = p.times[j - 1], t1 = p.times[j];
-  const double s = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
-  return p.points[j - 1] + s * (p.points[j] - p.points[j - 1]);
-}
+// Position along a path at times that only increase, in time linear in the path's points overall (a binary
+// search per moment made the separation check the largest cost of validating a 1,000-task plan).
+class Cursor {
+ public:
+  explicit Cursor(const TimedPath& p) : p_(p) {}
+  geometry::Point at(double t) {
+    if (t <= p_.times.front()) return p_.points.front();
+    if (t >= p_.times.back()) return p_.points.back();
+    while (p_.times[next_] <= t) ++next_;  // the first time after t, as upper_bound finds it
+    const double t0 = p_.times[next_ - 1], t1 = p_.times[next_];
+    const double s = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+    return p_.points[next_ - 1] + s * (p_.points[next_] - p_.points[next_ - 1]);
+  }
+
+ private:
+  const TimedPath& p_;
+  std::size_t next_ = 0;
+};
 
 }  // namespace
 
@@ -61,27 +71,39 @@ std::vector<Approach> close_approaches(const TimedPath& a, const TimedPath& b, g
   const double start = std::max(a.times.front(), b.times.front());
   const double end = std::min(a.times.back(), b.times.back());
   if (!(end > start)) return found;
-  std::vector<double> cuts{start, end};
-  for (double t : a.times) if (t > start && t < end) cuts.push_back(t);
-  for (double t : b.times) if (t > start && t < end) cuts.push_back(t);
-  std::sort(cuts.begin(), cuts.end());
+  // Both time lists are sorted: merged, not sorted again.
+  const auto inside = [&](const std::vector<double>& times) {
+    return std::pair{std::upper_bound(times.begin(), times.end(), start), std::lower_bound(times.begin(), times.end(), end)};
+  };
+  const auto [a0, a1] = inside(a.times);
+  const auto [b0, b1] = inside(b.times);
+  std::vector<double> cuts;
+  cuts.reserve(static_cast<std::size_t>((a1 - a0) + (b1 - b0)) + 2);
+  cuts.push_back(start);
+  std::merge(a0, a1, b0, b1, std::back_inserter(cuts));
+  cuts.push_back(end);
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  Cursor at_a(a), at_b(b);
 
   bool in_conflict = false;
   Approach worst;
+  geometry::Point pa1, pb1;  // the positions at the previous cut's end, the next piece's start
   for (std::size_t i = 1; i < cuts.size(); ++i) {
     const double t0 = cuts[i - 1], t1 = cuts[i];
     // On [t0, t1] both move linearly: the gap d(t) = d0 + s * dd, minimised in closed form.
-    const geometry::Point a0 = position_at(a, t0), a1 = position_at(a, t1);
-    const geometry::Point b0 = position_at(b, t0), b1 = position_at(b, t1);
-    const geometry::Point d0 = a0 - b0, dd = (a1 - b1) - d0;
+    const geometry::Point pa0 = i == 1 ? at_a.at(t0) : pa1, pb0 = i == 1 ? at_b.at(t0) : pb1;
+    pa1 = at_a.at(t1);
+    pb1 = at_b.at(t1);
+    const geometry::Point d0 = pa0 - pb0, dd = (pa1 - pb1) - d0;
     const double denom = geometry::dot(dd, dd);
     const double s = denom > 0.0 ? std::clamp(-geometry::dot(d0, dd) / denom, 0.0, 1.0) : 0.0;
     const double t = t0 + s * (t1 - t0);
-    const geometry::Point pa = a0 + s * (a1 - a0), pb = b0 + s * (b1 - b0);
-    const double gap = geometry::distance(pa, pb);
-    const bool away = geometry::distance(pa, base) > base_zone_m && geometry::distance(pb, base) > base_zone_m;
-    if (gap < threshold_m && away) {
+    const geometry::Point pa = pa0 + s * (pa1 - pa0), pb = pb0 + s * (pb1 - pb0);
+    // Squared distances first: the square roots cost more than the rest, and most pieces are far apart.
+    const geometry::Point d = pa - pb;
+    const bool close = geometry::dot(d, d) < threshold_m * threshold_m;
+    if (close && geometry::distance(pa, base) > base_zone_m && geometry::distance(pb, base) > base_zone_m) {
+      const double gap = geometry::distance(pa, pb);
       if (!in_conflict || gap < worst.distance_m) worst = {t, gap};
       in_conflict = true;
     } else if (in_conflict) {
@@ -103,7 +125,7 @@ struct CellPiece {
 };
 
 // Cuts a path into pieces no wider or taller than `max_extent` (segments longer than that are cut at
-// interpolated points, the time interpolated alike, as position_at moves) and hands each piece that leaves
+// interpolated points, the time interpolated alike, as the vehicle moves) and hands each piece that leaves
 // the base zone to `emit` as its bounding box and time span.
 template <class Emit>
 void pieces_of(const TimedPath& p, geometry::Point base, double zone, double max_extent, Emit emit) {

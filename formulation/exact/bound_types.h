@@ -14,11 +14,19 @@
 namespace rescueplan::exact::detail {
 
 // Shortest paths (Floyd-Warshall): the bounds below need the triangle inequality, which a raw matrix may lack.
+// Rows by pointer, and rows i with no way to k skipped, so the inner loop vectorises: n^3 is 10^9 steps at
+// 1,000 tasks, seconds through operator() and a fraction of one this way. The same minima in the same order.
 inline DistanceMatrix shortest_paths(DistanceMatrix m) {
   const std::size_t n = m.size();
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = 0; j < n; ++j) m(i, j) = std::min(m(i, j), m(i, k) + m(k, j));
+  for (std::size_t k = 0; k < n; ++k) {
+    const double* via = &m(k, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double to_k = m(i, k);
+      if (to_k == std::numeric_limits<double>::infinity()) continue;  // inf + x never lowers a distance
+      double* row = &m(i, 0);
+      for (std::size_t j = 0; j < n; ++j) row[j] = std::min(row[j], to_k + via[j]);
+    }
+  }
   return m;
 }
 

@@ -2,6 +2,7 @@
 rescueplan_add_test(smoothing_tests
   cost_terms_test.cpp
   cross_check_test.cpp
+  plan_smoothing_test.cpp
   smoother_test.cpp
   speed_profile_test.cpp
   # Ceres only for the derivative checks of the internal functors.
