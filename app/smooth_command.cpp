@@ -60,7 +60,7 @@ void add_smooth_command(CLI::App& app, Action& run) {
                                    route.vehicle, result.ceres_objective, result.ceres_time_s, result.ipopt_objective,
                                    result.ipopt_time_s, result.ipopt_status, result.max_waypoint_difference_m);
         }
-      write_file_atomically(*out, plan_to_json(step.plan));
+      write_plan(*out, step.plan);
       if (!picture->empty()) draw_plan(instance, step.plan, *picture);
       if (!timeline->empty()) draw_timeline(instance, step.plan, *timeline);
       if (!curvature->empty()) draw_curvature(instance, step.plan, *curvature);

@@ -57,7 +57,7 @@ void add_solve_command(CLI::App& app, Action& run) {
       const pipeline::Solved solved = pipeline::solve(instance, *options, progress, started);
       const Plan& plan = solved.plan;
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      if (!out->empty()) write_file_atomically(*out, plan_to_json(plan));
+      if (!out->empty()) write_plan(*out, plan);
       if (!picture->empty()) draw_plan(instance, plan, *picture);
       if (!timeline->empty()) draw_timeline(instance, plan, *timeline);
       if (!curvature->empty()) draw_curvature(instance, plan, *curvature);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 #include <fstream>
+#include <ostream>
 #include <system_error>
 #include <unistd.h>
 
@@ -20,7 +21,7 @@ std::string size_text(std::uintmax_t bytes) {
 
 }  // namespace
 
-void write_file_atomically(const fs::path& path, std::string_view content) {
+void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
   if (path.empty()) throw InputError("output path is empty");
   const fs::path target = path.has_parent_path() ? path : fs::path(".") / path;
   std::error_code status_error;
@@ -35,7 +36,14 @@ void write_file_atomically(const fs::path& path, std::string_view content) {
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path.string() + ": cannot open for writing (does the folder exist?)");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    try {
+      write(out);
+    } catch (...) {
+      out.close();
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      throw;
+    }
     out.flush();
     if (!out) {
       std::error_code ignored;
@@ -50,6 +58,10 @@ void write_file_atomically(const fs::path& path, std::string_view content) {
     fs::remove(temporary, ignored);
     throw std::runtime_error(path.string() + ": cannot replace: " + ec.message());
   }
+}
+
+void write_file_atomically(const fs::path& path, std::string_view content) {
+  write_file_atomically(path, [content](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); });
 }
 
 void require_input_file(const fs::path& path, std::uintmax_t max_bytes) {

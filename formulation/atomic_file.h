@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 
@@ -18,6 +20,10 @@ inline constexpr std::uintmax_t max_input_file_bytes = std::uintmax_t{256} << 20
 // rename), or cannot be opened (a bad output argument: commands exit 2); std::runtime_error when writing or
 // renaming fails.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+// The same, the content streamed by `write` into the temporary file (a plan of 1,000 tasks is 80 MB of
+// text, which need not be held in memory as a string first). When `write` throws, the temporary file is
+// removed and the target left as it was.
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
 // Throws InputError naming the path unless it is an existing regular file of at most `max_bytes`.
 void require_input_file(const std::filesystem::path& path, std::uintmax_t max_bytes = max_input_file_bytes);

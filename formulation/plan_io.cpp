@@ -3,7 +3,10 @@
 #include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
+#include <iomanip>
 #include <limits>
+#include <ostream>
+#include <utility>
 
 #include "formulation/atomic_file.h"
 #include "formulation/input_error.h"
@@ -185,7 +188,9 @@ Plan parse_plan(const std::string& text, const std::string& source) {
 
 Plan read_plan(const std::filesystem::path& path) { return parse_plan(read_file(path), path.string()); }
 
-std::string plan_to_json(const Plan& plan) {
+namespace {
+
+ojson plan_document(const Plan& plan) {
   ojson root = ojson::object();
   root["scenario"] = plan.scenario;
   ojson method = ojson::object();
@@ -211,12 +216,12 @@ std::string plan_to_json(const Plan& plan) {
     if (r.arrivals) route["arrivals"] = *r.arrivals;
     ojson path = ojson::array();
     for (const auto& p : r.path) path.push_back(ojson::array({p.x, p.y}));
-    route["path"] = path;
+    route["path"] = std::move(path);
     if (r.times) route["times"] = *r.times;
     if (!r.notes.empty()) route["notes"] = r.notes;
-    routes.push_back(route);
+    routes.push_back(std::move(route));
   }
-  root["routes"] = routes;
+  root["routes"] = std::move(routes);
   if (!plan.violations.empty()) {
     ojson vs = ojson::array();
     for (const Violation& v : plan.violations)
@@ -225,7 +230,17 @@ std::string plan_to_json(const Plan& plan) {
     root["violations"] = vs;
   }
   require_finite_numbers(root, "plan");
-  return root.dump(2) + "\n";
+  return root;
+}
+
+}  // namespace
+
+std::string plan_to_json(const Plan& plan) { return plan_document(plan).dump(2) + "\n"; }
+
+void write_plan(const std::filesystem::path& path, const Plan& plan) {
+  const ojson root = plan_document(plan);
+  // operator<< with a width of 2 is dump(2), serialised straight into the stream.
+  write_file_atomically(path, [&root](std::ostream& out) { out << std::setw(2) << root << '\n'; });
 }
 
 }  // namespace rescueplan

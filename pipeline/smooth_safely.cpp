@@ -1,6 +1,7 @@
 #include "pipeline/smooth_safely.h"
 
 #include <fmt/format.h>
+#include <utility>
 
 #include "formulation/evaluate.h"
 #include "validation/route_safety.h"
@@ -9,7 +10,7 @@ namespace rescueplan::pipeline {
 
 SmoothingStep smooth_safely(const Instance& instance, const Plan& plan, const smoothing::PlanSmoothingOptions& options) {
   smoothing::PlanSmoothing smoothed = smoothing::smooth_plan(instance, plan, options);
-  SmoothingStep step{smoothed.plan, {}};
+  SmoothingStep step{std::move(smoothed.plan), {}};
   for (std::size_t k = 0; k < step.plan.routes.size(); ++k) {
     Route& route = step.plan.routes[k];
     if (validation::less_safe(instance, plan.routes[k], route)) {
@@ -19,7 +20,7 @@ SmoothingStep smooth_safely(const Instance& instance, const Plan& plan, const sm
     }
   }
   for (const smoothing::RouteSmoothingReport& r : smoothed.routes)
-    step.report.push_back(fmt::format("{}: {}", r.vehicle, r.result.BriefReport()));
+    step.report.push_back(fmt::format("{}: {}", r.vehicle, r.brief));
   step.plan = with_recomputed_metrics(instance, std::move(step.plan));
   return step;
 }

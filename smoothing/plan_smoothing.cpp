@@ -123,13 +123,15 @@ PlanSmoothing smooth_plan(const Instance& instance, const Plan& plan, const Plan
     if (!results[k]) continue;
     Route& route = routes[k];
     SmoothingResult& result = *results[k];
-    route.path = result.path;
-    route.times = result.times_s;
+    std::string brief = result.BriefReport();
+    route.path = std::move(result.path);
+    route.times = std::move(result.times_s);
     route.notes.clear();
     for (std::size_t leg = 0; leg < result.legs.size(); ++leg)
       if (result.legs[leg].status != LegStatus::kSmoothed)
         route.notes.push_back(fmt::format("leg {}: {}", leg, to_string(result.legs[leg].status)));
-    out.routes.push_back({route.vehicle, std::move(result)});
+    out.routes.push_back({route.vehicle, std::move(brief)});
+    results[k].reset();
   }
   set_method(out.plan.method, "smoothing", std::string("ceres"));
   set_method(out.plan.method, "smoothing.spacing_m", options.smoothing.spacing_m);

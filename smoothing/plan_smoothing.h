@@ -23,9 +23,11 @@ struct PlanSmoothingOptions {
   std::string invalid_reason() const;
 };
 
+// What smoothing one route did (SmoothingResult::BriefReport); the smoothed path itself is in the plan, not
+// kept twice (at 1,000 tasks the paths are most of the memory).
 struct RouteSmoothingReport {
   std::string vehicle;
-  SmoothingResult result;
+  std::string brief;
 };
 
 struct PlanSmoothing {

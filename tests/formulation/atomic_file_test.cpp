@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -57,6 +58,20 @@ TEST_F(AtomicFile, ReplacesAnExistingFile) {
   write_file_atomically(dir / "out.json", "short\n");
   EXPECT_EQ(slurp(dir / "out.json"), "short\n");
   EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(AtomicFile, AStreamingWriterThatThrowsLeavesTheOldFileAndNoTemporary) {
+  write_file_atomically(dir / "out.json", "old\n");
+  EXPECT_THROW(write_file_atomically(dir / "out.json",
+                                     [](std::ostream& out) {
+                                       out << "half of the new ";
+                                       throw std::runtime_error("the writer failed");
+                                     }),
+               std::runtime_error);
+  EXPECT_EQ(slurp(dir / "out.json"), "old\n");
+  EXPECT_EQ(entries(), 1u);
+  write_file_atomically(dir / "out.json", [](std::ostream& out) { out << "new\n"; });
+  EXPECT_EQ(slurp(dir / "out.json"), "new\n");
 }
 
 TEST_F(AtomicFile, MissingFolderThrowsNamingThePathAndLeavesNothing) {

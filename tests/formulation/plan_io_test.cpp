@@ -1,6 +1,10 @@
 // The plan reader and writer: round trip, deterministic bytes, refusals that name the field.
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -103,6 +107,18 @@ TEST(PlanJson, SamePlanGivesByteIdenticalOutput) {
   const std::string once = plan_to_json(plan);
   EXPECT_EQ(plan_to_json(full_plan()), once);
   EXPECT_EQ(plan_to_json(parse_plan(once, "plan.json")), once);
+}
+
+TEST(PlanJson, TheStreamedFileHasTheSameBytes) {
+  const Plan plan = full_plan();
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("rescueplan-streamed-plan-" + std::to_string(::getpid()) + ".json");
+  write_plan(file, plan);
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  std::filesystem::remove(file);
+  EXPECT_EQ(bytes.str(), plan_to_json(plan));
 }
 
 TEST(PlanJson, MethodValuesKeepTheirTypes) {
