@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "formulation/route_cost.h"
+#include "formulation/tolerance.h"
 #include "heuristics/route_score.h"
 
 namespace rescueplan::heuristics {
@@ -70,9 +71,9 @@ double penalised_fitness(const Instance& instance, const TravelMatrices& travel,
   for (std::size_t v = 0; v < routes.size(); ++v) {
     const VehicleType& type = type_of(instance, v);
     const double load = route_load(instance, routes[v]);
-    if (load > type.payload_kg) penalty += penalties.per_violation + penalties.per_kg * (load - type.payload_kg);
+    if (!within_limit(load, type.payload_kg)) penalty += penalties.per_violation + penalties.per_kg * (load - type.payload_kg);
     const double length = route_length(matrix_of(instance, travel, v), routes[v]);
-    if (!(length <= type.range_m)) {
+    if (!within_limit(length, type.range_m)) {
       penalty += penalties.per_violation;
       if (penalties.per_m > 0.0) penalty += penalties.per_m * (length - type.range_m);  // +inf when unreachable
     }

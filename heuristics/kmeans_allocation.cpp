@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "formulation/route_cost.h"
+#include "formulation/tolerance.h"
 #include "heuristics/kmeans.h"
 #include "heuristics/repair.h"
 #include "heuristics/solve_result.h"
@@ -74,10 +75,10 @@ SolveResult allocate_kmeans(const Instance& instance, const TravelMatrices& trav
       if (used[v]) continue;
       const VehicleType& type = type_of(instance, v);
       // With several sorties or deadlines a cluster fits when some cut of its route keeps every rule.
-      if (!mission && demand[c] > type.payload_kg) continue;
+      if (!mission && !within_limit(demand[c], type.payload_kg)) continue;
       std::vector<std::size_t> route = nearest_neighbour_order(matrix_of(instance, travel, v), clusters[c]);
       const double length = route_length(matrix_of(instance, travel, v), route);
-      if (mission ? !route_fits(instance, travel, v, route) : !(length <= type.range_m)) continue;
+      if (mission ? !route_fits(instance, travel, v, route) : !within_limit(length, type.range_m)) continue;
       if (chosen == num_vehicles || type.payload_kg < chosen_payload ||
           (type.payload_kg == chosen_payload && length < chosen_length)) {
         chosen = v;

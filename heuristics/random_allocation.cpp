@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "formulation/route_cost.h"
+#include "formulation/tolerance.h"
 #include "heuristics/solve_result.h"
 
 namespace rescueplan::heuristics {
@@ -41,17 +42,17 @@ SolveResult allocate_random(const Instance& instance, const TravelMatrices& trav
       if (type.payload_kg - load[v] > type_of(instance, most_room).payload_kg - load[most_room]) most_room = v;
       if (mission) {
         // Several sorties or deadlines: whether some cut of the longer route keeps every rule.
-        if (demand > type.payload_kg) continue;
+        if (!within_limit(demand, type.payload_kg)) continue;
         carriers.push_back(v);
         extended.assign(routes[v].begin(), routes[v].end());
         extended.push_back(task);
         if (route_fits(instance, travel, v, extended)) in_range.push_back(v);
         continue;
       }
-      if (load[v] + demand > type.payload_kg) continue;
+      if (!within_limit(load[v] + demand, type.payload_kg)) continue;
       carriers.push_back(v);
       const double added = insertion_delta(matrix_of(instance, travel, v), routes[v], routes[v].size(), task);
-      if (length[v] + added <= type.range_m) in_range.push_back(v);
+      if (within_limit(length[v] + added, type.range_m)) in_range.push_back(v);
     }
     std::size_t v = most_room;
     if (!in_range.empty()) {

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "formulation/route_cost.h"
+#include "formulation/tolerance.h"
 #include "heuristics/routes.h"
 
 namespace rescueplan::heuristics {
@@ -50,15 +51,15 @@ Insertion cheapest_insertion(const Instance& instance, const TravelMatrices& tra
   const double demand = instance.tasks()[task].demand_kg;
   for (std::size_t v = 0; v < routes.size(); ++v) {
     const VehicleType& type = type_of(instance, v);
-    if (carriable && demand > type.payload_kg) continue;
+    if (carriable && !within_limit(demand, type.payload_kg)) continue;
     const bool mission = type.sorties > 1 || instance.has_deadlines();
-    if (must_fit && !mission && route_load(instance, routes[v]) + demand > type.payload_kg) continue;
+    if (must_fit && !mission && !within_limit(route_load(instance, routes[v]) + demand, type.payload_kg)) continue;
     const DistanceMatrix& m = matrix_of(instance, travel, v);
     const double length = route_length(m, routes[v]);
     std::vector<std::size_t> with;
     for (std::size_t pos = 0; pos <= routes[v].size(); ++pos) {
       const double delta = insertion_delta(m, routes[v], pos, task);
-      if (must_fit && !mission && !(length + delta <= type.range_m)) continue;
+      if (must_fit && !mission && !within_limit(length + delta, type.range_m)) continue;
       if (must_fit && mission) {
         if (best.found && !(delta < best.delta)) continue;  // only a better place is worth the cut's test
         with.assign(routes[v].begin(), routes[v].end());
@@ -80,12 +81,12 @@ bool repair_routes(const Instance& instance, const TravelMatrices& travel, Route
     const VehicleType& type = type_of(instance, v);
     const DistanceMatrix& m = matrix_of(instance, travel, v);
     auto& route = routes[v];
-    while (!route.empty() && !mission && route_load(instance, route) > type.payload_kg) {
+    while (!route.empty() && !mission && !within_limit(route_load(instance, route), type.payload_kg)) {
       const std::size_t i = heaviest(instance, route);
       removed.push_back(route[i]);
       route.erase(route.begin() + static_cast<std::ptrdiff_t>(i));
     }
-    while (!route.empty() && !(route_length(m, route) <= type.range_m) && !mission) {
+    while (!route.empty() && !within_limit(route_length(m, route), type.range_m) && !mission) {
       const std::size_t i = best_removal(m, route);
       removed.push_back(route[i]);
       route.erase(route.begin() + static_cast<std::ptrdiff_t>(i));

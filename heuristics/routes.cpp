@@ -5,6 +5,7 @@
 
 #include "formulation/route_cost.h"
 #include "formulation/sortie_schedule.h"
+#include "formulation/tolerance.h"
 
 namespace rescueplan::heuristics {
 
@@ -24,8 +25,8 @@ bool route_fits(const Instance& instance, const TravelMatrices& travel, std::siz
   // With several sorties or deadlines, a route fits when some cut into sorties keeps every rule.
   if (type.sorties > 1 || instance.has_deadlines())
     return best_sortie_cut(instance, type, matrix_of(instance, travel, vehicle), route, Objective::makespan).has_value();
-  if (route_load(instance, route) > type.payload_kg) return false;
-  return route_length(matrix_of(instance, travel, vehicle), route) <= type.range_m;
+  if (!within_limit(route_load(instance, route), type.payload_kg)) return false;
+  return within_limit(route_length(matrix_of(instance, travel, vehicle), route), type.range_m);
 }
 
 bool all_routes_fit(const Instance& instance, const TravelMatrices& travel, const Routes& routes) {
