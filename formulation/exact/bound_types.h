@@ -14,18 +14,38 @@
 namespace rescueplan::exact::detail {
 
 // Shortest paths (Floyd-Warshall): the bounds below need the triangle inequality, which a raw matrix may lack.
-// Rows by pointer, and rows i with no way to k skipped, so the inner loop vectorises: n^3 is 10^9 steps at
-// 1,000 tasks, seconds through operator() and a fraction of one this way. The same minima in the same order.
+// Blocked by tiles of 64 x 64 (Venkataraman, Sahni and Mukhopadhyaya's cache-friendly order): the plain
+// triple loop sweeps the whole matrix once per k, 10^3 sweeps of 8 MB at 1,000 tasks, seconds of memory
+// traffic; tiles stay in cache and the inner loop vectorises. Rows with no way to k are skipped (inf + x never
+// lowers a distance). The minima may be summed in another order than the plain loop's (a few ulps), which
+// the bounds' 1e-12 lowering covers.
 inline DistanceMatrix shortest_paths(DistanceMatrix m) {
   const std::size_t n = m.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const double* via = &m(k, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double to_k = m(i, k);
-      if (to_k == std::numeric_limits<double>::infinity()) continue;  // inf + x never lowers a distance
-      double* row = &m(i, 0);
-      for (std::size_t j = 0; j < n; ++j) row[j] = std::min(row[j], to_k + via[j]);
+  if (n == 0) return m;
+  constexpr std::size_t tile = 64;
+  double* d = &m(0, 0);
+  const auto relax = [d, n](std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k) {
+      const double* via = d + k * n;
+      for (std::size_t i = i0; i < i1; ++i) {
+        const double to_k = d[i * n + k];
+        if (to_k == std::numeric_limits<double>::infinity()) continue;
+        double* row = d + i * n;
+        for (std::size_t j = j0; j < j1; ++j) row[j] = std::min(row[j], to_k + via[j]);
+      }
     }
+  };
+  for (std::size_t k0 = 0; k0 < n; k0 += tile) {
+    const std::size_t k1 = std::min(n, k0 + tile);
+    relax(k0, k1, k0, k1, k0, k1);  // the diagonal tile first, then its row and column, then the rest
+    for (std::size_t j0 = 0; j0 < n; j0 += tile)
+      if (j0 != k0) relax(k0, k1, j0, std::min(n, j0 + tile), k0, k1);
+    for (std::size_t i0 = 0; i0 < n; i0 += tile)
+      if (i0 != k0) relax(i0, std::min(n, i0 + tile), k0, k1, k0, k1);
+    for (std::size_t i0 = 0; i0 < n; i0 += tile)
+      if (i0 != k0)
+        for (std::size_t j0 = 0; j0 < n; j0 += tile)
+          if (j0 != k0) relax(i0, std::min(n, i0 + tile), j0, std::min(n, j0 + tile), k0, k1);
   }
   return m;
 }

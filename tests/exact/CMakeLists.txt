@@ -3,6 +3,7 @@ rescueplan_add_test(exact_tests
   brute_force.cpp
   held_karp_test.cpp
   lower_bounds_test.cpp
+  shortest_paths_test.cpp
   milp_test.cpp
   exact_dp_test.cpp
   exact_dp_mission_test.cpp
