@@ -12,6 +12,8 @@ add_library(rescueplan_exact STATIC
   milp.cpp
   milp_cbc.cpp
   milp_model.cpp
+  column_generation.cpp
+  labelling_pricer.cpp
   route_table.cpp
   vehicle_plans.cpp
   set_partitioning_bound.cpp

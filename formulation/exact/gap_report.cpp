@@ -39,6 +39,8 @@ std::string GapOptions::invalid_reason() const {
   // No exact method is fine: the report then holds the bounds only (`rescueplan gap --methods ega,memetic`
   // on paper-30/60 adds the heuristics' rows and measures them against the best bound).
   if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
+  if (!(column_generation_time_limit_s >= 0.0))
+    return fmt::format("column-generation time limit must be >= 0, got {}", column_generation_time_limit_s);
   return {};
 }
 
@@ -49,6 +51,7 @@ GapReport gap_report(const Instance& instance, const TravelMatrices& travel, con
   report.objective = options.objective;
   LowerBoundOptions lb{options.objective};
   lb.max_enumerated_tasks = std::min(options.max_exact_tasks, held_karp_max_tasks);
+  lb.column_generation_time_limit_s = options.column_generation_time_limit_s;
   for (const std::string& method : options.methods) {
     if (method == "exact") {
       if (instance.num_tasks() > options.max_exact_tasks) {

@@ -20,6 +20,7 @@ struct GapOptions {
   std::vector<std::string> methods = {"exact", "milp"};  // "exact" (subset DP), "milp" (CBC); may be empty
   double time_limit_s = 60.0;                            // for the MILP
   std::size_t max_exact_tasks = 16;                      // beyond it "exact" is skipped with a note
+  double column_generation_time_limit_s = 30.0;          // for the column-generation bound; 0 leaves it out
 
   std::string invalid_reason() const;  // empty when valid
 };

@@ -8,6 +8,7 @@
 
 #include "formulation/exact/assignment_bound.h"
 #include "formulation/exact/bound_types.h"
+#include "formulation/exact/column_generation.h"
 #include "formulation/exact/distinct_vehicles_bound.h"
 #include "formulation/exact/held_karp.h"
 #include "formulation/exact/latency_bound.h"
@@ -29,6 +30,8 @@ std::string LowerBoundOptions::invalid_reason() const {
   if (max_enumerated_tasks > held_karp_max_tasks)
     return fmt::format("max_enumerated_tasks {} exceeds {}", max_enumerated_tasks, held_karp_max_tasks);
   if (std::isnan(upper_bound)) return "upper_bound is not a number";
+  if (!(column_generation_time_limit_s >= 0.0))
+    return fmt::format("column_generation_time_limit_s must be >= 0, got {}", column_generation_time_limit_s);
   return {};
 }
 
@@ -117,6 +120,18 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
     const double cheap = std::max(report.bounds[0].value, report.bounds[1].value);
     add(detail::set_partitioning_bound(instance, travel, options.objective, cheap, options.upper_bound),
         "set-partitioning LP (Ipopt, Lagrangian dual)");
+  }
+  if (options.column_generation_time_limit_s > 0.0 && options.objective != Objective::latency) {
+    ColumnGenerationOptions cg;
+    cg.time_limit_s = options.column_generation_time_limit_s;
+    double proven = 0.0;
+    for (const LowerBound& b : report.bounds) proven = std::max(proven, b.value);
+    const ColumnGenerationResult r =
+        options.objective == Objective::distance
+            ? column_generation_distance_bound(instance, travel, cg)
+            : column_generation_makespan_bound(instance, travel, cg, proven, options.upper_bound);
+    // Without a round priced exactly nothing is proven: the row is left out rather than shown as 0.
+    if (r.bound > -inf) add(r.bound, "column-generation");
   }
   report.best = report.bounds.front();
   for (const LowerBound& b : report.bounds)

@@ -25,6 +25,9 @@ struct LowerBoundOptions {
   // A known feasible objective value (a heuristic's or the optimum), or +infinity: only narrows the makespan
   // bisection; the bound stays valid whatever is passed.
   double upper_bound = std::numeric_limits<double>::infinity();
+  // > 0: also the column-generation bound (makespan and distance, any size) within this many seconds; its
+  // value is then whatever was proven by the limit, so two runs may differ when the limit cuts one.
+  double column_generation_time_limit_s = 0.0;
 
   std::string invalid_reason() const;  // empty when valid
 };
@@ -37,7 +40,7 @@ struct LowerBoundReport {
 // For any size: round-trip, workload, distinct-vehicles and sortie workload (makespan), cheapest-entry,
 // assignment and the walk relaxation (distance), or earliest arrival and positional assignment (latency);
 // up to options.max_enumerated_tasks tasks also the set-partitioning LP bound by Ipopt (makespan and
-// distance). Valid with sorties, turnarounds and deadlines (which only constrain the optimum further).
+// distance), and when asked the column-generation bound (column_generation.h). Valid with sorties, turnarounds and deadlines (which only constrain the optimum further).
 // docs/exact.md says why each is valid.
 LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& travel, const LowerBoundOptions& options);
 

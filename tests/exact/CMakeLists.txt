@@ -1,6 +1,7 @@
 # The exact methods: Held-Karp, subset DP, CBC MILP and Ipopt bounds, against brute force and known optima.
 rescueplan_add_test(exact_tests
   brute_force.cpp
+  column_generation_test.cpp
   held_karp_test.cpp
   lower_bounds_test.cpp
   milp_test.cpp

@@ -1,0 +1,258 @@
+#include "formulation/exact/labelling_pricer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+
+namespace rescueplan::exact::detail {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// Limits are checked loosely (1e-9 relative): a route the plan's evaluator accepts must never be cut here,
+// whatever the order of the additions; a looser pricer only prices a larger set, so the bound stays valid.
+bool within(double value, double limit) { return value <= limit + 1e-9 * std::max(1.0, std::abs(limit)); }
+
+struct Label {
+  double reduced_cost = 0.0;
+  double load_kg = 0.0;
+  double length_m = 0.0;
+  double time_s = 0.0;  // leaving the current task, its service done
+  int parent = -1;      // index in the pool; -1: the first task after the base
+  std::uint32_t node = 0;    // position in problem.eligible
+  std::uint32_t visits = 0;
+  std::uint32_t memory = 0;  // bit b: neighbourhood[node][b] may not be visited next (ng-memory)
+  bool alive = true;
+};
+
+bool dominates(const Label& a, const Label& b) {
+  return a.reduced_cost <= b.reduced_cost && a.load_kg <= b.load_kg && a.length_m <= b.length_m &&
+         a.time_s <= b.time_s && a.visits <= b.visits && (a.memory & ~b.memory) == 0;
+}
+
+class Labelling {
+ public:
+  Labelling(const PricingProblem& p, const std::vector<std::vector<std::size_t>>& neighbourhoods,
+            const std::vector<double>& duals, const PricingLimits& limits)
+      : p_(p), duals_(duals), limits_(limits), m_(p.eligible.size()) {
+    // Neighbourhoods by position in `eligible`, and each position's place in every neighbourhood.
+    std::vector<int> position(p.tasks->size(), -1);
+    for (std::size_t i = 0; i < m_; ++i) position[p.eligible[i]] = static_cast<int>(i);
+    neighbours_.resize(m_);
+    place_.assign(m_, std::vector<int>(m_, -1));
+    for (std::size_t i = 0; i < m_; ++i) {
+      for (std::size_t t : neighbourhoods[i]) neighbours_[i].push_back(static_cast<std::size_t>(position[t]));
+      for (std::size_t b = 0; b < neighbours_[i].size(); ++b) place_[i][neighbours_[i][b]] = static_cast<int>(b);
+    }
+    double least_demand = inf;
+    for (std::size_t t : p.eligible) least_demand = std::min(least_demand, (*p.tasks)[t].demand_kg);
+    least_demand_ = least_demand;
+    // An elementary route visits each eligible task at most once, and no more tasks than the payload holds
+    // of the lightest: the cap keeps every elementary route and ends ng-cycles of weightless tasks.
+    max_visits_ = m_;
+    if (least_demand > 0.0 && std::isfinite(p.payload_kg))
+      max_visits_ = std::min<std::size_t>(m_, static_cast<std::size_t>(std::floor(p.payload_kg / least_demand + 1e-9)));
+    completion_bounds();
+  }
+
+  PricingResult run() {
+    PricingResult result;
+    std::vector<int> level;
+    node_labels_.assign(m_, {});
+    for (std::size_t q = 0; q < m_ && max_visits_ > 0; ++q) extend(-1, q, level);
+    std::vector<std::pair<double, int>> closures;
+    double least = 0.0;
+    bool cut = false;
+    for (std::size_t visits = 1; !level.empty() && !cut; ++visits) {
+      if (!limits_.exact) trim(level);
+      std::vector<int> next;
+      for (int id : level) {
+        if (!pool_[id].alive) continue;
+        const Label& l = pool_[id];
+        const std::size_t at = p_.eligible[l.node] + 1;
+        const double back = (*p_.matrix)(at, 0);
+        if (within(l.length_m + back, p_.range_m) && within(l.time_s + back / p_.speed_mps, p_.duration_limit_s)) {
+          const double rc = l.reduced_cost + arc_cost(at, 0);
+          least = std::min(least, rc);
+          if (rc < limits_.column_below) closures.emplace_back(rc, id);
+        }
+        if (visits < max_visits_)
+          for (std::size_t q = 0; q < m_; ++q) extend(id, q, next);
+        if (pool_.size() > limits_.max_labels || (++checks_ % 512 == 0 && std::chrono::steady_clock::now() > limits_.deadline)) {
+          cut = true;
+          break;
+        }
+      }
+      level = std::move(next);
+    }
+    result.labels = pool_.size();
+    result.complete = limits_.exact && !cut;
+    result.min_reduced_cost = least;
+    std::sort(closures.begin(), closures.end());
+    if (closures.size() > limits_.max_columns) closures.resize(limits_.max_columns);
+    for (const auto& [rc, id] : closures) {
+      RouteColumn column;
+      for (int at = id; at >= 0; at = pool_[at].parent) column.tasks.push_back(p_.eligible[pool_[at].node]);
+      std::reverse(column.tasks.begin(), column.tasks.end());
+      column.cost = p_.distance_cost ? pool_[id].length_m + (*p_.matrix)(column.tasks.back() + 1, 0) : 0.0;
+      column.reduced_cost = rc;
+      result.columns.push_back(std::move(column));
+    }
+    return result;
+  }
+
+ private:
+  double arc_cost(std::size_t from, std::size_t to) const {
+    return (p_.distance_cost ? (*p_.matrix)(from, to) : 0.0) - (to == 0 ? 0.0 : duals_[to - 1]);
+  }
+
+  // completion_[r][q]: the least reduced cost of going on from eligible task q (its dual already counted)
+  // through at most r more tasks back to the base, every resource ignored and revisits allowed: a lower bound
+  // on any route's remainder.
+  void completion_bounds() {
+    completion_.assign(max_visits_ + 1, std::vector<double>(m_, inf));
+    for (std::size_t q = 0; q < m_; ++q) completion_[0][q] = arc_cost(p_.eligible[q] + 1, 0);
+    for (std::size_t r = 1; r <= max_visits_; ++r)
+      for (std::size_t q = 0; q < m_; ++q) {
+        double best = completion_[r - 1][q];
+        for (std::size_t s = 0; s < m_; ++s)
+          if (s != q) best = std::min(best, arc_cost(p_.eligible[q] + 1, p_.eligible[s] + 1) + completion_[r - 1][s]);
+        completion_[r][q] = best;
+      }
+  }
+
+  void extend(int from, std::size_t q, std::vector<int>& next) {
+    Label l;
+    const Task& task = (*p_.tasks)[p_.eligible[q]];
+    const std::size_t to = p_.eligible[q] + 1;
+    std::size_t at = 0;
+    if (from >= 0) {
+      const Label& f = pool_[from];
+      const int b = place_[f.node][q];
+      if (b >= 0 && (f.memory >> b & 1u)) return;
+      at = p_.eligible[f.node] + 1;
+      l = f;
+      l.memory = 1u;  // q itself, first in its own neighbourhood
+      for (std::size_t bit = 0; bit < neighbours_[f.node].size(); ++bit)
+        if (f.memory >> bit & 1u)
+          if (const int b2 = place_[q][neighbours_[f.node][bit]]; b2 >= 0) l.memory |= 1u << b2;
+    } else {
+      l.memory = 1u;
+    }
+    const double leg = (*p_.matrix)(at, to);
+    const double back = (*p_.matrix)(to, 0);
+    if (!std::isfinite(leg) || !std::isfinite(back)) return;
+    l.load_kg += task.demand_kg;
+    l.length_m += leg;
+    const double arrival = l.time_s + leg / p_.speed_mps;
+    l.time_s = arrival + task.service_time_s;
+    if (!within(l.load_kg, p_.payload_kg) || !within(arrival, task.deadline_s) ||
+        !within(l.length_m + back, p_.range_m) || !within(l.time_s + back / p_.speed_mps, p_.duration_limit_s))
+      return;
+    l.reduced_cost += arc_cost(at, to);
+    l.visits += 1;
+    l.node = static_cast<std::uint32_t>(q);
+    l.parent = from;
+    l.alive = true;
+    std::size_t more = max_visits_ - std::min<std::size_t>(max_visits_, l.visits);
+    if (least_demand_ > 0.0 && std::isfinite(p_.payload_kg))
+      more = std::min(more, static_cast<std::size_t>(std::max(0.0, std::floor((p_.payload_kg - l.load_kg) / least_demand_ + 1e-9))));
+    if (l.reduced_cost + completion_[more][q] >= 0.0) return;  // no negative route through it
+    std::vector<int>& here = node_labels_[q];
+    for (int other : here)
+      if (pool_[other].alive && dominates(pool_[other], l)) return;
+    std::size_t kept = 0;
+    for (int other : here) {
+      if (pool_[other].alive && dominates(l, pool_[other])) pool_[other].alive = false;
+      if (pool_[other].alive) here[kept++] = other;
+    }
+    here.resize(kept);
+    here.push_back(static_cast<int>(pool_.size()));
+    next.push_back(static_cast<int>(pool_.size()));
+    pool_.push_back(l);
+  }
+
+  // The heuristic keeps, at each task, only the labels_per_task labels of least reduced cost of a level.
+  void trim(std::vector<int>& level) {
+    std::vector<std::vector<int>> by_node(m_);
+    for (int id : level)
+      if (pool_[id].alive) by_node[pool_[id].node].push_back(id);
+    level.clear();
+    for (auto& ids : by_node) {
+      std::stable_sort(ids.begin(), ids.end(), [&](int a, int b) { return pool_[a].reduced_cost < pool_[b].reduced_cost; });
+      for (std::size_t k = 0; k < ids.size(); ++k)
+        if (k < limits_.labels_per_task)
+          level.push_back(ids[k]);
+        else
+          pool_[ids[k]].alive = false;
+    }
+  }
+
+  const PricingProblem& p_;
+  const std::vector<double>& duals_;
+  const PricingLimits& limits_;
+  std::size_t m_ = 0;
+  std::size_t max_visits_ = 0;
+  double least_demand_ = 0.0;
+  std::vector<std::vector<std::size_t>> neighbours_;
+  std::vector<std::vector<int>> place_;
+  std::vector<std::vector<double>> completion_;
+  std::vector<Label> pool_;
+  std::vector<std::vector<int>> node_labels_;
+  std::size_t checks_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::vector<std::size_t>> ng_neighbourhoods(const PricingProblem& problem) {
+  const DistanceMatrix& d = *problem.matrix;
+  const std::size_t size = std::clamp<std::size_t>(problem.ng_size, 1, 32);
+  std::vector<std::vector<std::size_t>> out;
+  for (std::size_t t : problem.eligible) {
+    std::vector<std::size_t> others;
+    for (std::size_t s : problem.eligible)
+      if (s != t) others.push_back(s);
+    // Nearest by the symmetric sum, ties by index: the same neighbourhoods on every run.
+    std::stable_sort(others.begin(), others.end(), [&](std::size_t a, std::size_t b) {
+      return d(t + 1, a + 1) + d(a + 1, t + 1) < d(t + 1, b + 1) + d(b + 1, t + 1);
+    });
+    std::vector<std::size_t> hood{t};
+    for (std::size_t k = 0; k < others.size() && hood.size() < size; ++k) hood.push_back(others[k]);
+    out.push_back(std::move(hood));
+  }
+  return out;
+}
+
+PricingResult price_routes(const PricingProblem& problem, const std::vector<std::vector<std::size_t>>& neighbourhoods,
+                           const std::vector<double>& duals, const PricingLimits& limits) {
+  if (problem.eligible.empty()) {
+    PricingResult none;
+    none.complete = limits.exact;
+    return none;
+  }
+  return Labelling(problem, neighbourhoods, duals, limits).run();
+}
+
+double route_cost_if_feasible(const PricingProblem& p, const std::vector<std::size_t>& tasks) {
+  double load = 0.0, length = 0.0, time = 0.0;
+  std::size_t at = 0;
+  for (std::size_t t : tasks) {
+    const Task& task = (*p.tasks)[t];
+    length += (*p.matrix)(at, t + 1);
+    time += (*p.matrix)(at, t + 1) / p.speed_mps;
+    if (!within(time, task.deadline_s)) return -1.0;
+    time += task.service_time_s;
+    load += task.demand_kg;
+    at = t + 1;
+  }
+  length += (*p.matrix)(at, 0);
+  time += (*p.matrix)(at, 0) / p.speed_mps;
+  if (!within(load, p.payload_kg) || !within(length, p.range_m) || !within(time, p.duration_limit_s) ||
+      !std::isfinite(length))
+    return -1.0;
+  return p.distance_cost ? length : 0.0;
+}
+
+}  // namespace rescueplan::exact::detail

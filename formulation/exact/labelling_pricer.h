@@ -1,0 +1,70 @@
+#pragma once
+// Internal to column generation: the pricing problem of the set-partitioning master, one vehicle type at a
+// time, solved by forward labelling over ng-routes (docs/exact.md, "Column generation").
+//
+// A route leaves the base, visits tasks, returns; it keeps the type's payload, range, an optional duration
+// limit and every task's deadline within the sortie (a sortie that starts at 0 arrives no later than one that
+// starts after earlier sorties, so this is a relaxation of the plan's rule). Routes may revisit a task when
+// the task left the route's ng-memory: the priced set contains every elementary route, so the minimum found
+// over it is a lower bound on the minimum over elementary routes.
+
+#include <chrono>
+#include <cstddef>
+#include <vector>
+
+#include "core/distance_matrix.h"
+#include "formulation/instance.h"
+
+namespace rescueplan::exact::detail {
+
+struct PricingProblem {
+  // The type's travel matrix, as plans are measured (leg by leg, not closed under shortest paths).
+  const DistanceMatrix* matrix = nullptr;
+  const std::vector<Task>* tasks = nullptr;
+  std::vector<std::size_t> eligible;  // 0-based tasks the type could serve on a route of their own
+  double speed_mps = 1.0;
+  double payload_kg = 0.0;
+  double range_m = 0.0;
+  double duration_limit_s = 0.0;  // +infinity: none
+  bool distance_cost = true;      // a route costs its length; otherwise nothing (the feasibility master)
+  std::size_t ng_size = 8;        // each task's ng-neighbourhood: itself and its ng_size - 1 nearest
+};
+
+// A route as the master sees it: its tasks in order (a task may repeat on an ng-route) and its cost.
+struct RouteColumn {
+  std::vector<std::size_t> tasks;
+  double cost = 0.0;
+  double reduced_cost = 0.0;
+};
+
+struct PricingLimits {
+  bool exact = true;                    // false: keep few labels per task and level, a heuristic
+  std::size_t labels_per_task = 4;      // for the heuristic
+  std::size_t max_columns = 30;         // the most negative routes returned
+  // Routes are returned when their reduced cost is below this: the master's dual of the type's route-count
+  // row (<= 0) less a tolerance, so that only routes with a negative reduced cost in the master come back.
+  double column_below = -1e-9;
+  std::size_t max_labels = 3'000'000;   // exact pricing gives up beyond it
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+};
+
+struct PricingResult {
+  std::vector<RouteColumn> columns;  // reduced cost < column_below, most negative first
+  // min(0, least reduced cost over all ng-routes), when `complete`; a heuristic run or a run cut by a limit
+  // proves nothing about it.
+  double min_reduced_cost = 0.0;
+  bool complete = false;
+  std::size_t labels = 0;
+};
+
+// The neighbourhoods, built once per type: for each task, itself first and then its nearest eligible tasks.
+std::vector<std::vector<std::size_t>> ng_neighbourhoods(const PricingProblem& problem);
+
+// Reduced cost of a route: cost - sum over its visits of the task's dual. `duals` has one entry per task.
+PricingResult price_routes(const PricingProblem& problem, const std::vector<std::vector<std::size_t>>& neighbourhoods,
+                           const std::vector<double>& duals, const PricingLimits& limits);
+
+// The route's cost when it keeps the problem's limits (as the pricer checks them), else a negative value.
+double route_cost_if_feasible(const PricingProblem& problem, const std::vector<std::size_t>& tasks);
+
+}  // namespace rescueplan::exact::detail
