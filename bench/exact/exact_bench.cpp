@@ -3,16 +3,21 @@
 //   exact_bench [MILP_SECONDS=60]
 //   exact_bench bounds     the lower bounds only: generated 8-15 tasks against the DP optimum (no MILP), then
 //                          paper-15/30/60 (geodesic matrices) with every bound named
+//   exact_bench cg [SECONDS=60] [NG=8]  the column-generation bound: its root value against the published optimum
+//                          of each CVRPLIB A/E/P file (the file's fleet, rounded distances), then on
+//                          paper-30/60 (geodesic) against the other bounds, distance and makespan
 //   exact_bench mission    the mission model: 12 tasks, 3 UAV + 2 UGV with 3 sorties each, priorities and
 //                          deadlines (mission_like below), proven optimal for each objective, with every bound
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <limits>
 #include <fmt/format.h>
 #include <string>
 
 #include "formulation/benchmark_io.h"
+#include "formulation/exact/column_generation.h"
 #include "formulation/exact/exact_dp.h"
 #include "formulation/exact/lower_bounds.h"
 #include "formulation/exact/milp.h"
@@ -173,8 +178,57 @@ int bounds_protocol() {
   return 0;
 }
 
+// The CVRPLIB files of the A, E and P sets (the copies in tests/data/benchmarks/cvrp) with their published optima.
+struct KnownCvrp {
+  const char* file;
+  int vehicles;
+  double optimum;
+};
+constexpr KnownCvrp known_cvrp[] = {
+    {"A-n32-k5", 5, 784},  {"A-n33-k5", 5, 661},  {"A-n37-k6", 6, 949}, {"E-n13-k4", 4, 247},
+    {"E-n22-k4", 4, 375},  {"E-n23-k3", 3, 569},  {"E-n30-k3", 3, 534}, {"P-n16-k8", 8, 450},
+    {"P-n19-k2", 2, 212},  {"P-n20-k2", 2, 216},  {"P-n22-k8", 8, 603},
+};
+
+int column_generation_protocol(double seconds, std::size_t ng_size) {
+  ColumnGenerationOptions cg;
+  cg.time_limit_s = seconds;
+  cg.ng_size = ng_size;
+  fmt::print("column generation, ng {}, time limit {:g} s\n", cg.ng_size, seconds);
+  fmt::print("{:<10} {:>5} {:>9} {:>11} {:>7} {:>10} {:>7} {:>8} {:>8}\n", "instance", "tasks", "optimum", "cg_bound",
+             "gap_%", "converged", "rounds", "routes", "time_s");
+  for (const KnownCvrp& k : known_cvrp) {
+    const Instance instance = read_benchmark(std::string(RESCUEPLAN_PROJECT_DIR) + "/tests/data/benchmarks/cvrp/" + k.file + ".vrp",
+                                             {k.vehicles, EuclideanRule::rounded});
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+    const ColumnGenerationResult r = column_generation_distance_bound(instance, travel, cg);
+    fmt::print("{:<10} {:>5} {:>9.0f} {:>11.2f} {:>7.2f} {:>10} {:>7} {:>8} {:>8.2f}\n", k.file, instance.num_tasks(),
+               k.optimum, r.bound, 100.0 * (k.optimum - r.bound) / k.optimum, r.converged ? "yes" : "no",
+               r.exact_rounds, r.columns, r.runtime_s);
+  }
+  for (const char* file : {"paper-30.json", "paper-60.json"}) {
+    const Instance instance = load_instance(std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/" + file);
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+    for (Objective o : {Objective::distance, Objective::makespan}) {
+      LowerBoundOptions lb{o};
+      const LowerBoundReport others = lower_bounds(instance, travel, lb);
+      const ColumnGenerationResult r =
+          o == Objective::distance
+              ? column_generation_distance_bound(instance, travel, cg)
+              : column_generation_makespan_bound(instance, travel, cg, others.best.value,
+                                                 std::numeric_limits<double>::infinity());
+      fmt::print("{} {}: best other bound {:.2f} ({}), column generation {}\n", file, to_string(o),
+                 others.best.value, others.best.name, r.summary());
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "bounds") return bounds_protocol();
+  if (argc > 1 && std::string(argv[1]) == "cg") 
+    return column_generation_protocol(argc > 2 ? std::atof(argv[2]) : 60.0,
+                                      argc > 3 ? static_cast<std::size_t>(std::atoi(argv[3])) : 8);
   if (argc > 1 && std::string(argv[1]) == "mission") return mission_protocol();
   const double milp_seconds = argc > 1 ? std::atof(argv[1]) : 60.0;
   fmt::print("exact_bench: MILP time limit {:g} s\n", milp_seconds);

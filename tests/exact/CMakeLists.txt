@@ -11,6 +11,7 @@ rescueplan_add_test(exact_tests
   LIBS rescueplan::exact fmt::fmt nlohmann_json::nlohmann_json
   # The cross-checks over a hundred random scenarios and the 30/60-task bounds: tens of seconds each.
   SLOW Milp.AgreesWithDpAndBruteForceOnRandomScenarios
+       ColumnGeneration.NeverExceedsTheOptimumAndDominatesTheBoundsItExtends
        ExactDpMission.MatchesBruteForceWithPrioritiesDeadlinesAndSorties
        LowerBounds.NeverExceedTheOptimum
        LowerBounds.NeverExceedTheMissionOptimum
