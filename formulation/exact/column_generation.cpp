@@ -210,17 +210,18 @@ Run generate(const std::vector<TypeSlot>& slots, std::size_t n, bool feasibility
         value += y;
         magnitude += std::abs(y);
       }
+      // A type whose labelling a limit cuts still bounds its least reduced cost (labelling_pricer.h), so the
+      // round's value stays valid; types after the deadline stop at their first labels, with such a bound.
       bool complete = true;
-      for (std::size_t k = 0; k < slots.size() && complete; ++k) {
+      for (std::size_t k = 0; k < slots.size(); ++k) {
         set_threshold(k);
         detail::PricingResult r = detail::price_routes(slots[k].problem, slots[k].neighbourhoods, duals, limits);
-        complete = r.complete;
+        complete = complete && r.complete;
         value += slots[k].max_routes * r.min_reduced_cost;
         magnitude += slots[k].max_routes * std::abs(r.min_reduced_cost);
         found[k] = std::move(r.columns);
         any = any || !found[k].empty();
       }
-      if (!complete) break;
       ++run.exact_rounds;
       run.bound = std::max(run.bound, value - 1e-9 * magnitude);
       if (feasibility && run.bound > 0.0) {
@@ -228,7 +229,7 @@ Run generate(const std::vector<TypeSlot>& slots, std::size_t n, bool feasibility
         break;
       }
       if (!any) {
-        run.converged = true;
+        run.converged = complete;
         break;
       }
     }

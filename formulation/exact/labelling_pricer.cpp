@@ -68,7 +68,8 @@ class Labelling {
     for (std::size_t visits = 1; !level.empty() && !cut; ++visits) {
       if (!limits_.exact) trim(level);
       std::vector<int> next;
-      for (int id : level) {
+      for (std::size_t index = 0; index < level.size(); ++index) {
+        const int id = level[index];
         if (!pool_[id].alive) continue;
         const Label& l = pool_[id];
         const std::size_t at = p_.eligible[l.node] + 1;
@@ -82,6 +83,13 @@ class Labelling {
           for (std::size_t q = 0; q < m_; ++q) extend(id, q, next);
         if (pool_.size() > limits_.max_labels || (++checks_ % 512 == 0 && std::chrono::steady_clock::now() > limits_.deadline)) {
           cut = true;
+          // Every route not yet closed extends a label not yet extended (the rest of this level, or the
+          // next; a dominated label's routes are matched by its dominator's): their reduced cost plus the
+          // completion bound bounds what the unfinished search could still find.
+          if (limits_.exact) {
+            for (std::size_t rest = index + 1; rest < level.size(); ++rest) least = std::min(least, optimistic(level[rest]));
+            for (int open : next) least = std::min(least, optimistic(open));
+          }
           break;
         }
       }
@@ -89,6 +97,7 @@ class Labelling {
     }
     result.labels = pool_.size();
     result.complete = limits_.exact && !cut;
+    result.bounded = limits_.exact;
     result.min_reduced_cost = least;
     std::sort(closures.begin(), closures.end());
     if (closures.size() > limits_.max_columns) closures.resize(limits_.max_columns);
@@ -106,6 +115,20 @@ class Labelling {
  private:
   double arc_cost(std::size_t from, std::size_t to) const {
     return (p_.distance_cost ? (*p_.matrix)(from, to) : 0.0) - (to == 0 ? 0.0 : duals_[to - 1]);
+  }
+
+  // The most tasks a label may still visit: by the visit cap and by the payload over the least demand.
+  std::size_t more_visits(const Label& l) const {
+    std::size_t more = max_visits_ - std::min<std::size_t>(max_visits_, l.visits);
+    if (least_demand_ > 0.0 && std::isfinite(p_.payload_kg))
+      more = std::min(more, static_cast<std::size_t>(std::max(0.0, std::floor((p_.payload_kg - l.load_kg) / least_demand_ + 1e-9))));
+    return more;
+  }
+
+  // The least reduced cost of any route extending a live label (its completion bound), +infinity when dead.
+  double optimistic(int id) const {
+    const Label& l = pool_[id];
+    return l.alive ? l.reduced_cost + completion_[more_visits(l)][l.node] : inf;
   }
 
   // completion_[r][q]: the least reduced cost of going on from eligible task q (its dual already counted)
@@ -156,10 +179,7 @@ class Labelling {
     l.node = static_cast<std::uint32_t>(q);
     l.parent = from;
     l.alive = true;
-    std::size_t more = max_visits_ - std::min<std::size_t>(max_visits_, l.visits);
-    if (least_demand_ > 0.0 && std::isfinite(p_.payload_kg))
-      more = std::min(more, static_cast<std::size_t>(std::max(0.0, std::floor((p_.payload_kg - l.load_kg) / least_demand_ + 1e-9))));
-    if (l.reduced_cost + completion_[more][q] >= 0.0) return;  // no negative route through it
+    if (l.reduced_cost + completion_[more_visits(l)][q] >= 0.0) return;  // no negative route through it
     std::vector<int>& here = node_labels_[q];
     for (int other : here)
       if (pool_[other].alive && dominates(pool_[other], l)) return;
@@ -229,7 +249,7 @@ PricingResult price_routes(const PricingProblem& problem, const std::vector<std:
                            const std::vector<double>& duals, const PricingLimits& limits) {
   if (problem.eligible.empty()) {
     PricingResult none;
-    none.complete = limits.exact;
+    none.complete = none.bounded = limits.exact;
     return none;
   }
   return Labelling(problem, neighbourhoods, duals, limits).run();

@@ -50,10 +50,12 @@ struct PricingLimits {
 
 struct PricingResult {
   std::vector<RouteColumn> columns;  // reduced cost < column_below, most negative first
-  // min(0, least reduced cost over all ng-routes), when `complete`; a heuristic run or a run cut by a limit
-  // proves nothing about it.
+  // A lower bound on min(0, least reduced cost over all ng-routes) when `bounded`: exactly that minimum when
+  // also `complete`; for an exact run cut by a limit, the least over the labels not yet extended of their
+  // reduced cost plus the completion bound. A heuristic run proves nothing (bounded = false).
   double min_reduced_cost = 0.0;
-  bool complete = false;
+  bool complete = false;  // exact and not cut: `columns` holds the most negative routes of all
+  bool bounded = false;
   std::size_t labels = 0;
 };
 

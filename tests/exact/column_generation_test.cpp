@@ -105,6 +105,29 @@ TEST(ColumnGeneration, NgRelaxationAndHeuristicPricingKeepTheBoundOrdered) {
   }
 }
 
+// Exact pricing cut by its label limit in every round still bounds the least reduced cost (the open labels'
+// completion bounds): the value is finite, never above the converged bound, nor above the DP optimum.
+// (Those completion bounds ignore every resource, so such a value is weak: validity is what is checked.)
+TEST(ColumnGeneration, PricingCutByTheLabelLimitStillGivesAValidBound) {
+  int cut_runs = 0;
+  for (std::uint64_t seed = 700; seed < 730; ++seed) {
+    const auto c = testing::random_case(seed, 8, seed % 2 == 0);
+    ColumnGenerationOptions few = elementary();
+    few.max_labels = 150;
+    few.heuristic_pricing = false;
+    const ColumnGenerationResult full = column_generation_distance_bound(c.instance, c.travel, elementary());
+    const ColumnGenerationResult cut = column_generation_distance_bound(c.instance, c.travel, few);
+    cut_runs += !cut.converged;
+    EXPECT_LE(cut.bound, full.bound * (1 + 1e-9)) << seed << ": " << cut.summary();
+    const SolveResult dp = solve_exact_dp(c.instance, c.travel, {Objective::distance});
+    if (dp.status == PlanStatus::optimal) {
+      EXPECT_LE(cut.bound, dp.cost.total_distance_m * (1 + 1e-9)) << seed;
+    }
+    EXPECT_TRUE(std::isfinite(cut.bound)) << seed;
+  }
+  EXPECT_GT(cut_runs, 5);  // the limit did cut
+}
+
 TEST(ColumnGeneration, ATaskNoVehicleCanReachProvesInfeasibility) {
   auto c = testing::random_case(7, 5, false);
   TravelMatrices cut = c.travel;
