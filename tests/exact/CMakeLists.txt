@@ -1,6 +1,7 @@
 # The exact methods: Held-Karp, subset DP, CBC MILP and Ipopt bounds, against brute force and known optima.
 rescueplan_add_test(exact_tests
   brute_force.cpp
+  column_generation_test.cpp
   held_karp_test.cpp
   lower_bounds_test.cpp
   shortest_paths_test.cpp
@@ -11,6 +12,7 @@ rescueplan_add_test(exact_tests
   LIBS rescueplan::exact fmt::fmt nlohmann_json::nlohmann_json
   # The cross-checks over a hundred random scenarios and the 30/60-task bounds: tens of seconds each.
   SLOW Milp.AgreesWithDpAndBruteForceOnRandomScenarios
+       ColumnGeneration.NeverExceedsTheOptimumAndDominatesTheBoundsItExtends
        ExactDpMission.MatchesBruteForceWithPrioritiesDeadlinesAndSorties
        LowerBounds.NeverExceedTheOptimum
        LowerBounds.NeverExceedTheMissionOptimum
