@@ -5,11 +5,18 @@
 //   memetic_bench cvrp  [seeds] [time_s]   CVRPLIB, total distance, rounded
 //   memetic_bench mtsp  [seeds] [time_s]   mTSPLib min-max, real distances
 //   memetic_bench mission [seeds] [time_s] mission-15/30 (sorties, deadlines), latency and makespan objectives
+//   memetic_bench x [seeds] [time_s] [max_n] [min_n] X set (Uchoa et al.), min_n to max_n customers, total distance, rounded,
+//                                          fleet ceil(1.3 x demand / capacity) + 3, gaps to the best known
+//   memetic_bench large [seeds] [time_s] [tasks] a generated scenario (tasks, 0.32 x tasks UAVs, 0.16 x tasks
+//                                          UGVs, 80 obstacles, seed 1), makespan: wall time, offspring, when
+//                                          the first offspring came
 // Seeds are 1..seeds; the Rng of a run is Rng(seed).
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -34,7 +41,9 @@ using memetic::MemeticOptions;
 
 namespace {
 
-const std::string benchmarks = RESCUEPLAN_SHARED_DIR "/benchmarks/";
+// The shared directory beside the checkout; RESCUEPLAN_SHARED in the environment overrides it (a git
+// worktree sits one level deeper than the checkout it came from).
+const std::string benchmarks = std::string(std::getenv("RESCUEPLAN_SHARED") ? std::getenv("RESCUEPLAN_SHARED") : RESCUEPLAN_SHARED_DIR) + "/benchmarks/";
 
 // A gap of -1e-13 % is rounding in the sums, not a run below the optimum; print it as 0.
 double clean(double percent) { return std::abs(percent) < 1e-9 ? 0.0 : percent; }
@@ -305,6 +314,77 @@ void mission(int seeds, double time_s) {
   }
 }
 
+// The X set at a fixed fleet: ceil(1.3 x total demand / capacity) + 3 vehicles, so that the fleet never binds
+// the best-known solutions (which may use more than the k of the name).
+void x_set(int seeds, double time_s, int max_n, int min_n) {
+  const auto known = known_values();
+  std::printf("| Instance | Vehicles | Best known | Mean | Best | Worst | Mean gap %% | Best gap %% | Worst gap %% | Offspring mean | Mean time s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const char* name : {"X-n101-k25", "X-n153-k22", "X-n200-k36", "X-n303-k21", "X-n401-k29", "X-n502-k39", "X-n1001-k43"}) {
+    const std::string file = benchmarks + "cvrp/" + name + ".vrp";
+    const Instance probe = read_benchmark(file, {1, EuclideanRule::rounded});
+    const int n = static_cast<int>(probe.num_tasks());
+    if (n > max_n || n < min_n) continue;
+    double demand = 0.0;
+    for (const Task& t : probe.tasks()) demand += t.demand_kg;
+    const int vehicles = static_cast<int>(std::ceil(1.3 * demand / probe.vehicle_types().front().payload_kg)) + 3;
+    const Instance inst = read_benchmark(file, {vehicles, EuclideanRule::rounded});
+    const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
+    const double bk = known.at(std::string(name) + "/cvrp/unlimited");
+    Stats s;
+    double offspring = 0.0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      MemeticOptions o;
+      o.objective = Objective::distance;
+      o.time_limit_s = time_s;
+      o.seed = seed;
+      Rng rng(static_cast<std::uint64_t>(seed));
+      const memetic::MemeticResult m = memetic::run_memetic(inst, tm, o, rng);
+      const double v = m.result.cost.total_distance_m;
+      s.mean += v / seeds;
+      s.best = std::min(s.best, v);
+      s.worst = std::max(s.worst, v);
+      s.time += m.result.runtime_s / seeds;
+      offspring += static_cast<double>(m.iterations) / seeds;
+    }
+    const auto gap = [&](double v) { return clean(100.0 * (v - bk) / bk); };
+    std::printf("| %s | %d | %.0f | %.1f | %.0f | %.0f | %.2f | %.2f | %.2f | %.0f | %.2f |\n", name, vehicles, bk, s.mean, s.best,
+                s.worst, gap(s.mean), gap(s.best), gap(s.worst), offspring, s.time);
+    std::fflush(stdout);
+  }
+}
+
+// A generated scenario of the size the CLI meets in large missions: does the run keep its time limit, and
+// how soon does the search leave its initial population?
+void large(int seeds, double time_s, int tasks) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GeneratorOptions g;
+  g.tasks = tasks;
+  g.uavs = tasks * 8 / 25;
+  g.ugvs = tasks * 4 / 25;
+  g.obstacles = 80;
+  g.seed = 1;
+  const Instance inst = generate_scenario(g);
+  const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
+  std::printf("scenario: %d tasks, %d + %d vehicles, %.1f s to generate and build the matrices\n", tasks, g.uavs, g.ugvs,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  std::printf("| Seed | Limit s | Wall s | Offspring | First offspring s | Makespan s | Distance m | Status |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  for (int seed = 1; seed <= seeds; ++seed) {
+    MemeticOptions o;
+    o.time_limit_s = time_s;
+    o.seed = seed;
+    Rng rng(static_cast<std::uint64_t>(seed));
+    const auto start = std::chrono::steady_clock::now();
+    const memetic::MemeticResult m = memetic::run_memetic(inst, tm, o, rng);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double first = m.first_offspring_s;
+    std::printf("| %d | %.1f | %.2f | %lld | %.2f | %.1f | %.0f | %s |\n", seed, time_s, wall, static_cast<long long>(m.iterations),
+                first, m.result.cost.makespan_s, m.result.cost.total_distance_m, to_string(m.result.status));
+    std::fflush(stdout);
+  }
+}
+
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "small";
   const int seeds = argc > 2 ? std::stoi(argv[2]) : 10;
@@ -314,8 +394,10 @@ int main(int argc, char** argv) {
   else if (mode == "cvrp") cvrp(seeds, time_s);
   else if (mode == "mtsp") mtsp(seeds, time_s);
   else if (mode == "mission") mission(seeds, time_s);
+  else if (mode == "x") x_set(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1001, argc > 5 ? std::stoi(argv[5]) : 0);
+  else if (mode == "large") large(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1000);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission [seeds] [time_s]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size]\n");
     return 2;
   }
   return 0;

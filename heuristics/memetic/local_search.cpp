@@ -176,19 +176,23 @@ LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const 
     neighbours[u] = s.data().neighbours(u);
     rng.shuffle(neighbours[u]);
   }
-  // Under the mission model a move costs two exact re-scorings, so, as HGS-CVRP does, the pairs (u, v) whose
-  // two routes no move changed since u's last search are skipped: their moves were all rejected then. Exact
-  // for latency and distance (sums over routes); for makespan a change elsewhere can lower the longest other
-  // route and make a rejected move improving, which this gives up. Not used in the paper model.
-  const bool skip_unchanged = s.data().mission();
+  // As HGS-CVRP does, the pairs (u, v) whose two routes no move changed since u's last search are skipped:
+  // their moves were all rejected then, and a move's change depends only on its two routes and, through the
+  // makespan, on the longest other route. Under the makespan objective the skip also waits for the three
+  // longest routes to stand still (SearchSolution::longest_version), so it is exact; under distance and
+  // latency the makespan is only the tie-break, and a move that would improve the tie-break alone after a
+  // change elsewhere is given up.
+  const bool watch_longest = ce.objective() == Objective::makespan;
   std::vector<std::int64_t> searched_at(n + 1, -1);  // per task: the clock when its neighbourhood was searched
+  std::vector<std::uint64_t> searched_longest(n + 1, 0);
   for (bool improved = true; improved && !search.stats.stopped;) {
     improved = false;
     for (std::size_t u : order) {
       if (search.should_stop()) break;
       const std::int64_t last = searched_at[u];
-      const bool skip = skip_unchanged && last >= 0;
+      const bool skip = last >= 0 && (!watch_longest || searched_longest[u] == s.longest_version());
       searched_at[u] = search.clock();
+      searched_longest[u] = s.longest_version();
       for (std::size_t v : neighbours[u]) {
         if (skip && search.unchanged_since(s.route_of(u), s.route_of(v), last)) continue;
         if (search.try_pair(u, v)) improved = true;

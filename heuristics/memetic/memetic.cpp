@@ -134,13 +134,22 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
     }
   };
 
+  // The random giant tours of a (re)start: initial_batch of them before the first offspring, the rest one
+  // after each offspring, so that at 1,000 tasks (a quarter of a second per search from a random tour) the
+  // crossover starts within a second instead of after the whole initial population.
+  std::vector<std::size_t> tour(data.num_tasks());
+  std::iota(tour.begin(), tour.end(), std::size_t{1});
+  int random_left = 0;
+  auto educate_random = [&] {
+    rng.shuffle(tour);
+    educate(tour);
+    --random_left;
+  };
   auto initialise = [&] {
-    std::vector<std::size_t> tour(data.num_tasks());
-    std::iota(tour.begin(), tour.end(), std::size_t{1});
-    for (int k = 0; k < options.initial_individuals && !stop(); ++k) {
-      rng.shuffle(tour);
-      educate(tour);
-    }
+    random_left = options.initial_individuals;
+    const int batch = std::min(options.initial_individuals, options.initial_batch);
+    for (int k = 0; k < batch && !stop(); ++k) educate_random();
+    while (population.size() == 0 && random_left > 0 && !stop()) educate_random();  // no split yet
   };
 
   initialise();
@@ -149,10 +158,11 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
     const Individual& p1 = population.select_parent(ce, rng);
     const Individual& p2 = population.select_parent(ce, rng);
     const std::vector<std::size_t> child = order_crossover(p1.giant, p2.giant, rng);
-    ++out.iterations;
+    if (++out.iterations == 1) out.first_offspring_s = elapsed();
     ++since_best;
     ++since_restart_best;
     educate(child);
+    if (random_left > 0 && !stop()) educate_random();
     if (options.restart_after > 0 && since_restart_best >= options.restart_after) {
       population.clear();
       restart_best.reset();

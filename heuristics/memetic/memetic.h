@@ -28,6 +28,7 @@ struct MemeticResult {
   SolveResult result;            // the best feasible solution found (else the least-penalised infeasible one)
   std::vector<CurvePoint> curve;  // best-so-far, one point per improvement
   std::int64_t iterations = 0;   // offspring generated
+  double first_offspring_s = -1.0;  // when the first offspring was generated (-1: none)
   int restarts = 0;
   std::string stop_reason;  // "time_limit", "max_iterations" or "no_improvement"
 };

@@ -16,6 +16,7 @@ std::string MemeticOptions::invalid_reason() const {
   if (min_population < 2) return fmt::format("min_population must be >= 2, got {}", min_population);
   if (generation_size < 1) return fmt::format("generation_size must be >= 1, got {}", generation_size);
   if (initial_individuals < 1) return fmt::format("initial_individuals must be >= 1, got {}", initial_individuals);
+  if (initial_batch < 1) return fmt::format("initial_batch must be >= 1, got {}", initial_batch);
   if (elite < 0 || elite > min_population) return fmt::format("elite must be in [0, min_population], got {}", elite);
   if (close < 1) return fmt::format("close must be >= 1, got {}", close);
   if (restart_after < 0) return "restart_after must be >= 0 (0: never)";
@@ -38,6 +39,7 @@ void MemeticOptions::record(MethodRecord& method, const std::string& prefix) con
   set_method(method, prefix + "min_population", std::int64_t{min_population});
   set_method(method, prefix + "generation_size", std::int64_t{generation_size});
   set_method(method, prefix + "initial_individuals", std::int64_t{initial_individuals});
+  set_method(method, prefix + "initial_batch", std::int64_t{initial_batch});
   set_method(method, prefix + "elite", std::int64_t{elite});
   set_method(method, prefix + "close", std::int64_t{close});
   set_method(method, prefix + "restart_after", restart_after);

@@ -28,7 +28,8 @@ struct MemeticOptions {
   // diversity rank, diversity the mean broken-pairs distance to the `close` nearest individuals.
   int min_population = 25;
   int generation_size = 40;
-  int initial_individuals = 100;  // random giant tours decoded and improved at each (re)start
+  int initial_individuals = 100;  // random giant tours decoded and improved at each (re)start ...
+  int initial_batch = 4;          // ... this many before the first offspring, the others one per offspring
   int elite = 4;
   int close = 5;
   std::int64_t restart_after = 5000;  // offspring without improvement of the best before a restart (0: never)

@@ -74,8 +74,21 @@ std::vector<std::size_t> SearchSolution::tasks_of(std::size_t r) const {
 }
 
 void SearchSolution::refresh_totals() {
+  const std::array<Top, 3> before = top_;
   total_distance_ = load_excess_ = range_excess_ = latency_ = 0.0;
   top_ = {};
+  struct Bump {  // on every return
+    const std::array<Top, 3>& before;
+    const std::array<Top, 3>& after;
+    std::uint64_t& version;
+    ~Bump() {
+      for (std::size_t k = 0; k < 3; ++k)
+        if (before[k].route != after[k].route || before[k].duration != after[k].duration) {
+          ++version;
+          return;
+        }
+    }
+  } bump{before, top_, longest_version_};
   if (data_->mission()) {
     for (std::size_t i = 0; i < routes_.size(); ++i) {
       const MissionRouteScore& ms = routes_[i].mission;

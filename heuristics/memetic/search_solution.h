@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
@@ -74,6 +75,9 @@ class SearchSolution {
   void restore_route(std::size_t r, const SearchRoute& saved);
   // The longest duration among routes other than r1 and r2 (0 when none).
   double max_duration_except(std::size_t r1, std::size_t r2) const;
+  // Counts the changes of the three longest routes (which routes, how long): while it stands still,
+  // max_duration_except is the same for every pair of routes.
+  std::uint64_t longest_version() const { return longest_version_; }
 
   // Change of cost when route r1 takes stats s1 and route r2 (no_route: none; r2 != r1) takes s2.
   // +infinity when a new route is unreachable.
@@ -97,6 +101,7 @@ class SearchSolution {
   std::vector<std::size_t> route_of_, position_of_;
   std::array<Top, 3> top_{};
   double total_distance_ = 0.0, load_excess_ = 0.0, range_excess_ = 0.0, latency_ = 0.0;
+  std::uint64_t longest_version_ = 0;
 };
 
 }  // namespace rescueplan::heuristics::memetic

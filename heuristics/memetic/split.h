@@ -14,6 +14,12 @@
 //   the bisection on the makespan threshold done exactly (the threshold is always one segment's duration).
 //   When no split respects payload and range, the same two stages run on penalised durations (duration +
 //   penalty, stage 1) and penalised lengths (stage 2): a surrogate, not the evaluator's cost.
+//
+// The DP has (n + 1) x prod_k (min(count_k, n) + 1) labels: 51 million for 1,000 tasks on 320 + 160
+// vehicles. Above exact_state_limit labels the same stages run on a DP over tour positions alone, each route
+// priced by its type, the prices raised on the types a pass uses beyond their count (a Lagrangian search);
+// the bottleneck stage bisects the threshold with that test. Linear in n (times the passes); keeps every
+// count but is not always optimal for the tour.
 
 #include <optional>
 #include <span>
@@ -26,7 +32,10 @@ namespace rescueplan::heuristics::memetic {
 
 // Task nodes per vehicle (the first routes of a type go to its first vehicles). Empty optional when no
 // split exists at all (a task no vehicle can reach, or fewer vehicles than a payload-soft split needs).
+inline constexpr std::size_t default_exact_split_labels = std::size_t{1} << 18;
+
 std::optional<std::vector<std::vector<std::size_t>>> split_giant_tour(const SearchData& data, const CostEvaluator& ce,
-                                                                      std::span<const std::size_t> tour);
+                                                                      std::span<const std::size_t> tour,
+                                                                      std::size_t exact_state_limit = default_exact_split_labels);
 
 }  // namespace rescueplan::heuristics::memetic

@@ -105,5 +105,55 @@ TEST(Split, TightCountsForceSharing) {
   EXPECT_GE(compared, 6);  // so that the test cannot pass by comparing nothing
 }
 
+// The priced split over positions (split.h), forced by a label limit of 0: it keeps the counts and is never
+// better than the exact split (a bug in either would show as "better than optimal"); with counts that do
+// not bind (as many vehicles per type as tasks) its first pass is the exact unlimited DP, so it is optimal.
+void check_priced(Objective objective, int vehicles_per_type, bool expect_optimal) {
+  int compared = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const Instance inst = testing::small_instance(seed, 7, vehicles_per_type, vehicles_per_type);
+    const TravelMatrices tm = testing::euclidean(inst);
+    const SearchData data(inst, tm, 5);
+    const CostEvaluator ce = testing::evaluator(objective);
+    Rng rng(seed);
+    for (int trial = 0; trial < 5; ++trial) {
+      std::vector<std::size_t> tour;
+      for (std::size_t t = 1; t <= data.num_tasks(); ++t) tour.push_back(t);
+      rng.shuffle(tour);
+      tour.resize(3 + rng.below(5));
+      const testing::SplitValue expected = brute_force_split(data, ce, tour);
+      if (!std::isfinite(expected.first)) continue;
+      const auto routes = split_giant_tour(data, ce, tour, 0);
+      if (!routes) {
+        EXPECT_FALSE(expect_optimal) << "seed " << seed << " trial " << trial;
+        continue;
+      }
+      expect_contiguous_pieces(tour, *routes, data);
+      const testing::SplitValue got = value_of(data, ce, *routes);
+      // Under makespan the priced bisection may miss every hard split within the counts and fall back to the
+      // penalised surrogate (split.h): its routes break payload or range and are not compared.
+      if (objective == Objective::makespan && !SearchSolution(data, *routes).feasible()) {
+        EXPECT_FALSE(expect_optimal) << "seed " << seed << " trial " << trial;
+        continue;
+      }
+      EXPECT_GE(got.first, expected.first * (1 - 1e-9)) << "seed " << seed << " trial " << trial;
+      if (expect_optimal) {
+        EXPECT_NEAR(got.first, expected.first, 1e-6 * expected.first) << "seed " << seed;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 20);
+}
+
+TEST(Split, PricedSplitIsExactWhenCountsDoNotBind) {
+  check_priced(Objective::distance, 7, true);
+  check_priced(Objective::makespan, 7, true);
+}
+TEST(Split, PricedSplitKeepsTightCounts) {
+  check_priced(Objective::distance, 2, false);
+  check_priced(Objective::makespan, 2, false);
+}
+
 }  // namespace
 }  // namespace rescueplan::heuristics::memetic
