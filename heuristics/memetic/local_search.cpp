@@ -72,21 +72,27 @@ class Search {
     return false;
   }
 
-  // Hand u to another kind's routes, or open an empty vehicle of any type.
-  bool try_transfer(std::size_t u) {
+  // Hand u, at its best position, to a route of another type that serves one of u's granular neighbours, or
+  // open an empty vehicle of any type. Granular like the pair moves: trying every route of another type made
+  // each task's search linear in the tasks (1,000 tasks on 480 vehicles).
+  bool try_transfer(std::size_t u, const std::vector<std::size_t>& neighbours) {
     const std::size_t ru = s_.route_of(u), i = s_.position_of(u);
-    const std::size_t kind_type = s_.route(ru).profile->type;
-    const auto kind = s_.route(ru).profile->matrix;
-    std::vector<bool> empty_tried(s_.data().num_types(), false);
-    for (std::size_t r = 0; r < s_.num_routes(); ++r) {
+    const std::size_t own_type = s_.route(ru).profile->type;
+    candidates_.clear();
+    for (std::size_t v : neighbours) {
+      const std::size_t r = s_.route_of(v);
+      if (r != ru && s_.route(r).profile->type != own_type) candidates_.push_back(r);
+    }
+    for (std::size_t k = 0; k < s_.data().num_types(); ++k)
+      for (std::size_t v : s_.data().vehicles_of_type(k))
+        if (s_.route(v).empty()) {
+          candidates_.push_back(v);
+          break;
+        }
+    std::sort(candidates_.begin(), candidates_.end());  // each route once, in route order (deterministic)
+    candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
+    for (std::size_t r : candidates_) {
       if (r == ru) continue;
-      const SearchRoute& route = s_.route(r);
-      if (route.empty()) {
-        if (empty_tried[route.profile->type]) continue;
-        empty_tried[route.profile->type] = true;
-      } else if (route.profile->matrix == kind && route.profile->type == kind_type) {
-        continue;  // same type: the granular moves cover it
-      }
       if (attempt(ru, r, [&] { return transfer_.evaluate(s_, ce_, ru, i, r); }, [&] { transfer_.apply(s_, ru, i, r); }))
         return true;
     }
@@ -98,10 +104,9 @@ class Search {
     for (std::size_t r = 0; r < s_.num_routes() && !should_stop(); ++r) {
       const std::size_t k = s_.route(r).size();
       if (k < 3 || k > static_cast<std::size_t>(o_.held_karp_max_tasks)) continue;
-      if (s_.data().mission()) {  // re-scoring is costly: only routes changed since their last try
-        if (changed_at_[r] <= resequenced_at_[r]) continue;
-        resequenced_at_[r] = clock_;
-      }
+      // Only routes changed since their last try: a route whose order was optimal then still is.
+      if (changed_at_[r] <= resequenced_at_[r]) continue;
+      resequenced_at_[r] = clock_;
       if (attempt(r, r, [&] { return reseq_.evaluate(s_, ce_, r); }, [&] { reseq_.apply(s_, r); })) any = true;
     }
     return any;
@@ -160,6 +165,7 @@ class Search {
   ResequenceRoute reseq_;
   std::int64_t clock_ = 0;
   std::vector<std::int64_t> changed_at_, resequenced_at_;  // per route: clock of its last change, last try
+  std::vector<std::size_t> candidates_;                    // try_transfer's routes
 };
 
 }  // namespace
@@ -198,7 +204,7 @@ LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const 
         if (search.try_pair(u, v)) improved = true;
       }
       if (skip && search.clock() <= last) continue;  // no route changed: every transfer was rejected then
-      if (search.try_transfer(u)) improved = true;
+      if (search.try_transfer(u, neighbours[u])) improved = true;
     }
     if (!improved && !search.stats.stopped && search.resequence()) improved = true;
   }

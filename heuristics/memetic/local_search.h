@@ -1,8 +1,9 @@
 #pragma once
 // The memetic solver's local search: first improvement over granular neighbourhoods (task u and each of its
 // nearest tasks v) with Relocate (u after v, u before v), SwapTasks, OrOpt (segments of 2 and 3, both
-// directions), TwoOpt (same route) and TwoOptStar (different routes); TransferTask of u into every route of
-// another kind and into one empty vehicle per type; then ResequenceRoute (Held-Karp) on short routes.
+// directions), TwoOpt (same route) and TwoOptStar (different routes); TransferTask of u into the routes of
+// another type that serve u's neighbours and into one empty vehicle per type; then ResequenceRoute
+// (Held-Karp) on short routes changed since their last try.
 // Repeats until no move improves the evaluator's cost by more than improvement_tolerance (relative), or until
 // the termination condition holds.
 

@@ -13,7 +13,7 @@ double SearchRoute::segment_length(std::size_t a, std::size_t b, const DistanceM
 
 SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::vector<std::size_t>>& routes)
     : data_(&data), routes_(data.num_vehicles()), route_of_(data.num_tasks() + 1, no_route),
-      position_of_(data.num_tasks() + 1, 0) {
+      position_of_(data.num_tasks() + 1, 0), parts_(data.num_vehicles()) {
   for (std::size_t v = 0; v < routes_.size(); ++v) {
     SearchRoute& r = routes_[v];
     r.vehicle = v;
@@ -21,6 +21,7 @@ SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::ve
     r.nodes = {0, 0};
     r.fwd = r.bwd = r.load = r.service = {0.0, 0.0};
   }
+  refresh_totals();
   for (std::size_t v = 0; v < routes_.size(); ++v) {
     static const std::vector<std::size_t> none;
     const auto& tasks = v < routes.size() ? routes[v] : none;
@@ -55,7 +56,7 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
   if (data_->mission()) {
     r.mission = data_->mission_score(r.profile->type, std::span(r.nodes).subspan(1, k - 2));
   }
-  refresh_totals();
+  update_totals(ri);
 }
 
 void SearchSolution::restore_route(std::size_t ri, const SearchRoute& saved) {
@@ -65,7 +66,7 @@ void SearchSolution::restore_route(std::size_t ri, const SearchRoute& saved) {
     route_of_[r.nodes[i]] = ri;
     position_of_[r.nodes[i]] = i;
   }
-  refresh_totals();
+  update_totals(ri);
 }
 
 std::vector<std::size_t> SearchSolution::tasks_of(std::size_t r) const {
@@ -73,45 +74,88 @@ std::vector<std::size_t> SearchSolution::tasks_of(std::size_t r) const {
   return {nodes.begin() + 1, nodes.end() - 1};
 }
 
+SearchSolution::Part SearchSolution::part_of(std::size_t r) const {
+  const SearchRoute& route = routes_[r];
+  if (data_->mission()) {
+    const MissionRouteScore& ms = route.mission;
+    return {ms.distance_m, ms.load_excess_kg, ms.time_excess_m, ms.weighted_latency_s, ms.duration_s};
+  }
+  const RouteStats s = route.stats();
+  return {s.length_m, CostEvaluator::load_excess(s, *route.profile), CostEvaluator::range_excess(s, *route.profile), 0.0,
+          CostEvaluator::duration(s, *route.profile)};
+}
+
+namespace {
+bool same_top(const auto& a, const auto& b) {
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (a[k].route != b[k].route || a[k].duration != b[k].duration) return false;
+  return true;
+}
+}  // namespace
+
 void SearchSolution::refresh_totals() {
   const std::array<Top, 3> before = top_;
   total_distance_ = load_excess_ = range_excess_ = latency_ = 0.0;
+  over_load_ = over_range_ = 0;
   top_ = {};
-  struct Bump {  // on every return
-    const std::array<Top, 3>& before;
-    const std::array<Top, 3>& after;
-    std::uint64_t& version;
-    ~Bump() {
-      for (std::size_t k = 0; k < 3; ++k)
-        if (before[k].route != after[k].route || before[k].duration != after[k].duration) {
-          ++version;
-          return;
-        }
-    }
-  } bump{before, top_, longest_version_};
-  if (data_->mission()) {
-    for (std::size_t i = 0; i < routes_.size(); ++i) {
-      const MissionRouteScore& ms = routes_[i].mission;
-      total_distance_ += ms.distance_m;
-      latency_ += ms.weighted_latency_s;
-      load_excess_ += ms.load_excess_kg;
-      range_excess_ += ms.time_excess_m;
-      Top t{ms.duration_s, i};
-      for (auto& slot : top_)
-        if (slot.route == no_route || t.duration > slot.duration) std::swap(slot, t);
-    }
-    return;
-  }
   for (std::size_t i = 0; i < routes_.size(); ++i) {
-    const SearchRoute& r = routes_[i];
-    const RouteStats s = r.stats();
-    total_distance_ += s.length_m;
-    load_excess_ += CostEvaluator::load_excess(s, *r.profile);
-    range_excess_ += CostEvaluator::range_excess(s, *r.profile);
-    Top t{CostEvaluator::duration(s, *r.profile), i};
+    const Part p = parts_[i] = part_of(i);
+    over_load_ += p.load_excess > 0.0;
+    over_range_ += p.range_excess > 0.0;
+    total_distance_ += p.distance;
+    load_excess_ += p.load_excess;
+    range_excess_ += p.range_excess;
+    latency_ += p.latency;
+    Top t{p.duration, i};
     for (auto& slot : top_)
       if (slot.route == no_route || t.duration > slot.duration) std::swap(slot, t);
   }
+  updates_ = 0;
+  if (!same_top(before, top_)) ++longest_version_;
+}
+
+void SearchSolution::update_totals(std::size_t r) {
+  const Part old = parts_[r], now = part_of(r);
+  const auto finite = [](const Part& p) {
+    return std::isfinite(p.distance) && std::isfinite(p.load_excess) && std::isfinite(p.range_excess) &&
+           std::isfinite(p.latency) && std::isfinite(p.duration);
+  };
+  constexpr std::size_t refresh_every = 4096;
+  if (!finite(old) || !finite(now) || !std::isfinite(total_distance_ + load_excess_ + range_excess_ + latency_) ||
+      ++updates_ >= refresh_every) {
+    parts_[r] = now;
+    refresh_totals();
+    return;
+  }
+  parts_[r] = now;
+  total_distance_ += now.distance - old.distance;
+  load_excess_ += now.load_excess - old.load_excess;
+  range_excess_ += now.range_excess - old.range_excess;
+  latency_ += now.latency - old.latency;
+  // The running sums must not leave a rounding residue once every route is within its limits: feasible()
+  // asks for exactly zero, so the routes over a limit are counted.
+  over_load_ += static_cast<int>(now.load_excess > 0.0) - static_cast<int>(old.load_excess > 0.0);
+  over_range_ += static_cast<int>(now.range_excess > 0.0) - static_cast<int>(old.range_excess > 0.0);
+  if (over_load_ == 0) load_excess_ = 0.0;
+  if (over_range_ == 0) range_excess_ = 0.0;
+  const std::array<Top, 3> before = top_;
+  std::size_t slot = top_.size();
+  for (std::size_t k = 0; k < top_.size(); ++k)
+    if (top_[k].route == r) slot = k;
+  if (slot < top_.size() && now.duration < top_[slot].duration) {
+    refresh_totals();  // one of the longest got shorter: who replaces it needs a scan
+    return;
+  }
+  if (slot < top_.size()) {
+    top_[slot].duration = now.duration;
+  } else if (top_.back().route == no_route || now.duration > top_.back().duration) {
+    top_.back() = {now.duration, r};
+    slot = top_.size() - 1;
+  } else {
+    return;
+  }
+  for (std::size_t k = slot; k > 0 && top_[k].duration > top_[k - 1].duration; --k) std::swap(top_[k], top_[k - 1]);
+  if (!same_top(before, top_)) ++longest_version_;
 }
 
 double SearchSolution::max_duration_except(std::size_t r1, std::size_t r2) const {

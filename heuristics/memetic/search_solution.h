@@ -94,11 +94,23 @@ class SearchSolution {
     double duration = 0.0;
     std::size_t route = no_route;
   };
+  // One route's share of the totals.
+  struct Part {
+    double distance = 0.0, load_excess = 0.0, range_excess = 0.0, latency = 0.0, duration = 0.0;
+  };
+  Part part_of(std::size_t r) const;
+  // Every total and the three longest routes from scratch: O(routes).
   void refresh_totals();
+  // Route r changed: the totals by the change of its part, the longest routes by a scan only when one of
+  // them got shorter. A set_route used to rescan all routes, which at 480 vehicles was most of a move's cost.
+  void update_totals(std::size_t r);
 
   const SearchData* data_;
   std::vector<SearchRoute> routes_;
   std::vector<std::size_t> route_of_, position_of_;
+  std::vector<Part> parts_;
+  std::size_t updates_ = 0;
+  int over_load_ = 0, over_range_ = 0;  // routes over payload, over range  // since the last full refresh, which bounds the rounding of the running sums
   std::array<Top, 3> top_{};
   double total_distance_ = 0.0, load_excess_ = 0.0, range_excess_ = 0.0, latency_ = 0.0;
   std::uint64_t longest_version_ = 0;

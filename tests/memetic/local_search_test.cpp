@@ -153,5 +153,31 @@ TEST(LocalSearch, StopsWhenTheTerminationConditionHolds) {
   for (std::size_t t = 1; t <= r.data.num_tasks(); ++t) EXPECT_EQ(served[t], 1);
 }
 
+// SearchSolution keeps its totals by the change of each route it replaces and rescans the routes only when
+// one of the three longest gets shorter (search_solution.h): after many moves they match a solution built
+// from scratch from the same routes, and feasible() agrees exactly.
+TEST(LocalSearch, RunningTotalsMatchAFreshSolutionAfterManyMoves) {
+  const Regression& r = regression();
+  Rng rng(23);
+  for (const CostEvaluator& ce : evaluators(r.data)) {
+    SearchSolution s(r.data, testing::random_routes(r.data, rng));
+    for (int trial = 0; trial < 3000; ++trial) {
+      random_move(s, ce, rng);
+      if (trial % 500 != 499) continue;
+      std::vector<std::vector<std::size_t>> routes;
+      for (std::size_t k = 0; k < s.num_routes(); ++k) routes.push_back(s.tasks_of(k));
+      const SearchSolution fresh(r.data, routes);
+      EXPECT_EQ(s.makespan(), fresh.makespan()) << "trial " << trial;
+      EXPECT_NEAR(s.total_distance(), fresh.total_distance(), 1e-9 * fresh.total_distance()) << "trial " << trial;
+      EXPECT_NEAR(s.load_excess(), fresh.load_excess(), 1e-9 * std::max(1.0, fresh.load_excess())) << "trial " << trial;
+      EXPECT_NEAR(s.range_excess(), fresh.range_excess(), 1e-9 * std::max(1.0, fresh.range_excess())) << "trial " << trial;
+      EXPECT_EQ(s.feasible(), fresh.feasible()) << "trial " << trial;
+      for (std::size_t a = 0; a < s.num_routes(); ++a)
+        for (std::size_t b = 0; b < s.num_routes(); ++b)
+          ASSERT_EQ(s.max_duration_except(a, b), fresh.max_duration_except(a, b)) << "trial " << trial;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rescueplan::heuristics::memetic
