@@ -179,5 +179,36 @@ TEST(LocalSearch, RunningTotalsMatchAFreshSolutionAfterManyMoves) {
   }
 }
 
+// The local search skips pairs whose routes no move changed since the task's last search (local_search.h);
+// under makespan a change of the longest routes elsewhere can make a rejected move improving, so the skip
+// also waits for the three longest routes to stand still. At the end no Relocate or SwapTasks move between
+// a task and one of its neighbours may improve the makespan cost: the search stopped at a true local optimum.
+TEST(LocalSearch, MakespanSearchEndsWithNoImprovingGranularMove) {
+  int checked = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const Instance inst = testing::small_instance(seed, 25, 4, 3);
+    const TravelMatrices tm = testing::euclidean(inst);
+    const SearchData data(inst, tm, 6);
+    const CostEvaluator ce(Objective::makespan, 1e-6, 1e-3, 1e-3);
+    Rng rng(seed);
+    for (int start = 0; start < 10; ++start) {
+      SearchSolution s(data, testing::random_routes(data, rng));
+      LocalSearchOptions options;
+      options.held_karp_max_tasks = 0;
+      ASSERT_FALSE(local_search(s, ce, options, rng).stopped);
+      const double threshold = -improvement_tolerance * std::max(1.0, std::abs(s.cost(ce)));
+      for (std::size_t u = 1; u <= data.num_tasks(); ++u)
+        for (std::size_t v : data.neighbours(u)) {
+          const std::size_t ru = s.route_of(u), i = s.position_of(u), rv = s.route_of(v), j = s.position_of(v);
+          EXPECT_GE(Relocate{}.evaluate(s, ce, ru, i, rv, j), threshold) << "seed " << seed << " u " << u << " v " << v;
+          EXPECT_GE(Relocate{}.evaluate(s, ce, ru, i, rv, j - 1), threshold) << "seed " << seed << " u " << u << " v " << v;
+          EXPECT_GE(SwapTasks{}.evaluate(s, ce, ru, i, rv, j), threshold) << "seed " << seed << " u " << u << " v " << v;
+          ++checked;
+        }
+    }
+  }
+  EXPECT_GE(checked, 1000);
+}
+
 }  // namespace
 }  // namespace rescueplan::heuristics::memetic
