@@ -153,5 +153,62 @@ TEST(LocalSearch, StopsWhenTheTerminationConditionHolds) {
   for (std::size_t t = 1; t <= r.data.num_tasks(); ++t) EXPECT_EQ(served[t], 1);
 }
 
+// SearchSolution keeps its totals by the change of each route it replaces and rescans the routes only when
+// one of the three longest gets shorter (search_solution.h): after many moves they match a solution built
+// from scratch from the same routes, and feasible() agrees exactly.
+TEST(LocalSearch, RunningTotalsMatchAFreshSolutionAfterManyMoves) {
+  const Regression& r = regression();
+  Rng rng(23);
+  for (const CostEvaluator& ce : evaluators(r.data)) {
+    SearchSolution s(r.data, testing::random_routes(r.data, rng));
+    for (int trial = 0; trial < 3000; ++trial) {
+      random_move(s, ce, rng);
+      if (trial % 500 != 499) continue;
+      std::vector<std::vector<std::size_t>> routes;
+      for (std::size_t k = 0; k < s.num_routes(); ++k) routes.push_back(s.tasks_of(k));
+      const SearchSolution fresh(r.data, routes);
+      EXPECT_EQ(s.makespan(), fresh.makespan()) << "trial " << trial;
+      EXPECT_NEAR(s.total_distance(), fresh.total_distance(), 1e-9 * fresh.total_distance()) << "trial " << trial;
+      EXPECT_NEAR(s.load_excess(), fresh.load_excess(), 1e-9 * std::max(1.0, fresh.load_excess())) << "trial " << trial;
+      EXPECT_NEAR(s.range_excess(), fresh.range_excess(), 1e-9 * std::max(1.0, fresh.range_excess())) << "trial " << trial;
+      EXPECT_EQ(s.feasible(), fresh.feasible()) << "trial " << trial;
+      for (std::size_t a = 0; a < s.num_routes(); ++a)
+        for (std::size_t b = 0; b < s.num_routes(); ++b)
+          ASSERT_EQ(s.max_duration_except(a, b), fresh.max_duration_except(a, b)) << "trial " << trial;
+    }
+  }
+}
+
+// The local search skips pairs whose routes no move changed since the task's last search (local_search.h);
+// under makespan a change of the longest routes elsewhere can make a rejected move improving, so the skip
+// also waits for the three longest routes to stand still. At the end no Relocate or SwapTasks move between
+// a task and one of its neighbours may improve the makespan cost: the search stopped at a true local optimum.
+TEST(LocalSearch, MakespanSearchEndsWithNoImprovingGranularMove) {
+  int checked = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const Instance inst = testing::small_instance(seed, 25, 4, 3);
+    const TravelMatrices tm = testing::euclidean(inst);
+    const SearchData data(inst, tm, 6);
+    const CostEvaluator ce(Objective::makespan, 1e-6, 1e-3, 1e-3);
+    Rng rng(seed);
+    for (int start = 0; start < 10; ++start) {
+      SearchSolution s(data, testing::random_routes(data, rng));
+      LocalSearchOptions options;
+      options.held_karp_max_tasks = 0;
+      ASSERT_FALSE(local_search(s, ce, options, rng).stopped);
+      const double threshold = -improvement_tolerance * std::max(1.0, std::abs(s.cost(ce)));
+      for (std::size_t u = 1; u <= data.num_tasks(); ++u)
+        for (std::size_t v : data.neighbours(u)) {
+          const std::size_t ru = s.route_of(u), i = s.position_of(u), rv = s.route_of(v), j = s.position_of(v);
+          EXPECT_GE(Relocate{}.evaluate(s, ce, ru, i, rv, j), threshold) << "seed " << seed << " u " << u << " v " << v;
+          EXPECT_GE(Relocate{}.evaluate(s, ce, ru, i, rv, j - 1), threshold) << "seed " << seed << " u " << u << " v " << v;
+          EXPECT_GE(SwapTasks{}.evaluate(s, ce, ru, i, rv, j), threshold) << "seed " << seed << " u " << u << " v " << v;
+          ++checked;
+        }
+    }
+  }
+  EXPECT_GE(checked, 1000);
+}
+
 }  // namespace
 }  // namespace rescueplan::heuristics::memetic
