@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 
+#include "formulation/tolerance.h"
 #include "heuristics/fitness.h"
 #include "heuristics/memetic/search_data.h"
 
@@ -39,9 +40,13 @@ class CostEvaluator {
   }
 
   static double duration(const RouteStats& s, const VehicleProfile& p) { return s.length_m / p.speed_mps + s.service_s; }
-  static double load_excess(const RouteStats& s, const VehicleProfile& p) { return std::max(0.0, s.load_kg - p.payload_kg); }
+  // Within the limit by the shared tolerance (formulation/tolerance.h) is no excess, as for the evaluator
+  // and the validator.
+  static double load_excess(const RouteStats& s, const VehicleProfile& p) {
+    return within_limit(s.load_kg, p.payload_kg) ? 0.0 : s.load_kg - p.payload_kg;
+  }
   static double range_excess(const RouteStats& s, const VehicleProfile& p) {
-    return s.length_m > p.range_m ? s.length_m - p.range_m : 0.0;  // +infinity for an unreachable leg
+    return within_limit(s.length_m, p.range_m) ? 0.0 : s.length_m - p.range_m;  // +infinity for an unreachable leg
   }
 
   double penalty(double load_excess_kg, double range_excess_m) const {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "formulation/tolerance.h"
 #include "heuristics/memetic/mission_route.h"
 
 namespace rescueplan::heuristics::memetic {
@@ -114,7 +115,7 @@ void paper_arcs(const SearchData& data, const CostEvaluator& ce, std::span<const
         a.length = s.length_m;
         a.duration = CostEvaluator::duration(s, p);
         a.penalty = ce.route_penalty(s, p);
-        a.hard = s.load_kg <= p.payload_kg && s.length_m <= p.range_m;
+        a.hard = within_limit(s.load_kg, p.payload_kg) && within_limit(s.length_m, p.range_m);
         arcs.push_back(a);
       }
     }

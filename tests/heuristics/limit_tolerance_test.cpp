@@ -12,6 +12,7 @@
 #include "formulation/scenario_io.h"
 #include "formulation/tolerance.h"
 #include "heuristics/fitness.h"
+#include "heuristics/memetic/cost_evaluator.h"
 #include "heuristics/repair.h"
 #include "heuristics/routes.h"
 #include "paper_instances.h"
@@ -62,6 +63,18 @@ TEST(SearchLimitTolerance, AnOverloadOfATenMillionthStillDoesNotFit) {
   Routes repaired{all, {}};
   EXPECT_TRUE(repair_routes(instance, travel, repaired));
   EXPECT_FALSE(repaired[1].empty());
+}
+
+TEST(SearchLimitTolerance, TheMemeticCostSeesNoExcessInRoundOff) {
+  memetic::VehicleProfile vehicle;
+  vehicle.payload_kg = 50.0;
+  vehicle.range_m = 1000.0;
+  const memetic::RouteStats round_off{1000.0 * (1.0 + 1e-12), 50.00000000000001, 0.0};
+  EXPECT_EQ(memetic::CostEvaluator::load_excess(round_off, vehicle), 0.0);
+  EXPECT_EQ(memetic::CostEvaluator::range_excess(round_off, vehicle), 0.0);
+  const memetic::RouteStats over{1000.001, 50.000005, 0.0};
+  EXPECT_NEAR(memetic::CostEvaluator::load_excess(over, vehicle), 5e-6, 1e-12);
+  EXPECT_NEAR(memetic::CostEvaluator::range_excess(over, vehicle), 1e-3, 1e-9);
 }
 
 }  // namespace
