@@ -152,16 +152,12 @@ void pieces_of(const TimedPath& p, geometry::Point base, double zone, double max
       const double s = static_cast<double>(k) / static_cast<double>(cuts);
       const geometry::Point q = k == cuts ? b : a + s * (b - a);
       const double tq = k == cuts ? tb : ta + s * (tb - ta);
-      const geometry::Point nlo{std::min(lo.x, q.x), std::min(lo.y, q.y)}, nhi{std::max(hi.x, q.x), std::max(hi.y, q.y)};
-      if (nhi.x - nlo.x > max_extent || nhi.y - nlo.y > max_extent) {
-        flush();
+      if (std::max(hi.x, q.x) - std::min(lo.x, q.x) > max_extent || std::max(hi.y, q.y) - std::min(lo.y, q.y) > max_extent) {
+        flush();  // q would make the piece too large: a new piece starts where the last one ended
         start(prev, tprev);
-        lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
-        hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
-      } else {
-        lo = nlo;
-        hi = nhi;
       }
+      lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)};
+      hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
       t1 = tq;
       away = away || geometry::distance(q, base) > zone;  // a disc is convex: a piece with every point in it stays in it
       prev = q;

@@ -47,6 +47,15 @@ void expect_contiguous_pieces(const std::vector<std::size_t>& tour, const std::v
   for (std::size_t k = 0; k < data.num_types(); ++k) EXPECT_LE(routes_of_type[k], data.type_count(k)) << "type " << k;
 }
 
+// 3 to 7 of the instance's tasks in a random order: a giant tour to split.
+std::vector<std::size_t> random_tour(const SearchData& data, Rng& rng) {
+  std::vector<std::size_t> tour;
+  for (std::size_t t = 1; t <= data.num_tasks(); ++t) tour.push_back(t);
+  rng.shuffle(tour);
+  tour.resize(3 + rng.below(5));
+  return tour;
+}
+
 void check(Objective objective) {
   int compared = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
@@ -56,10 +65,7 @@ void check(Objective objective) {
     const CostEvaluator ce = testing::evaluator(objective);
     Rng rng(seed);
     for (int trial = 0; trial < 5; ++trial) {
-      std::vector<std::size_t> tour;
-      for (std::size_t t = 1; t <= data.num_tasks(); ++t) tour.push_back(t);
-      rng.shuffle(tour);
-      tour.resize(3 + rng.below(5));  // 3..7 tasks
+      const std::vector<std::size_t> tour = random_tour(data, rng);
       const testing::SplitValue expected = brute_force_split(data, ce, tour);
       const auto routes = split_giant_tour(data, ce, tour);
       if (!std::isfinite(expected.first)) continue;  // no hard-feasible split: the surrogate applies
@@ -117,10 +123,7 @@ void check_priced(Objective objective, int vehicles_per_type, bool expect_optima
     const CostEvaluator ce = testing::evaluator(objective);
     Rng rng(seed);
     for (int trial = 0; trial < 5; ++trial) {
-      std::vector<std::size_t> tour;
-      for (std::size_t t = 1; t <= data.num_tasks(); ++t) tour.push_back(t);
-      rng.shuffle(tour);
-      tour.resize(3 + rng.below(5));
+      const std::vector<std::size_t> tour = random_tour(data, rng);
       const testing::SplitValue expected = brute_force_split(data, ce, tour);
       if (!std::isfinite(expected.first)) continue;
       const auto routes = split_giant_tour(data, ce, tour, 0);
