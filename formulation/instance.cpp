@@ -104,6 +104,8 @@ Instance::Instance(Data data) : data_(std::move(data)) {
                             fmt::format("must be an integer between 1 and {}, got {}", max_sorties, t.sorties));
     require_non_negative(t.turnaround_s, at("vehicle_types", k, "turnaround"));
     require_at_most(t.turnaround_s, max_time_s, "s", at("vehicle_types", k, "turnaround"));
+    require_non_negative(t.ready_s, at("vehicle_types", k, "ready"));
+    require_at_most(t.ready_s, max_time_s, "s", at("vehicle_types", k, "ready"));
     fleet += t.count;
   }
   if (fleet == 0) throw InvalidInstance("vehicle_types", "no vehicles at all: every count is 0");
@@ -159,6 +161,8 @@ Instance::Instance(Data data) : data_(std::move(data)) {
   has_deadlines_ = std::any_of(d.tasks.begin(), d.tasks.end(), [](const Task& t) { return t.has_deadline(); });
   has_multiple_sorties_ =
       std::any_of(d.vehicle_types.begin(), d.vehicle_types.end(), [](const VehicleType& v) { return v.sorties > 1; });
+  has_ready_times_ =
+      std::any_of(d.vehicle_types.begin(), d.vehicle_types.end(), [](const VehicleType& v) { return v.ready_s > 0.0; });
 }
 
 std::optional<std::size_t> Instance::task_index(const std::string& id) const {

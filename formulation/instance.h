@@ -78,6 +78,9 @@ struct VehicleType {
   double min_turn_radius_m = 0.0;  // 0: no limit
   int sorties = 1;                 // base-to-base trips per vehicle; range and payload hold per sortie
   double turnaround_s = 0.0;       // time at the base between two sorties (battery swap, reload)
+  // When the type's vehicles are first at the base, ready to leave: 0 in a scenario; later in the remaining
+  // problem of a replanned mission, where a vehicle becomes free only once it is back (replanning/).
+  double ready_s = 0.0;
 };
 
 // One vehicle of the fleet, named "<type>-<k>", k = 1..count.
@@ -138,6 +141,11 @@ class Instance {
   // Decided once on construction: the heuristics ask in their inner loops.
   bool has_deadlines() const { return has_deadlines_; }
   bool has_multiple_sorties() const { return has_multiple_sorties_; }
+  // Whether some type is ready only after time 0 (VehicleType::ready_s).
+  bool has_ready_times() const { return has_ready_times_; }
+  // Whether routes must be timed by the mission model (sortie_schedule.h): deadlines, several sorties or
+  // vehicles ready after time 0. The paper model's shortcuts (a route is its length) do not hold then.
+  bool has_mission_timing() const { return has_deadlines_ || has_multiple_sorties_ || has_ready_times_; }
 
   std::size_t num_tasks() const { return data_.tasks.size(); }
   // The point of location index i: 0 the base, 1..n the tasks.
@@ -157,6 +165,7 @@ class Instance {
   std::vector<Vehicle> vehicles_;
   bool has_deadlines_ = false;
   bool has_multiple_sorties_ = false;
+  bool has_ready_times_ = false;
 };
 
 const char* to_string(Blocks blocks);

@@ -53,7 +53,7 @@ SortieSchedule schedule_sorties(const Instance& instance, const VehicleType& typ
     s.sortie_sizes = {tasks.size()};
   else
     s.sortie_sizes.assign(sortie_sizes.begin(), sortie_sizes.end());
-  double clock = 0.0;
+  double clock = type.ready_s;
   std::size_t next = 0;
   for (std::size_t k = 0; k < s.sortie_sizes.size(); ++k) {
     if (k > 0) clock += type.turnaround_s;
@@ -142,7 +142,7 @@ std::optional<SortieSchedule> best_sortie_cut(const Instance& instance, const Ve
         // is copied because insert_pareto may grow the store and move it.
         for (std::size_t li : fronts[k][i]) {
           const Label parent = store[li];
-          const double start = k == 0 ? 0.0 : parent.finish_s + type.turnaround_s;
+          const double start = k == 0 ? type.ready_s : parent.finish_s + type.turnaround_s;
           // The same comparison schedule_sorties makes, task by task, decides lateness: recheck exactly
           // when the slack test is close.
           if (start > latest_start + 1e-9 * std::max(1.0, std::abs(latest_start))) continue;

@@ -3,7 +3,7 @@
 // timing rule of docs/formats.md ("Medical mission fields") by a travel matrix. Shared by every method, exact
 // or heuristic, and by the plan builder, so that all of them time a route the same way.
 //
-// A vehicle leaves the base at 0, drives at its cruise speed, spends each task's service time there, and
+// A vehicle leaves the base at its type's ready time (0 in a scenario), drives at its cruise speed, spends each task's service time there, and
 // between two sorties spends its type's turnaround at the base. Range and payload hold for each sortie.
 
 #include <cstddef>

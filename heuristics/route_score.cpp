@@ -8,7 +8,7 @@
 namespace rescueplan::heuristics {
 
 bool needs_mission_timing(const Instance& instance, Objective objective) {
-  return objective == Objective::latency || instance.has_deadlines() || instance.has_multiple_sorties();
+  return objective == Objective::latency || instance.has_mission_timing();
 }
 
 std::vector<std::size_t> greedy_sortie_sizes(const Instance& instance, const VehicleType& type,

@@ -319,7 +319,7 @@ SolveResult solve_exact_dp(const Instance& instance, const TravelMatrices& trave
     return result;
   };
 
-  if (instance.has_multiple_sorties() || instance.has_deadlines() || options.objective == Objective::latency) {
+  if (instance.has_mission_timing() || options.objective == Objective::latency) {
     PlanStatus status;
     std::string reason;
     solve_mission(instance, travel, options.objective, result, status, reason);

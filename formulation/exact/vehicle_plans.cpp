@@ -130,7 +130,7 @@ void build_plans(std::size_t n, const VehicleType& type, Objective objective,
         for (std::uint32_t li : front) {
           if (r == 0 || options.empty()) break;
           const PlanLabel from = labels[li];
-          const double start = k == 0 ? 0.0 : from.finish_s + type.turnaround_s;
+          const double start = k == 0 ? type.ready_s : from.finish_s + type.turnaround_s;
           for (std::size_t oi = 0; oi < options.size(); ++oi) {
             const SortieOption& o = options[oi];
             if (start > o.slack_s) continue;

@@ -56,6 +56,24 @@ TEST(ExactDpMission, MatchesBruteForceWithPrioritiesDeadlinesAndSorties) {
   EXPECT_GT(tally.several_sorties, 10);
 }
 
+// Vehicles that are ready only later (the remaining problem of a replanned mission): the DP starts each
+// vehicle's first sortie at its type's ready time, as schedule_sorties and so the brute force do.
+TEST(ExactDpMission, MatchesBruteForceWithVehiclesReadyLater) {
+  Tally tally;
+  int late_starts = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const auto base = testing::random_mission_case(seed, 4 + seed % 3, seed % 2 == 0);
+    Instance::Data d = base.instance.data();
+    for (std::size_t k = 0; k < d.vehicle_types.size(); ++k) d.vehicle_types[k].ready_s = 150.0 * ((seed + k) % 3);
+    const Instance instance(std::move(d));
+    late_starts += instance.has_ready_times();
+    expect_matches({instance, base.travel}, tally);
+  }
+  EXPECT_GT(late_starts, 20);
+  EXPECT_GT(tally.feasible, 20);
+  EXPECT_GT(tally.infeasible, 3);
+}
+
 // Without deadlines and with one sortie, latency still goes through the mission path: it must match too.
 TEST(ExactDpMission, LatencyOnThePaperModelMatchesBruteForce) {
   Tally tally;

@@ -54,6 +54,35 @@ TEST(SortieSchedule, FollowsTheTimingRule) {
   EXPECT_TRUE(schedule_violation(instance, instance.vehicle_types()[0], s).has_value());
 }
 
+// A vehicle ready only at 100 s (replanning's remaining problem) does everything 100 s later; a deadline it
+// could meet from 0 it now misses.
+TEST(SortieSchedule, StartsAtTheTypesReadyTime) {
+  Instance::Data d = line_data();
+  d.tasks[2].deadline_s = 150.0;
+  d.vehicle_types[0].ready_s = 100.0;
+  const Instance instance(d);
+  EXPECT_TRUE(instance.has_ready_times());
+  EXPECT_TRUE(instance.has_mission_timing());
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::euclidean);
+  const std::vector<std::size_t> tasks{0, 1, 2};
+  const std::vector<std::size_t> sizes{2, 1};
+  const SortieSchedule s = schedule_sorties(instance, instance.vehicle_types()[0], travel.air, tasks, sizes);
+  ASSERT_EQ(s.arrivals_s.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.arrivals_s[0], 110.0);
+  EXPECT_DOUBLE_EQ(s.arrivals_s[1], 125.0);
+  EXPECT_DOUBLE_EQ(s.arrivals_s[2], 190.0);
+  EXPECT_DOUBLE_EQ(s.duration_s, 205.0);
+  EXPECT_EQ(s.late_tasks, 1);
+  const auto cut = best_sortie_cut(instance, instance.vehicle_types()[0], travel.air, tasks, Objective::latency);
+  ASSERT_TRUE(cut.has_value() == false || cut->arrivals_s.front() >= 100.0);
+}
+
+TEST(SortieSchedule, RefusesANegativeReadyTime) {
+  Instance::Data d = line_data();
+  d.vehicle_types[0].ready_s = -1.0;
+  EXPECT_THROW(Instance{d}, InvalidInstance);
+}
+
 TEST(SortieSchedule, PayloadForcesASecondSortieAndTheCutFindsIt) {
   Instance::Data d = line_data();
   d.tasks[0].demand_kg = d.tasks[1].demand_kg = 6.0;  // A and B cannot share a sortie
