@@ -9,12 +9,14 @@ add_library(rescueplan_formulation STATIC
   geometry_profiles.cpp
   instance.cpp
   json_document.cpp
+  mission_events.cpp
   known_fields.cpp
   load_instance.cpp
   obvious_infeasibility.cpp
   plan.cpp
   plan_builder.cpp
   plan_io.cpp
+  route_clock.cpp
   scenario_generator.cpp
   scenario_io.cpp
   sortie_schedule.cpp

@@ -132,7 +132,7 @@ RouteMetrics evaluate_route(const Instance& instance, const Route& route) {
   }
 
   // Sortie loads always; sortie distances and arrivals where the stops are known.
-  double service_s = 0.0, clock_extra_s = 0.0, sortie_start_arc = 0.0;
+  double service_s = 0.0, clock_extra_s = type.ready_s, sortie_start_arc = 0.0;
   const bool timed = route.times && !route.times->empty() && route.times->size() == route.path.size() && places;
   // The time of a place on the path, by the speed profile's times.
   const auto time_at = [&route](const StopPlace& p) {
@@ -140,7 +140,7 @@ RouteMetrics evaluate_route(const Instance& instance, const Route& route) {
     return p.fraction >= 1.0 ? t[p.segment + 1] : t[p.segment] + p.fraction * (t[p.segment + 1] - t[p.segment]);
   };
   m.sortie_load_kg.push_back(0.0);
-  if (m.stops_located && !route.tasks.empty()) m.sortie_start_s.push_back(0.0);
+  if (m.stops_located && !route.tasks.empty()) m.sortie_start_s.push_back(timed ? route.times->front() : type.ready_s);
   for (std::size_t i = 0; i < stops.size(); ++i) {
     if (stops[i] == base_stop) {
       m.sortie_load_kg.push_back(0.0);
@@ -176,6 +176,16 @@ RouteMetrics evaluate_route(const Instance& instance, const Route& route) {
                                                      : m.distance_m / type.speed_mps + service_s + clock_extra_s;
   if (m.stops_located && !route.tasks.empty()) m.sortie_end_s.push_back(m.duration_s);
   return m;
+}
+
+std::optional<StopArcs> stop_arcs(const Instance& instance, const Route& route) {
+  if (instance.fixed_distances()) return std::nullopt;
+  StopArcs out;
+  out.tasks = stops_of(instance, route);
+  const auto places = locate_stops(instance, route, out.tasks);
+  if (!places) return std::nullopt;
+  for (const StopPlace& p : *places) out.arc_m.push_back(p.arc_m);
+  return out;
 }
 
 LimitCheck check_limits(const VehicleType& type, const RouteMetrics& metrics) {

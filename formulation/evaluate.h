@@ -1,6 +1,7 @@
 #pragma once
 // Recomputes a plan's numbers from the scenario and the paths, trusting nothing the plan claims.
 
+#include <optional>
 #include <vector>
 
 #include "formulation/instance.h"
@@ -58,6 +59,15 @@ struct LimitCheck {
   bool range = true;
 };
 LimitCheck check_limits(const VehicleType& type, const RouteMetrics& metrics);
+
+// Where each stop of the route lies along its path, as arc length from its start: its tasks in order, with
+// the base (npos in `tasks`) between two sorties. Nothing when some stop is not on the path or the instance
+// has fixed distances (no path then measures the route).
+struct StopArcs {
+  std::vector<std::size_t> tasks;  // 0-based task index per stop; static_cast<std::size_t>(-1): the base
+  std::vector<double> arc_m;
+};
+std::optional<StopArcs> stop_arcs(const Instance& instance, const Route& route);
 
 // The plan with every route's distance, duration and load and the summary replaced by recomputed values.
 Plan with_recomputed_metrics(const Instance& instance, Plan plan);

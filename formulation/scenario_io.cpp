@@ -6,6 +6,7 @@
 #include "formulation/input_error.h"
 #include "formulation/json_fields.h"
 #include "formulation/known_fields.h"
+#include "formulation/scenario_objects.h"
 
 namespace rescueplan {
 namespace {
@@ -34,6 +35,24 @@ VehicleKind read_kind(const json& v, const std::string& path) {
   throw InvalidInstance(join(path, "kind"), "unknown value " + quote_input(s) + " (expected \"air\" or \"ground\")");
 }
 
+}  // namespace
+
+Obstacle json_fields::read_obstacle(const json& o, const std::string& path) {
+  require_object(o, path);
+  return {point(o, path, "center"), number(o, path, "radius"), read_blocks(o, path)};
+}
+
+Task json_fields::read_task(const json& o, const std::string& path) {
+  require_object(o, path);
+  Task t{string(o, path, "id"), point(o, path, "position"), number_or(o, path, "demand", 0.0),
+         number_or(o, path, "service_time", 0.0)};
+  t.priority = number_or(o, path, "priority", 1.0);
+  t.deadline_s = number_or(o, path, "deadline", no_deadline);
+  return t;
+}
+
+namespace {
+
 Instance::Data read_data(const json& root, const std::string& default_name) {
   require_object(root, "");
   Instance::Data d;
@@ -44,24 +63,11 @@ Instance::Data read_data(const json& root, const std::string& default_name) {
 
   if (member(root, "obstacles")) {
     const json& obstacles = array(root, "", "obstacles");
-    for (std::size_t k = 0; k < obstacles.size(); ++k) {
-      const std::string path = index("obstacles", k);
-      require_object(obstacles[k], path);
-      d.obstacles.push_back(
-          {point(obstacles[k], path, "center"), number(obstacles[k], path, "radius"), read_blocks(obstacles[k], path)});
-    }
+    for (std::size_t k = 0; k < obstacles.size(); ++k) d.obstacles.push_back(read_obstacle(obstacles[k], index("obstacles", k)));
   }
 
   const json& tasks = array(root, "", "tasks");
-  for (std::size_t k = 0; k < tasks.size(); ++k) {
-    const std::string path = index("tasks", k);
-    require_object(tasks[k], path);
-    Task t{string(tasks[k], path, "id"), point(tasks[k], path, "position"),
-           number_or(tasks[k], path, "demand", 0.0), number_or(tasks[k], path, "service_time", 0.0)};
-    t.priority = number_or(tasks[k], path, "priority", 1.0);
-    t.deadline_s = number_or(tasks[k], path, "deadline", no_deadline);
-    d.tasks.push_back(std::move(t));
-  }
+  for (std::size_t k = 0; k < tasks.size(); ++k) d.tasks.push_back(read_task(tasks[k], index("tasks", k)));
 
   const json& types = array(root, "", "vehicle_types");
   for (std::size_t k = 0; k < types.size(); ++k) {
