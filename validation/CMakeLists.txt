@@ -1,6 +1,7 @@
 # rescueplan::validation: the independent plan validator.
 add_library(rescueplan_validation STATIC
   clearance_check.cpp
+  event_rules.cpp
   route_safety.cpp
   separation.cpp
   validate.cpp
