@@ -1,0 +1,359 @@
+#include "replanning/replan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "formulation/evaluate.h"
+#include "formulation/geometry_profiles.h"
+#include "formulation/input_error.h"
+#include "formulation/route_clock.h"
+#include "formulation/tolerance.h"
+#include "geometry/sampling.h"
+#include "pipeline/plan_status.h"
+#include "pipeline/solve.h"
+#include "replanning/fleet_state.h"
+#include "validation/event_rules.h"
+
+namespace rescueplan::replanning {
+namespace {
+
+// A path being continued point by point, with the time of each point. A dwell (service, turnaround, waiting
+// at the base until ready) is carried into the next point's time: the plan's times hold a task's arrival at
+// its vertex and the slower segment after it holds the dwell.
+class TimedPath {
+ public:
+  TimedPath(geometry::Polyline points, std::vector<double> times)
+      : points_(std::move(points)), times_(std::move(times)), clock_(times_.empty() ? 0.0 : times_.back()) {}
+  bool empty() const { return points_.empty(); }
+  void start(geometry::Point p, double t) {
+    points_.push_back(p);
+    times_.push_back(t);
+    clock_ = t;
+  }
+  // Follows `leg` (its first point is where the path is) at `speed`.
+  void follow(const geometry::Polyline& leg, double speed) {
+    for (std::size_t i = 1; i < leg.size(); ++i) {
+      const double length = geometry::distance(points_.back(), leg[i]);
+      if (length == 0.0) continue;
+      clock_ += length / speed;
+      points_.push_back(leg[i]);
+      times_.push_back(clock_);
+    }
+  }
+  void wait_until(double t) { clock_ = std::max(clock_, t); }
+  void dwell(double s) { clock_ += s; }
+  double clock() const { return clock_; }
+  void set_clock(double t) { clock_ = t; }
+  geometry::Point at() const { return points_.back(); }
+  geometry::Polyline& points() { return points_; }
+  std::vector<double>& times() { return times_; }
+
+ private:
+  geometry::Polyline points_;
+  std::vector<double> times_;
+  double clock_ = 0.0;
+};
+
+// The point just outside disc `d` nearest to p (p inside it): the shortest way out.
+geometry::Point way_out(geometry::Point p, const geometry::Disc& d) {
+  geometry::Point dir = p - d.center;
+  double len = geometry::distance(p, d.center);
+  if (len == 0.0) dir = {1.0, 0.0}, len = 1.0;
+  const double r = d.radius * (1.0 + 1e-9) + 1e-6;
+  return {d.center.x + dir.x / len * r, d.center.y + dir.y / len * r};
+}
+
+bool inside_any(const Instance& world, geometry::Point p) {
+  for (const Obstacle& o : world.obstacles())
+    if (geometry::distance(p, o.center) < o.radius_m + world.safety_distance_m()) return true;
+  return !world.bounds().contains(p);
+}
+
+// The plan as it was flown up to T under the events known by then, where it did not foresee them: a vehicle
+// slowed by a factor reached each point later (every time after the event stretched by it, services
+// included, which is conservative), so it is further back along its path at T than the plan says.
+Plan as_flown(const Instance& world, const EventTimeline& tl, Plan plan, double at_s) {
+  for (Route& route : plan.routes) {
+    const auto v = world.vehicle_index(route.vehicle);
+    if (!v || tl.speed_factors[*v].empty()) continue;
+    const std::optional<RouteClock> clock = RouteClock::of(world, route);
+    if (!clock) continue;  // fleet_state_at says why
+    const VehicleType& type = *world.type_of_vehicle(route.vehicle);
+    const std::vector<double>& arcs = clock->vertex_arcs();
+    std::vector<double> times;
+    for (double a : arcs) times.push_back(clock->time_at_arc(a));
+    bool foreseen = true;
+    for (const auto& [from, factor] : tl.speed_factors[*v])
+      for (std::size_t i = 1; i < arcs.size() && from <= at_s; ++i)
+        if (times[i - 1] >= from && times[i] > times[i - 1] &&
+            (arcs[i] - arcs[i - 1]) / (times[i] - times[i - 1]) > type.speed_mps * factor * (1.0 + 1e-9))
+          foreseen = false;
+    if (foreseen) continue;
+    for (double& t : times)
+      for (const auto& [from, factor] : tl.speed_factors[*v])
+        if (from <= at_s && t > from) t = from + (t - from) / factor;
+    route.times = std::move(times);
+  }
+  return plan;
+}
+
+}  // namespace
+
+double plan_objective(const Plan& plan, Objective objective) {
+  switch (objective) {
+    case Objective::makespan: return plan.summary.makespan_s;
+    case Objective::distance: return plan.summary.total_distance_m;
+    case Objective::latency: return plan.summary.weighted_latency_s.value_or(0.0);
+  }
+  return plan.summary.makespan_s;
+}
+
+Replanned replan(const Instance& scenario, const MissionEvents& all_events, const Plan& plan, double at_s,
+                 const pipeline::SolveOptions& options, const std::string& source) {
+  if (scenario.fixed_distances()) throw std::invalid_argument("replanning needs a scenario with a map, not fixed distances");
+  MissionEvents events;
+  for (const MissionEvent& e : all_events)
+    if (e.time_s <= at_s) events.push_back(e);
+  const EventTimeline tl = timeline_of(scenario, events);
+  const Instance tasks_world = with_all_tasks(scenario, tl);  // the plan's names; scenario obstacles
+  const Plan flown = as_flown(tasks_world, tl, plan, at_s);  // the fleet state points into it
+  const FleetState fleet = fleet_state_at(tasks_world, flown, at_s, tl, source);
+
+  Replanned out;
+  // The map at T: for the continuations' paths (tasks are irrelevant to them).
+  Instance::Data map_data = scenario.data();
+  map_data.tasks.clear();
+  map_data.obstacles = tl.obstacles;
+  const Instance map(std::move(map_data));
+  const GeometryProfiles map_geometry(map);
+
+  // Which tasks are still wanted, and which of them lie where no vehicle may go any more.
+  const std::set<std::string> reached(fleet.reached.begin(), fleet.reached.end());
+  std::set<std::string> covered;
+  for (std::size_t k = 0; k < tl.tasks.size(); ++k)
+    if (!tl.cancelled_s[k] && !reached.count(tl.tasks[k].id) && inside_any(map, tl.tasks[k].position))
+      covered.insert(tl.tasks[k].id);
+  for (const std::string& id : covered) {
+    out.failed.push_back(id);
+    out.warnings.push_back(fmt::format("{} lies inside an obstacle in force at {:g} s: no vehicle can reach it", id, at_s));
+  }
+  const auto wanted = [&](const std::string& id) {
+    const std::size_t k = *tasks_world.task_index(id);
+    return !tl.cancelled_s[k] && !covered.count(id);
+  };
+
+  // Each vehicle's route so far, continued to the end of the sortie it is out on.
+  std::vector<std::optional<TimedPath>> paths(fleet.vehicles.size());
+  std::vector<std::vector<std::vector<std::string>>> sorties(fleet.vehicles.size());
+  std::vector<double> ready(fleet.vehicles.size(), 0.0);
+  std::vector<int> sorties_left(fleet.vehicles.size(), 0);
+  std::vector<std::string> pool_ids;
+  std::vector<std::string> notes(fleet.vehicles.size());
+  for (const VehicleState& s : fleet.vehicles) {
+    const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
+    const VehicleType& type = scenario.vehicle_types()[vehicle.type];
+    const bool lost = tl.lost_s[s.vehicle].has_value();
+    const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
+    sorties[s.vehicle] = s.sorties;
+    for (const std::string& id : s.later)
+      if (wanted(id)) pool_ids.push_back(id);
+    if (!s.flown.empty()) paths[s.vehicle].emplace(s.flown, s.flown_times);
+    if (lost) {
+      for (const std::string& id : s.carried)
+        if (wanted(id)) pool_ids.push_back(id);
+      continue;
+    }
+    if (s.out) {
+      TimedPath& p = *paths[s.vehicle];
+      p.set_clock(s.free_s);
+      const KindGeometry& geometry = map_geometry.of(type.kind);
+      // Caught inside an obstacle that has just appeared: straight out first.
+      for (const geometry::Disc& d : map.blocking_discs(type.kind))
+        if (geometry::distance(p.at(), d.center) < d.radius) {
+          p.follow({p.at(), way_out(p.at(), d)}, speed);
+          out.warnings.push_back(fmt::format("{} was inside an obstacle at {:g} s and leaves it straight out", vehicle.name, at_s));
+          notes[s.vehicle] = fmt::format("left an obstacle straight out at {:g} s", at_s);
+        }
+      for (const std::string& id : s.carried) {
+        if (!wanted(id)) continue;
+        const Task& task = tasks_world.tasks()[*tasks_world.task_index(id)];
+        const auto leg = geometry.paths().path(p.at(), task.position);
+        if (!leg) {
+          out.failed.push_back(id);
+          out.warnings.push_back(fmt::format("{} can no longer reach {} from where it is", vehicle.name, id));
+          continue;
+        }
+        p.follow(geometry::sample(*leg, geometry.field()), speed);
+        p.dwell(task.service_time_s);
+        sorties[s.vehicle].back().push_back(id);
+      }
+      const auto home = geometry.paths().path(p.at(), scenario.base());
+      if (!home) {
+        out.warnings.push_back(fmt::format("{} can no longer reach the base: it stays where it is", vehicle.name));
+        continue;
+      }
+      p.follow(geometry::sample(*home, geometry.field()), speed);
+      ready[s.vehicle] = p.clock() + type.turnaround_s;
+    } else {
+      ready[s.vehicle] = s.sorties_begun > 0 ? std::max(at_s, s.back_s + type.turnaround_s) : s.free_s;
+    }
+    sorties_left[s.vehicle] = type.sorties - s.sorties_begun;
+  }
+  // New tasks known by T and never planned.
+  std::set<std::string> planned;
+  for (const Route& r : plan.routes) planned.insert(r.tasks.begin(), r.tasks.end());
+  for (const Task& t : tl.tasks)
+    if (!planned.count(t.id) && wanted(t.id)) pool_ids.push_back(t.id);
+
+  // The remaining problem: one vehicle type per vehicle that can fly another sortie.
+  Instance::Data rest = scenario.data();
+  rest.name = scenario.name() + "@" + fmt::format("{:g}", at_s);
+  rest.obstacles = tl.obstacles;
+  rest.tasks.clear();
+  for (const std::string& id : pool_ids) rest.tasks.push_back(tasks_world.tasks()[*tasks_world.task_index(id)]);
+  rest.vehicle_types.clear();
+  std::vector<std::size_t> rest_vehicle;  // residual vehicle -> scenario vehicle
+  for (const VehicleState& s : fleet.vehicles) {
+    if (tl.lost_s[s.vehicle] || sorties_left[s.vehicle] <= 0) continue;
+    if (s.out && !paths[s.vehicle]) continue;
+    const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
+    VehicleType t = scenario.vehicle_types()[vehicle.type];
+    t.name = vehicle.name;
+    t.count = 1;
+    t.sorties = sorties_left[s.vehicle];
+    t.ready_s = ready[s.vehicle];
+    t.speed_mps *= tl.factor_at(s.vehicle, at_s);
+    rest.vehicle_types.push_back(std::move(t));
+    rest_vehicle.push_back(s.vehicle);
+  }
+  out.remaining_tasks = rest.tasks.size();
+  out.ready_vehicles = rest_vehicle.size();
+
+  Plan replanned;
+  replanned.scenario = plan.scenario;
+  std::vector<std::optional<Route>> continued(fleet.vehicles.size());
+  if (!rest.tasks.empty() && rest_vehicle.empty()) {
+    for (const Task& t : rest.tasks) out.failed.push_back(t.id);
+    out.warnings.push_back(fmt::format("{} task(s) remain and no vehicle can fly another sortie", rest.tasks.size()));
+  } else if (!rest.tasks.empty()) {
+    bool payload_ok = true;
+    for (const Task& t : rest.tasks) {
+      bool carried = false;
+      for (const VehicleType& v : rest.vehicle_types) carried = carried || t.demand_kg <= v.payload_kg;
+      payload_ok = payload_ok && carried;
+    }
+    if (!payload_ok) {
+      std::vector<Task> kept;
+      for (const Task& t : rest.tasks) {
+        bool carried = false;
+        for (const VehicleType& v : rest.vehicle_types) carried = carried || t.demand_kg <= v.payload_kg;
+        if (carried) kept.push_back(t);
+        else out.failed.push_back(t.id), out.warnings.push_back(fmt::format("no vehicle left can carry {}", t.id));
+      }
+      rest.tasks = std::move(kept);
+    }
+  }
+  // A deadline no ready vehicle can meet any more, even flying straight from the base the moment it is
+  // ready, would make every plan infeasible and the search trade it against payload and range: the task is
+  // served as early as the rest allows instead, and the validator reports it late.
+  for (Task& t : rest.tasks) {
+    if (!t.has_deadline()) continue;
+    double earliest = std::numeric_limits<double>::infinity();
+    for (const VehicleType& v : rest.vehicle_types)
+      earliest = std::min(earliest, v.ready_s + geometry::distance(rest.base, t.position) / v.speed_mps);
+    if (!within_limit(earliest, t.deadline_s)) {
+      out.warnings.push_back(fmt::format("{} can no longer be reached by its deadline ({:g} s): it is served late", t.id, t.deadline_s));
+      t.deadline_s = no_deadline;
+    }
+  }
+  if (!rest.tasks.empty() && !rest_vehicle.empty()) {
+    const Instance residual(std::move(rest));
+    pipeline::SolveOptions o = options;
+    o.smoothing = pipeline::Smoothing::none;
+    const pipeline::Solved solved = pipeline::solve(residual, o);
+    replanned.method = solved.plan.method;
+    for (const Route& r : solved.plan.routes) {
+      const std::size_t rv = *residual.vehicle_index(r.vehicle);
+      continued[rest_vehicle[rv]] = r;
+    }
+  } else {
+    replanned.method = plan.method;
+  }
+  set_method(replanned.method, "replan.at_s", at_s);
+  set_method(replanned.method, "replan.events", static_cast<std::int64_t>(events.size()));
+
+  // Each vehicle's route: what it flew, the sortie it finished, then its new sorties.
+  for (const VehicleState& s : fleet.vehicles) {
+    const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
+    const VehicleType& type = scenario.vehicle_types()[vehicle.type];
+    const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
+    std::optional<TimedPath>& p = paths[s.vehicle];
+    if (const std::optional<Route>& next = continued[s.vehicle]) {
+      if (!p) p.emplace(geometry::Polyline{}, std::vector<double>{});
+      if (p->empty()) p->start(scenario.base(), ready[s.vehicle]);
+      p->set_clock(std::max(p->clock(), ready[s.vehicle]));
+      // Walk the continuation's path; dwell where it meets its next stop (a task, the base between sorties).
+      const std::vector<std::vector<std::string>> parts = sorties_of(*next);
+      std::vector<std::pair<geometry::Point, double>> stop_list;  // position, dwell
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        if (k > 0) stop_list.push_back({scenario.base(), type.turnaround_s});
+        for (const std::string& id : parts[k]) {
+          const Task& task = tasks_world.tasks()[*tasks_world.task_index(id)];
+          stop_list.push_back({task.position, task.service_time_s});
+        }
+      }
+      std::size_t next_stop = 0;
+      for (std::size_t i = 1; i < next->path.size(); ++i) {
+        p->follow({p->at(), next->path[i]}, speed);
+        if (next_stop < stop_list.size() && geometry::distance(next->path[i], stop_list[next_stop].first) <= stop_tolerance_m) {
+          p->dwell(stop_list[next_stop].second);
+          ++next_stop;
+        }
+      }
+      for (std::size_t k = 0; k < parts.size(); ++k) sorties[s.vehicle].push_back(parts[k]);
+    }
+    if (!p || p->empty()) continue;
+    Route route;
+    route.vehicle = vehicle.name;
+    route.path = std::move(p->points());
+    route.times = std::move(p->times());
+    for (const auto& sortie : sorties[s.vehicle]) {
+      if (sortie.empty()) continue;
+      route.tasks.insert(route.tasks.end(), sortie.begin(), sortie.end());
+      route.sorties.push_back(sortie);
+    }
+    if (route.sorties.size() <= 1) route.sorties.clear();
+    if (s.route) route.notes = s.route->notes;
+    route.notes.push_back(fmt::format("replanned at {:g} s", at_s));
+    if (!notes[s.vehicle].empty()) route.notes.push_back(notes[s.vehicle]);
+    replanned.routes.push_back(std::move(route));
+  }
+  replanned = with_recomputed_metrics(tasks_world, std::move(replanned));
+  validation::ValidationReport report = validation::validate_with_events(scenario, events, replanned);
+
+  // The plan as it was, where it still holds and is no worse.
+  Plan as_was = with_recomputed_metrics(tasks_world, plan);
+  const validation::ValidationReport was = validation::validate_with_events(scenario, events, as_was);
+  if (was.valid() && (!report.valid() || plan_objective(as_was, options.objective) <= plan_objective(replanned, options.objective))) {
+    out.kept = true;
+    out.plan = std::move(as_was);
+    out.report = was;
+    set_method(out.plan.method, "replan.at_s", at_s);
+    set_method(out.plan.method, "replan.kept", true);
+  } else {
+    out.plan = std::move(replanned);
+    out.report = std::move(report);
+  }
+  // The verdict under the events decides the status; a certificate of the plan at time 0 proves nothing now.
+  out.plan.violations = out.report.violations;
+  out.plan.status = out.report.valid() ? PlanStatus::feasible : PlanStatus::infeasible;
+  out.plan.reason = out.report.valid() ? "" : validation::format_violation(out.report.violations.front());
+  out.plan.certificate.reset();
+  return out;
+}
+
+}  // namespace rescueplan::replanning

@@ -1,0 +1,175 @@
+#include "replanning/simulate.h"
+
+#include <chrono>
+#include <map>
+#include <set>
+
+#include "formulation/evaluate.h"
+#include "formulation/route_clock.h"
+#include "geometry/clearance.h"
+#include "pipeline/solve.h"
+#include "replanning/replan.h"
+
+namespace rescueplan::replanning {
+namespace {
+
+// The tasks each id stands for, and whether it still counts at the end.
+struct Wanted {
+  EventTimeline tl;
+  Instance world;
+  explicit Wanted(const Instance& scenario, const MissionEvents& events)
+      : tl(timeline_of(scenario, events)), world(with_all_tasks(scenario, tl)) {}
+  // Counts unless cancelled before `arrival` (a task served before its cancellation was served).
+  bool counts(std::size_t k, double arrival) const { return !tl.cancelled_s[k] || arrival <= *tl.cancelled_s[k]; }
+};
+
+}  // namespace
+
+MissionFigures figures_of(const Instance& scenario, const MissionEvents& events, const Plan& plan) {
+  const Wanted w(scenario, events);
+  MissionFigures f;
+  std::set<std::size_t> served;
+  for (const Route& r : plan.routes) {
+    const RouteMetrics m = evaluate_route(w.world, r);
+    f.makespan_s = std::max(f.makespan_s, m.duration_s);
+    for (std::size_t i = 0; i < r.tasks.size() && i < m.arrivals_s.size(); ++i) {
+      const std::size_t k = *w.world.task_index(r.tasks[i]);
+      if (!w.counts(k, m.arrivals_s[i]) || served.count(k)) continue;
+      served.insert(k);
+      ++f.served;
+      f.weighted_latency_s += w.tl.tasks[k].priority * m.arrivals_s[i];
+      if (m.arrivals_s[i] > w.tl.tasks[k].deadline_s) ++f.late;
+    }
+  }
+  for (std::size_t k = 0; k < w.tl.tasks.size(); ++k)
+    if (!w.tl.cancelled_s[k] && !served.count(k)) ++f.failed;
+  return f;
+}
+
+MissionFigures without_replanning(const Instance& scenario, const MissionEvents& events, const Plan& plan) {
+  const Wanted w(scenario, events);
+  MissionFigures f;
+  std::set<std::size_t> served;
+  for (const Route& r : plan.routes) {
+    const auto v = w.world.vehicle_index(r.vehicle);
+    const std::optional<RouteClock> clock = RouteClock::of(w.world, r);
+    if (!v || !clock) continue;
+    const VehicleType& type = *w.world.type_of_vehicle(r.vehicle);
+    // How far along its path it gets: to where it is lost, or to where it first meets a new obstacle.
+    double reach_arc = clock->length_m();
+    if (const auto lost = w.tl.lost_s[*v]) reach_arc = std::min(reach_arc, clock->arc_at(*lost));
+    const std::vector<double>& arcs = clock->vertex_arcs();
+    for (std::size_t k = scenario.obstacles().size(); k < w.tl.obstacles.size(); ++k) {
+      const Obstacle& o = w.tl.obstacles[k];
+      if (!o.blocks_kind(type.kind)) continue;
+      const geometry::Disc disc{o.center, o.radius_m + scenario.safety_distance_m()};
+      const double from = clock->arc_at(w.tl.obstacle_from_s[k]);
+      for (std::size_t i = 1; i < arcs.size(); ++i) {
+        if (arcs[i] <= from) continue;
+        const geometry::Point a = arcs[i - 1] < from ? clock->point_at(from) : r.path[i - 1];
+        if (!geometry::segment_is_clear(a, r.path[i], std::span(&disc, 1))) {
+          reach_arc = std::min(reach_arc, std::max(from, arcs[i - 1]));
+          break;
+        }
+      }
+    }
+    const RouteMetrics m = evaluate_route(w.world, r);
+    const std::optional<StopArcs> stops = stop_arcs(w.world, r);
+    if (!stops) continue;
+    std::size_t task_i = 0;
+    double last = 0.0;
+    for (std::size_t s = 0; s < stops->tasks.size(); ++s) {
+      if (stops->tasks[s] == static_cast<std::size_t>(-1)) continue;
+      const std::size_t i = task_i++;
+      if (stops->arc_m[s] > reach_arc + 1e-9 || i >= m.arrivals_s.size()) continue;
+      // Later by each slow-down from its time on.
+      double arrival = m.arrivals_s[i];
+      for (const auto& [from, factor] : w.tl.speed_factors[*v])
+        if (arrival > from) arrival = from + (arrival - from) / factor;
+      const std::size_t k = *w.world.task_index(r.tasks[i]);
+      if (!w.counts(k, arrival) || served.count(k)) continue;
+      served.insert(k);
+      ++f.served;
+      f.weighted_latency_s += w.tl.tasks[k].priority * arrival;
+      if (arrival > w.tl.tasks[k].deadline_s) ++f.late;
+      last = std::max(last, arrival);
+    }
+    f.makespan_s = std::max(f.makespan_s, reach_arc >= clock->length_m() ? m.duration_s : last);
+  }
+  for (std::size_t k = 0; k < w.tl.tasks.size(); ++k)
+    if (!w.tl.cancelled_s[k] && !served.count(k)) ++f.failed;
+  return f;
+}
+
+Simulation simulate(const Instance& scenario, const MissionEvents& events, const pipeline::SolveOptions& options) {
+  Simulation sim;
+  sim.plans.push_back(pipeline::solve(scenario, options).plan);
+  for (std::size_t i = 0; i < events.size();) {
+    const double t = events[i].time_s;
+    SimulationStep step;
+    step.at_s = t;
+    for (; i < events.size() && events[i].time_s == t; ++i) {
+      if (!step.events.empty()) step.events += '+';
+      step.events += to_string(events[i].type);
+    }
+    MissionEvents known(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(i));
+    step.before = figures_of(scenario, known, sim.plans.back());
+    const auto started = std::chrono::steady_clock::now();
+    Replanned r = replan(scenario, known, sim.plans.back(), t, options);
+    step.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    step.kept = r.kept;
+    step.after = figures_of(scenario, known, r.plan);
+    sim.plans.push_back(std::move(r.plan));
+    sim.steps.push_back(std::move(step));
+  }
+  sim.executed = sim.plans.back();
+  sim.flown = figures_of(scenario, events, sim.executed);
+  sim.no_replanning = without_replanning(scenario, events, sim.plans.front());
+
+  // Offline: every event known at 0. Tasks cancelled are not asked for, tasks under an obstacle cannot be
+  // served, lost vehicles never take part, slowed ones are slow throughout.
+  const EventTimeline tl = timeline_of(scenario, events);
+  Instance::Data d = scenario.data();
+  d.obstacles = tl.obstacles;
+  d.tasks.clear();
+  for (std::size_t k = 0; k < tl.tasks.size(); ++k) {
+    if (tl.cancelled_s[k]) continue;
+    bool free = true;
+    for (const Obstacle& o : d.obstacles)
+      free = free && geometry::distance(tl.tasks[k].position, o.center) >= o.radius_m + d.safety_distance_m;
+    if (free) d.tasks.push_back(tl.tasks[k]);
+  }
+  d.vehicle_types.clear();
+  for (std::size_t v = 0; v < scenario.vehicles().size(); ++v) {
+    if (tl.lost_s[v]) continue;
+    VehicleType t = scenario.vehicle_types()[scenario.vehicles()[v].type];
+    t.name = scenario.vehicles()[v].name;
+    t.count = 1;
+    for (const auto& [from, factor] : tl.speed_factors[v]) t.speed_mps = scenario.vehicle_types()[scenario.vehicles()[v].type].speed_mps * factor;
+    d.vehicle_types.push_back(std::move(t));
+  }
+  if (!d.vehicle_types.empty() && !d.tasks.empty()) {
+    const Instance offline(std::move(d));
+    pipeline::SolveOptions o = options;
+    o.smoothing = pipeline::Smoothing::none;
+    const Plan p = pipeline::solve(offline, o).plan;
+    // Timed in its own instance (its vehicles slowed from 0); counted against every task still wanted at
+    // the end, as the other two are.
+    for (const Route& r : p.routes) {
+      const RouteMetrics m = evaluate_route(offline, r);
+      sim.offline.makespan_s = std::max(sim.offline.makespan_s, m.duration_s);
+      for (std::size_t i = 0; i < m.arrivals_s.size(); ++i) {
+        const Task& task = offline.tasks()[*offline.task_index(r.tasks[i])];
+        ++sim.offline.served;
+        sim.offline.weighted_latency_s += task.priority * m.arrivals_s[i];
+        sim.offline.late += m.arrivals_s[i] > task.deadline_s;
+      }
+    }
+    sim.offline.failed = 0;
+    for (std::size_t k = 0; k < tl.tasks.size(); ++k) sim.offline.failed += !tl.cancelled_s[k];
+    sim.offline.failed -= sim.offline.served;
+  }
+  return sim;
+}
+
+}  // namespace rescueplan::replanning
