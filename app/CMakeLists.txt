@@ -2,6 +2,7 @@
 add_executable(rescueplan
   bench_command.cpp
   bench_mission.cpp
+  bench_replan.cpp
   charts.cpp
   check_command.cpp
   curvature_chart.cpp
@@ -13,8 +14,10 @@ add_executable(rescueplan
   picture_file.cpp
   plan_picture.cpp
   plan_summary.cpp
+  replan_command.cpp
   scenario_input.cpp
   seed_option.cpp
+  simulate_command.cpp
   smooth_command.cpp
   solve_command.cpp
   solve_options_cli.cpp
@@ -22,5 +25,5 @@ add_executable(rescueplan
   validate_command.cpp
 )
 target_link_libraries(rescueplan PRIVATE
-  rescueplan::pipeline CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  rescueplan::pipeline rescueplan::replanning CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 rescueplan_warnings(rescueplan)

@@ -270,6 +270,7 @@ void add_bench_command(CLI::App& app, Action& run) {
   add_method_options(*paper, o->choice);
   paper->callback([&run, o] { run = [o] { check_outputs({}, {{"--out", o->out, OutputKind::folder}}); return run_bench(*o); }; });
   add_bench_mission_command(*bench, run);
+  add_bench_replan_command(*bench, run);
 }
 
 }  // namespace rescueplan::app

@@ -15,9 +15,13 @@ void add_generate_command(CLI::App& app, Action& run);
 void add_bench_command(CLI::App& app, Action& run);
 // `bench mission`, a subcommand of `bench` (app/bench_mission.cpp).
 void add_bench_mission_command(CLI::App& bench, Action& run);
+// `bench replan` (app/bench_replan.cpp).
+void add_bench_replan_command(CLI::App& bench, Action& run);
 void add_check_command(CLI::App& app, Action& run);
 void add_distances_command(CLI::App& app, Action& run);
 void add_smooth_command(CLI::App& app, Action& run);
+void add_replan_command(CLI::App& app, Action& run);
+void add_simulate_command(CLI::App& app, Action& run);
 void add_solve_command(CLI::App& app, Action& run);
 void add_validate_command(CLI::App& app, Action& run);
 

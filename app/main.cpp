@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   app::add_check_command(app, run);
   app::add_distances_command(app, run);
   app::add_gap_command(app, run);
+  app::add_replan_command(app, run);
+  app::add_simulate_command(app, run);
   app::add_smooth_command(app, run);
   app::add_solve_command(app, run);
   app::add_validate_command(app, run);

@@ -33,15 +33,7 @@ void add_solve_command(CLI::App& app, Action& run) {
   cmd->add_option("--picture", *picture, "map of the plan, .png or .svg");
   cmd->add_option("--timeline-picture", *timeline, "Gantt chart: one row per vehicle, sorties, arrivals, deadlines; .png or .svg");
   cmd->add_option("--curvature-picture", *curvature, "curvature along the UGV paths against their limits, .png or .svg");
-  cmd->add_option_function<std::string>(
-         "--smooth",
-         [options](const std::string& name) {
-           options->smoothing = name == "none" ? pipeline::Smoothing::none : pipeline::Smoothing::ceres;
-         },
-         "ceres (smoothed paths with a speed profile) or none")
-      ->check(CLI::IsMember({"ceres", "none"}))
-      ->default_str("ceres");
-  add_smoothing_options(*cmd, options->smoothing_options);
+  add_smoothing_choice(*cmd, *options);
   cmd->callback([&run, input, options, out, picture, timeline, curvature] {
     run = [input, options, out, picture, timeline, curvature] {
       // The time limit covers the whole command, reading the scenario included.

@@ -101,4 +101,17 @@ void add_smoothing_options(CLI::App& command, smoothing::PlanSmoothingOptions& o
       ->check(CLI::NonNegativeNumber)->capture_default_str();
 }
 
+void add_smoothing_choice(CLI::App& command, pipeline::SolveOptions& options) {
+  command
+      .add_option_function<std::string>(
+          "--smooth",
+          [&options](const std::string& name) {
+            options.smoothing = name == "none" ? pipeline::Smoothing::none : pipeline::Smoothing::ceres;
+          },
+          "ceres (smoothed paths with a speed profile) or none")
+      ->check(CLI::IsMember({"ceres", "none"}))
+      ->default_str("ceres");
+  add_smoothing_options(command, options.smoothing_options);
+}
+
 }  // namespace rescueplan::app

@@ -13,6 +13,9 @@ namespace rescueplan::app {
 // EGA, memetic and CMA-ES option. `options` must outlive the parse.
 void add_method_options(CLI::App& command, pipeline::SolveOptions& options);
 
+// --smooth ceres|none and the smoothing options below.
+void add_smoothing_choice(CLI::App& command, pipeline::SolveOptions& options);
+
 // --smooth-spacing, --accel, --lateral-accel, --air-turn-radius.
 void add_smoothing_options(CLI::App& command, smoothing::PlanSmoothingOptions& options);
 

@@ -3,6 +3,7 @@ set(command_binary RESCUEPLAN_BINARY="$<TARGET_FILE:rescueplan>")
 
 rescueplan_add_test(app_tests
   cli_test.cpp
+  replan_cli_test.cpp
   hostile_input_test.cpp
   pipeline_test.cpp
   solve_options_test.cpp

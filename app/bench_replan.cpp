@@ -1,0 +1,97 @@
+// `rescueplan bench replan`: what replanning buys, over seeded event streams on one scenario (new tasks, a
+// collapse across a route, a lost vehicle; replanning/event_streams.h): the replanned mission, the first plan
+// flown without replanning, and the offline plan that knew every event at 0, with the replans' wall times.
+
+#include <algorithm>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/output_files.h"
+#include "app/scenario_input.h"
+#include "app/solve_options_cli.h"
+#include "formulation/atomic_file.h"
+#include "pipeline/solve.h"
+#include "replanning/event_streams.h"
+#include "replanning/simulate.h"
+#include "validation/event_rules.h"
+
+namespace rescueplan::app {
+namespace {
+
+struct ReplanBenchOptions {
+  ScenarioInput input;
+  int streams = 10;
+  std::uint64_t seed = 1;
+  std::string out;
+  pipeline::SolveOptions choice;
+};
+
+int run_replan_bench(const ReplanBenchOptions& o) {
+  const Instance scenario = o.input.load();
+  const Plan first = pipeline::solve(scenario, o.choice).plan;
+  std::string csv =
+      "stream,events,valid,replanned_latency_s,replanned_failed,no_replanning_latency_s,no_replanning_failed,"
+      "offline_latency_s,offline_failed,replanned_over_offline,no_replanning_over_offline,mean_replan_wall_s,"
+      "max_replan_wall_s\n";
+  double sum_ratio = 0.0, sum_ratio_none = 0.0, sum_wall = 0.0, max_wall = 0.0;
+  int valid = 0, ratios = 0, replans = 0, failed_none = 0, failed_replanned = 0;
+  std::cout << fmt::format("{}: {} event streams from seed {}\n", scenario.name(), o.streams, o.seed);
+  std::cout << " stream  valid  replanned/offline  no-replan/offline  failed (replanned, no replanning, offline)  replan wall mean / max\n";
+  for (int k = 0; k < o.streams; ++k) {
+    Rng rng(o.seed + static_cast<std::uint64_t>(k));
+    const MissionEvents events = replanning::random_event_stream(scenario, first, rng);
+    const replanning::Simulation sim = replanning::simulate(scenario, events, o.choice);
+    const bool ok = validation::validate_with_events(scenario, events, sim.executed).valid();
+    valid += ok;
+    double mean = 0.0, most = 0.0;
+    for (const replanning::SimulationStep& s : sim.steps) {
+      mean += s.wall_s / static_cast<double>(sim.steps.size());
+      most = std::max(most, s.wall_s);
+      sum_wall += s.wall_s;
+      ++replans;
+    }
+    max_wall = std::max(max_wall, most);
+    const double off = sim.offline.weighted_latency_s;
+    const double ratio = off > 0.0 ? sim.flown.weighted_latency_s / off : 0.0;
+    const double ratio_none = off > 0.0 ? sim.no_replanning.weighted_latency_s / off : 0.0;
+    if (off > 0.0) sum_ratio += ratio, sum_ratio_none += ratio_none, ++ratios;
+    failed_none += sim.no_replanning.failed;
+    failed_replanned += sim.flown.failed;
+    std::cout << fmt::format(" {:6}  {:5}  {:17.3f}  {:17.3f}  {:3} {:3} {:3}{:37}{:.3f} / {:.3f} s\n", k + 1, ok ? "yes" : "NO",
+                             ratio, ratio_none, sim.flown.failed, sim.no_replanning.failed, sim.offline.failed, "", mean, most);
+    csv += fmt::format("{},{},{},{:.3f},{},{:.3f},{},{:.3f},{},{:.5f},{:.5f},{:.6f},{:.6f}\n", k + 1, events.size(), ok ? 1 : 0,
+                       sim.flown.weighted_latency_s, sim.flown.failed, sim.no_replanning.weighted_latency_s,
+                       sim.no_replanning.failed, off, sim.offline.failed, ratio, ratio_none, mean, most);
+  }
+  std::cout << fmt::format(
+      "mean over {} streams: replanned latency {:.3f} x offline, no replanning {:.3f} x offline (over the tasks it "
+      "served; it failed {} task(s) in all, replanning {}); executed missions valid under their events: {} of {}; "
+      "{} replans, {:.3f} s mean, {:.3f} s max\n",
+      ratios, ratios ? sum_ratio / ratios : 0.0, ratios ? sum_ratio_none / ratios : 0.0, failed_none, failed_replanned,
+      valid, o.streams, replans, replans ? sum_wall / replans : 0.0, max_wall);
+  if (!o.out.empty()) write_file_atomically(o.out, csv);
+  return valid == o.streams ? 0 : 1;
+}
+
+}  // namespace
+
+void add_bench_replan_command(CLI::App& bench, Action& run) {
+  auto o = std::make_shared<ReplanBenchOptions>();
+  CLI::App* cmd = bench.add_subcommand("replan", "replanned missions against no replanning and the offline plan, over seeded event streams");
+  o->input.add_to(*cmd);
+  cmd->add_option("--streams", o->streams, "event streams, seeded --stream-seed .. --stream-seed + N - 1")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--stream-seed", o->seed, "seed of the first stream")->capture_default_str();
+  cmd->add_option("--out", o->out, "CSV, one row per stream");
+  add_method_options(*cmd, o->choice);
+  cmd->callback([&run, o] {
+    run = [o] {
+      check_outputs({{"", o->input.path}}, {{"--out", o->out}});
+      return run_replan_bench(*o);
+    };
+  });
+}
+
+}  // namespace rescueplan::app
