@@ -1,0 +1,64 @@
+// The mission simulator: its executed plan passes validate --events, keeps every step's flown part, and its
+// baselines count what they must.
+
+#include <gtest/gtest.h>
+
+#include "replanning/simulate.h"
+#include "replanning_fixture.h"
+#include "validation/event_rules.h"
+
+namespace rescueplan::replanning {
+namespace {
+
+using testing::events;
+using testing::mission15;
+using testing::quick_options;
+
+const char* const stream = R"([
+  {"time": 200, "type": "new_task", "task": {"id": "N1", "position": [1500, 2500], "demand": 1, "priority": 9, "deadline": 3000}},
+  {"time": 300, "type": "cancel_task", "task": "T7"},
+  {"time": 450, "type": "speed_factor", "vehicle": "ugv-1", "factor": 0.6},
+  {"time": 600, "type": "obstacle", "obstacle": {"center": [-2000, 2000], "radius": 400, "blocks": "all"}},
+  {"time": 900, "type": "vehicle_lost", "vehicle": "uav-2"},
+  {"time": 900, "type": "new_task", "task": {"id": "N2", "position": [-4000, -1000], "demand": 1, "service_time": 120}}
+])";
+
+TEST(Simulate, ItsExecutedMissionPassesValidateWithEvents) {
+  const MissionEvents e = events(stream);
+  const Simulation sim = simulate(mission15(), e, quick_options());
+  ASSERT_EQ(sim.steps.size(), 5u);  // two events at 900 s: one step
+  EXPECT_EQ(sim.steps.back().events, "vehicle_lost+new_task");
+  EXPECT_EQ(sim.plans.size(), sim.steps.size() + 1);
+  const validation::ValidationReport verdict = validation::validate_with_events(mission15(), e, sim.executed);
+  EXPECT_TRUE(verdict.valid()) << (verdict.valid() ? "" : validation::format_violation(verdict.violations.front()));
+  EXPECT_EQ(sim.flown.failed, 0);
+  // Without replanning the new tasks fail, and so does whatever the lost UAV had not reached.
+  EXPECT_GE(sim.no_replanning.failed, 2);
+  EXPECT_EQ(sim.offline.failed, 0);
+  EXPECT_GT(sim.offline.weighted_latency_s, 0.0);
+  // Each step after the new tasks serves them.
+  EXPECT_EQ(sim.steps[0].before.failed, 1);
+  EXPECT_EQ(sim.steps[0].after.failed, 0);
+}
+
+TEST(Simulate, IsDeterministic) {
+  const MissionEvents e = events(stream);
+  const Simulation a = simulate(mission15(), e, quick_options());
+  const Simulation b = simulate(mission15(), e, quick_options());
+  ASSERT_EQ(a.executed.routes.size(), b.executed.routes.size());
+  for (std::size_t k = 0; k < a.executed.routes.size(); ++k) {
+    EXPECT_EQ(a.executed.routes[k].path, b.executed.routes[k].path);
+    EXPECT_EQ(a.executed.routes[k].times, b.executed.routes[k].times);
+  }
+  EXPECT_EQ(a.flown.weighted_latency_s, b.flown.weighted_latency_s);
+}
+
+TEST(Simulate, WithoutEventsTheExecutedMissionIsThePlanAtZero) {
+  const Simulation sim = simulate(mission15(), {}, quick_options());
+  EXPECT_TRUE(sim.steps.empty());
+  EXPECT_EQ(sim.flown.weighted_latency_s, sim.no_replanning.weighted_latency_s);
+  EXPECT_EQ(sim.flown.failed, 0);
+}
+
+}  // namespace
+}  // namespace rescueplan::replanning
