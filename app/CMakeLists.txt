@@ -20,7 +20,8 @@ add_executable(rescueplan
   solve_options_cli.cpp
   timeline_picture.cpp
   validate_command.cpp
+  view_command.cpp
 )
 target_link_libraries(rescueplan PRIVATE
-  rescueplan::pipeline CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  rescueplan::pipeline rescueplan::viewer CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 rescueplan_warnings(rescueplan)

@@ -20,5 +20,6 @@ void add_distances_command(CLI::App& app, Action& run);
 void add_smooth_command(CLI::App& app, Action& run);
 void add_solve_command(CLI::App& app, Action& run);
 void add_validate_command(CLI::App& app, Action& run);
+void add_view_command(CLI::App& app, Action& run);
 
 }  // namespace rescueplan::app

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app::add_smooth_command(app, run);
   app::add_solve_command(app, run);
   app::add_validate_command(app, run);
+  app::add_view_command(app, run);
   app::refuse_empty_output_paths(app);
   try {
     app.parse(argc, argv);
