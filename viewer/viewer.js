@@ -69,9 +69,22 @@
   // ---- map -------------------------------------------------------------------------------------------
   const map = document.getElementById("map");
   const [[xmin, ymin], [xmax, ymax]] = scenario.bounds;
-  const pad = 0.03 * Math.max(xmax - xmin, ymax - ymin, 1);
+  // The first view frames what there is to see (base, tasks, obstacles, routes), not the whole bounds, which
+  // are often far larger than the mission; the bounds are drawn, and reached by zooming out.
+  const extent = [Infinity, Infinity, -Infinity, -Infinity];
+  const include = (x, y, r = 0) => {
+    extent[0] = Math.min(extent[0], x - r); extent[1] = Math.min(extent[1], y - r);
+    extent[2] = Math.max(extent[2], x + r); extent[3] = Math.max(extent[3], y + r);
+  };
+  include(scenario.base[0], scenario.base[1]);
+  for (const t of scenario.tasks) include(t.position[0], t.position[1]);
+  for (const o of scenario.obstacles) include(o.center[0], o.center[1], o.radius + scenario.safety_distance);
+  for (const r of routes) for (const p of r.track) include(p[0], p[1]);
+  const [cx0, cy0] = [Math.max(extent[0], xmin), Math.max(extent[1], ymin)];
+  const [cx1, cy1] = [Math.min(extent[2], xmax), Math.min(extent[3], ymax)];
+  const pad = 0.05 * Math.max(cx1 - cx0, cy1 - cy0, 1);
   // y is flipped by the world group, so the view box spans -ymax .. -ymin.
-  const home = [xmin - pad, -ymax - pad, xmax - xmin + 2 * pad, ymax - ymin + 2 * pad];
+  const home = [cx0 - pad, -cy1 - pad, cx1 - cx0 + 2 * pad, cy1 - cy0 + 2 * pad];
   let view = home.slice();
   const setView = () => map.setAttribute("viewBox", view.join(" "));
   setView();

@@ -20,6 +20,8 @@ const chromium = process.env.RESCUEPLAN_CHROMIUM || "/usr/bin/chromium";
 const fixtures = [
   {name: "cruise-speed", scenario: "mission.json", plan: "plan-speed.json"},
   {name: "speed-profile", scenario: "mission.json", plan: "plan-times.json"},
+  // The same plan against deadlines it misses (T2, T14): marked late on the map and in the tooltip.
+  {name: "late-tasks", scenario: "mission-late.json", plan: "plan-speed.json"},
 ];
 const tolerancePx = 1;
 
@@ -172,6 +174,24 @@ async function testFixture(browser, fixture) {
     check(text.includes(s.id) && text.includes(s.vehicle), `${fixture.name}: the tooltip of ${s.id} lacks its id or vehicle: ${text}`);
     await page.mouse.move(2, 2);
   }
+
+  // Late tasks: those whose arrival in the plan is after their deadline, and only those, are marked.
+  const late = servedTasks.filter((s) => {
+    const d = scenario.tasks.find((t) => t.id === s.id).deadline;
+    return d !== undefined && s.arrival > d * (1 + 1e-9);
+  }).map((s) => s.id).sort();
+  const marked = (await page.locator("circle.task.late").evaluateAll((cs) => cs.map((c) => c.getAttribute("data-task")))).sort();
+  check(JSON.stringify(marked) === JSON.stringify(late), `${fixture.name}: late tasks marked ${marked}, late in the plan ${late}`);
+  if (fixture.name === "late-tasks") check(late.length === 2, `${fixture.name}: the fixture should have 2 late tasks, has ${late}`);
+  for (const id of late) {
+    const box = await page.locator(`circle.task[data-task="${id}"]`).boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    const text = await page.locator("#tooltip").innerText();
+    check(/late by [0-9.]+ s/.test(text), `${fixture.name}: the tooltip of late task ${id} does not say so: ${text}`);
+    await page.mouse.move(2, 2);
+  }
+  const verdict = await page.locator("#verdict").innerText();
+  check(late.length === 0 || /violation/.test(verdict), `${fixture.name}: the header says "${verdict}" of a plan with late tasks`);
 
   // Show or hide a vehicle: its marker and path go, the others stay; back again.
   const first = plan.routes[0].vehicle;
