@@ -35,6 +35,8 @@
     return h > 0 ? `${h}:${two(m)}:${two(sec)}` : `${m}:${two(sec)}`;
   };
   const seconds = (s) => `${s.toFixed(1)} s (${clock(s)})`;
+  // A quantity from the files for a person: at most three decimals (3.8, not 3.8000000000000003).
+  const amount = (x) => String(Number(x.toFixed(3)));
   const colourOf = (k) => PALETTE[k % PALETTE.length];
 
   // Which route serves each task, and when.
@@ -58,6 +60,8 @@
   if (plan.summary.weighted_latency_s !== undefined)
     parts.push(`weighted latency ${(plan.summary.weighted_latency_s / 60).toFixed(1)} min`);
   if (plan.method.objective) parts.push(`objective ${plan.method.objective}`);
+  const timings = [...new Set(routes.map((r) => r.timing))];
+  if (timings.length) parts.push(`timed by ${timings.join(" and ")}`);
   summary.textContent = parts.join(" \u00b7 ") + " \u00b7 ";
   const verdict = html("span", {class: data.validation.valid && !lateCount ? "good" : "bad"}, summary,
                        data.validation.valid ? "valid" : `${data.validation.violations.length} violation(s)`);
@@ -102,7 +106,7 @@
     const c = el("circle", {class: `obstacle ${kind}`, cx: o.center[0], cy: o.center[1], r: o.radius,
                             "data-obstacle": i}, obstacleLayer);
     el("title", {}, c).textContent = `obstacle ${i + 1}: ${kind === "no-fly" ? "blocks every vehicle"
-        : "blocks ground vehicles only"}, radius ${o.radius} m`;
+        : "blocks ground vehicles only"}, radius ${amount(o.radius)} m`;
   });
 
   const routeLayer = el("g", {id: "routes"}, world);
@@ -281,8 +285,8 @@
   const taskLines = (i) => {
     const t = scenario.tasks[i], s = served[i];
     const [, level] = triage(t.priority);
-    const lines = [[`${t.id}`, "id"], [`priority ${t.priority} (${level})`],
-                   [`demand ${t.demand} kg` + (t.service_time ? `, service ${t.service_time} s` : "")],
+    const lines = [[`${t.id}`, "id"], [`priority ${amount(t.priority)} (${level})`],
+                   [`demand ${amount(t.demand)} kg` + (t.service_time ? `, service ${amount(t.service_time)} s` : "")],
                    [t.deadline === null ? "no deadline" : `deadline ${seconds(t.deadline)}`]];
     if (!s) { lines.push(["not served by any route", "late"]); return lines; }
     const r = routes[s.route];
@@ -344,7 +348,7 @@
   swatch("ground-only obstacle (UAVs fly over)", (s) =>
     el("circle", {cx: 14, cy: 8, r: 6, class: "obstacle ground-only", "stroke-dasharray": "3 2"}, s));
   if (scenario.safety_distance > 0)
-    swatch(`safety margin (${scenario.safety_distance} m)`, (s) =>
+    swatch(`safety margin (${amount(scenario.safety_distance)} m)`, (s) =>
       el("circle", {cx: 14, cy: 8, r: 6, class: "margin", "stroke-dasharray": "2 2"}, s));
   for (const p of [9, 3, 1])
     swatch(`task, ${triage(p)[1]}`, (s) => el("circle", {cx: 14, cy: 8, r: 5, fill: triage(p)[0], stroke: "#333"}, s));
@@ -380,8 +384,7 @@
     html("span", {class: "swatch", style: `background:${colourOf(k)}`}, lab);
     html("span", {}, lab, r.vehicle);
     html("span", {class: "detail"}, lab, `${r.tasks.length} task(s)` +
-         (r.sorties.length > 1 ? `, ${r.sorties.length} sorties` : "") + `, ${clock(r.duration_s)}` +
-         (r.timing === "times" ? "" : `, ${r.timing}`));
+         (r.sorties.length > 1 ? `, ${r.sorties.length} sorties` : "") + `, ${clock(r.duration_s)}`);
     box.addEventListener("change", () => setShown(k, box.checked));
   });
   document.getElementById("show-all").addEventListener("click", () => routes.forEach((r, k) => setShown(k, true)));
@@ -403,7 +406,8 @@
   // ---- timeline (Gantt) ------------------------------------------------------------------------------
   const gantt = document.getElementById("gantt");
   const ganttRows = [];
-  const rowH = routes.length > 40 ? 14 : 22, left = 96, right = 18, top = 8, axisH = 30;
+  // The time axis is above the rows, so that it shows without scrolling past a large fleet's rows.
+  const rowH = routes.length > 40 ? 14 : 22, left = 96, right = 18, top = 34, bottom = 6;
   let ganttX = (t) => t;
   let cursor = null;
   function moveGanttCursor() {
@@ -416,7 +420,7 @@
     gantt.replaceChildren();
     ganttRows.length = 0;
     const width = Math.max(gantt.clientWidth || gantt.parentNode.clientWidth, 300);
-    const height = top + rowH * routes.length + axisH;
+    const height = top + rowH * routes.length + bottom;
     gantt.setAttribute("viewBox", `0 0 ${width} ${height}`);
     gantt.setAttribute("height", height);
     const plotW = width - left - right;
@@ -433,12 +437,14 @@
     const axisY = top + rowH * routes.length;
     for (let m = 0; m * 60 <= endS + 1e-9; m += step) {
       const x = ganttX(m * 60);
-      el("line", {class: "gantt-grid", x1: x, x2: x, y1: top, y2: axisY}, gantt);
-      el("text", {class: "gantt-tick-label", x, y: axisY + 13, "text-anchor": "middle"}, gantt).textContent =
+      el("line", {class: "gantt-grid", x1: x, x2: x, y1: top - 4, y2: axisY}, gantt);
+      el("text", {class: "gantt-tick-label", x, y: top - 7, "text-anchor": "middle"}, gantt).textContent =
           `${Number(m.toFixed(6))}`;
     }
-    el("text", {class: "gantt-tick-label", x: left + plotW / 2, y: axisY + 26, "text-anchor": "middle"}, gantt)
-        .textContent = "time (min); click to jump";
+    el("text", {class: "gantt-tick-label", x: left - 6, y: top - 7, "text-anchor": "end"}, gantt)
+        .textContent = "time (min)";
+    el("text", {class: "gantt-tick-label", x: left + plotW, y: 11, "text-anchor": "end"}, gantt)
+        .textContent = "click to jump to a time";
     routes.forEach((r, k) => {
       const y = top + k * rowH;
       const g = el("g", {class: "gantt-vehicle", "data-vehicle": r.vehicle}, gantt);
@@ -465,7 +471,7 @@
       });
       if (toggles[k] && !toggles[k].checked) g.classList.add("gantt-hidden");
     });
-    cursor = el("line", {id: "gantt-cursor", y1: top - 4, y2: axisY}, gantt);
+    cursor = el("line", {id: "gantt-cursor", y1: top - 18, y2: axisY}, gantt);
     moveGanttCursor();
   };
   gantt.addEventListener("click", (e) => {

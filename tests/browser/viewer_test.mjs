@@ -214,7 +214,10 @@ async function testFixture(browser, fixture) {
   await page.waitForTimeout(300);
   check(await page.evaluate(() => window.rescueplanViewer.time()) === paused, `${fixture.name}: pause did not stop the time`);
 
+  // The screenshot for the docs: mid-mission, one task's tooltip open.
   await setSlider(page, 0.42 * endS);
+  const shown = await page.locator(`circle.task[data-task="${sample[0].id}"]`).boundingBox();
+  await page.mouse.move(shown.x + shown.width / 2, shown.y + shown.height / 2);
   await page.screenshot({path: join(outDir, `viewer-${fixture.name}.png`)});
   check(problems.length === 0, `${fixture.name}: ${problems.join("; ")}`);
   await page.close();
