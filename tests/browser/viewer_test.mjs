@@ -22,6 +22,8 @@ const fixtures = [
   {name: "speed-profile", scenario: "mission.json", plan: "plan-times.json"},
   // The same plan against deadlines it misses (T2, T14): marked late on the map and in the tooltip.
   {name: "late-tasks", scenario: "mission-late.json", plan: "plan-speed.json"},
+  // No routes at all (an infeasible plan): the page still loads, every task shown unserved.
+  {name: "no-routes", scenario: "mission.json", plan: "plan-empty.json"},
 ];
 const tolerancePx = 1;
 
@@ -115,7 +117,8 @@ async function testFixture(browser, fixture) {
   const scenario = JSON.parse(readFileSync(scenarioFile, "utf8"));
   const plan = JSON.parse(readFileSync(planFile, "utf8"));
   const tracks = plan.routes.map((r) => expectedTrack(scenario, r));
-  const endS = Math.max(...tracks.map((s) => s[s.length - 1][2]));
+  // The page's slider spans at least a second, also when nothing moves.
+  const endS = Math.max(1, ...tracks.map((s) => s[s.length - 1][2]));
 
   const page = await browser.newPage({viewport: {width: 1400, height: 900}});
   const problems = [];
@@ -152,6 +155,19 @@ async function testFixture(browser, fixture) {
     const cursor = Number(await page.locator("#gantt-cursor").getAttribute("x1"));
     const wantX = gantt.left + (t / endS) * gantt.width;
     check(Math.abs(cursor - wantX) <= 0.5, `${fixture.name}: t = ${t} s: timeline cursor at x ${cursor}, expected ${wantX}`);
+  }
+
+  if (plan.routes.length === 0) {
+    const unserved = await page.locator("circle.task.unserved").count();
+    check(unserved === scenario.tasks.length, `${fixture.name}: ${unserved} tasks shown unserved of ${scenario.tasks.length}`);
+    const box = await page.locator("circle.task").first().boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    const text = await page.locator("#tooltip").innerText();
+    check(text.includes("not served"), `${fixture.name}: the tooltip of an unserved task says "${text}"`);
+    check(problems.length === 0, `${fixture.name}: ${problems.join("; ")}`);
+    await page.close();
+    console.log(`ok ${fixture.name}: no routes, ${unserved} unserved tasks`);
+    return;
   }
 
   // Hover: the tooltip of a served task away from the base shows its arrival.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "formulation/evaluate.h"
+#include "formulation/load_instance.h"
 #include "viewer_fixture.h"
 
 namespace rescueplan::viewer {
@@ -84,6 +85,29 @@ TEST(VehicleTrack, AStopOffThePathLeavesThePathAtCruiseSpeedWithoutDwells) {
   ASSERT_EQ(track.samples.size(), route.path.size());
   const double speed = instance.type_of_vehicle(route.vehicle)->speed_mps;
   EXPECT_NEAR(track.samples.back().time_s, geometry::length(route.path) / speed, 1e-9);
+}
+
+// A CVRPLIB file's distances are the file's, not lengths of the path: the track goes stop to stop, reaching
+// each at the evaluator's arrival (A-n32-k5 with 5 vehicles, a plan by `solve --allocation constructive`).
+TEST(VehicleTrack, OfABenchmarkFileReachesEachStopAtItsArrival) {
+  BenchmarkOptions options;
+  options.vehicles = 5;
+  const Instance instance = load_instance(std::filesystem::path(RESCUEPLAN_TEST_DATA_DIR) / "benchmarks/cvrp/A-n32-k5.vrp", options);
+  const Plan plan = read_plan(viewer_testing::viewer_data("A-n32-k5-plan.json"));
+  ASSERT_FALSE(plan.routes.empty());
+  for (const Route& route : plan.routes) {
+    const VehicleTrack track = vehicle_track(instance, route);
+    const RouteMetrics m = evaluate_route(instance, route);
+    EXPECT_EQ(track.timing, TrackTiming::stops);
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < route.tasks.size(); ++i)
+      EXPECT_NEAR(first_time_at(track, instance.tasks()[*instance.task_index(route.tasks[i])].position, at),
+                  m.arrivals_s[i], 1e-9) << route.vehicle << " " << route.tasks[i];
+    EXPECT_EQ(track.samples.back().position, instance.base());
+    EXPECT_NEAR(track.samples.back().time_s, m.duration_s, 1e-9);
+    // Not the polyline's length: the file's rounded distances differ from it.
+    EXPECT_NE(track.samples.back().time_s, geometry::length(route.path) / instance.vehicle_types()[0].speed_mps);
+  }
 }
 
 TEST(VehicleTrack, ARouteWithoutAPathStaysAtTheBase) {
