@@ -145,7 +145,6 @@
     const m = r.kind === "ground"
         ? el("rect", {class: "vehicle-marker ground", fill: colourOf(k), "data-vehicle": r.vehicle}, markerLayer)
         : el("circle", {class: "vehicle-marker air", fill: colourOf(k), "data-vehicle": r.vehicle}, markerLayer);
-    el("title", {}, m).textContent = r.vehicle;
     return m;
   });
 
@@ -267,6 +266,12 @@
     requestAnimationFrame(frame);
   });
 
+  document.addEventListener("keydown", (e) => {
+    if (e.key !== " " || e.target.tagName === "SELECT" || e.target.tagName === "BUTTON") return;
+    e.preventDefault();
+    play.click();
+  });
+
   // ---- hover -----------------------------------------------------------------------------------------
   const tooltip = document.getElementById("tooltip");
   const panel = document.getElementById("map-panel");
@@ -306,6 +311,26 @@
     if (i !== null) showTooltip(e, taskLines(Number(i)));
   });
   taskLayer.addEventListener("mouseout", () => { tooltip.hidden = true; });
+
+  // A vehicle's marker: where it is in its route at the current time.
+  const vehicleLines = (k) => {
+    const r = routes[k];
+    const lines = [[r.vehicle, "id"], [`${r.kind === "ground" ? "UGV" : "UAV"}, ${r.tasks.length} task(s)` +
+                   (r.sorties.length > 1 ? ` in ${r.sorties.length} sorties` : "")]];
+    const next = r.arrivals.findIndex((a) => a > now);
+    const track = r.track;
+    if (!track.length || now >= track[track.length - 1][2]) lines.push([`back at the base at ${seconds(r.duration_s)}`]);
+    else if (next >= 0) lines.push([`next: ${scenario.tasks[r.tasks[next]].id} at ${seconds(r.arrivals[next])}`]);
+    else lines.push([`returning, back at ${seconds(r.duration_s)}`]);
+    lines.push([`distance ${(r.distance_m / 1000).toFixed(2)} km, load ${amount(r.load_kg)} kg`]);
+    for (const n of r.notes) lines.push([n]);
+    return lines;
+  };
+  markerLayer.addEventListener("mousemove", (e) => {
+    const k = markers.indexOf(e.target);
+    if (k >= 0) showTooltip(e, vehicleLines(k));
+  });
+  markerLayer.addEventListener("mouseout", () => { tooltip.hidden = true; });
 
   // ---- zoom and pan ----------------------------------------------------------------------------------
   const toUser = (event) => {
@@ -387,6 +412,13 @@
          (r.sorties.length > 1 ? `, ${r.sorties.length} sorties` : "") + `, ${clock(r.duration_s)}`);
     box.addEventListener("change", () => setShown(k, box.checked));
   });
+  const busy = new Set(routes.map((r) => r.vehicle));
+  const idle = [];
+  for (const v of scenario.vehicle_types)
+    for (let i = 1; i <= v.count; ++i) if (!busy.has(`${v.name}-${i}`)) idle.push(`${v.name}-${i}`);
+  if (idle.length)
+    html("li", {class: "detail", id: "idle-vehicles"}, list, `idle (no route): ${idle.length > 12
+        ? `${idle.slice(0, 12).join(", ")} and ${idle.length - 12} more` : idle.join(", ")}`);
   document.getElementById("show-all").addEventListener("click", () => routes.forEach((r, k) => setShown(k, true)));
   document.getElementById("show-none").addEventListener("click", () => routes.forEach((r, k) => setShown(k, false)));
 

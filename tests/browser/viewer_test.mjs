@@ -209,6 +209,19 @@ async function testFixture(browser, fixture) {
   const verdict = await page.locator("#verdict").innerText();
   check(late.length === 0 || /violation/.test(verdict), `${fixture.name}: the header says "${verdict}" of a plan with late tasks`);
 
+  // Hovering a vehicle's marker names it and its next task (the others hidden: near the base they overlap).
+  await page.locator("#show-none").click();
+  check(await page.locator(".vehicle-marker:visible").count() === 0, `${fixture.name}: "hide all" left markers`);
+  await page.locator(`#vehicle-list input[data-vehicle="${plan.routes[0].vehicle}"]`).click();
+  await setSlider(page, 1);
+  const mbox = await page.locator(`.vehicle-marker[data-vehicle="${plan.routes[0].vehicle}"]`).boundingBox();
+  await page.mouse.move(mbox.x + mbox.width / 2, mbox.y + mbox.height / 2);
+  const vtext = await page.locator("#tooltip").innerText();
+  check(vtext.includes(plan.routes[0].vehicle) && vtext.includes(`next: ${plan.routes[0].tasks[0]}`),
+        `${fixture.name}: the tooltip of ${plan.routes[0].vehicle} at t = 1 s says "${vtext.replace(/\n/g, " | ")}"`);
+  await page.mouse.move(2, 2);
+  await page.locator("#show-all").click();
+
   // Show or hide a vehicle: its marker and path go, the others stay; back again.
   const first = plan.routes[0].vehicle;
   const marker = page.locator(`.vehicle-marker[data-vehicle="${first}"]`);
