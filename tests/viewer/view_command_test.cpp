@@ -60,6 +60,11 @@ TEST_F(ViewCommand, AnUnreadablePlanOrMissingOutIsBadInput) {
                                         viewer_data("plan-speed.json")});
   EXPECT_EQ(into_input.exit_code, 2);
   EXPECT_NE(into_input.err.find("refusing to overwrite an input"), std::string::npos) << into_input.err;
+  const Result empty_out = rescueplan({"view", viewer_data("mission.json"), viewer_data("plan-speed.json"), "--out", ""});
+  EXPECT_EQ(empty_out.exit_code, 2);
+  const Result folder_out = rescueplan({"view", viewer_data("mission.json"), viewer_data("plan-speed.json"), "--out", dir.string()});
+  EXPECT_EQ(folder_out.exit_code, 2);
+  EXPECT_NE(folder_out.err.find("is a folder"), std::string::npos) << folder_out.err;
   EXPECT_FALSE(fs::exists(out));
 }
 
