@@ -170,6 +170,25 @@ async function testFixture(browser, fixture) {
     return;
   }
 
+  // Zoomed in (the wheel over the map), the markers still sit on the plan's positions; a double click returns.
+  const mapBox = await page.locator("#map").boundingBox();
+  await page.mouse.move(mapBox.x + mapBox.width * 0.45, mapBox.y + mapBox.height * 0.55);
+  const viewWidth = () => page.evaluate(() => document.getElementById("map").viewBox.baseVal.width);
+  const homeWidth = await viewWidth();
+  for (let i = 0; i < 4; ++i) await page.mouse.wheel(0, -120);
+  await page.waitForTimeout(100);
+  check(await viewWidth() < 0.7 * homeWidth, `${fixture.name}: the wheel did not zoom in`);
+  const zoomT = 0.3 * endS;
+  await setSlider(page, zoomT);
+  const zoomWant = await screenPoints(page, tracks.map((s) => positionAt(s, zoomT)));
+  const zoomGot = await markerCentres(page);
+  plan.routes.forEach((r, k) => {
+    const off = Math.hypot(zoomGot[r.vehicle][0] - zoomWant[k][0], zoomGot[r.vehicle][1] - zoomWant[k][1]);
+    check(off <= tolerancePx, `${fixture.name}: zoomed in, ${r.vehicle} is ${off.toFixed(2)} px from the plan's position`);
+  });
+  await page.mouse.dblclick(mapBox.x + 5, mapBox.y + 5);
+  check(Math.abs(await viewWidth() - homeWidth) < 1e-6 * homeWidth, `${fixture.name}: a double click did not return`);
+
   // Hover: the tooltip of a served task away from the base shows its arrival.
   await setSlider(page, 0);
   const servedTasks = plan.routes.flatMap((r) => r.tasks.map((id, i) => ({id, arrival: r.arrivals[i], vehicle: r.vehicle})));

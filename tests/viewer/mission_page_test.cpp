@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "viewer_fixture.h"
 
@@ -55,6 +57,23 @@ TEST(MissionPage, IsOneFileThatLoadsNothing) {
   EXPECT_FALSE(std::regex_search(page, m, fetches)) << "found " << m.str();
   for (const char* placeholder : {"{{TITLE}}", "{{STYLE}}", "{{SCRIPT}}", "{{DATA}}"})
     EXPECT_EQ(page.find(placeholder), std::string::npos) << placeholder;
+}
+
+std::string source(const std::string& name) {
+  std::ifstream in(std::string(RESCUEPLAN_PROJECT_DIR) + "/viewer/" + name, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The build embeds the page's sources byte for byte (viewer/embed_assets.cmake cuts them into literals).
+TEST(MissionPage, InlinesTheScriptAndStyleExactlyAsInViewer) {
+  const std::string page = mission_page(mission(), speed_plan());
+  for (const char* name : {"viewer.js", "viewer.css"}) {
+    const std::string text = source(name);
+    ASSERT_GT(text.size(), 1000u) << name;
+    EXPECT_NE(page.find("\n" + text + "\n"), std::string::npos) << name << " is not inlined whole";
+  }
 }
 
 TEST(MissionPage, DataBlockHoldsTheScenarioAndEveryRoute) {
