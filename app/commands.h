@@ -24,5 +24,6 @@ void add_replan_command(CLI::App& app, Action& run);
 void add_simulate_command(CLI::App& app, Action& run);
 void add_solve_command(CLI::App& app, Action& run);
 void add_validate_command(CLI::App& app, Action& run);
+void add_view_command(CLI::App& app, Action& run);
 
 }  // namespace rescueplan::app
