@@ -74,6 +74,13 @@ Instance::Instance(Data data) : data_(std::move(data)) {
   }
   require_finite(d.base, "base");
   require_free(d, d.base, "base");
+  if (d.origin) {
+    if (!std::isfinite(d.origin->lat_deg) || d.origin->lat_deg < -90.0 || d.origin->lat_deg > 90.0)
+      throw InvalidInstance("origin.lat", fmt::format("must be a latitude in [-90, 90] degrees, got {:g}", d.origin->lat_deg));
+    if (!std::isfinite(d.origin->lon_deg) || d.origin->lon_deg < -180.0 || d.origin->lon_deg > 180.0)
+      throw InvalidInstance("origin.lon",
+                            fmt::format("must be a longitude in [-180, 180] degrees, got {:g}", d.origin->lon_deg));
+  }
 
   if (d.vehicle_types.empty()) throw InvalidInstance("vehicle_types", "no vehicle types: the fleet is empty");
   std::set<std::string> type_names;

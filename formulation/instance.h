@@ -106,6 +106,16 @@ struct FixedDistances {
   DistanceMatrix matrix;
 };
 
+// Where the local frame lies on the Earth: the WGS84 latitude and longitude, in degrees, of the local
+// point (0, 0); x points east and y north, in metres (docs/formats.md, "origin"). Optional: a scenario
+// without it is a plain plane.
+struct GeoOrigin {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+
+  friend bool operator==(const GeoOrigin&, const GeoOrigin&) = default;
+};
+
 class Instance {
  public:
   struct Data {
@@ -117,6 +127,7 @@ class Instance {
     std::vector<Task> tasks;
     std::vector<VehicleType> vehicle_types;
     std::optional<FixedDistances> fixed_distances;
+    std::optional<GeoOrigin> origin;
   };
 
   // Validates everything docs/formats.md requires; throws InvalidInstance naming the field.
@@ -131,6 +142,7 @@ class Instance {
   const std::vector<VehicleType>& vehicle_types() const { return data_.vehicle_types; }
   const std::vector<Vehicle>& vehicles() const { return vehicles_; }
   const std::optional<FixedDistances>& fixed_distances() const { return data_.fixed_distances; }
+  const std::optional<GeoOrigin>& origin() const { return data_.origin; }
   const Data& data() const { return data_; }
 
   // Whether any task has a deadline; whether any type may fly more than one sortie (docs/formats.md,

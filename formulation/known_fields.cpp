@@ -4,7 +4,8 @@ namespace rescueplan::json_fields {
 
 const KnownFields& scenario_fields() {
   static const KnownFields fields{{
-      {"", {"name", "bounds", "base", "safety_distance", "obstacles", "tasks", "vehicle_types"}},
+      {"", {"name", "origin", "bounds", "base", "safety_distance", "obstacles", "tasks", "vehicle_types"}},
+      {"origin", {"lat", "lon"}},
       {"obstacles[]", {"center", "radius", "blocks"}},
       {"tasks[]", {"id", "position", "demand", "service_time", "priority", "deadline"}},
       {"vehicle_types[]",

@@ -38,6 +38,10 @@ Instance::Data read_data(const json& root, const std::string& default_name) {
   require_object(root, "");
   Instance::Data d;
   d.name = member(root, "name") ? string(root, "", "name") : default_name;
+  if (const json* o = member(root, "origin")) {
+    require_object(*o, "origin");
+    d.origin = GeoOrigin{number(*o, "origin", "lat"), number(*o, "origin", "lon")};
+  }
   d.bounds = read_bounds(root);
   d.base = point(root, "", "base");
   d.safety_distance_m = number_or(root, "", "safety_distance", 0.0);
@@ -114,6 +118,7 @@ Instance read_scenario(const std::filesystem::path& path) { return parse_scenari
 std::string scenario_to_json(const Instance& instance) {
   ojson root = ojson::object();
   root["name"] = instance.name();
+  if (instance.origin()) root["origin"] = ojson{{"lat", instance.origin()->lat_deg}, {"lon", instance.origin()->lon_deg}};
   root["bounds"] = ojson::array({point_json(instance.bounds().min), point_json(instance.bounds().max)});
   root["base"] = point_json(instance.base());
   root["safety_distance"] = instance.safety_distance_m();
