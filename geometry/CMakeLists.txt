@@ -16,6 +16,7 @@ add_library(rescueplan_geometry STATIC
   geodesic_matrix.cpp
   sampling.cpp
   turning_radius.cpp
+  enclosing_circle.cpp
 )
 add_library(rescueplan::geometry ALIAS rescueplan_geometry)
 target_include_directories(rescueplan_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
