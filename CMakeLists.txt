@@ -27,6 +27,7 @@ add_subdirectory(paths)
 add_subdirectory(smoothing)
 add_subdirectory(validation)
 add_subdirectory(pipeline)
+add_subdirectory(interchange)
 add_subdirectory(app)
 
 if(RESCUEPLAN_BUILD_TESTS)

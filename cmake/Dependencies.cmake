@@ -9,6 +9,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Boost REQUIRED COMPONENTS filesystem serialization system)
+# Georeferencing (libproj-dev) and KML reading (libxml2-dev) for interchange/.
+find_package(PROJ 9 REQUIRED CONFIG)
+find_package(LibXml2 REQUIRED)
 
 # Ipopt 3.11 ships no CMake config, only pkg-config.
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)

@@ -1,0 +1,13 @@
+# Tests of rescueplan::interchange: the projection against PROJ's geodesic, import, export, round trips,
+# the published formats' rules, and golden files (tests/data/interchange/).
+rescueplan_add_test(interchange_tests
+  georeference_test.cpp
+  scenario_origin_test.cpp
+  import_test.cpp
+  export_test.cpp
+  round_trip_test.cpp
+  path_thinning_test.cpp
+  golden_test.cpp
+  LIBS rescueplan::interchange rescueplan::formulation PROJ::proj LibXml2::LibXml2 nlohmann_json::nlohmann_json
+)
+
