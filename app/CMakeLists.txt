@@ -6,9 +6,12 @@ add_executable(rescueplan
   check_command.cpp
   curvature_chart.cpp
   distances_command.cpp
+  export_command.cpp
   gap_command.cpp
   generate_command.cpp
+  import_command.cpp
   main.cpp
+  origin_option.cpp
   output_files.cpp
   picture_file.cpp
   plan_picture.cpp
@@ -22,5 +25,5 @@ add_executable(rescueplan
   validate_command.cpp
 )
 target_link_libraries(rescueplan PRIVATE
-  rescueplan::pipeline CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  rescueplan::pipeline rescueplan::interchange CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 rescueplan_warnings(rescueplan)

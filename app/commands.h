@@ -17,6 +17,8 @@ void add_bench_command(CLI::App& app, Action& run);
 void add_bench_mission_command(CLI::App& bench, Action& run);
 void add_check_command(CLI::App& app, Action& run);
 void add_distances_command(CLI::App& app, Action& run);
+void add_export_command(CLI::App& app, Action& run);
+void add_import_command(CLI::App& app, Action& run);
 void add_smooth_command(CLI::App& app, Action& run);
 void add_solve_command(CLI::App& app, Action& run);
 void add_validate_command(CLI::App& app, Action& run);

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app::add_bench_command(app, run);
   app::add_check_command(app, run);
   app::add_distances_command(app, run);
+  app::add_export_command(app, run);
+  app::add_import_command(app, run);
   app::add_gap_command(app, run);
   app::add_smooth_command(app, run);
   app::add_solve_command(app, run);

@@ -11,3 +11,11 @@ rescueplan_add_test(interchange_tests
   LIBS rescueplan::interchange rescueplan::formulation PROJ::proj LibXml2::LibXml2 nlohmann_json::nlohmann_json
 )
 
+# The `import` and `export` commands run as subprocesses: exit codes, messages, no partial output.
+rescueplan_add_test(interchange_cli_tests
+  cli_test.cpp
+  LIBS rescueplan::formulation nlohmann_json::nlohmann_json
+  DEPENDS rescueplan
+)
+target_compile_definitions(interchange_cli_tests PRIVATE RESCUEPLAN_BINARY="$<TARGET_FILE:rescueplan>")
+target_include_directories(interchange_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
