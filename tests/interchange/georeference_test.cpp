@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -48,7 +50,9 @@ TEST_P(Origins, PlaneDistancesAreWithinATenthOfAPercentOfGeodesicsAcrossFiftyKil
   EXPECT_LT(worst, 1e-3);
   // What aeqd promises (docs/geographic.md): about (35 km)^2 / (6 R^2), a few parts per million.
   EXPECT_LT(worst, 2e-5) << "worst relative error " << worst;
-  RecordProperty("worst_relative_error", std::to_string(worst));
+  std::ostringstream text;
+  text << std::setprecision(3) << worst;
+  RecordProperty("worst_relative_error", text.str());
 }
 
 // Distances from the origin are exact geodesics on the ellipsoid (the reason for the azimuthal equidistant).
