@@ -15,6 +15,8 @@ namespace {
 
 using nlohmann::json;
 
+constexpr double earth_radius_m = 6371008.8;  // the mean radius: enough for an error estimate
+
 // Every message: "<file>: <where>: <problem>".
 [[noreturn]] void refuse(const std::string& source, const std::string& where, const std::string& problem) {
   throw InputError(source + ": " + where + ": " + problem);
@@ -247,6 +249,18 @@ ImportedScenario scenario_from_features(const std::vector<GeoFeature>& features,
     d.bounds = {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
   }
 
+  // The projection is exact from the origin only; far from it the plane's distances drift
+  // (interchange/georeference.h). Say so rather than plan on a map the projection does not hold.
+  double farthest = norm(d.base);
+  for (const Task& t : d.tasks) farthest = std::max(farthest, norm(t.position));
+  for (const Obstacle& o : d.obstacles) farthest = std::max(farthest, norm(o.center) + o.radius_m);
+  if (farthest > max_accurate_distance_m)
+    warnings.push_back(fmt::format(
+        "{}: features lie up to {:.0f} km from the origin ({:g}, {:g}): plane distances there may be off by up to "
+        "{:.2g} %; give an --origin nearer their middle",
+        source, farthest / 1000.0, origin.lat_deg, origin.lon_deg,
+        100.0 * farthest * farthest / (6.0 * earth_radius_m * earth_radius_m)));
+
   if (options.fleet) {
     d.vehicle_types = *options.fleet;
   } else if (bounds_feature && r.property(features[*bounds_feature], "vehicle_types")) {
@@ -261,6 +275,8 @@ ImportedScenario scenario_from_features(const std::vector<GeoFeature>& features,
   } catch (const InvalidInstance& e) {
     // The Instance names its own lists ("tasks[3].position"): say which feature that is.
     std::string feature;
+    if (e.field().rfind("base", 0) == 0) feature = features[*base_feature].where + ": ";
+    if (e.field().rfind("bounds", 0) == 0 && bounds_feature) feature = features[*bounds_feature].where + ": ";
     for (const auto& [list, role] : {std::pair{"tasks[", "task"}, std::pair{"obstacles[", "obstacle"}}) {
       if (e.field().rfind(list, 0) != 0) continue;
       const std::size_t wanted = std::stoul(e.field().substr(std::string(list).size()));

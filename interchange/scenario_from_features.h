@@ -35,4 +35,8 @@ ImportedScenario scenario_from_features(const std::vector<GeoFeature>& features,
 // tenth of the larger side, at least this much, so that paths have room around the outermost obstacles.
 inline constexpr double min_bounds_margin_m = 1000.0;
 
+// Beyond this distance from the origin an import warns: the projection's distance error, about
+// d^2 / (6 R^2), is 2e-5 at 70 km and grows with the square.
+inline constexpr double max_accurate_distance_m = 70000.0;
+
 }  // namespace rescueplan::interchange

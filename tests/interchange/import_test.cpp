@@ -202,6 +202,23 @@ TEST(ImportGeojson, RouteAndSortieFeaturesOfAnExportAreSkipped) {
   EXPECT_EQ(s.instance.num_tasks(), 1u);
 }
 
+TEST(ImportGeojson, BaseOutsideTheBoundsFeatureNamesTheBaseFeature) {
+  const std::string bounds =
+      R"({"type": "Feature", "geometry": {"type": "Polygon", "coordinates": [[[13.5, 52.6], [13.6, 52.6], [13.6, 52.7], [13.5, 52.6]]]}, "properties": {"role": "bounds"}})";
+  const std::string what = refusal(collection({bounds, base}));
+  EXPECT_NE(what.find("in.geojson: features[1]: base:"), std::string::npos) << what;
+  EXPECT_NE(what.find("outside bounds"), std::string::npos) << what;
+}
+
+TEST(ImportGeojson, WarnsWhenFeaturesLieFarFromTheOrigin) {
+  const std::string near = collection({base, point(13.5, 52.6, R"({"role": "task", "id": "T1"})")});
+  EXPECT_TRUE(from_geojson(near).warnings.empty());
+  // 1.5 degrees of latitude: about 167 km north of the base.
+  const ImportedScenario far = from_geojson(collection({base, point(13.405, 54.02, R"({"role": "task", "id": "T1"})")}));
+  ASSERT_EQ(far.warnings.size(), 1u);
+  EXPECT_NE(far.warnings[0].find("167 km from the origin"), std::string::npos) << far.warnings[0];
+}
+
 // --- KML --------------------------------------------------------------------------------------------------
 
 ImportedScenario from_kml(const std::string& placemarks) {
