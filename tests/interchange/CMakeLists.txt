@@ -8,6 +8,7 @@ rescueplan_add_test(interchange_tests
   round_trip_test.cpp
   path_thinning_test.cpp
   golden_test.cpp
+  hostile_input_test.cpp
   LIBS rescueplan::interchange rescueplan::formulation PROJ::proj LibXml2::LibXml2 nlohmann_json::nlohmann_json
 )
 
