@@ -82,6 +82,9 @@ void add_export_command(CLI::App& app, Action& run) {
       const Plan plan = read_plan(args->plan);
       require_plan_fits(instance, plan, args->plan);
       const interchange::Georeference geo = interchange::export_georeference(instance, origin, args->scenario);
+      for (const Route& r : plan.routes)
+        if (!r.tasks.empty() && r.path.size() < 2)
+          std::cerr << "warning: " << args->plan << ": " << r.vehicle << " has tasks but no path: its route is left out\n";
       if (args->format == "geojson") {
         write_file_atomically(args->out, interchange::geojson_export(instance, plan, geo));
       } else if (args->format == "kml") {

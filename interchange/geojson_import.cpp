@@ -1,5 +1,7 @@
 #include "interchange/geojson_import.h"
 
+#include <set>
+
 #include <fmt/format.h>
 
 #include "formulation/atomic_file.h"
@@ -68,6 +70,20 @@ std::vector<GeoFeature> parse_geojson_features(const std::string& text, const st
   const json root = json_fields::parse_document(text, source);
   if (!root.is_object() || !root.contains("type") || !root["type"].is_string())
     refuse(source, "type", "not GeoJSON: expected an object with \"type\": \"FeatureCollection\"");
+  // RFC 7946 dropped "crs": coordinates are WGS84 longitude, latitude. Files of the 2008 GeoJSON draft may
+  // still name another system (a projected one gives metres, which would land far away): refuse those.
+  if (const auto crs = root.find("crs"); crs != root.end() && !crs->is_null()) {
+    const json* name = crs->is_object() && crs->contains("properties") && (*crs)["properties"].is_object() &&
+                               (*crs)["properties"].contains("name")
+                           ? &(*crs)["properties"]["name"]
+                           : nullptr;
+    static const std::set<std::string> wgs84{"urn:ogc:def:crs:OGC:1.3:CRS84", "urn:ogc:def:crs:OGC::CRS84",
+                                             "EPSG:4326", "urn:ogc:def:crs:EPSG::4326"};
+    if (!name || !name->is_string() || !wgs84.count(name->get<std::string>()))
+      refuse(source, "crs",
+             "coordinates must be WGS84 longitude, latitude (RFC 7946), got " + shortened(crs->dump(), 80) +
+                 "; reproject first, e.g. ogr2ogr -t_srs EPSG:4326 out.geojson in.geojson");
+  }
   const std::string type = root["type"].get<std::string>();
   std::vector<GeoFeature> features;
   if (type == "Feature") {

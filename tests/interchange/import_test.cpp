@@ -189,11 +189,20 @@ INSTANTIATE_TEST_SUITE_P(
                             point(13.42, 52.52, R"({"role": "task", "id": "T1"})")}),
                 "features[2]: tasks[1].id", "duplicate task id"},
         Refusal{"NotAFeatureCollection", R"({"type": "Topology"})", "type", "expected \"FeatureCollection\""},
+        Refusal{"ProjectedCrs",
+                R"({"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::3857"}}, "features": []})",
+                "crs", "must be WGS84 longitude, latitude"},
         Refusal{"MalformedJson", R"({"type": "FeatureCollection", "features": [)", "", "malformed JSON"},
         Refusal{"BadFleetInBounds",
                 collection({base, R"({"type": "Feature", "geometry": {"type": "Polygon", "coordinates": [[[13.3, 52.4], [13.5, 52.4], [13.5, 52.6], [13.3, 52.4]]]}, "properties": {"role": "bounds", "vehicle_types": [{"name": "uav", "kind": "air", "count": 1, "speed": -1, "range": 1, "payload": 1}]}})"}),
                 "features[1].properties.vehicle_types: vehicle_types[0].speed", "must be > 0"}),
     [](const ::testing::TestParamInfo<Refusal>& info) { return std::string(info.param.name); });
+
+TEST(ImportGeojson, AcceptsTheOldDraftsWgs84Crs) {
+  const std::string text = R"({"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:OGC:1.3:CRS84"}}, "features": [)" +
+                           base + "]}";
+  EXPECT_EQ(from_geojson(text).instance.num_tasks(), 0u);
+}
 
 TEST(ImportGeojson, RouteAndSortieFeaturesOfAnExportAreSkipped) {
   const ImportedScenario s = from_geojson(collection(
