@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "formulation/input_error.h"
 
 namespace rescueplan::interchange {
@@ -78,6 +80,11 @@ double round_degrees(double degrees) {
 
 Georeference export_georeference(const Instance& instance, const std::optional<GeoOrigin>& fallback,
                                  const std::string& scenario_path) {
+  if (instance.origin() && fallback && !(*fallback == *instance.origin()))
+    throw InputError(fmt::format(
+        "{}: origin: the scenario is placed at ({:.17g}, {:.17g}); --origin {:.17g},{:.17g} would draw it "
+        "elsewhere: leave --origin out, or change the scenario's origin",
+        scenario_path, instance.origin()->lat_deg, instance.origin()->lon_deg, fallback->lat_deg, fallback->lon_deg));
   if (instance.origin()) return Georeference(*instance.origin());
   if (fallback) return Georeference(*fallback);
   throw InputError(scenario_path +

@@ -43,7 +43,8 @@ std::vector<Point> circle_ring(Point center, double radius_m);
 double round_degrees(double degrees);
 
 // The georeference for an export: the scenario's origin, or `fallback` (--origin). Throws InputError naming
-// `scenario_path` when there is neither.
+// `scenario_path` when there is neither, or when both are given and differ (which one the user meant
+// cannot be guessed, and the wrong one puts every waypoint somewhere else).
 Georeference export_georeference(const Instance& instance, const std::optional<GeoOrigin>& fallback,
                                  const std::string& scenario_path);
 

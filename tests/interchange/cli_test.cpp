@@ -104,6 +104,19 @@ TEST_F(ExportCommand, ScenarioWithoutOriginNeedsTheOriginOption) {
   EXPECT_TRUE(fs::exists(out));
 }
 
+TEST_F(ExportCommand, OriginOptionThatContradictsTheScenarioExitsTwo) {
+  const std::string scenario = (data / "lisbon-scenario.json").string(), plan = (data / "lisbon-plan.json").string();
+  const fs::path out = dir / "out.geojson";
+  Result run = rescueplan({"export", scenario, plan, "--format", "geojson", "--origin", "52.52,13.405", "--out",
+                           out.string()});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("would draw it elsewhere"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out));
+  // The same origin again is no contradiction.
+  run = rescueplan({"export", scenario, plan, "--format", "geojson", "--origin", "38.7223,-9.1393", "--out", out.string()});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+}
+
 TEST_F(ExportCommand, PlanOfAnotherScenarioExitsTwo) {
   nlohmann::json p = nlohmann::json::parse(slurp(data / "lisbon-plan.json"));
   p["routes"][0]["vehicle"] = "zeppelin-1";
