@@ -82,6 +82,8 @@ std::vector<MissionFile> qgc_plan_files(const std::vector<Mission>& missions) {
     ojson root = ojson::object();
     root["fileType"] = "Plan";
     root["geoFence"] = {{"circles", circles}, {"polygons", ojson::array()}, {"version", 2}};
+    // The format describes this as the ground station that wrote the file; the value QGroundControl writes
+    // is kept so that tools which expect a QGroundControl plan take it as one.
     root["groundStation"] = "QGroundControl";
     root["mission"] = {{"cruiseSpeed", m.speed_mps},
                        {"firmwareType", mav_autopilot_ardupilotmega},
