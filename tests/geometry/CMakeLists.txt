@@ -7,5 +7,6 @@ rescueplan_add_test(geometry_tests
   random_scene_properties_test.cpp
   independent_reference_test.cpp
   turning_radius_test.cpp
+  enclosing_circle_test.cpp
   LIBS rescueplan::geometry
 )
