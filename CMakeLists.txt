@@ -29,6 +29,7 @@ add_subdirectory(validation)
 add_subdirectory(pipeline)
 add_subdirectory(replanning)
 add_subdirectory(viewer)
+add_subdirectory(interchange)
 add_subdirectory(app)
 
 if(RESCUEPLAN_BUILD_TESTS)

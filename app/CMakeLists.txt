@@ -7,9 +7,12 @@ add_executable(rescueplan
   check_command.cpp
   curvature_chart.cpp
   distances_command.cpp
+  export_command.cpp
   gap_command.cpp
   generate_command.cpp
+  import_command.cpp
   main.cpp
+  origin_option.cpp
   output_files.cpp
   picture_file.cpp
   plan_picture.cpp
@@ -26,5 +29,6 @@ add_executable(rescueplan
   view_command.cpp
 )
 target_link_libraries(rescueplan PRIVATE
-  rescueplan::pipeline rescueplan::replanning rescueplan::viewer CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  rescueplan::pipeline rescueplan::replanning rescueplan::viewer rescueplan::interchange CLI11::CLI11 fmt::fmt
+  nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 rescueplan_warnings(rescueplan)
