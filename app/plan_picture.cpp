@@ -240,7 +240,42 @@ void draw_legend(cairo_t* cr, const Instance& instance, const Plan& plan) {
   }
 }
 
-void draw(cairo_t* cr, const Instance& instance, const Plan& plan) {
+void draw_markers(const Canvas& c, const std::vector<MapMarker>& markers) {
+  cairo_t* cr = c.cr();
+  const double dash[] = {6.0, 4.0};
+  for (const MapMarker& m : markers) {
+    const double x = c.x(m.at.x), y = c.y(m.at.y);
+    cairo_set_line_width(cr, 2.0);
+    colour(cr, {0.80, 0.0, 0.0});
+    switch (m.kind) {
+      case MapMarker::Kind::obstacle:
+        cairo_set_dash(cr, dash, 2, 0);
+        cairo_arc(cr, x, y, std::max(3.0, c.length(m.radius_m)), 0, 2 * std::numbers::pi);
+        cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0);
+        break;
+      case MapMarker::Kind::new_task:  // a star: four strokes
+        for (int k = 0; k < 4; ++k) {
+          const double a = k * std::numbers::pi / 4;
+          cairo_move_to(cr, x - 9 * std::cos(a), y - 9 * std::sin(a));
+          cairo_line_to(cr, x + 9 * std::cos(a), y + 9 * std::sin(a));
+        }
+        cairo_stroke(cr);
+        break;
+      case MapMarker::Kind::vehicle_lost:  // a cross
+        cairo_set_line_width(cr, 3.0);
+        cairo_move_to(cr, x - 8, y - 8);
+        cairo_line_to(cr, x + 8, y + 8);
+        cairo_move_to(cr, x + 8, y - 8);
+        cairo_line_to(cr, x - 8, y + 8);
+        cairo_stroke(cr);
+        break;
+    }
+    text(cr, x + 10, y - 10, m.label, 11.0);
+  }
+}
+
+void draw(cairo_t* cr, const Instance& instance, const Plan& plan, const std::vector<MapMarker>& markers) {
   const Canvas c(cr, instance.bounds());
   cairo_rectangle(cr, c.x(instance.bounds().min.x), c.y(instance.bounds().max.y),
                   c.x(instance.bounds().max.x) - c.x(instance.bounds().min.x),
@@ -251,14 +286,16 @@ void draw(cairo_t* cr, const Instance& instance, const Plan& plan) {
   draw_obstacles(c, instance);
   draw_routes(c, instance, plan);
   draw_stops(c, instance);
+  draw_markers(c, markers);
   draw_scale_bar(c, instance.bounds());
   draw_legend(cr, instance, plan);
 }
 
 }  // namespace
 
-void draw_plan(const Instance& instance, const Plan& plan, const std::filesystem::path& file) {
-  write_picture(file, kSize + kLegend, kSize, "--picture", [&](cairo_t* cr) { draw(cr, instance, plan); });
+void draw_plan(const Instance& instance, const Plan& plan, const std::filesystem::path& file,
+               const std::vector<MapMarker>& markers) {
+  write_picture(file, kSize + kLegend, kSize, "--picture", [&](cairo_t* cr) { draw(cr, instance, plan, markers); });
 }
 
 }  // namespace rescueplan::app

@@ -66,8 +66,19 @@ void add_simulate_command(CLI::App& app, Action& run) {
       const validation::ValidationReport verdict = validation::validate_with_events(scenario, events, sim.executed);
       if (*picture) {
         const Instance world = with_all_tasks(scenario, timeline_of(scenario, events));
-        draw_plan(world, sim.executed, dir / "executed.png");
-        draw_timeline(world, sim.executed, dir / "timeline.png");
+        std::vector<MapMarker> markers;
+        for (const MissionEvent& e : events) {
+          const std::string when = fmt::format("{:.0f} s", e.time_s);
+          if (e.type == EventType::new_task) markers.push_back({MapMarker::Kind::new_task, e.task.position, 0.0, e.task.id + " " + when});
+          if (e.type == EventType::obstacle) markers.push_back({MapMarker::Kind::obstacle, e.obstacle.center, e.obstacle.radius_m, "collapse " + when});
+          if (e.type == EventType::vehicle_lost)
+            for (const Route& r : sim.executed.routes)
+              if (r.vehicle == e.vehicle && !r.path.empty()) markers.push_back({MapMarker::Kind::vehicle_lost, r.path.back(), 0.0, e.vehicle + " lost " + when});
+        }
+        std::vector<TimeMarker> instants;
+        for (const replanning::SimulationStep& s : sim.steps) instants.push_back({s.at_s, "replan: " + s.events});
+        draw_plan(world, sim.executed, dir / "executed.png", markers);
+        draw_timeline(world, sim.executed, dir / "timeline.png", instants);
       }
       std::cout << fmt::format("{} event(s) at {} time(s); executed mission {}\n", events.size(), sim.steps.size(),
                                verdict.valid() ? "valid under the events" : "INVALID under the events");

@@ -48,7 +48,8 @@ struct Row {
   RouteMetrics metrics;
 };
 
-void draw(cairo_t* cr, const Instance& instance, const Plan& plan, const std::vector<Row>& rows, double height) {
+void draw(cairo_t* cr, const Instance& instance, const Plan& plan, const std::vector<Row>& rows, double height,
+          const std::vector<TimeMarker>& instants) {
   double end_s = 1.0;
   for (const Row& row : rows) {
     end_s = std::max(end_s, row.metrics.duration_s);
@@ -116,6 +117,23 @@ void draw(cairo_t* cr, const Instance& instance, const Plan& plan, const std::ve
       }
     }
   }
+  // The marked instants: a dashed line over every row, labelled above them (staggered when close).
+  const double dash[] = {5.0, 3.0};
+  double last_label_x = -1e9;
+  int stagger = 0;
+  for (const TimeMarker& m : instants) {
+    const double tx = x(std::min(m.time_s, end_s));
+    colour(cr, {0.45, 0.0, 0.55});
+    cairo_set_line_width(cr, 1.5);
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_move_to(cr, tx, kTop - 4);
+    cairo_line_to(cr, tx, axis_y);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    stagger = tx - last_label_x < 120 ? (stagger + 1) % 3 : 0;
+    text(cr, tx + 3, kTop - 6 - 10.0 * stagger, m.label, 10.0);
+    last_label_x = tx;
+  }
   // Legend.
   const double ly = height - 14;
   double lx = kLeft;
@@ -147,7 +165,8 @@ void draw(cairo_t* cr, const Instance& instance, const Plan& plan, const std::ve
 
 }  // namespace
 
-void draw_timeline(const Instance& instance, const Plan& plan, const std::filesystem::path& file) {
+void draw_timeline(const Instance& instance, const Plan& plan, const std::filesystem::path& file,
+                   const std::vector<TimeMarker>& instants) {
   std::vector<Row> rows;
   for (const Route& r : plan.routes) {
     try {
@@ -157,7 +176,7 @@ void draw_timeline(const Instance& instance, const Plan& plan, const std::filesy
     }
   }
   const double height = kTop + kRow * static_cast<double>(std::max<std::size_t>(rows.size(), 1)) + kBottom + 20;
-  write_picture(file, kWidth, height, "--timeline-picture", [&](cairo_t* cr) { draw(cr, instance, plan, rows, height); });
+  write_picture(file, kWidth, height, "--timeline-picture", [&](cairo_t* cr) { draw(cr, instance, plan, rows, height, instants); });
 }
 
 }  // namespace rescueplan::app

@@ -87,6 +87,15 @@ TEST(Events, RefusesMalformedEntriesNamingTheEntryAndTheField) {
   expect_refused(R"([{"time": 1, "type": "cancel_task", "task": "T1", "time": 2}])", "duplicate");
 }
 
+// The benchmark's fixture (docs/BENCHMARKS.md, replanning on mission-60) stays readable.
+TEST(Events, TheMission60FixtureReads) {
+  const Instance scenario = read_scenario(testing::data_path("replanning/mission-60.json"));
+  const MissionEvents e = read_events(testing::data_path("replanning/mission-60.events.json"), scenario);
+  ASSERT_EQ(e.size(), 6u);
+  EXPECT_EQ(e[3].type, EventType::obstacle);
+  EXPECT_EQ(e[5].task.id, "N2");
+}
+
 // A new task may reuse no id, not even a cancelled one: plans would then name two tasks alike.
 TEST(Events, KeepsACancelledIdTaken) {
   expect_refused(R"([{"time": 1, "type": "cancel_task", "task": "T1"},
