@@ -29,3 +29,8 @@ rescueplan_warnings(memetic_bench)
 add_executable(rrt_bench rrt/rrt_bench.cpp)
 target_link_libraries(rrt_bench PRIVATE rescueplan::paths rescueplan::formulation fmt::fmt)
 rescueplan_warnings(rrt_bench)
+
+add_executable(replan_bench replanning/replan_bench.cpp)
+target_link_libraries(replan_bench PRIVATE rescueplan::replanning benchmark::benchmark)
+target_compile_definitions(replan_bench PRIVATE RESCUEPLAN_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
+rescueplan_warnings(replan_bench)

@@ -1,0 +1,79 @@
+// What one replan costs in the process (docs/BENCHMARKS.md, "Replanning"): mission-60 planned at 0 by the
+// memetic, one new critical casualty at 600 s, replanned by greedy insertion and by the memetic with a 0.1 s
+// budget, the validated plan built (not written). Also the geometry a replan rebuilds: the visibility
+// graphs of the map with one more obstacle, against those of the map as it was.
+
+#include <benchmark/benchmark.h>
+
+#include "formulation/geometry_profiles.h"
+#include "formulation/scenario_io.h"
+#include "pipeline/solve.h"
+#include "replanning/replan.h"
+
+namespace {
+
+using namespace rescueplan;
+
+const Instance& mission60() {
+  static const Instance instance = read_scenario(std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/mission-60.json");
+  return instance;
+}
+
+const Plan& plan_at_zero() {
+  static const Plan plan = [] {
+    pipeline::SolveOptions o;
+    o.allocation = pipeline::Allocation::memetic;
+    o.objective = Objective::latency;
+    o.smoothing = pipeline::Smoothing::none;
+    o.memetic.max_iterations = 2000;
+    return pipeline::solve(mission60(), o).plan;
+  }();
+  return plan;
+}
+
+const MissionEvents& one_new_task() {
+  static const MissionEvents events = parse_events(
+      R"([{"time": 600, "type": "new_task", "task": {"id": "N1", "position": [1500, 2500], "demand": 2.0, "priority": 9, "deadline": 2400}}])",
+      "events", mission60());
+  return events;
+}
+
+void replan_with(benchmark::State& state, pipeline::Allocation allocation) {
+  pipeline::SolveOptions o;
+  o.allocation = allocation;
+  o.objective = Objective::latency;
+  o.time_limit_s = allocation == pipeline::Allocation::memetic ? 0.1 : 0.0;
+  o.memetic.time_limit_s = o.time_limit_s;
+  const Plan& plan = plan_at_zero();
+  bool valid = true;
+  for (auto _ : state) {
+    const replanning::Replanned r = replanning::replan(mission60(), one_new_task(), plan, 600.0, o);
+    valid = valid && r.report.valid();
+    benchmark::DoNotOptimize(r.plan.summary);
+  }
+  state.counters["valid"] = valid ? 1 : 0;
+}
+
+void BM_ReplanConstructive(benchmark::State& state) { replan_with(state, pipeline::Allocation::constructive); }
+void BM_ReplanMemetic100ms(benchmark::State& state) { replan_with(state, pipeline::Allocation::memetic); }
+
+void BM_GeometryOfTheMap(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(GeometryProfiles(mission60()));
+}
+
+void BM_GeometryWithOneMoreObstacle(benchmark::State& state) {
+  Instance::Data d = mission60().data();
+  d.tasks.clear();
+  d.obstacles.push_back({{276.1, -3673.7}, 300.0, Blocks::all});
+  const Instance map(std::move(d));
+  for (auto _ : state) benchmark::DoNotOptimize(GeometryProfiles(map));
+}
+
+BENCHMARK(BM_ReplanConstructive)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReplanMemetic100ms)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GeometryOfTheMap)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GeometryWithOneMoreObstacle)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
