@@ -26,6 +26,7 @@ struct ReplanBenchOptions {
   int streams = 10;
   std::uint64_t seed = 1;
   std::string out;
+  std::string events_dir;
   pipeline::SolveOptions choice;
 };
 
@@ -43,6 +44,10 @@ int run_replan_bench(const ReplanBenchOptions& o) {
   for (int k = 0; k < o.streams; ++k) {
     Rng rng(o.seed + static_cast<std::uint64_t>(k));
     const MissionEvents events = replanning::random_event_stream(scenario, first, rng);
+    if (!o.events_dir.empty()) {
+      std::filesystem::create_directories(o.events_dir);
+      write_file_atomically(std::filesystem::path(o.events_dir) / fmt::format("stream-{}.events.json", k + 1), events_to_json(events));
+    }
     const replanning::Simulation sim = replanning::simulate(scenario, events, o.choice);
     const bool ok = validation::validate_with_events(scenario, events, sim.executed).valid();
     valid += ok;
@@ -85,10 +90,11 @@ void add_bench_replan_command(CLI::App& bench, Action& run) {
   cmd->add_option("--streams", o->streams, "event streams, seeded --stream-seed .. --stream-seed + N - 1")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--stream-seed", o->seed, "seed of the first stream")->capture_default_str();
   cmd->add_option("--out", o->out, "CSV, one row per stream");
+  cmd->add_option("--events-dir", o->events_dir, "folder to write each stream's events file into (to rerun one with simulate)");
   add_method_options(*cmd, o->choice);
   cmd->callback([&run, o] {
     run = [o] {
-      check_outputs({{"", o->input.path}}, {{"--out", o->out}});
+      check_outputs({{"", o->input.path}}, {{"--out", o->out}, {"--events-dir", o->events_dir, OutputKind::folder}});
       return run_replan_bench(*o);
     };
   });

@@ -3,6 +3,7 @@ add_library(rescueplan_replanning STATIC
   event_streams.cpp
   fleet_state.cpp
   replan.cpp
+  servable.cpp
   simulate.cpp
 )
 add_library(rescueplan::replanning ALIAS rescueplan_replanning)

@@ -58,15 +58,20 @@ MissionEvents random_event_stream(const Instance& scenario, const Plan& plan, Rn
     e.time_s = rng.uniform(0.05, 0.6) * horizon;
     // Clear of the collapse whatever their order in time: a task under it would be refused after it.
     const std::vector<Obstacle>& in_force = collapses;
+    e.task.demand_kg = std::round(rng.uniform(0.2, 0.5) * min_payload * 10.0) / 10.0;
+    // Within reach: there and back in a straight line within 70 % of the longest range of a vehicle that
+    // carries it, so that detours around obstacles leave it servable.
+    double reach = 0.0;
+    for (const VehicleType& t : scenario.vehicle_types())
+      if (t.count > 0 && t.payload_kg >= e.task.demand_kg) reach = std::max(reach, 0.35 * t.range_m);
     geometry::Point p;
     int attempts = 0;
     do {
       p = {rng.uniform(scenario.bounds().min.x, scenario.bounds().max.x), rng.uniform(scenario.bounds().min.y, scenario.bounds().max.y)};
-    } while (!free_at(scenario, in_force, p) && ++attempts < 1000);
-    if (attempts >= 1000) continue;
+    } while ((!free_at(scenario, in_force, p) || geometry::distance(p, scenario.base()) > reach) && ++attempts < 10000);
+    if (attempts >= 10000) continue;
     e.task.id = fmt::format("new-{}", k + 1);
     e.task.position = p;
-    e.task.demand_kg = std::round(rng.uniform(0.2, 0.5) * min_payload * 10.0) / 10.0;
     const double priorities[] = {9.0, 3.0, 1.0};
     e.task.priority = priorities[rng.below(3)];
     if (e.task.priority == 9.0) e.task.deadline_s = std::round(e.time_s + rng.uniform(0.5, 1.0) * horizon);

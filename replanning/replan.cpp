@@ -16,6 +16,7 @@
 #include "pipeline/plan_status.h"
 #include "pipeline/solve.h"
 #include "replanning/fleet_state.h"
+#include "replanning/servable.h"
 #include "validation/event_rules.h"
 
 namespace rescueplan::replanning {
@@ -240,22 +241,17 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     for (const Task& t : rest.tasks) out.failed.push_back(t.id);
     out.warnings.push_back(fmt::format("{} task(s) remain and no vehicle can fly another sortie", rest.tasks.size()));
   } else if (!rest.tasks.empty()) {
-    bool payload_ok = true;
-    for (const Task& t : rest.tasks) {
-      bool carried = false;
-      for (const VehicleType& v : rest.vehicle_types) carried = carried || t.demand_kg <= v.payload_kg;
-      payload_ok = payload_ok && carried;
-    }
-    if (!payload_ok) {
-      std::vector<Task> kept;
-      for (const Task& t : rest.tasks) {
-        bool carried = false;
-        for (const VehicleType& v : rest.vehicle_types) carried = carried || t.demand_kg <= v.payload_kg;
-        if (carried) kept.push_back(t);
-        else out.failed.push_back(t.id), out.warnings.push_back(fmt::format("no vehicle left can carry {}", t.id));
+    const std::vector<bool> servable = servable_alone(map_geometry, scenario.base(), rest.vehicle_types, rest.tasks);
+    std::vector<Task> kept;
+    for (std::size_t k = 0; k < rest.tasks.size(); ++k) {
+      if (servable[k]) {
+        kept.push_back(rest.tasks[k]);
+        continue;
       }
-      rest.tasks = std::move(kept);
+      out.failed.push_back(rest.tasks[k].id);
+      out.warnings.push_back(fmt::format("no vehicle left can carry {} there and back within its range", rest.tasks[k].id));
     }
+    rest.tasks = std::move(kept);
   }
   // A deadline no ready vehicle can meet any more, even flying straight from the base the moment it is
   // ready, would make every plan infeasible and the search trade it against payload and range: the task is

@@ -5,10 +5,12 @@
 #include <set>
 
 #include "formulation/evaluate.h"
+#include "formulation/geometry_profiles.h"
 #include "formulation/route_clock.h"
 #include "geometry/clearance.h"
 #include "pipeline/solve.h"
 #include "replanning/replan.h"
+#include "replanning/servable.h"
 
 namespace rescueplan::replanning {
 namespace {
@@ -147,6 +149,18 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
     t.count = 1;
     for (const auto& [from, factor] : tl.speed_factors[v]) t.speed_mps = scenario.vehicle_types()[scenario.vehicles()[v].type].speed_mps * factor;
     d.vehicle_types.push_back(std::move(t));
+  }
+  if (!d.vehicle_types.empty() && !d.tasks.empty()) {
+    // Tasks no vehicle could serve at all are left out (they fail), as replanning leaves them out.
+    Instance::Data map = d;
+    map.tasks.clear();
+    const Instance map_instance(std::move(map));
+    const GeometryProfiles geometry(map_instance);
+    const std::vector<bool> servable = servable_alone(geometry, d.base, d.vehicle_types, d.tasks);
+    std::vector<Task> kept;
+    for (std::size_t k = 0; k < d.tasks.size(); ++k)
+      if (servable[k]) kept.push_back(d.tasks[k]);
+    d.tasks = std::move(kept);
   }
   if (!d.vehicle_types.empty() && !d.tasks.empty()) {
     const Instance offline(std::move(d));
