@@ -181,6 +181,22 @@ TEST(Replan, ATaskUnderANewObstacleFailsAndIsReported) {
   EXPECT_EQ(r.plan.status, PlanStatus::infeasible);
 }
 
+// A new task no vehicle can reach and come back from (13.4 km out; the longest range is 25 km) fails, named;
+// it used to make the whole remaining problem infeasible on its face, so that no route was planned at all
+// and a reachable new task went unserved too.
+TEST(Replan, AnUnreachableNewTaskFailsAloneAndTheRestIsPlanned) {
+  const MissionEvents e = events(R"([{"time": 300, "type": "new_task", "task": {"id": "FAR", "position": [9500, 9500], "demand": 1}},
+                                     {"time": 300, "type": "new_task", "task": {"id": "NEAR", "position": [1500, 2500], "demand": 1}}])");
+  const Replanned r = replan(mission15(), e, mission15_plan(), 300.0, quick_options());
+  EXPECT_EQ(r.failed, std::vector<std::string>{"FAR"});
+  bool near = false;
+  for (const Route& route : r.plan.routes) near = near || std::count(route.tasks.begin(), route.tasks.end(), "NEAR") > 0;
+  EXPECT_TRUE(near);
+  ASSERT_EQ(r.report.violations.size(), 1u);
+  EXPECT_EQ(r.report.violations.front().code, "task-missing");
+  EXPECT_EQ(r.report.violations.front().where, "FAR");
+}
+
 TEST(Replan, IgnoresEventsAfterItsTime) {
   const MissionEvents e = events(R"([{"time": 5000, "type": "vehicle_lost", "vehicle": "uav-1"}])");
   const Replanned r = replan(mission15(), e, mission15_plan(), 100.0, quick_options());
