@@ -13,6 +13,8 @@ add_library(rescueplan_exact STATIC
   milp_cbc.cpp
   milp_model.cpp
   column_generation.cpp
+  pricing_slots.cpp
+  route_master.cpp
   labelling_pricer.cpp
   route_table.cpp
   vehicle_plans.cpp

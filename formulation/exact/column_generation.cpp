@@ -1,7 +1,5 @@
 #include "formulation/exact/column_generation.h"
 
-#include <coin/ClpSimplex.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +9,8 @@
 
 #include "formulation/exact/bound_types.h"
 #include "formulation/exact/labelling_pricer.h"
+#include "formulation/exact/pricing_slots.h"
+#include "formulation/exact/route_master.h"
 #include "formulation/exact/route_table.h"
 #include "formulation/exact/serves_alone.h"
 
@@ -21,92 +21,10 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 using Clock = std::chrono::steady_clock;
 using detail::PricingProblem;
 using detail::RouteColumn;
-
-// One vehicle type (count > 0): its pricing problem and the most routes it may fly.
-struct TypeSlot {
-  DistanceMatrix closed;  // closed under shortest paths: which tasks the type could serve at all
-  PricingProblem problem;
-  std::vector<std::vector<std::size_t>> neighbourhoods;
-  double max_routes = 0.0;
-  std::size_t type = 0;  // index into instance.vehicle_types()
-};
-
-// Rows 0..n-1: each task covered exactly once; rows n..n+K-1: at most max_routes routes of type k. Columns
-// 0..n-1 are artificial (task i alone, at `artificial_cost`), so that every restricted master is feasible.
-// The ClpSimplex object lives across rounds: columns are appended and the primal simplex restarts from the
-// previous basis.
-class RestrictedMaster {
- public:
-  RestrictedMaster(std::size_t tasks, const std::vector<TypeSlot>& slots, double artificial_cost) : n_(tasks) {
-    lp_.setLogLevel(0);
-    std::vector<double> row_lo(tasks, 1.0), row_hi(tasks, 1.0);
-    for (const TypeSlot& s : slots) {
-      row_lo.push_back(-COIN_DBL_MAX);
-      row_hi.push_back(s.max_routes);
-    }
-    std::vector<CoinBigIndex> start(tasks + 1);
-    std::vector<int> index(tasks);
-    std::vector<double> value(tasks, 1.0), lo(tasks, 0.0), hi(tasks, COIN_DBL_MAX), cost(tasks, artificial_cost);
-    for (std::size_t i = 0; i <= tasks; ++i) start[i] = static_cast<CoinBigIndex>(i);
-    for (std::size_t i = 0; i < tasks; ++i) index[i] = static_cast<int>(i);
-    lp_.loadProblem(static_cast<int>(tasks), static_cast<int>(row_lo.size()), start.data(), index.data(), value.data(),
-                    lo.data(), hi.data(), cost.data(), row_lo.data(), row_hi.data());
-  }
-
-  // Buffered: CLP takes the new columns in one call before the next solve.
-  void add(std::size_t slot, const RouteColumn& column) {
-    std::vector<std::pair<int, double>> entries;
-    for (std::size_t t : column.tasks) entries.emplace_back(static_cast<int>(t), 1.0);
-    entries.emplace_back(static_cast<int>(n_ + slot), 1.0);
-    std::sort(entries.begin(), entries.end());
-    for (std::size_t e = 0; e < entries.size(); ++e)
-      if (e > 0 && entries[e].first == entries[e - 1].first) {
-        values_.back() += 1.0;  // an ng-route visiting a task twice covers its row twice
-      } else {
-        rows_.push_back(entries[e].first);
-        values_.push_back(1.0);
-      }
-    costs_.push_back(column.cost);
-    starts_.push_back(static_cast<CoinBigIndex>(rows_.size()));
-  }
-
-  // Primal simplex from the last basis; from scratch if that fails.
-  bool solve() {
-    if (!costs_.empty()) {
-      const std::vector<double> lo(costs_.size(), 0.0), hi(costs_.size(), COIN_DBL_MAX);
-      lp_.addColumns(static_cast<int>(costs_.size()), lo.data(), hi.data(), costs_.data(), starts_.data(), rows_.data(),
-                     values_.data());
-      costs_.clear();
-      rows_.clear();
-      values_.clear();
-      starts_.assign(1, 0);
-    }
-    lp_.primal();
-    if (lp_.isProvenOptimal()) return true;
-    lp_.allSlackBasis(true);
-    lp_.primal();
-    return lp_.isProvenOptimal();
-  }
-  // The largest value of an artificial column in the last solution.
-  double artificial_use() const {
-    const double* x = lp_.primalColumnSolution();
-    return n_ == 0 ? 0.0 : *std::max_element(x, x + n_);
-  }
-  double value() const { return lp_.objectiveValue(); }
-  std::vector<double> task_duals() const {
-    const double* y = lp_.dualRowSolution();
-    return {y, y + n_};
-  }
-  // The dual of type slot's route-count row: <= 0, as the row is <= in a minimisation.
-  double count_dual(std::size_t slot) const { return std::min(0.0, lp_.dualRowSolution()[n_ + slot]); }
-
- private:
-  std::size_t n_ = 0;
-  ClpSimplex lp_;
-  std::vector<CoinBigIndex> starts_{0};
-  std::vector<int> rows_;
-  std::vector<double> values_, costs_;
-};
+using detail::RouteMaster;
+using detail::TypeSlot;
+using detail::every_task_servable;
+using detail::route_limits;
 
 struct Run {
   double bound = -inf;
@@ -117,44 +35,6 @@ struct Run {
   std::size_t iterations = 0, exact_rounds = 0, columns = 0;
 };
 
-std::vector<TypeSlot> type_slots(const Instance& instance, const TravelMatrices& travel, const ColumnGenerationOptions& o,
-                                 bool distance_cost) {
-  std::vector<TypeSlot> slots;
-  const std::size_t n = instance.num_tasks();
-  for (const VehicleType& type : instance.vehicle_types()) {
-    if (type.count <= 0) continue;
-    TypeSlot s;
-    s.type = static_cast<std::size_t>(&type - instance.vehicle_types().data());
-    s.closed = detail::shortest_paths(travel.of(type.kind));
-    s.max_routes = std::min(static_cast<double>(type.count) * type.sorties, static_cast<double>(n));
-    slots.push_back(std::move(s));
-    TypeSlot& slot = slots.back();
-    PricingProblem& p = slot.problem;
-    p.tasks = &instance.tasks();
-    for (std::size_t t = 0; t < n; ++t)
-      if (detail::serves_alone(slot.closed, type.payload_kg, type.range_m, instance.tasks()[t], t)) p.eligible.push_back(t);
-    p.speed_mps = type.speed_mps;
-    p.payload_kg = type.payload_kg;
-    p.range_m = type.range_m;
-    p.duration_limit_s = inf;
-    p.distance_cost = distance_cost;
-    p.ng_size = o.ng_size;
-  }
-  for (TypeSlot& slot : slots) {
-    slot.problem.matrix = &travel.of(instance.vehicle_types()[slot.type].kind);
-    slot.neighbourhoods = detail::ng_neighbourhoods(slot.problem);
-  }
-  return slots;
-}
-
-// Whether some type could serve each task on a route of its own; if not, no plan exists.
-bool every_task_servable(const std::vector<TypeSlot>& slots, std::size_t n) {
-  std::vector<bool> served(n, false);
-  for (const TypeSlot& s : slots)
-    for (std::size_t t : s.problem.eligible) served[t] = true;
-  return std::all_of(served.begin(), served.end(), [](bool b) { return b; });
-}
-
 // Column generation on the master whose routes are those of `slots` (their limits), from the columns of
 // `pool` that keep them and one single-task route per type and task. Every round priced exactly gives the
 // Lagrangian value L(pi) = sum_i pi_i + sum_k U_k min(0, least reduced cost of a type-k route), a lower bound
@@ -164,7 +44,7 @@ bool every_task_servable(const std::vector<TypeSlot>& slots, std::size_t n) {
 Run generate(const std::vector<TypeSlot>& slots, std::size_t n, bool feasibility, double artificial_cost,
              std::vector<std::vector<RouteColumn>>& pool, const ColumnGenerationOptions& o, Clock::time_point deadline) {
   Run run;
-  RestrictedMaster master(n, slots, artificial_cost);
+  RouteMaster master(n, route_limits(slots), artificial_cost);
   for (std::size_t k = 0; k < slots.size(); ++k) {
     if (pool[k].empty())
       for (std::size_t t : slots[k].problem.eligible) pool[k].push_back({{t}, 0.0, 0.0});
@@ -192,7 +72,7 @@ Run generate(const std::vector<TypeSlot>& slots, std::size_t n, bool feasibility
     limits.labels_per_task = o.heuristic_labels_per_task;
     // A route improves the master when its reduced cost, the route-count dual included, is negative; below
     // CLP's dual tolerance it may already be in the master, so a margin above that avoids cycling.
-    const auto set_threshold = [&](std::size_t k) { limits.column_below = master.count_dual(k) - 1e-7 * scale; };
+    const auto set_threshold = [&](std::size_t k) { limits.column_below = std::min(0.0, master.count_dual(k)) - 1e-7 * scale; };
     std::vector<std::vector<RouteColumn>> found(slots.size());
     bool any = false;
     if (o.heuristic_pricing) {
@@ -275,26 +155,13 @@ ColumnGenerationResult column_generation_distance_bound(const Instance& instance
     result.converged = true;
     return result;
   }
-  const std::vector<TypeSlot> slots = type_slots(instance, travel, options, true);
+  const std::vector<TypeSlot> slots = detail::type_slots(instance, travel, options.ng_size, true);
   if (!every_task_servable(slots, n)) {
     result.bound = inf;
     result.converged = true;
     return result;
   }
-  // Artificial columns dearer than covering every task by its own costliest round trip, ten times over: they
-  // leave the master once real routes can cover. The bound does not depend on this price (the Lagrangian
-  // value is that of the master without them), only how soon it is strong.
-  double artificial = 1.0;
-  for (std::size_t t = 0; t < n; ++t) {
-    double trip = 0.0;
-    for (const TypeSlot& s : slots)
-      if (std::find(s.problem.eligible.begin(), s.problem.eligible.end(), t) != s.problem.eligible.end())
-        trip = std::max(trip, std::isfinite((*s.problem.matrix)(0, t + 1) + (*s.problem.matrix)(t + 1, 0))
-                                  ? (*s.problem.matrix)(0, t + 1) + (*s.problem.matrix)(t + 1, 0)
-                                  : s.closed(0, t + 1) + s.closed(t + 1, 0));
-    artificial += trip;
-  }
-  artificial *= 10.0;
+  const double artificial = detail::artificial_route_cost(slots, n);
   std::vector<std::vector<RouteColumn>> pool(slots.size());
   const Run run = generate(slots, n, false, artificial, pool,
                            options, start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s)));
@@ -320,7 +187,7 @@ ColumnGenerationResult column_generation_makespan_bound(const Instance& instance
   const std::size_t n = instance.num_tasks();
   result.bound = std::max(0.0, proven_lower);
   if (n == 0 || !std::isfinite(result.bound)) return result;
-  std::vector<TypeSlot> slots = type_slots(instance, travel, options, false);
+  std::vector<TypeSlot> slots = detail::type_slots(instance, travel, options.ng_size, false);
   if (!every_task_servable(slots, n)) {
     result.bound = inf;
     return result;
@@ -380,7 +247,7 @@ double enumerated_master_lp(const Instance& instance, const TravelMatrices& trav
     for (std::size_t t = 0; t < n; ++t)
       if (std::isfinite(type.length_m[std::size_t{1} << t])) artificial += type.length_m[std::size_t{1} << t];
   artificial *= 1000.0;
-  RestrictedMaster master(n, rows, artificial);
+  RouteMaster master(n, route_limits(rows), artificial);
   for (std::size_t slot = 0; slot < table.types().size(); ++slot) {
     const TypeRoutes& type = table.types()[slot];
     for (std::size_t s = 1; s < type.length_m.size(); ++s) {

@@ -74,7 +74,8 @@ class Labelling {
         const Label& l = pool_[id];
         const std::size_t at = p_.eligible[l.node] + 1;
         const double back = (*p_.matrix)(at, 0);
-        if (within(l.length_m + back, p_.range_m) && within(l.time_s + back / p_.speed_mps, p_.duration_limit_s)) {
+        if (within(l.length_m + back, p_.range_m) && within(l.time_s + back / p_.speed_mps, p_.duration_limit_s) &&
+            penalty(at, 0) < inf) {
           const double rc = l.reduced_cost + arc_cost(at, 0);
           least = std::min(least, rc);
           if (rc < limits_.column_below) closures.emplace_back(rc, id);
@@ -113,8 +114,12 @@ class Labelling {
   }
 
  private:
+  double penalty(std::size_t from, std::size_t to) const {
+    return p_.arc_penalty == nullptr ? 0.0 : (*p_.arc_penalty)[from * (p_.tasks->size() + 1) + to];
+  }
+  // +infinity for a forbidden arc.
   double arc_cost(std::size_t from, std::size_t to) const {
-    return (p_.distance_cost ? (*p_.matrix)(from, to) : 0.0) - (to == 0 ? 0.0 : duals_[to - 1]);
+    return (p_.distance_cost ? (*p_.matrix)(from, to) : 0.0) - (to == 0 ? 0.0 : duals_[to - 1]) + penalty(from, to);
   }
 
   // The most tasks a label may still visit: by the visit cap and by the payload over the least demand.
@@ -166,7 +171,7 @@ class Labelling {
     }
     const double leg = (*p_.matrix)(at, to);
     const double back = (*p_.matrix)(to, 0);
-    if (!std::isfinite(leg) || !std::isfinite(back)) return;
+    if (!std::isfinite(leg) || !std::isfinite(back) || penalty(at, to) == inf) return;
     l.load_kg += task.demand_kg;
     l.length_m += leg;
     const double arrival = l.time_s + leg / p_.speed_mps;
@@ -179,7 +184,9 @@ class Labelling {
     l.node = static_cast<std::uint32_t>(q);
     l.parent = from;
     l.alive = true;
-    if (l.reduced_cost + completion_[more_visits(l)][q] >= 0.0) return;  // no negative route through it
+    // No route through it could be returned (below column_below) or lower the bound's min(0, least); the
+    // threshold is above 0 when a route-count row's lower bound binds (branching on the number of routes).
+    if (l.reduced_cost + completion_[more_visits(l)][q] >= std::max(0.0, limits_.column_below)) return;
     std::vector<int>& here = node_labels_[q];
     for (int other : here)
       if (pool_[other].alive && dominates(pool_[other], l)) return;
@@ -269,6 +276,15 @@ double route_cost_if_feasible(const PricingProblem& p, const std::vector<std::si
   }
   length += (*p.matrix)(at, 0);
   time += (*p.matrix)(at, 0) / p.speed_mps;
+  if (p.arc_penalty != nullptr) {
+    const std::size_t size = p.tasks->size() + 1;
+    std::size_t from = 0;
+    for (std::size_t t : tasks) {
+      if ((*p.arc_penalty)[from * size + t + 1] == inf) return -1.0;
+      from = t + 1;
+    }
+    if ((*p.arc_penalty)[from * size] == inf) return -1.0;
+  }
   if (!within(load, p.payload_kg) || !within(length, p.range_m) || !within(time, p.duration_limit_s) ||
       !std::isfinite(length))
     return -1.0;

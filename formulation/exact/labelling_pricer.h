@@ -28,6 +28,10 @@ struct PricingProblem {
   double duration_limit_s = 0.0;  // +infinity: none
   bool distance_cost = true;      // a route costs its length; otherwise nothing (the feasibility master)
   std::size_t ng_size = 8;        // each task's ng-neighbourhood: itself and its ng_size - 1 nearest
+  // Optional, by node index (0 the base, t + 1 task t) row-major over (tasks + 1)^2: added to the reduced
+  // cost of every use of the arc (the duals of branch-and-price's capacity cuts); +infinity forbids the arc
+  // (its branching decisions). Null: every arc allowed at no extra cost.
+  const std::vector<double>* arc_penalty = nullptr;
 };
 
 // A route as the master sees it: its tasks in order (a task may repeat on an ng-route) and its cost.
@@ -66,7 +70,8 @@ std::vector<std::vector<std::size_t>> ng_neighbourhoods(const PricingProblem& pr
 PricingResult price_routes(const PricingProblem& problem, const std::vector<std::vector<std::size_t>>& neighbourhoods,
                            const std::vector<double>& duals, const PricingLimits& limits);
 
-// The route's cost when it keeps the problem's limits (as the pricer checks them), else a negative value.
+// The route's cost when it keeps the problem's limits (as the pricer checks them) and uses no forbidden arc,
+// else a negative value.
 double route_cost_if_feasible(const PricingProblem& problem, const std::vector<std::size_t>& tasks);
 
 }  // namespace rescueplan::exact::detail
