@@ -6,6 +6,9 @@
 //   exact_bench cg [SECONDS=60] [NG=8]  the column-generation bound: its root value against the published optimum
 //                          of each CVRPLIB A/E/P file (the file's fleet, rounded distances), then on
 //                          paper-30/60 (geodesic) against the other bounds, distance and makespan
+//   exact_bench bnp [SECONDS=60] [CUTS=1] [FILE...]  branch-and-price on the same CVRPLIB files (or the named
+//                          ones), proven optimal or the bound at the limit, against the published optimum;
+//                          then paper-30 distance
 //   exact_bench mission    the mission model: 12 tasks, 3 UAV + 2 UGV with 3 sorties each, priorities and
 //                          deadlines (mission_like below), proven optimal for each objective, with every bound
 
@@ -15,8 +18,10 @@
 #include <limits>
 #include <fmt/format.h>
 #include <string>
+#include <vector>
 
 #include "formulation/benchmark_io.h"
+#include "formulation/exact/branch_and_price.h"
 #include "formulation/exact/column_generation.h"
 #include "formulation/exact/exact_dp.h"
 #include "formulation/exact/lower_bounds.h"
@@ -224,7 +229,38 @@ int column_generation_protocol(double seconds, std::size_t ng_size) {
   return 0;
 }
 
+int branch_and_price_protocol(double seconds, bool cuts, const std::vector<std::string>& only) {
+  BranchAndPriceOptions o;
+  o.time_limit_s = seconds;
+  o.capacity_cuts = cuts;
+  fmt::print("branch-and-price, ng {}, capacity cuts {}, time limit {:g} s\n", o.ng_size, cuts ? "on" : "off", seconds);
+  fmt::print("{:<10} {:>5} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>7} {:>6} {:>8}\n", "instance", "tasks", "optimum",
+             "status", "cost", "bound", "root", "root_nc", "nodes", "cuts", "time_s");
+  for (const KnownCvrp& k : known_cvrp) {
+    if (!only.empty() && std::find(only.begin(), only.end(), k.file) == only.end()) continue;
+    const Instance instance = read_benchmark(std::string(RESCUEPLAN_PROJECT_DIR) + "/tests/data/benchmarks/cvrp/" + k.file + ".vrp",
+                                             {k.vehicles, EuclideanRule::rounded});
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+    const BranchAndPriceResult r = solve_branch_and_price(instance, travel, o);
+    fmt::print("{:<10} {:>5} {:>9.0f} {:>9} {:>9.2f} {:>9.2f} {:>9.2f} {:>8.2f} {:>7} {:>6} {:>8.2f}\n", k.file,
+               instance.num_tasks(), k.optimum, to_string(r.solve.status), r.solve.cost.total_distance_m, r.bound,
+               r.root_bound, r.root_bound_without_cuts, r.nodes, r.cuts, r.solve.runtime_s);
+    std::fflush(stdout);
+  }
+  if (only.empty())
+    for (const char* file : {"paper-30.json", "paper-60.json"}) {
+      const Instance instance = load_instance(std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/" + file);
+      const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+      fmt::print("{} distance: {}\n", file, solve_branch_and_price(instance, travel, o).summary());
+      std::fflush(stdout);
+    }
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "bnp")
+    return branch_and_price_protocol(argc > 2 ? std::atof(argv[2]) : 60.0, argc > 3 ? std::atoi(argv[3]) != 0 : true,
+                                     std::vector<std::string>(argv + std::min(argc, 4), argv + argc));
   if (argc > 1 && std::string(argv[1]) == "bounds") return bounds_protocol();
   if (argc > 1 && std::string(argv[1]) == "cg") 
     return column_generation_protocol(argc > 2 ? std::atof(argv[2]) : 60.0,

@@ -12,6 +12,8 @@ add_library(rescueplan_exact STATIC
   milp.cpp
   milp_cbc.cpp
   milp_model.cpp
+  branch_and_price.cpp
+  capacity_cuts.cpp
   column_generation.cpp
   pricing_slots.cpp
   route_master.cpp

@@ -54,7 +54,10 @@ int RouteMaster::add_cut(const std::vector<std::pair<int, double>>& entries, dou
   return static_cast<int>(cuts_++);
 }
 
-void RouteMaster::set_column_upper(int column, double upper) { lp_.setColumnUpper(column, upper); }
+void RouteMaster::set_column_upper(int column, double upper) {
+  flush();
+  lp_.setColumnUpper(column, upper);
+}
 
 void RouteMaster::set_route_bounds(std::size_t slot, double lower, double upper) {
   lp_.setRowLower(static_cast<int>(n_ + slot), lower > 0.0 ? lower : -COIN_DBL_MAX);

@@ -29,6 +29,9 @@ class RouteMaster {
 
   // Primal simplex from the last basis; from scratch if that fails.
   bool solve();
+  // After a failed solve: CLP proved the LP infeasible (only route-count bounds can do that, the artificial
+  // columns cover every task).
+  bool proven_infeasible() const { return lp_.isProvenPrimalInfeasible(); }
 
   std::size_t num_tasks() const { return n_; }
   int num_columns() const { return columns_ + static_cast<int>(pending_costs_.size()); }

@@ -1,6 +1,7 @@
 # The exact methods: Held-Karp, subset DP, CBC MILP and Ipopt bounds, against brute force and known optima.
 rescueplan_add_test(exact_tests
   brute_force.cpp
+  branch_and_price_test.cpp
   column_generation_test.cpp
   held_karp_test.cpp
   lower_bounds_test.cpp
@@ -12,6 +13,7 @@ rescueplan_add_test(exact_tests
   LIBS rescueplan::exact fmt::fmt nlohmann_json::nlohmann_json
   # The cross-checks over a hundred random scenarios and the 30/60-task bounds: tens of seconds each.
   SLOW Milp.AgreesWithDpAndBruteForceOnRandomScenarios
+       BranchAndPrice.ProvesTheDpOptimumOnRandomScenarios
        ColumnGeneration.NeverExceedsTheOptimumAndDominatesTheBoundsItExtends
        ExactDpMission.MatchesBruteForceWithPrioritiesDeadlinesAndSorties
        LowerBounds.NeverExceedTheOptimum

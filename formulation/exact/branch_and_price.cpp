@@ -1,0 +1,601 @@
+#include "formulation/exact/branch_and_price.h"
+
+#include <OsiClpSolverInterface.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <memory>
+#include <queue>
+#include <stdexcept>
+#include <vector>
+
+#include "formulation/exact/capacity_cuts.h"
+#include "formulation/exact/labelling_pricer.h"
+#include "formulation/exact/milp_cbc.h"
+#include "formulation/exact/pricing_slots.h"
+#include "formulation/exact/route_master.h"
+
+namespace rescueplan::exact {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+using Clock = std::chrono::steady_clock;
+using detail::CapacityCut;
+using detail::RouteColumn;
+using detail::RouteMaster;
+using detail::TypeSlot;
+
+// A route the master holds: its type slot, its tasks in order (an ng-route may repeat one) and its length.
+struct Column {
+  std::size_t slot = 0;
+  std::vector<std::size_t> tasks;
+  double cost = 0.0;
+  bool elementary = true;
+  int lp_index = -1;
+};
+
+// A branching decision. Route counts bound the routes of one type; an arc is that of one type, by node index
+// (0 the base, t + 1 task t).
+struct Decision {
+  enum class Kind { routes_at_most, routes_at_least, forbid_arc, require_arc } kind = Kind::forbid_arc;
+  std::size_t slot = 0;
+  std::size_t from = 0, to = 0;
+  double routes = 0.0;
+};
+
+struct Node {
+  std::vector<Decision> decisions;
+  double bound = -inf;  // a valid bound on every plan the node admits (its parent's, until it is solved)
+  std::size_t id = 0;
+};
+
+// The least bound first; among equal bounds, the node made first, so that a search is the same on every run.
+struct LaterOrWeaker {
+  bool operator()(const Node& a, const Node& b) const { return a.bound > b.bound || (a.bound == b.bound && a.id > b.id); }
+};
+
+bool elementary(const std::vector<std::size_t>& tasks) {
+  std::vector<std::size_t> sorted = tasks;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
+double fractional_part_distance(double v) {  // distance to the nearest integer
+  return std::abs(v - std::round(v));
+}
+
+class Search {
+ public:
+  Search(const Instance& instance, const TravelMatrices& travel, const BranchAndPriceOptions& options)
+      : instance_(instance),
+        travel_(travel),
+        o_(options),
+        n_(instance.num_tasks()),
+        size_(n_ + 1),
+        start_(Clock::now()),
+        deadline_(start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s))),
+        slots_(detail::type_slots(instance, travel, options.ng_size, true)) {}
+
+  BranchAndPriceResult run();
+
+ private:
+  enum class Outcome { pruned, integral, branched, stopped, stuck };
+
+  bool out_of_time() const { return Clock::now() >= deadline_; }
+  bool prunable(double bound) const;
+  bool add_column(std::size_t slot, std::vector<std::size_t> tasks, double cost);  // false: already held
+  void add_cut(CapacityCut cut);
+  bool apply(const Node& node);  // false: the node admits no plan
+  std::vector<std::vector<double>> pricing_penalties() const;
+  Outcome solve_node(Node& node, bool root, std::vector<Node>& children);
+  bool try_integral(double value);
+  void restricted_master_heuristic();
+  void offer(const std::vector<const Column*>& routes);
+  Assignment assignment_of(const std::vector<const Column*>& routes) const;
+
+  const Instance& instance_;
+  const TravelMatrices& travel_;
+  const BranchAndPriceOptions& o_;
+  std::size_t n_, size_;
+  Clock::time_point start_, deadline_;
+  std::vector<TypeSlot> slots_;
+  std::unique_ptr<RouteMaster> master_;
+  std::vector<Column> columns_;
+  std::map<std::pair<std::size_t, std::vector<std::size_t>>, std::size_t> known_;  // (slot, tasks) -> column
+  std::vector<CapacityCut> cuts_;
+  std::vector<std::vector<double>> base_penalty_;  // the node's forbidden arcs (+infinity) per slot
+  std::vector<double> lower_routes_, upper_routes_;  // the node's route-count bounds per slot
+  double incumbent_ = inf;
+  Assignment best_;
+  bool integral_costs_ = false;
+  double capacity_ = inf;
+  // More than any plan can cost: at most 2n legs (n tasks, at most n routes), none longer than the longest
+  // finite entry of a matrix. A node bound above it proves that the node holds no plan.
+  double plan_cost_ceiling_ = inf;
+  BranchAndPriceResult result_;
+};
+
+bool Search::prunable(double bound) const {
+  if (bound > plan_cost_ceiling_) return true;  // no plan at all in the node
+  if (!std::isfinite(incumbent_)) return false;
+  // Whole-number route costs: no plan costs strictly between an integer and the next, so a bound above
+  // incumbent - 1 proves that none is cheaper.
+  if (integral_costs_) return std::ceil(bound - 1e-6) >= incumbent_ - 1e-6;
+  return bound >= incumbent_ - 1e-9 * std::max(1.0, std::abs(incumbent_));
+}
+
+bool Search::add_column(std::size_t slot, std::vector<std::size_t> tasks, double cost) {
+  auto [it, fresh] = known_.try_emplace({slot, tasks}, columns_.size());
+  if (!fresh) return false;
+  Column c;
+  c.slot = slot;
+  c.cost = cost;
+  c.elementary = elementary(tasks);
+  c.tasks = std::move(tasks);
+  std::vector<std::pair<int, double>> cut_entries;
+  for (std::size_t k = 0; k < cuts_.size(); ++k)
+    if (const int e = detail::entries_into(cuts_[k], c.tasks); e > 0) cut_entries.emplace_back(static_cast<int>(k), e);
+  c.lp_index = master_->add(slot, {c.tasks, c.cost, 0.0}, cut_entries);
+  columns_.push_back(std::move(c));
+  return true;
+}
+
+void Search::add_cut(CapacityCut cut) {
+  std::vector<std::pair<int, double>> entries;
+  for (const Column& c : columns_)
+    if (const int e = detail::entries_into(cut, c.tasks); e > 0) entries.emplace_back(c.lp_index, e);
+  master_->add_cut(entries, cut.rhs);
+  cuts_.push_back(std::move(cut));
+  ++result_.cuts;
+}
+
+bool Search::apply(const Node& node) {
+  base_penalty_.assign(slots_.size(), std::vector<double>(size_ * size_, 0.0));
+  lower_routes_.assign(slots_.size(), 0.0);
+  upper_routes_.clear();
+  for (const TypeSlot& s : slots_) upper_routes_.push_back(s.max_routes);
+  const auto forbid_task = [&](std::size_t slot, std::size_t node_index) {
+    for (std::size_t x = 0; x < size_; ++x) {
+      base_penalty_[slot][x * size_ + node_index] = inf;
+      base_penalty_[slot][node_index * size_ + x] = inf;
+    }
+  };
+  for (const Decision& d : node.decisions) {
+    std::vector<double>& pen = base_penalty_[d.slot];
+    switch (d.kind) {
+      case Decision::Kind::routes_at_most: upper_routes_[d.slot] = std::min(upper_routes_[d.slot], d.routes); break;
+      case Decision::Kind::routes_at_least: lower_routes_[d.slot] = std::max(lower_routes_[d.slot], d.routes); break;
+      case Decision::Kind::forbid_arc: pen[d.from * size_ + d.to] = inf; break;
+      case Decision::Kind::require_arc:
+        // The task at either end is left only along the arc by this type, and served by no other type.
+        for (std::size_t x = 0; x < size_; ++x) {
+          if (d.from != 0 && x != d.to) pen[d.from * size_ + x] = inf;
+          if (d.to != 0 && x != d.from) pen[x * size_ + d.to] = inf;
+        }
+        for (std::size_t other = 0; other < slots_.size(); ++other) {
+          if (other == d.slot) continue;
+          if (d.from != 0) forbid_task(other, d.from);
+          if (d.to != 0) forbid_task(other, d.to);
+        }
+        break;
+    }
+  }
+  for (std::size_t k = 0; k < slots_.size(); ++k) {
+    if (lower_routes_[k] > upper_routes_[k]) return false;  // the decisions contradict each other
+    master_->set_route_bounds(k, lower_routes_[k], upper_routes_[k]);
+  }
+  for (const Column& c : columns_) {
+    const std::vector<double>& pen = base_penalty_[c.slot];
+    bool allowed = true;
+    std::size_t from = 0;
+    for (std::size_t t : c.tasks) {
+      allowed = allowed && pen[from * size_ + t + 1] != inf;
+      from = t + 1;
+    }
+    allowed = allowed && pen[from * size_] != inf;
+    master_->set_column_upper(c.lp_index, allowed ? COIN_DBL_MAX : 0.0);
+  }
+  return true;
+}
+
+std::vector<std::vector<double>> Search::pricing_penalties() const {
+  std::vector<std::vector<double>> pen = base_penalty_;
+  const std::vector<double> mu = master_->cut_duals();
+  for (std::size_t c = 0; c < cuts_.size(); ++c) {
+    if (mu[c] <= 0.0) continue;
+    const std::vector<bool>& in = cuts_[c].in_set;
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (!in[j]) continue;
+      for (std::size_t i = 0; i <= n_; ++i)
+        if (i == 0 || !in[i - 1])
+          for (std::vector<double>& p : pen)
+            if (p[i * size_ + j + 1] != inf) p[i * size_ + j + 1] -= mu[c];
+    }
+  }
+  return pen;
+}
+
+Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& children) {
+  if (!apply(node)) return Outcome::pruned;
+  std::size_t cut_rounds = 0;
+  const std::size_t max_cut_rounds = o_.capacity_cuts ? (root ? o_.cut_rounds_root : 5) : 0;
+  while (true) {
+    if (out_of_time()) return Outcome::stopped;
+    if (!master_->solve()) return master_->proven_infeasible() ? Outcome::pruned : Outcome::stuck;
+    const std::vector<double> duals = master_->task_duals();
+    const std::vector<double> mu = master_->cut_duals();
+    const std::vector<std::vector<double>> penalties = pricing_penalties();
+    double scale = 1.0;
+    for (double y : duals) scale = std::max(scale, std::abs(y));
+    detail::PricingLimits limits;
+    limits.max_columns = 30;
+    limits.deadline = deadline_;
+    std::vector<std::vector<RouteColumn>> found(slots_.size());
+    bool any = false;
+    const auto price = [&](bool exact, double& value, double& magnitude, bool& complete) {
+      limits.exact = exact;
+      for (std::size_t k = 0; k < slots_.size(); ++k) {
+        detail::PricingProblem p = slots_[k].problem;
+        p.arc_penalty = &penalties[k];
+        limits.column_below = master_->count_dual(k) - 1e-7 * scale;
+        detail::PricingResult r = detail::price_routes(p, slots_[k].neighbourhoods, duals, limits);
+        complete = complete && r.complete;
+        value += upper_routes_[k] * r.min_reduced_cost;
+        magnitude += upper_routes_[k] * std::abs(r.min_reduced_cost);
+        found[k] = std::move(r.columns);
+        any = any || !found[k].empty();
+      }
+    };
+    // Routes the master already holds can come back within CLP's tolerances; only new ones go on.
+    const auto add_found = [&] {
+      bool added = false;
+      for (std::size_t k = 0; k < slots_.size(); ++k)
+        for (RouteColumn& c : found[k])
+          if (add_column(k, std::move(c.tasks), c.cost)) {  // the pricer returns a route with its length
+            ++result_.columns;
+            added = true;
+          }
+      return added;
+    };
+    double value = 0.0, magnitude = 1.0;
+    bool complete = true;
+    price(false, value, magnitude, complete);
+    if (any && add_found()) continue;
+    // The Lagrangian value of the node's master: the task rows and the cuts relaxed with their duals (the
+    // cuts' >= 0), the route-count rows kept; valid for any duals (docs/exact.md).
+    value = 0.0;
+    magnitude = 1.0;
+    complete = true;
+    any = false;
+    for (double y : duals) {
+      value += y;
+      magnitude += std::abs(y);
+    }
+    for (std::size_t c = 0; c < cuts_.size(); ++c) {
+      value += mu[c] * cuts_[c].rhs;
+      magnitude += mu[c] * cuts_[c].rhs;
+    }
+    price(true, value, magnitude, complete);
+    node.bound = std::max(node.bound, value - 1e-9 * magnitude);
+    if (root && cuts_.empty()) result_.root_bound_without_cuts = std::max(result_.root_bound_without_cuts, node.bound);
+    if (prunable(node.bound)) return Outcome::pruned;
+    if (!complete) return Outcome::stopped;  // a limit cut the exact pricing: the bound so far stands
+    if (any && add_found()) continue;
+    // Converged: the node's LP optimum over ng-routes with the cuts so far.
+    if (cut_rounds < max_cut_rounds && master_->artificial_use() <= 1e-7) {
+      std::vector<double> flow(size_ * size_, 0.0);
+      const double* x = master_->primal();
+      for (const Column& c : columns_) {
+        const double v = x[c.lp_index];
+        if (v <= 1e-9) continue;
+        std::size_t from = 0;
+        for (std::size_t t : c.tasks) {
+          flow[from * size_ + t + 1] += v;
+          from = t + 1;
+        }
+        flow[from * size_] += v;
+      }
+      std::vector<double> demand;
+      for (const Task& t : instance_.tasks()) demand.push_back(t.demand_kg);
+      std::vector<CapacityCut> cuts = detail::separate_capacity_cuts(flow, demand, capacity_, o_.cuts_per_round);
+      if (!cuts.empty()) {
+        ++cut_rounds;
+        for (CapacityCut& c : cuts) add_cut(std::move(c));
+        continue;
+      }
+    }
+    break;
+  }
+  if (root) result_.root_bound = node.bound;
+
+  // The solution's routes per type and arc flows per type.
+  const double* x = master_->primal();
+  std::vector<double> routes(slots_.size(), 0.0);
+  std::vector<std::vector<double>> flow(slots_.size(), std::vector<double>(size_ * size_, 0.0));
+  for (const Column& c : columns_) {
+    const double v = x[c.lp_index];
+    if (v <= 1e-9) continue;
+    routes[c.slot] += v;
+    std::size_t from = 0;
+    for (std::size_t t : c.tasks) {
+      flow[c.slot][from * size_ + t + 1] += v;
+      from = t + 1;
+    }
+    flow[c.slot][from * size_] += v;
+  }
+  const bool artificial = master_->artificial_use() > 1e-7;
+  // Branch on the number of routes of a type first (it moves the bound most where the LP splits routes),
+  // then on the arc of a type whose flow is nearest 1/2 (ties: the longer arc, then the first).
+  std::size_t best_slot = slots_.size();
+  double best_score = 1e-6;
+  for (std::size_t k = 0; k < slots_.size(); ++k)
+    if (const double f = fractional_part_distance(routes[k]); f > best_score) {
+      best_score = f;
+      best_slot = k;
+    }
+  if (best_slot < slots_.size()) {
+    Node at_most{node.decisions, node.bound, 0}, at_least{node.decisions, node.bound, 0};
+    at_most.decisions.push_back({Decision::Kind::routes_at_most, best_slot, 0, 0, std::floor(routes[best_slot])});
+    at_least.decisions.push_back({Decision::Kind::routes_at_least, best_slot, 0, 0, std::ceil(routes[best_slot])});
+    children.push_back(std::move(at_least));
+    children.push_back(std::move(at_most));
+    return Outcome::branched;
+  }
+  std::size_t arc_slot = 0, arc = size_ * size_;
+  double arc_score = 1e-6, arc_length = 0.0;
+  for (std::size_t k = 0; k < slots_.size(); ++k)
+    for (std::size_t a = 0; a < size_ * size_; ++a) {
+      const double f = fractional_part_distance(flow[k][a]);
+      const double length = (*slots_[k].problem.matrix)(a / size_, a % size_);
+      if (f > arc_score + 1e-9 || (f > arc_score - 1e-9 && f > 1e-6 && length > arc_length)) {
+        arc_score = f;
+        arc_slot = k;
+        arc = a;
+        arc_length = length;
+      }
+    }
+  if (arc < size_ * size_) {
+    Node forbid{node.decisions, node.bound, 0}, require{node.decisions, node.bound, 0};
+    forbid.decisions.push_back({Decision::Kind::forbid_arc, arc_slot, arc / size_, arc % size_, 0.0});
+    require.decisions.push_back({Decision::Kind::require_arc, arc_slot, arc / size_, arc % size_, 0.0});
+    children.push_back(std::move(require));
+    children.push_back(std::move(forbid));
+    return Outcome::branched;
+  }
+  if (artificial) return Outcome::stuck;  // whole flows yet an uncovered task: nothing left to branch on
+  // Whole arc flows per type: the columns in the solution are elementary routes (each task is entered by
+  // one arc of flow 1, so every route from the base follows the same arcs), one per route.
+  std::vector<const Column*> chosen;
+  for (const Column& c : columns_)
+    if (x[c.lp_index] > 0.5) chosen.push_back(&c);
+  offer(chosen);
+  return Outcome::integral;
+}
+
+Assignment Search::assignment_of(const std::vector<const Column*>& routes) const {
+  Assignment a;
+  a.routes.assign(instance_.vehicles().size(), {});
+  a.sortie_sizes.assign(instance_.vehicles().size(), {});
+  for (std::size_t k = 0; k < slots_.size(); ++k) {
+    const VehicleType& type = instance_.vehicle_types()[slots_[k].type];
+    std::vector<std::size_t> vehicles;
+    for (std::size_t v = 0; v < instance_.vehicles().size(); ++v)
+      if (instance_.vehicles()[v].type == slots_[k].type) vehicles.push_back(v);
+    std::vector<const Column*> mine;
+    for (const Column* c : routes)
+      if (c->slot == k) mine.push_back(c);
+    // The longest route first, each to the vehicle that is back first and may fly another sortie: the
+    // distance does not depend on it, the makespan does.
+    const auto duration = [&](const Column* c) { return c->cost / type.speed_mps; };
+    std::stable_sort(mine.begin(), mine.end(), [&](const Column* a1, const Column* b1) {
+      return duration(a1) > duration(b1) || (duration(a1) == duration(b1) && a1->tasks < b1->tasks);
+    });
+    std::vector<double> busy(vehicles.size(), 0.0);
+    for (const Column* c : mine) {
+      std::size_t pick = vehicles.size();
+      for (std::size_t v = 0; v < vehicles.size(); ++v)
+        if (static_cast<int>(a.sortie_sizes[vehicles[v]].size()) < type.sorties && (pick == vehicles.size() || busy[v] < busy[pick]))
+          pick = v;
+      if (pick == vehicles.size()) throw std::logic_error("branch-and-price: more routes than the type's sorties");
+      busy[pick] += duration(c) + type.turnaround_s;
+      std::vector<std::size_t>& route = a.routes[vehicles[pick]];
+      route.insert(route.end(), c->tasks.begin(), c->tasks.end());
+      a.sortie_sizes[vehicles[pick]].push_back(c->tasks.size());
+    }
+  }
+  return a;
+}
+
+void Search::offer(const std::vector<const Column*>& routes) {
+  double cost = 0.0;
+  for (const Column* c : routes) cost += c->cost;
+  if (cost >= incumbent_) return;
+  Assignment a = assignment_of(routes);
+  const AssignmentCost evaluated = assignment_cost(instance_, travel_, a);
+  // The master's routes keep every limit the evaluator checks for the instances branch-and-price accepts;
+  // a plan it refuses anyway is not taken (and cannot be the proven optimum).
+  if (!evaluated.feasible) return;
+  incumbent_ = std::min(cost, evaluated.total_distance_m);
+  best_ = std::move(a);
+}
+
+void Search::restricted_master_heuristic() {
+  if (!(o_.primal_heuristic_s > 0.0) || out_of_time()) return;
+  OsiClpSolverInterface lp;
+  lp.messageHandler()->setLogLevel(0);
+  std::vector<const Column*> used;
+  CoinPackedMatrix matrix(true, 0, 0);  // column-ordered
+  matrix.setDimensions(static_cast<int>(n_ + slots_.size()), 0);
+  std::vector<double> cost, col_lo, col_hi;
+  for (const Column& c : columns_) {
+    if (!c.elementary) continue;
+    std::vector<int> rows;
+    for (std::size_t t : c.tasks) rows.push_back(static_cast<int>(t));
+    rows.push_back(static_cast<int>(n_ + c.slot));
+    const std::vector<double> ones(rows.size(), 1.0);
+    matrix.appendCol(static_cast<int>(rows.size()), rows.data(), ones.data());
+    cost.push_back(c.cost);
+    col_lo.push_back(0.0);
+    col_hi.push_back(1.0);
+    used.push_back(&c);
+  }
+  std::vector<double> row_lo(n_, 1.0), row_hi(n_, 1.0);
+  for (const TypeSlot& s : slots_) {
+    row_lo.push_back(0.0);
+    row_hi.push_back(s.max_routes);
+  }
+  lp.loadProblem(matrix, col_lo.data(), col_hi.data(), cost.data(), row_lo.data(), row_hi.data());
+  for (int j = 0; j < static_cast<int>(used.size()); ++j) lp.setInteger(j);
+  CbcLimits limits;
+  const double left = std::chrono::duration<double>(deadline_ - Clock::now()).count();
+  limits.stop = Termination::after_seconds(std::min(o_.primal_heuristic_s, left));
+  const CbcRun run = run_cbc(lp, limits, 0);
+  if (!run.has_solution) return;
+  std::vector<const Column*> chosen;
+  for (std::size_t j = 0; j < used.size(); ++j)
+    if (run.solution[j] > 0.5) chosen.push_back(used[j]);
+  offer(chosen);
+}
+
+BranchAndPriceResult Search::run() {
+  SolveResult& solve = result_.solve;
+  set_method(solve.method, "allocation", std::string("bnp"));
+  set_method(solve.method, "bnp_time_limit_s", o_.time_limit_s);
+  set_method(solve.method, "bnp_ng_size", static_cast<std::int64_t>(o_.ng_size));
+  set_method(solve.method, "bnp_capacity_cuts", o_.capacity_cuts);
+  solve.assignment.routes.assign(instance_.vehicles().size(), {});
+  if (n_ == 0) {
+    solve.status = PlanStatus::optimal;
+    solve.cost = assignment_cost(instance_, travel_, solve.assignment);
+    result_.bound = result_.root_bound = 0.0;
+    return result_;
+  }
+  if (!detail::every_task_servable(slots_, n_)) {
+    solve.status = PlanStatus::infeasible;
+    solve.reason = "a task no vehicle type can serve on a route of its own";
+    solve.cost = assignment_cost(instance_, travel_, solve.assignment);
+    result_.bound = inf;
+    return result_;
+  }
+  integral_costs_ = true;
+  for (const TypeSlot& s : slots_) {
+    capacity_ = std::isfinite(capacity_) ? std::max(capacity_, s.problem.payload_kg) : s.problem.payload_kg;
+    const DistanceMatrix& m = *s.problem.matrix;
+    for (std::size_t i = 0; i < size_; ++i)
+      for (std::size_t j = 0; j < size_; ++j)
+        if (std::isfinite(m(i, j)) && m(i, j) != std::floor(m(i, j))) integral_costs_ = false;
+  }
+  result_.integral_costs = integral_costs_;
+  double longest = 0.0;
+  for (const TypeSlot& s : slots_)
+    for (std::size_t i = 0; i < size_; ++i)
+      for (std::size_t j = 0; j < size_; ++j)
+        if (std::isfinite((*s.problem.matrix)(i, j))) longest = std::max(longest, (*s.problem.matrix)(i, j));
+  plan_cost_ceiling_ = 2.0 * static_cast<double>(n_) * longest;
+  // Artificial columns at twice the ceiling: a node whose LP optimum leans on them by a half or more is
+  // proven empty, which is how the search proves an instance infeasible.
+  master_ = std::make_unique<RouteMaster>(
+      n_, detail::route_limits(slots_), std::max(detail::artificial_route_cost(slots_, n_), 2.0 * plan_cost_ceiling_ + 1.0));
+  for (std::size_t k = 0; k < slots_.size(); ++k)
+    for (std::size_t t : slots_[k].problem.eligible)
+      if (const double c = detail::route_cost_if_feasible(slots_[k].problem, {t}); c >= 0.0) add_column(k, {t}, c);
+
+  std::priority_queue<Node, std::vector<Node>, LaterOrWeaker> open;
+  std::vector<double> unresolved;  // bounds of nodes that a limit cut or that could not be branched
+  std::size_t next_id = 0;
+  open.push(Node{{}, -inf, next_id++});
+  bool stopped = false;
+  while (!open.empty()) {
+    if (out_of_time() || (o_.max_nodes > 0 && result_.nodes >= o_.max_nodes)) {
+      stopped = true;
+      break;
+    }
+    Node node = open.top();
+    open.pop();
+    if (prunable(node.bound)) continue;
+    const bool root = result_.nodes == 0;
+    std::vector<Node> children;
+    const Outcome outcome = solve_node(node, root, children);
+    ++result_.nodes;
+    if (root || result_.nodes % 100 == 0) restricted_master_heuristic();
+    if (outcome == Outcome::stopped) {
+      unresolved.push_back(node.bound);
+      stopped = true;
+      break;
+    }
+    if (outcome == Outcome::stuck) unresolved.push_back(node.bound);
+    for (Node& child : children) {
+      child.id = next_id++;
+      if (!prunable(child.bound)) open.push(std::move(child));
+    }
+  }
+  result_.open_nodes = open.size();
+  double bound = incumbent_;
+  for (double b : unresolved) bound = std::min(bound, b);
+  for (; !open.empty(); open.pop()) bound = std::min(bound, open.top().bound);
+  if (integral_costs_ && std::isfinite(bound)) bound = std::ceil(bound - 1e-6);
+  result_.bound = std::min(bound, incumbent_);
+  if (std::isfinite(incumbent_)) {
+    solve.assignment = best_;
+    solve.cost = assignment_cost(instance_, travel_, best_);
+  } else {
+    solve.cost = assignment_cost(instance_, travel_, solve.assignment);
+  }
+  if (!stopped && unresolved.empty() && std::isfinite(incumbent_)) {
+    solve.status = PlanStatus::optimal;
+    result_.bound = incumbent_;
+  } else if (!stopped && unresolved.empty()) {
+    solve.status = PlanStatus::infeasible;
+    solve.reason = "no plan exists: every node's bound exceeds what any plan can cost";
+    result_.bound = inf;
+  } else {
+    solve.status = PlanStatus::timeout;
+    solve.reason = fmt::format("{}; lower bound {:.4f}{}",
+                               stopped ? "the limit ended the search" : "nodes left that could not be branched",
+                               result_.bound, std::isfinite(incumbent_) ? "" : ", no plan found");
+  }
+  set_method(solve.method, "bnp_nodes", static_cast<std::int64_t>(result_.nodes));
+  set_method(solve.method, "bnp_bound", result_.bound);
+  solve.runtime_s = std::chrono::duration<double>(Clock::now() - start_).count();
+  return result_;
+}
+
+}  // namespace
+
+std::string BranchAndPriceOptions::invalid_reason() const {
+  if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
+  if (ng_size < 1 || ng_size > 32) return fmt::format("ng_size must be in 1..32, got {}", ng_size);
+  if (cuts_per_round < 1) return "cuts_per_round must be >= 1";
+  if (!(primal_heuristic_s >= 0.0)) return fmt::format("primal heuristic time must be >= 0, got {}", primal_heuristic_s);
+  return {};
+}
+
+std::string BranchAndPriceResult::summary() const {
+  return fmt::format("{}, cost {:.4f}, bound {:.4f} (root {:.4f}, {:.4f} before cuts), {} nodes, {} open, {} cuts, "
+                     "{} routes, {:.2f} s",
+                     to_string(solve.status), solve.cost.total_distance_m, bound, root_bound, root_bound_without_cuts,
+                     nodes, open_nodes, cuts, columns, solve.runtime_s);
+}
+
+std::string branch_and_price_unsupported(const Instance& instance, Objective objective) {
+  if (objective != Objective::distance)
+    return fmt::format("branch-and-price minimises total distance, not {} (its bound: column-generation)",
+                       to_string(objective));
+  if (instance.has_deadlines() && (instance.has_multiple_sorties() || instance.has_ready_times()))
+    return "deadlines with several sorties or late-ready vehicles: the route master times every route from 0";
+  return {};
+}
+
+BranchAndPriceResult solve_branch_and_price(const Instance& instance, const TravelMatrices& travel,
+                                            const BranchAndPriceOptions& options) {
+  if (const std::string why = options.invalid_reason(); !why.empty())
+    throw std::invalid_argument("branch-and-price: " + why);
+  if (const std::string why = branch_and_price_unsupported(instance, Objective::distance); !why.empty())
+    throw std::invalid_argument("branch-and-price: " + why);
+  return Search(instance, travel, options).run();
+}
+
+}  // namespace rescueplan::exact

@@ -1,0 +1,59 @@
+#pragma once
+// Proven optima beyond the subset DP by branch-and-price on the set-partitioning master of column
+// generation (column_generation.h): at each node the master's LP is solved by column generation with the
+// labelling pricer, strengthened by rounded capacity cuts (capacity_cuts.h), and the node is branched on the
+// number of routes of a vehicle type or on an arc of a type, best bound first. A restricted master solved as
+// an integer program by CBC over the columns found gives plans early. What is proven, and why the bound
+// stays valid when a limit cuts the search: docs/exact.md, "Branch-and-price".
+
+#include <cstddef>
+#include <limits>
+#include <string>
+
+#include "formulation/assignment.h"
+#include "formulation/instance.h"
+#include "formulation/objective.h"
+#include "formulation/travel_matrices.h"
+
+namespace rescueplan::exact {
+
+struct BranchAndPriceOptions {
+  double time_limit_s = 60.0;  // wall time; the best plan and the bound proven by then are returned
+  std::size_t max_nodes = 0;   // 0: no limit
+  std::size_t ng_size = 8;     // ng-neighbourhoods of the pricer (1..32)
+  bool capacity_cuts = true;
+  std::size_t cuts_per_round = 20;
+  std::size_t cut_rounds_root = 40;  // separation rounds at the root; 5 at every other node
+  double primal_heuristic_s = 2.0;   // CBC on the restricted master, at the root and every 100 nodes (0: off)
+
+  std::string invalid_reason() const;  // empty when valid
+};
+
+struct BranchAndPriceResult {
+  // `optimal` with a proven-optimal plan; `timeout` with the best plan found (if any, else no routes) when
+  // a limit ended the search first; `infeasible` when no plan exists (a task no type can serve).
+  SolveResult solve;
+  // Valid lower bound on the optimum: the least bound of the nodes still open (or the optimum). -infinity
+  // when the root was not priced exactly within the limit.
+  double bound = -std::numeric_limits<double>::infinity();
+  double root_bound = -std::numeric_limits<double>::infinity();           // root, with its cuts
+  double root_bound_without_cuts = -std::numeric_limits<double>::infinity();
+  std::size_t nodes = 0;      // solved
+  std::size_t open_nodes = 0;  // left when the search stopped
+  std::size_t cuts = 0;
+  std::size_t columns = 0;
+  bool integral_costs = false;  // every route costs a whole number: bounds were rounded up
+
+  std::string summary() const;  // one line
+};
+
+// Empty when branch-and-price can prove optima for this instance and objective, else why not: it minimises
+// total distance; its routes are timed from 0, which the deadlines of a second sortie or of a vehicle ready
+// later would not be.
+std::string branch_and_price_unsupported(const Instance& instance, Objective objective);
+
+// Throws std::invalid_argument for invalid options or an unsupported instance.
+BranchAndPriceResult solve_branch_and_price(const Instance& instance, const TravelMatrices& travel,
+                                            const BranchAndPriceOptions& options);
+
+}  // namespace rescueplan::exact

@@ -1,0 +1,179 @@
+#include "formulation/exact/branch_and_price.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <tuple>
+
+#include "brute_force.h"
+#include "formulation/benchmark_io.h"
+#include "formulation/exact/capacity_cuts.h"
+#include "formulation/exact/column_generation.h"
+#include "formulation/exact/exact_dp.h"
+
+namespace rescueplan::exact {
+namespace {
+
+Instance cvrp(const std::string& file, int vehicles) {
+  return read_benchmark(std::string(RESCUEPLAN_TEST_DATA_DIR) + "/benchmarks/cvrp/" + file + ".vrp",
+                        {vehicles, EuclideanRule::rounded});
+}
+
+// 200 random scenarios of 3-14 tasks (plain, perturbed ground matrices with unreachable pairs, and the mission
+// model where the master times it exactly): branch-and-price proves the DP's optimum, its plan is what the
+// evaluator measures, its bounds stay below it, and enough of them branch and cut for that to mean something.
+TEST(BranchAndPrice, ProvesTheDpOptimumOnRandomScenarios) {
+  int compared = 0, branched = 0, cut = 0, below_root = 0, proven_infeasible = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const std::size_t tasks = 3 + seed % 12;
+    const auto c = seed % 4 == 3 ? testing::random_mission_case(seed, tasks, seed % 2 == 0)
+                                 : testing::random_case(seed, tasks, seed % 4 == 1);
+    if (!branch_and_price_unsupported(c.instance, Objective::distance).empty()) continue;
+    const SolveResult dp = solve_exact_dp(c.instance, c.travel, {Objective::distance});
+    BranchAndPriceOptions o;
+    // Infeasibility is proven only where the LP needs the artificial columns by half or more; otherwise
+    // the search runs to its limit, so it gets a short one.
+    o.time_limit_s = dp.status == PlanStatus::optimal ? 120.0 : 0.5;
+    const BranchAndPriceResult bnp = solve_branch_and_price(c.instance, c.travel, o);
+    if (dp.status != PlanStatus::optimal) {
+      EXPECT_EQ(dp.status, PlanStatus::infeasible) << c.instance.name();
+      EXPECT_NE(bnp.solve.status, PlanStatus::optimal) << c.instance.name() << ": " << bnp.summary();
+      proven_infeasible += bnp.solve.status == PlanStatus::infeasible;
+      continue;
+    }
+    ++compared;
+    const double optimum = dp.cost.total_distance_m;
+    ASSERT_EQ(bnp.solve.status, PlanStatus::optimal) << c.instance.name() << ": " << bnp.summary();
+    EXPECT_NEAR(bnp.solve.cost.total_distance_m, optimum, 1e-6 * optimum) << c.instance.name() << ": " << bnp.summary();
+    const AssignmentCost measured = assignment_cost(c.instance, c.travel, bnp.solve.assignment);
+    EXPECT_TRUE(measured.feasible) << c.instance.name() << ": " << measured.reason;
+    EXPECT_DOUBLE_EQ(measured.total_distance_m, bnp.solve.cost.total_distance_m) << c.instance.name();
+    EXPECT_LE(bnp.root_bound, optimum * (1 + 1e-9)) << c.instance.name();
+    EXPECT_LE(bnp.root_bound_without_cuts, bnp.root_bound * (1 + 1e-9)) << c.instance.name();
+    branched += bnp.nodes > 1;
+    cut += bnp.cuts > 0;
+    below_root += bnp.root_bound < optimum * (1 - 1e-6);
+  }
+  EXPECT_GT(compared, 90);
+  EXPECT_GT(proven_infeasible, 5);
+  EXPECT_GT(branched, 5);
+  EXPECT_GT(cut, 10);
+  EXPECT_GT(below_root, 5);
+}
+
+// Published CVRPLIB optima (the file's fleet, rounded distances): proven, the plan's length is the optimum.
+TEST(BranchAndPrice, ProvesPublishedCvrpOptima) {
+  for (const auto& [file, vehicles, optimum] : {std::tuple{"E-n13-k4", 4, 247.0}, std::tuple{"P-n16-k8", 8, 450.0},
+                                                 std::tuple{"E-n22-k4", 4, 375.0}, std::tuple{"P-n22-k8", 8, 603.0}}) {
+    const Instance instance = cvrp(file, vehicles);
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+    const BranchAndPriceResult r = solve_branch_and_price(instance, travel, {});
+    EXPECT_EQ(r.solve.status, PlanStatus::optimal) << file << ": " << r.summary();
+    EXPECT_DOUBLE_EQ(r.solve.cost.total_distance_m, optimum) << file << ": " << r.summary();
+    EXPECT_DOUBLE_EQ(r.bound, optimum) << file;
+    EXPECT_TRUE(r.integral_costs) << file;
+    EXPECT_TRUE(assignment_cost(instance, travel, r.solve.assignment).feasible) << file;
+  }
+}
+
+// Cut short by a node or a time limit, the search says so and returns a bound no higher than the optimum and
+// no lower than the root's; whatever plan it has is feasible and no cheaper than the optimum.
+TEST(BranchAndPrice, LimitsReturnAValidBound) {
+  const Instance instance = cvrp("P-n16-k8", 8);
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+  BranchAndPriceOptions o;
+  o.max_nodes = 1;
+  o.primal_heuristic_s = 0.0;
+  const BranchAndPriceResult one = solve_branch_and_price(instance, travel, o);
+  EXPECT_EQ(one.solve.status, PlanStatus::timeout) << one.summary();
+  EXPECT_LE(one.bound, 450.0);
+  EXPECT_GE(one.bound, std::ceil(one.root_bound - 1e-6) - 1e-9) << one.summary();
+  EXPECT_NE(one.solve.reason.find("lower bound"), std::string::npos) << one.solve.reason;
+
+  const Instance larger = cvrp("A-n37-k6", 6);
+  const TravelMatrices larger_travel = travel_matrices(larger, DistanceModel::geodesic);
+  o = {};
+  o.time_limit_s = 0.3;
+  const BranchAndPriceResult cut = solve_branch_and_price(larger, larger_travel, o);
+  EXPECT_NE(cut.solve.status, PlanStatus::infeasible) << cut.summary();
+  EXPECT_LE(cut.bound, 949.0) << cut.summary();
+  if (!cut.solve.assignment.routes.empty() && cut.solve.cost.feasible) {
+    EXPECT_GE(cut.solve.cost.total_distance_m, 949.0);
+  }
+}
+
+// Without capacity cuts the tree is larger but proves the same optimum; the root bound without cuts is the
+// column-generation bound, which the cuts only raise.
+TEST(BranchAndPrice, CutsChangeTheTreeNotTheOptimum) {
+  const Instance instance = cvrp("P-n16-k8", 8);
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+  BranchAndPriceOptions no_cuts;
+  no_cuts.capacity_cuts = false;
+  const BranchAndPriceResult plain = solve_branch_and_price(instance, travel, no_cuts);
+  const BranchAndPriceResult with = solve_branch_and_price(instance, travel, {});
+  EXPECT_EQ(plain.solve.status, PlanStatus::optimal) << plain.summary();
+  EXPECT_DOUBLE_EQ(plain.solve.cost.total_distance_m, with.solve.cost.total_distance_m);
+  EXPECT_EQ(plain.cuts, 0u);
+  const ColumnGenerationResult cg = column_generation_distance_bound(instance, travel, {});
+  EXPECT_NEAR(plain.root_bound, cg.bound, 1e-6 * cg.bound) << plain.summary() << " / " << cg.summary();
+  EXPECT_GE(with.root_bound, plain.root_bound - 1e-6) << with.summary();
+}
+
+TEST(BranchAndPrice, IsDeterministic) {
+  const Instance instance = cvrp("P-n16-k8", 8);
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+  BranchAndPriceOptions o;
+  o.primal_heuristic_s = 0.0;  // CBC's own clock would not change the tree, but keeps the test short
+  const BranchAndPriceResult a = solve_branch_and_price(instance, travel, o);
+  const BranchAndPriceResult b = solve_branch_and_price(instance, travel, o);
+  EXPECT_EQ(a.solve.status, PlanStatus::optimal) << a.summary();
+  EXPECT_EQ(a.solve.assignment.routes, b.solve.assignment.routes);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_EQ(a.cuts, b.cuts);
+}
+
+TEST(BranchAndPrice, RefusesWhatItCannotProve) {
+  const auto c = testing::random_case(3, 5, false);
+  EXPECT_NE(branch_and_price_unsupported(c.instance, Objective::makespan).find("total distance"), std::string::npos);
+  EXPECT_TRUE(branch_and_price_unsupported(c.instance, Objective::distance).empty());
+  BranchAndPriceOptions o;
+  o.ng_size = 0;
+  EXPECT_THROW(solve_branch_and_price(c.instance, c.travel, o), std::invalid_argument);
+  o = {};
+  o.time_limit_s = 0.0;
+  EXPECT_NE(o.invalid_reason().find("time limit"), std::string::npos);
+}
+
+// Two tasks of 6 kg with a 10 kg payload cannot share a route: a solution entering their set once breaks
+// ceil(12 / 10) = 2, and the separation finds that set; a solution entering it twice is left alone.
+TEST(CapacityCuts, SeparatesARoundedCapacityViolation) {
+  const std::size_t size = 4;  // base + 3 tasks
+  std::vector<double> flow(size * size, 0.0);
+  const auto arc = [&](std::size_t i, std::size_t j, double v) { flow[i * size + j] += v; };
+  arc(0, 1, 1.0);  // 0 -> 1 -> 2 -> 0 and 0 -> 3 -> 0
+  arc(1, 2, 1.0);
+  arc(2, 0, 1.0);
+  arc(0, 3, 1.0);
+  arc(3, 0, 1.0);
+  const std::vector<double> demand{6.0, 6.0, 1.0};
+  const std::vector<detail::CapacityCut> cuts = detail::separate_capacity_cuts(flow, demand, 10.0, 10);
+  ASSERT_FALSE(cuts.empty());
+  EXPECT_EQ(cuts[0].in_set, (std::vector<bool>{true, true, false}));
+  EXPECT_DOUBLE_EQ(cuts[0].rhs, 2.0);
+  EXPECT_NEAR(cuts[0].violation, 1.0, 1e-12);
+  EXPECT_EQ(detail::entries_into(cuts[0], {0, 1}), 1);
+  EXPECT_EQ(detail::entries_into(cuts[0], {0, 2, 1}), 2);
+  EXPECT_EQ(detail::entries_into(cuts[0], {2}), 0);
+
+  std::vector<double> split(size * size, 0.0);
+  flow.swap(split);
+  arc(0, 1, 1.0);
+  arc(1, 0, 1.0);
+  arc(0, 2, 1.0);
+  arc(2, 3, 1.0);
+  arc(3, 0, 1.0);
+  EXPECT_TRUE(detail::separate_capacity_cuts(flow, demand, 10.0, 10).empty());
+}
+
+}  // namespace
+}  // namespace rescueplan::exact
