@@ -39,11 +39,19 @@ void add_gap_command(CLI::App& app, Action& run) {
   input->add_to(*cmd);
   add_method_options(*cmd, settings->heuristics);
   cmd->add_option("--methods", *methods,
-                  "comma-separated: exact, milp and any --allocation method (milp: CBC for --milp-time-limit seconds)")
+                  "comma-separated: exact, milp, bnp and any --allocation method (milp: CBC for --milp-time-limit "
+                  "seconds; bnp: branch-and-price, total distance, for --bnp-time-limit seconds)")
       ->capture_default_str();
   cmd->add_option("--format", *format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
   cmd->add_option("--milp-time-limit", settings->milp_time_limit_s, "seconds for CBC")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--bnp-time-limit", settings->bnp_time_limit_s, "seconds for branch-and-price")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--cg-time-limit", settings->column_generation_time_limit_s,
+                  "seconds for the column-generation bound, 0 to leave it out")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->callback([&run, input, settings, methods, format] {
     run = [input, settings, methods, format] {

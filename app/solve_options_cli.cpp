@@ -20,7 +20,7 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o) {
           "--sequencing",
           [&o](const std::string& name) { o.sequencing = name == "cmaes" ? Sequencing::cmaes : Sequencing::none; },
           "none, or cmaes (random-key CMA-ES per vehicle); default cmaes after ega, ga, kmeans and random, "
-          "none after exact, milp, memetic and constructive, which order their routes themselves")
+          "none after exact, milp, bnp, memetic and constructive, which order their routes themselves")
       ->check(CLI::IsMember({"none", "cmaes"}));
   command
       .add_option_function<std::string>(

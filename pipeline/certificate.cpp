@@ -23,7 +23,7 @@ Certificate certify(const Instance& instance, const TravelMatrices& geodesic, co
   c.objective_value = value_of(assignment_cost(instance, geodesic, input.final->assignment), input.objective);
   if (input.proven_optimal_here) {
     c.lower_bound = value_of(assignment_cost(instance, geodesic, input.allocation->assignment), input.objective);
-    c.lower_bound_name = "optimum (exact DP)";
+    c.lower_bound_name = "optimum (" + input.proven_by + ")";
   } else {
     exact::LowerBoundOptions options;
     options.objective = input.objective;
@@ -33,7 +33,7 @@ Certificate certify(const Instance& instance, const TravelMatrices& geodesic, co
     c.lower_bound_name = bounds.best.name;
     if (input.extra_bound && *input.extra_bound > c.lower_bound) {
       c.lower_bound = *input.extra_bound;
-      c.lower_bound_name = "milp-cbc best bound";
+      c.lower_bound_name = input.extra_bound_name;
     }
   }
   c.gap_pct = exact::gap_percent(c.objective_value, c.lower_bound);

@@ -4,6 +4,7 @@
 // best valid lower bound.
 
 #include <optional>
+#include <string>
 
 #include "formulation/assignment.h"
 #include "formulation/instance.h"
@@ -17,8 +18,11 @@ struct CertificateInput {
   Objective objective = Objective::makespan;
   const SolveResult* allocation = nullptr;  // the allocation's result, before sequencing
   const SolveResult* final = nullptr;       // after sequencing: the routes the plan follows
-  bool proven_optimal_here = false;  // `allocation` is the exact DP's proven optimum under the geodesic matrices
-  std::optional<double> extra_bound;  // a further valid bound under the geodesic matrices (CBC's), if any
+  // `allocation` is a proven optimum under the geodesic matrices, by the method named (the DP or B&P).
+  bool proven_optimal_here = false;
+  std::string proven_by = "exact DP";
+  std::optional<double> extra_bound;  // a further valid bound under the geodesic matrices (CBC's, B&P's), if any
+  std::string extra_bound_name = "milp-cbc best bound";
 };
 
 // `geodesic` must be the geodesic matrices of `instance`.

@@ -9,7 +9,7 @@
 namespace rescueplan::pipeline {
 namespace {
 
-bool is_exact(const std::string& m) { return m == "exact" || m == "milp"; }
+bool is_exact(const std::string& m) { return m == "exact" || m == "milp" || m == "bnp"; }
 
 // A heuristic's row: its assignment measured by the same geodesic matrices as the exact rows.
 exact::GapRow heuristic_row(const Instance& instance, const TravelMatrices& travel, SolveOptions options,
@@ -44,6 +44,8 @@ exact::GapReport gap(const Instance& instance, const GapSettings& settings) {
   exact::GapOptions options;
   options.objective = settings.heuristics.objective;
   options.time_limit_s = settings.milp_time_limit_s;
+  options.bnp_time_limit_s = settings.bnp_time_limit_s;
+  options.column_generation_time_limit_s = settings.column_generation_time_limit_s;
   options.methods.clear();
   for (const std::string& m : settings.methods)
     if (is_exact(m)) options.methods.push_back(m);

@@ -12,11 +12,14 @@
 namespace rescueplan::pipeline {
 
 struct GapSettings {
-  // "exact" (subset DP), "milp" (CBC) and any allocation name; CBC proves little within a minute on
-  // 15 tasks, so it is not among the defaults.
+  // "exact" (subset DP), "milp" (CBC), "bnp" (branch-and-price, total distance) and any allocation name;
+  // CBC proves little within a minute on 15 tasks, so it is not among the defaults, nor is bnp (distance
+  // only, and up to its time limit).
   std::vector<std::string> methods = {"exact", "random", "kmeans", "ga", "ega", "memetic"};
   SolveOptions heuristics;         // every heuristic's options, and the objective of the whole table
   double milp_time_limit_s = 60.0;  // for CBC
+  double bnp_time_limit_s = 60.0;   // for branch-and-price
+  double column_generation_time_limit_s = 30.0;  // for the column-generation bound; 0 leaves it out
 
   std::string invalid_reason() const;  // empty when valid
 };

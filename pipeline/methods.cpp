@@ -4,8 +4,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 #include "formulation/constructive_check.h"
+#include "formulation/exact/branch_and_price.h"
 #include "formulation/exact/exact_dp.h"
 #include "formulation/exact/milp.h"
 #include "formulation/obvious_infeasibility.h"
@@ -72,8 +74,26 @@ void run_milp(const Context& c, MethodRun& run) {
   }
   o.seed = recorded_seed(c.options.seed);
   exact::MilpResult m = exact::solve_milp(c.instance, c.travel, o);
-  if (std::isfinite(m.best_bound)) run.milp_best_bound = m.best_bound;
+  if (std::isfinite(m.best_bound)) {
+    run.method_bound = m.best_bound;
+    run.method_bound_name = "milp-cbc best bound";
+  }
   run.result = std::move(m.solve);
+}
+
+// Branch-and-price minimises total distance; for another objective, or deadlines it cannot time, it refuses
+// (std::invalid_argument) as the MILP does. Without a time limit it gets 60 s.
+void run_bnp(const Context& c, MethodRun& run) {
+  if (const std::string why = exact::branch_and_price_unsupported(c.instance, c.options.objective); !why.empty())
+    throw std::invalid_argument("--allocation bnp: " + why);
+  exact::BranchAndPriceOptions o;
+  o.time_limit_s = c.budget_s > 0 ? c.budget_s : 60.0;
+  exact::BranchAndPriceResult b = exact::solve_branch_and_price(c.instance, c.travel, o);
+  if (std::isfinite(b.bound)) {
+    run.method_bound = b.bound;
+    run.method_bound_name = "branch-and-price bound";
+  }
+  run.result = std::move(b.solve);
 }
 
 void run_memetic(const Context& c, MethodRun& run) {
@@ -125,10 +145,11 @@ struct Method {
   void (*run)(const Context&, MethodRun&);
 };
 
-constexpr std::array<Method, 8> kMethods{{
+constexpr std::array<Method, 9> kMethods{{
     {Allocation::constructive, "constructive", Sequencing::none, run_constructive},
     {Allocation::exact, "exact", Sequencing::none, run_exact},
     {Allocation::milp, "milp", Sequencing::none, run_milp},
+    {Allocation::bnp, "bnp", Sequencing::none, run_bnp},
     {Allocation::random, "random", Sequencing::cmaes, run_random},
     {Allocation::kmeans, "kmeans", Sequencing::cmaes, run_kmeans},
     {Allocation::ga, "ga", Sequencing::cmaes, run_ga},

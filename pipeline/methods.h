@@ -34,7 +34,9 @@ struct MethodRun {
   SolveResult allocation;  // before sequencing
   SolveResult result;      // after sequencing, with the whole method record
   std::vector<double> convergence;        // GA/EGA: best fitness so far per generation (the paper's Fig. 4)
-  std::optional<double> milp_best_bound;  // CBC's proven bound on the optimum, when the MILP found one
+  // A valid bound on the optimum from the method itself (CBC's best bound, branch-and-price's), and its name.
+  std::optional<double> method_bound;
+  std::string method_bound_name;
   // Why no plan can exist, found before any search (formulation/obvious_infeasibility.h); when not empty the
   // method did not run and the result is an empty infeasible assignment with these reasons.
   std::vector<std::string> infeasible_on_its_face;

@@ -60,9 +60,13 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
   proof.objective = options.objective;
   proof.allocation = &run.allocation;
   proof.final = &run.result;
-  proof.proven_optimal_here =
-      options.allocation == Allocation::exact && geodesic_seen && run.allocation.status == PlanStatus::optimal;
-  if (geodesic_seen) proof.extra_bound = run.milp_best_bound;
+  proof.proven_optimal_here = (options.allocation == Allocation::exact || options.allocation == Allocation::bnp) &&
+                              geodesic_seen && run.allocation.status == PlanStatus::optimal;
+  if (options.allocation == Allocation::bnp) proof.proven_by = "branch-and-price";
+  if (geodesic_seen) {
+    proof.extra_bound = run.method_bound;
+    proof.extra_bound_name = run.method_bound_name;
+  }
   std::optional<Certificate> certificate;
   if (run.infeasible_on_its_face.empty()) {
     certificate = geodesic_seen ? certify(instance, travel, proof)

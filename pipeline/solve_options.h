@@ -16,7 +16,7 @@
 
 namespace rescueplan::pipeline {
 
-enum class Allocation { constructive, exact, milp, random, kmeans, ga, ega, memetic };
+enum class Allocation { constructive, exact, milp, bnp, random, kmeans, ga, ega, memetic };
 enum class Sequencing { none, cmaes };
 enum class LegKind { geodesic, rrt };
 enum class Smoothing { none, ceres };

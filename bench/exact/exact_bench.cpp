@@ -233,6 +233,7 @@ int branch_and_price_protocol(double seconds, bool cuts, const std::vector<std::
   BranchAndPriceOptions o;
   o.time_limit_s = seconds;
   o.capacity_cuts = cuts;
+  if (const char* rounds = std::getenv("BNP_NODE_CUT_ROUNDS")) o.cut_rounds_node = static_cast<std::size_t>(std::atoi(rounds));
   fmt::print("branch-and-price, ng {}, capacity cuts {}, time limit {:g} s\n", o.ng_size, cuts ? "on" : "off", seconds);
   fmt::print("{:<10} {:>5} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>7} {:>6} {:>8}\n", "instance", "tasks", "optimum",
              "status", "cost", "bound", "root", "root_nc", "nodes", "cuts", "time_s");

@@ -221,7 +221,7 @@ std::vector<std::vector<double>> Search::pricing_penalties() const {
 Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& children) {
   if (!apply(node)) return Outcome::pruned;
   std::size_t cut_rounds = 0;
-  const std::size_t max_cut_rounds = o_.capacity_cuts ? (root ? o_.cut_rounds_root : 5) : 0;
+  const std::size_t max_cut_rounds = o_.capacity_cuts ? (root ? o_.cut_rounds_root : o_.cut_rounds_node) : 0;
   while (true) {
     if (out_of_time()) return Outcome::stopped;
     if (!master_->solve()) return master_->proven_infeasible() ? Outcome::pruned : Outcome::stuck;
@@ -423,7 +423,7 @@ void Search::offer(const std::vector<const Column*>& routes) {
 }
 
 void Search::restricted_master_heuristic() {
-  if (!(o_.primal_heuristic_s > 0.0) || out_of_time()) return;
+  if (o_.primal_heuristic_nodes <= 0 || out_of_time()) return;
   OsiClpSolverInterface lp;
   lp.messageHandler()->setLogLevel(0);
   std::vector<const Column*> used;
@@ -450,8 +450,8 @@ void Search::restricted_master_heuristic() {
   lp.loadProblem(matrix, col_lo.data(), col_hi.data(), cost.data(), row_lo.data(), row_hi.data());
   for (int j = 0; j < static_cast<int>(used.size()); ++j) lp.setInteger(j);
   CbcLimits limits;
-  const double left = std::chrono::duration<double>(deadline_ - Clock::now()).count();
-  limits.stop = Termination::after_seconds(std::min(o_.primal_heuristic_s, left));
+  limits.stop = Termination::deadline(deadline_);
+  limits.max_nodes = o_.primal_heuristic_nodes;
   const CbcRun run = run_cbc(lp, limits, 0);
   if (!run.has_solution) return;
   std::vector<const Column*> chosen;
@@ -569,7 +569,7 @@ std::string BranchAndPriceOptions::invalid_reason() const {
   if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
   if (ng_size < 1 || ng_size > 32) return fmt::format("ng_size must be in 1..32, got {}", ng_size);
   if (cuts_per_round < 1) return "cuts_per_round must be >= 1";
-  if (!(primal_heuristic_s >= 0.0)) return fmt::format("primal heuristic time must be >= 0, got {}", primal_heuristic_s);
+  if (primal_heuristic_nodes < 0) return fmt::format("primal heuristic nodes must be >= 0, got {}", primal_heuristic_nodes);
   return {};
 }
 

@@ -23,8 +23,11 @@ struct BranchAndPriceOptions {
   std::size_t ng_size = 8;     // ng-neighbourhoods of the pricer (1..32)
   bool capacity_cuts = true;
   std::size_t cuts_per_round = 20;
-  std::size_t cut_rounds_root = 40;  // separation rounds at the root; 5 at every other node
-  double primal_heuristic_s = 2.0;   // CBC on the restricted master, at the root and every 100 nodes (0: off)
+  std::size_t cut_rounds_root = 40;  // separation rounds at the root
+  std::size_t cut_rounds_node = 5;   // and at every other node
+  // CBC on the restricted master (its columns as binaries), at the root and every 100 nodes, for at most this
+  // many CBC nodes (0: off). A node limit, not a clock, so that the same run finds the same plans.
+  int primal_heuristic_nodes = 100;
 
   std::string invalid_reason() const;  // empty when valid
 };

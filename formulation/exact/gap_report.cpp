@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "formulation/exact/branch_and_price.h"
 #include "formulation/exact/exact_dp.h"
 #include "formulation/exact/held_karp.h"
 #include "formulation/exact/milp.h"
@@ -35,10 +36,12 @@ std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v
 
 std::string GapOptions::invalid_reason() const {
   for (const std::string& m : methods)
-    if (m != "exact" && m != "milp") return fmt::format("unknown method \"{}\" (known: exact, milp)", m);
+    if (m != "exact" && m != "milp" && m != "bnp")
+      return fmt::format("unknown method \"{}\" (known: exact, milp, bnp)", m);
   // No exact method is fine: the report then holds the bounds only (`rescueplan gap --methods ega,memetic`
   // on paper-30/60 adds the heuristics' rows and measures them against the best bound).
   if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
+  if (!(bnp_time_limit_s > 0.0)) return fmt::format("branch-and-price time limit must be > 0, got {}", bnp_time_limit_s);
   if (!(column_generation_time_limit_s >= 0.0))
     return fmt::format("column-generation time limit must be >= 0, got {}", column_generation_time_limit_s);
   return {};
@@ -66,6 +69,18 @@ GapReport gap_report(const Instance& instance, const TravelMatrices& travel, con
       const SolveResult r = solve_exact_dp(instance, travel, dp);
       report.rows.push_back(row_of("exact-dp", r));
       if (r.status == PlanStatus::optimal) report.optimum = objective_value(report.rows.back(), options.objective);
+    } else if (method == "bnp") {
+      if (const std::string why = branch_and_price_unsupported(instance, options.objective); !why.empty()) {
+        report.rows.push_back({"branch-and-price", NAN, NAN, NAN, PlanStatus::timeout, "skipped: " + why, NAN, 0.0});
+        continue;
+      }
+      BranchAndPriceOptions b;
+      b.time_limit_s = options.bnp_time_limit_s;
+      const BranchAndPriceResult r = solve_branch_and_price(instance, travel, b);
+      report.rows.push_back(row_of("branch-and-price", r.solve));
+      if (r.solve.status == PlanStatus::optimal && !report.optimum)
+        report.optimum = objective_value(report.rows.back(), options.objective);
+      if (std::isfinite(r.bound)) report.bounds.push_back({r.bound, "branch-and-price bound"});
     } else if (const std::string why = milp_unsupported(instance, options.objective); !why.empty()) {
       report.rows.push_back({"milp-cbc", NAN, NAN, NAN, PlanStatus::timeout, "skipped: " + why, NAN, 0.0});
     } else {

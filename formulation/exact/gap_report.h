@@ -17,8 +17,10 @@ namespace rescueplan::exact {
 
 struct GapOptions {
   Objective objective = Objective::makespan;
-  std::vector<std::string> methods = {"exact", "milp"};  // "exact" (subset DP), "milp" (CBC); may be empty
-  double time_limit_s = 60.0;                            // for the MILP
+  // "exact" (subset DP), "milp" (CBC), "bnp" (branch-and-price, total distance); may be empty
+  std::vector<std::string> methods = {"exact", "milp"};
+  double time_limit_s = 60.0;      // for the MILP
+  double bnp_time_limit_s = 60.0;  // for branch-and-price
   std::size_t max_exact_tasks = 16;                      // beyond it "exact" is skipped with a note
   double column_generation_time_limit_s = 30.0;          // for the column-generation bound; 0 leaves it out
 

@@ -27,10 +27,6 @@ struct Label {
   bool alive = true;
 };
 
-bool dominates(const Label& a, const Label& b) {
-  return a.reduced_cost <= b.reduced_cost && a.load_kg <= b.load_kg && a.length_m <= b.length_m &&
-         a.time_s <= b.time_s && a.visits <= b.visits && (a.memory & ~b.memory) == 0;
-}
 
 class Labelling {
  public:
@@ -120,6 +116,14 @@ class Labelling {
   // +infinity for a forbidden arc.
   double arc_cost(std::size_t from, std::size_t to) const {
     return (p_.distance_cost ? (*p_.matrix)(from, to) : 0.0) - (to == 0 ? 0.0 : duals_[to - 1]) + penalty(from, to);
+  }
+
+  // Every extension of b is open to a, at no greater reduced cost. The visit cap enters as the visits still
+  // allowed, not the visits made: where the payload bounds them tighter than the cap, a label with more
+  // visits but less load still dominates.
+  bool dominates(const Label& a, const Label& b) const {
+    return a.reduced_cost <= b.reduced_cost && a.load_kg <= b.load_kg && a.length_m <= b.length_m &&
+           a.time_s <= b.time_s && (a.memory & ~b.memory) == 0 && more_visits(a) >= more_visits(b);
   }
 
   // The most tasks a label may still visit: by the visit cap and by the payload over the least demand.

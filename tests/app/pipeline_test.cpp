@@ -237,6 +237,35 @@ TEST_F(GapCommand, HeuristicsAloneAreMeasuredAgainstTheBestBoundAndNeverBelowIt)
   }
 }
 
+// paper-15 distance: branch-and-price proves the DP's optimum through the command; the solve command with
+// --allocation bnp writes that plan, certified by it; for the makespan it exits 2 naming why, writing nothing.
+TEST_F(GapCommand, BranchAndPriceMatchesTheDpAndSolvesThroughTheCommand) {
+  const Result r = rescueplan({"gap", kPaper15, "--methods", "exact,bnp", "--objective", "distance", "--format", "json",
+                               "--bnp-time-limit", "60", "--cg-time-limit", "0"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json report = json::parse(r.out);
+  ASSERT_EQ(report["rows"].size(), 2u) << r.out;
+  EXPECT_EQ(report["rows"][1]["method"], "branch-and-price");
+  EXPECT_EQ(report["rows"][1]["status"], "optimal");
+  EXPECT_NEAR(report["rows"][1]["total_distance_m"].get<double>(), report["rows"][0]["total_distance_m"].get<double>(),
+              1e-6 * report["rows"][0]["total_distance_m"].get<double>());
+  for (const auto& b : report["lower_bounds"]) EXPECT_NE(b["name"], "column-generation") << "--cg-time-limit 0";
+
+  const std::string plan = (dir / "bnp.json").string();
+  const Result solved = rescueplan({"solve", kPaper15, "--allocation", "bnp", "--objective", "distance", "--smooth", "none", "--out", plan});
+  ASSERT_EQ(solved.exit_code, 0) << solved.err;
+  const json written = json::parse(slurp(plan));
+  EXPECT_EQ(written["status"], "optimal");
+  EXPECT_EQ(written["method"]["certificate"]["lower_bound_name"], "optimum (branch-and-price)");
+  EXPECT_EQ(rescueplan({"validate", kPaper15, plan}).exit_code, 0);
+
+  const std::string refused = (dir / "refused.json").string();
+  const Result makespan = rescueplan({"solve", kPaper15, "--allocation", "bnp", "--out", refused});
+  EXPECT_EQ(makespan.exit_code, 2);
+  EXPECT_NE(makespan.err.find("total distance"), std::string::npos) << makespan.err;
+  EXPECT_FALSE(fs::exists(refused));
+}
+
 TEST_F(GapCommand, UnknownMethodExitsTwo) {
   const Result r = rescueplan({"gap", kPaper15, "--methods", "exact,magic"});
   EXPECT_EQ(r.exit_code, 2);

@@ -83,7 +83,7 @@ TEST(BranchAndPrice, LimitsReturnAValidBound) {
   const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
   BranchAndPriceOptions o;
   o.max_nodes = 1;
-  o.primal_heuristic_s = 0.0;
+  o.primal_heuristic_nodes = 0;
   const BranchAndPriceResult one = solve_branch_and_price(instance, travel, o);
   EXPECT_EQ(one.solve.status, PlanStatus::timeout) << one.summary();
   EXPECT_LE(one.bound, 450.0);
@@ -123,7 +123,6 @@ TEST(BranchAndPrice, IsDeterministic) {
   const Instance instance = cvrp("P-n16-k8", 8);
   const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
   BranchAndPriceOptions o;
-  o.primal_heuristic_s = 0.0;  // CBC's own clock would not change the tree, but keeps the test short
   const BranchAndPriceResult a = solve_branch_and_price(instance, travel, o);
   const BranchAndPriceResult b = solve_branch_and_price(instance, travel, o);
   EXPECT_EQ(a.solve.status, PlanStatus::optimal) << a.summary();

@@ -38,6 +38,30 @@ TEST(GapReport, BeyondTheExactLimitGapsAreToTheBestLowerBound) {
   EXPECT_EQ(r.reference_name.rfind("lower bound: ", 0), 0u) << r.reference_name;
 }
 
+// Branch-and-price beside the DP: the same optimum, its bound listed; beyond the DP's limit its proof alone
+// makes the reference an optimum; for the makespan its row says why it was skipped.
+TEST(GapReport, BranchAndPriceRowProvesTheOptimum) {
+  const auto c = testing::random_case(18, 9, false);
+  const GapReport both = gap_report(c.instance, c.travel, {Objective::distance, {"exact", "bnp"}});
+  ASSERT_EQ(both.rows.size(), 2u);
+  EXPECT_EQ(both.rows[1].method, "branch-and-price");
+  EXPECT_EQ(both.rows[1].status, PlanStatus::optimal) << both.rows[1].reason;
+  EXPECT_NEAR(both.rows[1].total_distance_m, both.rows[0].total_distance_m, 1e-6 * both.rows[0].total_distance_m);
+  bool listed = false;
+  for (const LowerBound& b : both.bounds) listed = listed || b.name == "branch-and-price bound";
+  EXPECT_TRUE(listed);
+
+  GapOptions alone{Objective::distance, {"exact", "bnp"}};
+  alone.max_exact_tasks = 5;
+  const GapReport proven = gap_report(c.instance, c.travel, alone);
+  ASSERT_TRUE(proven.optimum.has_value());
+  EXPECT_NEAR(*proven.optimum, both.rows[0].total_distance_m, 1e-6 * both.rows[0].total_distance_m);
+
+  const GapReport makespan = gap_report(c.instance, c.travel, {Objective::makespan, {"bnp"}});
+  ASSERT_EQ(makespan.rows.size(), 1u);
+  EXPECT_NE(makespan.rows[0].reason.find("skipped"), std::string::npos);
+}
+
 TEST(GapReport, RejectsUnknownMethods) {
   GapOptions options;
   options.methods = {"exact", "magic"};

@@ -33,6 +33,24 @@ TEST(PipelineSolve, ReportsEveryStageInDataFlowOrder) {
   EXPECT_EQ(run.plan.certificate->gap_pct, 0.0);
 }
 
+// --allocation bnp: the plan is the proven optimum of total distance, certified as such, and the validator
+// accepts it; for the makespan it refuses, naming why.
+TEST(PipelineSolve, BranchAndPriceProvesTheDistanceOptimum) {
+  SolveOptions options;
+  options.objective = Objective::distance;
+  options.allocation = Allocation::exact;
+  const Solved dp = solve(fixture(), options);
+  options.allocation = Allocation::bnp;
+  const Solved bnp = solve(fixture(), options);
+  EXPECT_EQ(bnp.plan.status, PlanStatus::optimal);
+  ASSERT_TRUE(bnp.plan.certificate && dp.plan.certificate);
+  EXPECT_EQ(bnp.plan.certificate->lower_bound_name, "optimum (branch-and-price)");
+  EXPECT_NEAR(bnp.plan.certificate->objective_value, dp.plan.certificate->objective_value,
+              1e-6 * dp.plan.certificate->objective_value);
+  options.objective = Objective::makespan;
+  EXPECT_THROW(solve(fixture(), options), std::invalid_argument);
+}
+
 TEST(PipelineMethods, EveryNameMapsBackToItsMethod) {
   for (const std::string& name : allocation_names()) {
     const auto a = allocation_from_name(name);
