@@ -463,9 +463,9 @@ void Search::restricted_master_heuristic() {
 BranchAndPriceResult Search::run() {
   SolveResult& solve = result_.solve;
   set_method(solve.method, "allocation", std::string("bnp"));
-  set_method(solve.method, "bnp_time_limit_s", o_.time_limit_s);
-  set_method(solve.method, "bnp_ng_size", static_cast<std::int64_t>(o_.ng_size));
-  set_method(solve.method, "bnp_capacity_cuts", o_.capacity_cuts);
+  set_method(solve.method, "bnp.time_limit_s", o_.time_limit_s);
+  set_method(solve.method, "bnp.ng_size", static_cast<std::int64_t>(o_.ng_size));
+  set_method(solve.method, "bnp.capacity_cuts", o_.capacity_cuts);
   solve.assignment.routes.assign(instance_.vehicles().size(), {});
   if (n_ == 0) {
     solve.status = PlanStatus::optimal;
@@ -557,8 +557,8 @@ BranchAndPriceResult Search::run() {
                                stopped ? "the limit ended the search" : "nodes left that could not be branched",
                                result_.bound, std::isfinite(incumbent_) ? "" : ", no plan found");
   }
-  set_method(solve.method, "bnp_nodes", static_cast<std::int64_t>(result_.nodes));
-  set_method(solve.method, "bnp_bound", result_.bound);
+  set_method(solve.method, "bnp.nodes", static_cast<std::int64_t>(result_.nodes));
+  if (std::isfinite(result_.bound)) set_method(solve.method, "bnp.bound", result_.bound);
   solve.runtime_s = std::chrono::duration<double>(Clock::now() - start_).count();
   return result_;
 }
