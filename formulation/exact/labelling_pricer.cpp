@@ -174,7 +174,7 @@ class Labelling {
       l.memory = 1u;
     }
     const double leg = (*p_.matrix)(at, to);
-    const double back = (*p_.matrix)(to, 0);
+    const double back = (p_.return_lengths != nullptr ? *p_.return_lengths : *p_.matrix)(to, 0);
     if (!std::isfinite(leg) || !std::isfinite(back) || penalty(at, to) == inf) return;
     l.load_kg += task.demand_kg;
     l.length_m += leg;

@@ -20,6 +20,10 @@ namespace rescueplan::exact::detail {
 struct PricingProblem {
   // The type's travel matrix, as plans are measured (leg by leg, not closed under shortest paths).
   const DistanceMatrix* matrix = nullptr;
+  // The same matrix closed under shortest paths (null: `matrix` itself): the least length of any way back to
+  // the base, which prunes a label that could not return within range. The direct leg is no such bound on
+  // a matrix without the triangle inequality, where going back through other tasks can be shorter.
+  const DistanceMatrix* return_lengths = nullptr;
   const std::vector<Task>* tasks = nullptr;
   std::vector<std::size_t> eligible;  // 0-based tasks the type could serve on a route of their own
   double speed_mps = 1.0;

@@ -34,6 +34,7 @@ std::vector<TypeSlot> type_slots(const Instance& instance, const TravelMatrices&
   }
   for (TypeSlot& slot : slots) {
     slot.problem.matrix = &travel.of(instance.vehicle_types()[slot.type].kind);
+    slot.problem.return_lengths = &slot.closed;
     slot.neighbourhoods = ng_neighbourhoods(slot.problem);
   }
   return slots;

@@ -1,6 +1,7 @@
 #include "formulation/exact/branch_and_price.h"
 
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
 #include <cmath>
 #include <tuple>
@@ -129,6 +130,37 @@ TEST(BranchAndPrice, IsDeterministic) {
   EXPECT_EQ(a.solve.assignment.routes, b.solve.assignment.routes);
   EXPECT_EQ(a.nodes, b.nodes);
   EXPECT_EQ(a.cuts, b.cuts);
+}
+
+// A matrix without the triangle inequality: the base is 10 from A but 1 from B and C, each 1 from A. With
+// a range of 4 the only route through A is base-B-A-C-base (4); the pricer once dropped it at A, whose
+// direct way back (10) broke the range, and called the instance infeasible. The bounds and the proof must
+// hold on such matrices (ground matrices of the tests are perturbed that way).
+TEST(BranchAndPrice, ReturnsThroughOtherTasksWhereTheDirectLegIsLonger) {
+  Instance::Data d;
+  d.name = "non-metric";
+  d.bounds = {{-10.0, -10.0}, {10.0, 10.0}};
+  d.base = {0.0, 0.0};
+  for (int k = 0; k < 3; ++k) d.tasks.push_back({fmt::format("T{}", k + 1), {1.0 + k, 1.0}, 1.0, 0.0});
+  d.vehicle_types.push_back({"ugv", VehicleKind::ground, 1, 1.0, 4.0, 10.0, 1.0, 0.0});
+  const Instance instance(std::move(d));
+  DistanceMatrix m(4);
+  const auto set = [&](std::size_t i, std::size_t j, double v) { m(i, j) = m(j, i) = v; };
+  set(0, 1, 10.0);  // base - A
+  set(0, 2, 1.0);   // base - B
+  set(0, 3, 1.0);   // base - C
+  set(1, 2, 1.0);
+  set(1, 3, 1.0);
+  set(2, 3, 5.0);
+  const TravelMatrices travel{m, m};
+  const SolveResult dp = solve_exact_dp(instance, travel, {Objective::distance});
+  ASSERT_EQ(dp.status, PlanStatus::optimal) << dp.reason;
+  EXPECT_DOUBLE_EQ(dp.cost.total_distance_m, 4.0);
+  const BranchAndPriceResult bnp = solve_branch_and_price(instance, travel, {});
+  EXPECT_EQ(bnp.solve.status, PlanStatus::optimal) << bnp.summary();
+  EXPECT_DOUBLE_EQ(bnp.solve.cost.total_distance_m, 4.0) << bnp.summary();
+  const ColumnGenerationResult cg = column_generation_distance_bound(instance, travel, {});
+  EXPECT_LE(cg.bound, 4.0 + 1e-9) << cg.summary();
 }
 
 TEST(BranchAndPrice, RefusesWhatItCannotProve) {
