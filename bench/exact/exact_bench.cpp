@@ -8,7 +8,8 @@
 //                          paper-30/60 (geodesic) against the other bounds, distance and makespan
 //   exact_bench bnp [SECONDS=60] [CUTS=1] [FILE...]  branch-and-price on the same CVRPLIB files (or the named
 //                          ones), proven optimal or the bound at the limit, against the published optimum;
-//                          then paper-30 distance
+//                          then paper-30/60 distance; BNP_ROOT_CUT_ROUNDS, BNP_NODE_CUT_ROUNDS and
+//                          BNP_CUTS_PER_ROUND override the cut settings for experiments
 //   exact_bench mission    the mission model: 12 tasks, 3 UAV + 2 UGV with 3 sorties each, priorities and
 //                          deadlines (mission_like below), proven optimal for each objective, with every bound
 
@@ -234,6 +235,8 @@ int branch_and_price_protocol(double seconds, bool cuts, const std::vector<std::
   o.time_limit_s = seconds;
   o.capacity_cuts = cuts;
   if (const char* rounds = std::getenv("BNP_NODE_CUT_ROUNDS")) o.cut_rounds_node = static_cast<std::size_t>(std::atoi(rounds));
+  if (const char* rounds = std::getenv("BNP_ROOT_CUT_ROUNDS")) o.cut_rounds_root = static_cast<std::size_t>(std::atoi(rounds));
+  if (const char* per = std::getenv("BNP_CUTS_PER_ROUND")) o.cuts_per_round = static_cast<std::size_t>(std::atoi(per));
   fmt::print("branch-and-price, ng {}, capacity cuts {}, time limit {:g} s\n", o.ng_size, cuts ? "on" : "off", seconds);
   fmt::print("{:<10} {:>5} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>7} {:>6} {:>8}\n", "instance", "tasks", "optimum",
              "status", "cost", "bound", "root", "root_nc", "nodes", "cuts", "time_s");

@@ -232,9 +232,11 @@ TEST(Replan, EveryAllocationMethodReplansToAValidPlan) {
         EXPECT_TRUE(r.report.valid()) << name << ": " << r.plan.reason;
       }
     } catch (const std::invalid_argument& refused) {
-      // Only a method that does not model the remaining problem may refuse, and it must say why.
-      EXPECT_EQ(name, "milp") << refused.what();
-      EXPECT_NE(std::string(refused.what()).find("does not model"), std::string::npos) << refused.what();
+      // Only a method that does not model the remaining problem may refuse, and it must say why: the MILP
+      // (no start times), branch-and-price (total distance only, routes timed from 0).
+      const std::string why = refused.what();
+      EXPECT_TRUE(name == "milp" || name == "bnp") << name << ": " << why;
+      EXPECT_NE(why.find(name == "milp" ? "does not model" : "branch-and-price"), std::string::npos) << why;
     }
   }
 }
