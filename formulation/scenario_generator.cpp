@@ -180,7 +180,10 @@ std::string GeneratorOptions::invalid_reason() const {
 Instance generate_scenario(const GeneratorOptions& options) {
   if (const std::string why = options.invalid_reason(); !why.empty()) throw std::invalid_argument(why);
   Rng rng(options.seed);
-  constexpr int attempts = 200;
+  // Each draw builds the tasks' geodesic matrix, which grows as the square of the tasks: 200 draws of a
+  // fleet too small for 1,000 tasks among 40 obstacles ran for over 11 minutes before the refusal. The
+  // draws shrink with size (200 up to 100 tasks, 20 from 1,000), so a hopeless request fails in bounded time.
+  const int attempts = std::clamp(20000 / std::max(options.tasks, 1), 20, 200);
   for (int attempt = 0; attempt < attempts; ++attempt) {
     if (options.mission) {
       // The geometry once per draw: the mission fields change no distance.

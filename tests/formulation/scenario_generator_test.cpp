@@ -115,6 +115,28 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"ManyObstacles", options(30, 10, 5, 20, 6)}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
+// A fleet that cannot serve the tasks is refused after a number of draws that shrinks with the size, so that
+// a hopeless large request ends instead of building hundreds of large geodesic matrices.
+TEST(ScenarioGenerator, HopelessRequestsAreRefusedAfterFewerDrawsWhenLarge) {
+  GeneratorOptions small = options(30, 1, 1, 0, 1);
+  small.mission = true;
+  small.uav_sorties = small.ugv_sorties = 1;
+  try {
+    generate_scenario(small);
+    FAIL() << "one UAV and one UGV with one sortie each served 30 tasks";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("in 200 draws"), std::string::npos) << e.what();
+  }
+  GeneratorOptions large = small;
+  large.tasks = 1000;
+  try {
+    generate_scenario(large);
+    FAIL() << "one UAV and one UGV with one sortie each served 1,000 tasks";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("in 20 draws"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ScenarioGenerator, ObstaclesOfBothKindsWhenThereAreTwoOrMore) {
   for (int obstacles : {2, 3, 5, 20})
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {
