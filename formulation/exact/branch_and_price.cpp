@@ -93,7 +93,8 @@ class Search {
   Outcome solve_node(Node& node, bool root, std::vector<Node>& children);
   bool try_integral(double value);
   void restricted_master_heuristic();
-  void offer(const std::vector<const Column*>& routes);
+  // False when the evaluator refuses the plan (then it is not the node's proven optimum).
+  bool offer(const std::vector<const Column*>& routes);
   Assignment assignment_of(const std::vector<const Column*>& routes) const;
 
   const Instance& instance_;
@@ -371,8 +372,9 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
   std::vector<const Column*> chosen;
   for (const Column& c : columns_)
     if (x[c.lp_index] > 0.5) chosen.push_back(&c);
-  offer(chosen);
-  return Outcome::integral;
+  // A plan the evaluator refuses leaves the node open: its bound stays in the search's, so nothing is called
+  // optimal that was not measured.
+  return offer(chosen) ? Outcome::integral : Outcome::stuck;
 }
 
 Assignment Search::assignment_of(const std::vector<const Column*>& routes) const {
@@ -409,17 +411,18 @@ Assignment Search::assignment_of(const std::vector<const Column*>& routes) const
   return a;
 }
 
-void Search::offer(const std::vector<const Column*>& routes) {
+bool Search::offer(const std::vector<const Column*>& routes) {
   double cost = 0.0;
   for (const Column* c : routes) cost += c->cost;
-  if (cost >= incumbent_) return;
+  if (cost >= incumbent_) return true;
   Assignment a = assignment_of(routes);
   const AssignmentCost evaluated = assignment_cost(instance_, travel_, a);
   // The master's routes keep every limit the evaluator checks for the instances branch-and-price accepts;
   // a plan it refuses anyway is not taken (and cannot be the proven optimum).
-  if (!evaluated.feasible) return;
+  if (!evaluated.feasible) return false;
   incumbent_ = std::min(cost, evaluated.total_distance_m);
   best_ = std::move(a);
+  return true;
 }
 
 void Search::restricted_master_heuristic() {
