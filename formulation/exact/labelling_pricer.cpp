@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <set>
+#include <tuple>
 
 namespace rescueplan::exact::detail {
 namespace {
@@ -25,6 +27,7 @@ struct Label {
   std::uint32_t visits = 0;
   std::uint32_t memory = 0;  // bit b: neighbourhood[node][b] may not be visited next (ng-memory)
   bool alive = true;
+  bool backward = false;  // a path from its task back to the base, extended towards the base's first leg
 };
 
 
@@ -51,6 +54,16 @@ class Labelling {
     if (least_demand > 0.0 && std::isfinite(p.payload_kg))
       max_visits_ = std::min<std::size_t>(m_, static_cast<std::size_t>(std::floor(p.payload_kg / least_demand + 1e-9)));
     completion_bounds();
+    // Bidirectional labelling, split at half the payload, where load is a resource every task consumes and
+    // time binds nothing (no deadline, no duration limit): forward labels are extended while they carry at
+    // most half the payload, backward ones (paths back to the base) likewise, and the two are joined across
+    // every arc. Each route is found: its forward part up to the first task that takes the load past half,
+    // its backward part the rest (under half). The ng-memories of a joined pair must be disjoint, which is
+    // exactly when the whole is an ng-route. Memories as sets of tasks need at most 64 eligible tasks.
+    bool timed = std::isfinite(p.duration_limit_s);
+    for (std::size_t t : p.eligible) timed = timed || std::isfinite((*p.tasks)[t].deadline_s);
+    both_ = !timed && least_demand > 0.0 && std::isfinite(p.payload_kg) && m_ >= 2 && m_ <= 64 && p.distance_cost;
+    half_ = p.payload_kg / 2.0;
   }
 
   PricingResult run() {
@@ -59,6 +72,7 @@ class Labelling {
     node_labels_.assign(m_, {});
     for (std::size_t q = 0; q < m_ && max_visits_ > 0; ++q) extend(-1, q, level);
     std::vector<std::pair<double, int>> closures;
+    std::vector<std::tuple<double, int, int>> joins;  // reduced cost, forward label, backward label
     double least = 0.0;
     bool cut = false;
     for (std::size_t visits = 1; !level.empty() && !cut; ++visits) {
@@ -76,14 +90,14 @@ class Labelling {
           least = std::min(least, rc);
           if (rc < limits_.column_below) closures.emplace_back(rc, id);
         }
-        if (visits < max_visits_)
+        if (visits < max_visits_ && (!both_ || l.load_kg <= half_))
           for (std::size_t q = 0; q < m_; ++q) extend(id, q, next);
-        if (pool_.size() > limits_.max_labels || (++checks_ % 512 == 0 && std::chrono::steady_clock::now() > limits_.deadline)) {
+        if (out_of_budget()) {
           cut = true;
           // Every route not yet closed extends a label not yet extended (the rest of this level, or the
           // next; a dominated label's routes are matched by its dominator's): their reduced cost plus the
           // completion bound bounds what the unfinished search could still find.
-          if (limits_.exact) {
+          if (limits_.exact && !both_) {
             for (std::size_t rest = index + 1; rest < level.size(); ++rest) least = std::min(least, optimistic(level[rest]));
             for (int open : next) least = std::min(least, optimistic(open));
           }
@@ -92,17 +106,40 @@ class Labelling {
       }
       level = std::move(next);
     }
+    if (both_ && !cut) cut = !backward_and_join(least, joins);
+    // Cut in the bidirectional search: every route extends some live forward label (its first task's, or
+    // a dominator's), so the least of their reduced cost plus completion bound bounds what was not found.
+    if (both_ && cut && limits_.exact)
+      for (int id = 0; id < static_cast<int>(pool_.size()); ++id)
+        if (!pool_[id].backward) least = std::min(least, optimistic(id));
     result.labels = pool_.size();
     result.complete = limits_.exact && !cut;
     result.bounded = limits_.exact;
     result.min_reduced_cost = least;
-    std::sort(closures.begin(), closures.end());
-    if (closures.size() > limits_.max_columns) closures.resize(limits_.max_columns);
-    for (const auto& [rc, id] : closures) {
+    for (const auto& [rc, id] : closures) joins.emplace_back(rc, id, -1);
+    // The most negative few, with room for the same route found by several joins.
+    const std::size_t keep = 8 * limits_.max_columns;
+    if (joins.size() > keep) {
+      std::nth_element(joins.begin(), joins.begin() + static_cast<std::ptrdiff_t>(keep), joins.end());
+      joins.resize(keep);
+    }
+    std::sort(joins.begin(), joins.end());
+    // A route found by several joins (split at different tasks) is returned once.
+    std::set<std::vector<std::size_t>> seen;
+    for (const auto& [rc, f, b] : joins) {
+      if (result.columns.size() >= limits_.max_columns) break;
       RouteColumn column;
-      for (int at = id; at >= 0; at = pool_[at].parent) column.tasks.push_back(p_.eligible[pool_[at].node]);
+      for (int at = f; at >= 0; at = pool_[at].parent) column.tasks.push_back(p_.eligible[pool_[at].node]);
       std::reverse(column.tasks.begin(), column.tasks.end());
-      column.cost = p_.distance_cost ? pool_[id].length_m + (*p_.matrix)(column.tasks.back() + 1, 0) : 0.0;
+      for (int at = b; at >= 0; at = pool_[at].parent) column.tasks.push_back(p_.eligible[pool_[at].node]);
+      if (!seen.insert(column.tasks).second) continue;
+      double length = 0.0;
+      std::size_t from = 0;
+      for (std::size_t t : column.tasks) {
+        length += (*p_.matrix)(from, t + 1);
+        from = t + 1;
+      }
+      column.cost = p_.distance_cost ? length + (*p_.matrix)(from, 0) : 0.0;
       column.reduced_cost = rc;
       result.columns.push_back(std::move(column));
     }
@@ -205,6 +242,120 @@ class Labelling {
     pool_.push_back(l);
   }
 
+  bool out_of_budget() {
+    return pool_.size() > limits_.max_labels || (++checks_ % 512 == 0 && std::chrono::steady_clock::now() > limits_.deadline);
+  }
+
+  // The tasks a label's ng-memory holds, as a set of positions in `eligible`.
+  std::uint64_t memory_set(const Label& l) const {
+    std::uint64_t set = 0;
+    for (std::size_t bit = 0; bit < neighbours_[l.node].size(); ++bit)
+      if (l.memory >> bit & 1u) set |= std::uint64_t{1} << neighbours_[l.node][bit];
+    return set;
+  }
+
+  // A backward label at q: the path q -> ... -> base. Its reduced cost counts the arcs of the path and the
+  // duals of the tasks after q (q's own comes with the arc that enters it in a join).
+  void extend_backward(int from, std::size_t q, std::vector<int>& next) {
+    Label l;
+    const Task& task = (*p_.tasks)[p_.eligible[q]];
+    const std::size_t at = p_.eligible[q] + 1;
+    std::size_t to = 0;
+    if (from >= 0) {
+      const Label& f = pool_[from];
+      const int b = place_[f.node][q];
+      if (b >= 0 && (f.memory >> b & 1u)) return;
+      to = p_.eligible[f.node] + 1;
+      l = f;
+      l.memory = 1u;
+      for (std::size_t bit = 0; bit < neighbours_[f.node].size(); ++bit)
+        if (f.memory >> bit & 1u)
+          if (const int b2 = place_[q][neighbours_[f.node][bit]]; b2 >= 0) l.memory |= 1u << b2;
+    } else {
+      l.memory = 1u;
+    }
+    const double leg = (*p_.matrix)(at, to);
+    const double out = (p_.return_lengths != nullptr ? *p_.return_lengths : *p_.matrix)(0, at);
+    if (!std::isfinite(leg) || !std::isfinite(out) || penalty(at, to) == inf) return;
+    l.load_kg += task.demand_kg;
+    l.length_m += leg;
+    l.time_s = 0.0;
+    if (!within(l.load_kg, p_.payload_kg) || !within(out + l.length_m, p_.range_m)) return;
+    l.reduced_cost += arc_cost(at, to);
+    l.visits += 1;
+    l.node = static_cast<std::uint32_t>(q);
+    l.parent = from;
+    l.alive = true;
+    l.backward = true;
+    std::vector<int>& here = back_labels_[q];
+    for (int other : here)
+      if (pool_[other].alive && dominates(pool_[other], l)) return;
+    std::size_t kept = 0;
+    for (int other : here) {
+      if (pool_[other].alive && dominates(l, pool_[other])) pool_[other].alive = false;
+      if (pool_[other].alive) here[kept++] = other;
+    }
+    here.resize(kept);
+    here.push_back(static_cast<int>(pool_.size()));
+    next.push_back(static_cast<int>(pool_.size()));
+    pool_.push_back(l);
+  }
+
+  // The backward labelling, then every join of a live forward label at i and a live backward label at q
+  // across the arc i -> q. False when a limit cut it.
+  bool backward_and_join(double& least, std::vector<std::tuple<double, int, int>>& joins) {
+    back_labels_.assign(m_, {});
+    std::vector<int> level;
+    for (std::size_t q = 0; q < m_; ++q) extend_backward(-1, q, level);
+    for (std::size_t visits = 1; !level.empty(); ++visits) {
+      if (!limits_.exact) trim(level);
+      std::vector<int> next;
+      for (const int id : level) {
+        if (!pool_[id].alive) continue;
+        if (visits < max_visits_ && pool_[id].load_kg <= half_)
+          for (std::size_t q = 0; q < m_; ++q) extend_backward(id, q, next);
+        if (out_of_budget()) return false;
+      }
+      level = std::move(next);
+    }
+    const double keep_below = std::max(0.0, limits_.column_below);
+    std::vector<std::uint64_t> back_sets(pool_.size(), 0);
+    for (std::size_t q = 0; q < m_; ++q) {
+      // Live labels only, by reduced cost, so that a join's scan stops at the first too dear to matter.
+      std::vector<int>& here = back_labels_[q];
+      here.erase(std::remove_if(here.begin(), here.end(), [&](int b) { return !pool_[b].alive; }), here.end());
+      std::stable_sort(here.begin(), here.end(), [&](int a, int b) { return pool_[a].reduced_cost < pool_[b].reduced_cost; });
+      for (int b : here) back_sets[static_cast<std::size_t>(b)] = memory_set(pool_[b]);
+    }
+    for (std::size_t i = 0; i < m_; ++i) {
+      const std::size_t at = p_.eligible[i] + 1;
+      for (int f : node_labels_[i]) {
+        const Label& fl = pool_[f];
+        if (!fl.alive) continue;
+        const std::uint64_t f_set = memory_set(fl);
+        for (std::size_t q = 0; q < m_; ++q) {
+          const std::size_t to = p_.eligible[q] + 1;
+          if (f_set >> q & 1u) continue;
+          const double leg = (*p_.matrix)(at, to);
+          if (!std::isfinite(leg) || penalty(at, to) == inf) continue;
+          const double arc = arc_cost(at, to);
+          for (int b : back_labels_[q]) {
+            const Label& bl = pool_[b];
+            const double rc = fl.reduced_cost + arc + bl.reduced_cost;
+            if (rc >= keep_below) break;
+            if (!within(fl.load_kg + bl.load_kg, p_.payload_kg) || !within(fl.length_m + leg + bl.length_m, p_.range_m) ||
+                fl.visits + bl.visits > max_visits_ || (f_set & back_sets[static_cast<std::size_t>(b)]) != 0)
+              continue;
+            least = std::min(least, rc);
+            if (rc < limits_.column_below) joins.emplace_back(rc, f, b);
+          }
+          if (out_of_budget()) return false;
+        }
+      }
+    }
+    return true;
+  }
+
   // The heuristic keeps, at each task, only the labels_per_task labels of least reduced cost of a level.
   void trim(std::vector<int>& level) {
     std::vector<std::vector<int>> by_node(m_);
@@ -232,6 +383,9 @@ class Labelling {
   std::vector<std::vector<double>> completion_;
   std::vector<Label> pool_;
   std::vector<std::vector<int>> node_labels_;
+  std::vector<std::vector<int>> back_labels_;  // live backward labels per task
+  bool both_ = false;                          // bidirectional (see the constructor)
+  double half_ = 0.0;
   std::size_t checks_ = 0;
 };
 
