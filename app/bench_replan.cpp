@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <iostream>
 #include <memory>
+#include <set>
+#include <string>
 
 #include "app/commands.h"
 #include "app/output_files.h"
@@ -36,9 +39,9 @@ int run_replan_bench(const ReplanBenchOptions& o) {
   std::string csv =
       "stream,events,valid,replanned_latency_s,replanned_failed,no_replanning_latency_s,no_replanning_failed,"
       "offline_latency_s,offline_failed,replanned_over_offline,no_replanning_over_offline,mean_replan_wall_s,"
-      "max_replan_wall_s\n";
+      "max_replan_wall_s,violations\n";
   double sum_ratio = 0.0, sum_ratio_none = 0.0, sum_wall = 0.0, max_wall = 0.0;
-  int valid = 0, ratios = 0, replans = 0, failed_none = 0, failed_replanned = 0;
+  int valid = 0, late_only = 0, ratios = 0, replans = 0, failed_none = 0, failed_replanned = 0;
   std::cout << fmt::format("{}: {} event streams from seed {}\n", scenario.name(), o.streams, o.seed);
   std::cout << " stream  valid  replanned/offline  no-replan/offline  failed (replanned, no replanning, offline)  replan wall mean / max\n";
   for (int k = 0; k < o.streams; ++k) {
@@ -49,8 +52,14 @@ int run_replan_bench(const ReplanBenchOptions& o) {
       write_file_atomically(std::filesystem::path(o.events_dir) / fmt::format("stream-{}.events.json", k + 1), events_to_json(events));
     }
     const replanning::Simulation sim = replanning::simulate(scenario, events, o.choice);
-    const bool ok = validation::validate_with_events(scenario, events, sim.executed).valid();
+    const validation::ValidationReport report = validation::validate_with_events(scenario, events, sim.executed);
+    const bool ok = report.valid();
+    // The kinds of violation, once each: a mission only late is told apart from one no vehicle could fly.
+    std::set<std::string> codes;
+    for (const Violation& v : report.violations) codes.insert(v.code);
+    const bool late = !ok && codes == std::set<std::string>{"deadline-missed"};
     valid += ok;
+    late_only += late;
     double mean = 0.0, most = 0.0;
     for (const replanning::SimulationStep& s : sim.steps) {
       mean += s.wall_s / static_cast<double>(sim.steps.size());
@@ -65,18 +74,19 @@ int run_replan_bench(const ReplanBenchOptions& o) {
     if (off > 0.0) sum_ratio += ratio, sum_ratio_none += ratio_none, ++ratios;
     failed_none += sim.no_replanning.failed;
     failed_replanned += sim.flown.failed;
-    std::cout << fmt::format(" {:6}  {:5}  {:17.3f}  {:17.3f}  {:3} {:3} {:3}{:37}{:.3f} / {:.3f} s\n", k + 1, ok ? "yes" : "NO",
+    std::cout << fmt::format(" {:6}  {:5}  {:17.3f}  {:17.3f}  {:3} {:3} {:3}{:37}{:.3f} / {:.3f} s\n", k + 1, ok ? "yes" : late ? "late" : "NO",
                              ratio, ratio_none, sim.flown.failed, sim.no_replanning.failed, sim.offline.failed, "", mean, most);
-    csv += fmt::format("{},{},{},{:.3f},{},{:.3f},{},{:.3f},{},{:.5f},{:.5f},{:.6f},{:.6f}\n", k + 1, events.size(), ok ? 1 : 0,
+    csv += fmt::format("{},{},{},{:.3f},{},{:.3f},{},{:.3f},{},{:.5f},{:.5f},{:.6f},{:.6f},{}\n", k + 1, events.size(), ok ? 1 : 0,
                        sim.flown.weighted_latency_s, sim.flown.failed, sim.no_replanning.weighted_latency_s,
-                       sim.no_replanning.failed, off, sim.offline.failed, ratio, ratio_none, mean, most);
+                       sim.no_replanning.failed, off, sim.offline.failed, ratio, ratio_none, mean, most,
+                       fmt::join(codes, "+"));
   }
   std::cout << fmt::format(
       "mean over {} streams: replanned latency {:.3f} x offline, no replanning {:.3f} x offline (over the tasks it "
-      "served; it failed {} task(s) in all, replanning {}); executed missions valid under their events: {} of {}; "
-      "{} replans, {:.3f} s mean, {:.3f} s max\n",
+      "served; it failed {} task(s) in all, replanning {}); executed missions valid under their events: {} of {} "
+      "({} more only late, {} with other violations); {} replans, {:.3f} s mean, {:.3f} s max\n",
       ratios, ratios ? sum_ratio / ratios : 0.0, ratios ? sum_ratio_none / ratios : 0.0, failed_none, failed_replanned,
-      valid, o.streams, replans, replans ? sum_wall / replans : 0.0, max_wall);
+      valid, o.streams, late_only, o.streams - valid - late_only, replans, replans ? sum_wall / replans : 0.0, max_wall);
   if (!o.out.empty()) write_file_atomically(o.out, csv);
   return valid == o.streams ? 0 : 1;
 }

@@ -2,6 +2,7 @@
 add_library(rescueplan_replanning STATIC
   event_streams.cpp
   fleet_state.cpp
+  remaining_solve.cpp
   replan.cpp
   servable.cpp
   simulate.cpp

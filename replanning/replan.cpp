@@ -16,6 +16,7 @@
 #include "pipeline/plan_status.h"
 #include "pipeline/solve.h"
 #include "replanning/fleet_state.h"
+#include "replanning/remaining_solve.h"
 #include "replanning/servable.h"
 #include "validation/event_rules.h"
 
@@ -253,15 +254,13 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     }
     rest.tasks = std::move(kept);
   }
-  // A deadline no ready vehicle can meet any more, even flying straight from the base the moment it is
-  // ready, would make every plan infeasible and the search trade it against payload and range: the task is
-  // served as early as the rest allows instead, and the validator reports it late.
+  // A deadline no ready vehicle that can carry the task meets any more, even flying straight from the base
+  // the moment it is ready, would make every plan infeasible and the search trade it against payload and
+  // range: the task is served as early as the rest allows instead, and the validator reports it late.
   for (Task& t : rest.tasks) {
     if (!t.has_deadline()) continue;
-    double earliest = std::numeric_limits<double>::infinity();
-    for (const VehicleType& v : rest.vehicle_types)
-      earliest = std::min(earliest, v.ready_s + geometry::distance(rest.base, t.position) / v.speed_mps);
-    if (!within_limit(earliest, t.deadline_s)) {
+    const std::optional<double> earliest = earliest_arrival_alone(map_geometry, rest.base, rest.vehicle_types, t);
+    if (!earliest || !within_limit(*earliest, t.deadline_s)) {
       out.warnings.push_back(fmt::format("{} can no longer be reached by its deadline ({:g} s): it is served late", t.id, t.deadline_s));
       t.deadline_s = no_deadline;
     }
@@ -270,8 +269,11 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     const Instance residual(std::move(rest));
     pipeline::SolveOptions o = options;
     o.smoothing = pipeline::Smoothing::none;
-    const pipeline::Solved solved = pipeline::solve(residual, o);
-    replanned.method = solved.plan.method;
+    const RemainingPlan solved = solve_remaining(residual, o);
+    out.failed.insert(out.failed.end(), solved.failed.begin(), solved.failed.end());
+    out.warnings.insert(out.warnings.end(), solved.warnings.begin(), solved.warnings.end());
+    replanned.method = solved.plan.method.empty() ? plan.method : solved.plan.method;
+    if (solved.solves > 1) set_method(replanned.method, "replan.solves", static_cast<std::int64_t>(solved.solves));
     for (const Route& r : solved.plan.routes) {
       const std::size_t rv = *residual.vehicle_index(r.vehicle);
       continued[rest_vehicle[rv]] = r;

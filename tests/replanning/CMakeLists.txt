@@ -6,5 +6,6 @@ rescueplan_add_test(replanning_tests
   replan_test.cpp
   event_rules_test.cpp
   simulate_test.cpp
+  remaining_solve_test.cpp
   LIBS rescueplan::replanning fmt::fmt
 )

@@ -1,0 +1,38 @@
+#pragma once
+// Solving the remaining problem of a replan to a plan that keeps every payload, range and sortie limit. A
+// method can return an infeasible plan (the memetic returns its best infeasible one when it finds no
+// feasible one, trading a payload or a range against a deadline): a plan that puts a 15 kg load on a 5 kg
+// drone is no plan at all. So when the solved plan is invalid, the remaining problem is relaxed and solved
+// again, until the plan validates:
+//   1. deadlines first: a task late in the plan, or in a sortie over its vehicle's limits, keeps no
+//      deadline (all tasks keep none when those hold no deadline): it is served as early as the rest
+//      allows, possibly late, which the replanned plan's validation then reports;
+//   2. then, once no deadline is left, one task at a time is left out (it fails, named with the reason): of
+//      the tasks in a sortie over its limits (those its vehicle cannot carry at all first, else all of
+//      them), or missing from the plan, the one of lowest priority, then the heaviest (payload) or the
+//      farthest (range), then by id.
+// A feasible plan that serves fewer tasks is preferred to an infeasible one that serves them all.
+
+#include <string>
+#include <vector>
+
+#include "formulation/instance.h"
+#include "formulation/plan.h"
+#include "pipeline/solve_options.h"
+
+namespace rescueplan::replanning {
+
+struct RemainingPlan {
+  Plan plan;                          // names the vehicles and tasks of the instance solved last
+  bool valid = false;                 // the validator found no violation (false only when nothing helped)
+  std::vector<std::string> relaxed;   // tasks whose deadline was lifted, in order
+  std::vector<std::string> failed;    // tasks left out, in order
+  std::vector<std::string> warnings;  // one per task relaxed or left out, for a person
+  int solves = 0;
+};
+
+// `remaining` is the remaining problem (one vehicle type per vehicle, named like the vehicle). Each solve
+// runs with `options` as given (its time limit is per solve). Throws like pipeline::solve.
+RemainingPlan solve_remaining(const Instance& remaining, const pipeline::SolveOptions& options);
+
+}  // namespace rescueplan::replanning
