@@ -1,5 +1,6 @@
 # rescueplan::replanning: the fleet's state at a time of a mission and replanning from it (replan.h).
 add_library(rescueplan_replanning STATIC
+  carried_order.cpp
   event_streams.cpp
   fleet_state.cpp
   remaining_solve.cpp

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "formulation/evaluate.h"
 #include "formulation/geometry_profiles.h"
@@ -15,6 +16,7 @@
 #include "geometry/sampling.h"
 #include "pipeline/plan_status.h"
 #include "pipeline/solve.h"
+#include "replanning/carried_order.h"
 #include "replanning/fleet_state.h"
 #include "replanning/remaining_solve.h"
 #include "replanning/servable.h"
@@ -67,6 +69,16 @@ geometry::Point way_out(geometry::Point p, const geometry::Disc& d) {
   if (len == 0.0) dir = {1.0, 0.0}, len = 1.0;
   const double r = d.radius * (1.0 + 1e-9) + 1e-6;
   return {d.center.x + dir.x / len * r, d.center.y + dir.y / len * r};
+}
+
+// How far the path has flown since it last left the base: what the sortie it is out on has used of its range.
+double sortie_flown_m(const geometry::Polyline& path, geometry::Point base) {
+  double m = 0.0;
+  for (std::size_t i = path.size(); i-- > 1;) {
+    if (geometry::distance(path[i], base) <= stop_tolerance_m) break;
+    m += geometry::distance(path[i - 1], path[i]);
+  }
+  return m;
 }
 
 bool inside_any(const Instance& world, geometry::Point p) {
@@ -148,190 +160,266 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     return !tl.cancelled_s[k] && !covered.count(id);
   };
 
-  // Each vehicle's route so far, continued to the end of the sortie it is out on.
-  std::vector<std::optional<TimedPath>> paths(fleet.vehicles.size());
-  std::vector<std::vector<std::vector<std::string>>> sorties(fleet.vehicles.size());
-  std::vector<double> ready(fleet.vehicles.size(), 0.0);
-  std::vector<int> sorties_left(fleet.vehicles.size(), 0);
-  std::vector<std::string> pool_ids;
-  std::vector<std::string> notes(fleet.vehicles.size());
-  for (const VehicleState& s : fleet.vehicles) {
-    const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
-    const VehicleType& type = scenario.vehicle_types()[vehicle.type];
-    const bool lost = tl.lost_s[s.vehicle].has_value();
-    const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
-    sorties[s.vehicle] = s.sorties;
-    for (const std::string& id : s.later)
-      if (wanted(id)) pool_ids.push_back(id);
-    if (!s.flown.empty()) paths[s.vehicle].emplace(s.flown, s.flown_times);
-    if (lost) {
-      for (const std::string& id : s.carried)
+  // One replan: each out vehicle finishes its sortie with what it carries but `handed_over`, which joins
+  // the remaining problem. With `candidates`, lists the carried tasks worth trying to hand over; without
+  // `solve`, stops there.
+  struct CarriedArrival {
+    std::size_t vehicle;
+    std::string task;
+    double arrival_s;
+  };
+  const auto attempt = [&](const std::set<std::string>& handed_over, const pipeline::SolveOptions& attempt_options,
+                           std::vector<std::string>* candidates, bool solve) {
+    Replanned a;
+    std::vector<CarriedArrival> carried_arrivals;
+    // Each vehicle's route so far, continued to the end of the sortie it is out on.
+    std::vector<std::optional<TimedPath>> paths(fleet.vehicles.size());
+    std::vector<std::vector<std::vector<std::string>>> sorties(fleet.vehicles.size());
+    std::vector<double> ready(fleet.vehicles.size(), 0.0);
+    std::vector<int> sorties_left(fleet.vehicles.size(), 0);
+    std::vector<std::string> pool_ids;
+    std::vector<std::string> notes(fleet.vehicles.size());
+    for (const VehicleState& s : fleet.vehicles) {
+      const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
+      const VehicleType& type = scenario.vehicle_types()[vehicle.type];
+      const bool lost = tl.lost_s[s.vehicle].has_value();
+      const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
+      sorties[s.vehicle] = s.sorties;
+      for (const std::string& id : s.later)
         if (wanted(id)) pool_ids.push_back(id);
-      continue;
-    }
-    if (s.out) {
-      TimedPath& p = *paths[s.vehicle];
-      p.set_clock(s.free_s);
-      const KindGeometry& geometry = map_geometry.of(type.kind);
-      // Caught inside an obstacle that has just appeared: straight out first.
-      for (const geometry::Disc& d : map.blocking_discs(type.kind))
-        if (geometry::distance(p.at(), d.center) < d.radius) {
-          p.follow({p.at(), way_out(p.at(), d)}, speed);
-          out.warnings.push_back(fmt::format("{} was inside an obstacle at {:g} s and leaves it straight out", vehicle.name, at_s));
-          notes[s.vehicle] = fmt::format("left an obstacle straight out at {:g} s", at_s);
+      if (!s.flown.empty()) paths[s.vehicle].emplace(s.flown, s.flown_times);
+      if (lost) {
+        for (const std::string& id : s.carried)
+          if (wanted(id)) pool_ids.push_back(id);
+        continue;
+      }
+      if (s.out) {
+        TimedPath& p = *paths[s.vehicle];
+        p.set_clock(s.free_s);
+        const KindGeometry& geometry = map_geometry.of(type.kind);
+        // Caught inside an obstacle that has just appeared: straight out first.
+        for (const geometry::Disc& d : map.blocking_discs(type.kind))
+          if (geometry::distance(p.at(), d.center) < d.radius) {
+            p.follow({p.at(), way_out(p.at(), d)}, speed);
+            a.warnings.push_back(fmt::format("{} was inside an obstacle at {:g} s and leaves it straight out", vehicle.name, at_s));
+            notes[s.vehicle] = fmt::format("left an obstacle straight out at {:g} s", at_s);
+          }
+        // What it carries and can still reach, in the best order under the objective (carried_order.h).
+        std::vector<Task> aboard;
+        for (const std::string& id : s.carried) {
+          if (!wanted(id)) continue;
+          if (handed_over.count(id)) {
+            pool_ids.push_back(id);
+            notes[s.vehicle] += (notes[s.vehicle].empty() ? "" : "; ") + fmt::format("hands {} over at {:g} s", id, at_s);
+            continue;
+          }
+          const Task& task = tasks_world.tasks()[*tasks_world.task_index(id)];
+          if (!geometry.paths().distance(p.at(), task.position)) {
+            a.failed.push_back(id);
+            a.warnings.push_back(fmt::format("{} can no longer reach {} from where it is", vehicle.name, id));
+            continue;
+          }
+          aboard.push_back(task);
         }
-      for (const std::string& id : s.carried) {
-        if (!wanted(id)) continue;
-        const Task& task = tasks_world.tasks()[*tasks_world.task_index(id)];
-        const auto leg = geometry.paths().path(p.at(), task.position);
-        if (!leg) {
-          out.failed.push_back(id);
-          out.warnings.push_back(fmt::format("{} can no longer reach {} from where it is", vehicle.name, id));
+        const CarriedLeg from_here{p.at(), p.clock(), scenario.base(), speed, type.range_m - sortie_flown_m(p.points(), scenario.base())};
+        const std::vector<std::size_t> order = carried_order(geometry, from_here, aboard, options.objective);
+        if (!std::is_sorted(order.begin(), order.end()))
+          notes[s.vehicle] += (notes[s.vehicle].empty() ? "" : "; ") + fmt::format("serves what it carries in a new order from {:g} s", at_s);
+        for (std::size_t k : order) {
+          const Task& task = aboard[k];
+          const std::string& id = task.id;
+          const auto leg = geometry.paths().path(p.at(), task.position);
+          if (!leg) {
+            a.failed.push_back(id);
+            a.warnings.push_back(fmt::format("{} can no longer reach {} from where it is", vehicle.name, id));
+            continue;
+          }
+          p.follow(geometry::sample(*leg, geometry.field()), speed);
+          carried_arrivals.push_back({s.vehicle, id, p.clock()});
+          p.dwell(task.service_time_s);
+          sorties[s.vehicle].back().push_back(id);
+        }
+        const auto home = geometry.paths().path(p.at(), scenario.base());
+        if (!home) {
+          a.warnings.push_back(fmt::format("{} can no longer reach the base: it stays where it is", vehicle.name));
           continue;
         }
-        p.follow(geometry::sample(*leg, geometry.field()), speed);
-        p.dwell(task.service_time_s);
-        sorties[s.vehicle].back().push_back(id);
+        p.follow(geometry::sample(*home, geometry.field()), speed);
+        ready[s.vehicle] = p.clock() + type.turnaround_s;
+      } else {
+        ready[s.vehicle] = s.sorties_begun > 0 ? std::max(at_s, s.back_s + type.turnaround_s) : s.free_s;
       }
-      const auto home = geometry.paths().path(p.at(), scenario.base());
-      if (!home) {
-        out.warnings.push_back(fmt::format("{} can no longer reach the base: it stays where it is", vehicle.name));
-        continue;
+      sorties_left[s.vehicle] = type.sorties - s.sorties_begun;
+    }
+    // New tasks known by T and never planned.
+    std::set<std::string> planned;
+    for (const Route& r : plan.routes) planned.insert(r.tasks.begin(), r.tasks.end());
+    for (const Task& t : tl.tasks)
+      if (!planned.count(t.id) && wanted(t.id)) pool_ids.push_back(t.id);
+
+    // The remaining problem: one vehicle type per vehicle that can fly another sortie.
+    Instance::Data rest = scenario.data();
+    rest.name = scenario.name() + "@" + fmt::format("{:g}", at_s);
+    rest.obstacles = tl.obstacles;
+    rest.tasks.clear();
+    for (const std::string& id : pool_ids) rest.tasks.push_back(tasks_world.tasks()[*tasks_world.task_index(id)]);
+    rest.vehicle_types.clear();
+    std::vector<std::size_t> rest_vehicle;  // residual vehicle -> scenario vehicle
+    for (const VehicleState& s : fleet.vehicles) {
+      if (tl.lost_s[s.vehicle] || sorties_left[s.vehicle] <= 0) continue;
+      if (s.out && !paths[s.vehicle]) continue;
+      const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
+      VehicleType t = scenario.vehicle_types()[vehicle.type];
+      t.name = vehicle.name;
+      t.count = 1;
+      t.sorties = sorties_left[s.vehicle];
+      t.ready_s = ready[s.vehicle];
+      t.speed_mps *= tl.factor_at(s.vehicle, at_s);
+      rest.vehicle_types.push_back(std::move(t));
+      rest_vehicle.push_back(s.vehicle);
+    }
+    // A carried task another vehicle could reach sooner, alone from the base when it is next ready, is a
+    // candidate to hand over: its carrier then comes back sooner (it is handed over only where the whole
+    // plan's objective says so).
+    if (candidates)
+      for (const CarriedArrival& c : carried_arrivals) {
+        std::vector<VehicleType> others;
+        for (const VehicleType& t : rest.vehicle_types)
+          if (t.name != scenario.vehicles()[c.vehicle].name) others.push_back(t);
+        const Task& task = tasks_world.tasks()[*tasks_world.task_index(c.task)];
+        const std::optional<double> sooner = earliest_arrival_alone(map_geometry, rest.base, others, task);
+        if (sooner && *sooner < c.arrival_s && within_limit(*sooner, task.deadline_s)) candidates->push_back(c.task);
       }
-      p.follow(geometry::sample(*home, geometry.field()), speed);
-      ready[s.vehicle] = p.clock() + type.turnaround_s;
+    if (!solve) return a;
+    a.remaining_tasks = rest.tasks.size();
+    a.ready_vehicles = rest_vehicle.size();
+
+    Plan replanned;
+    replanned.scenario = plan.scenario;
+    std::vector<std::optional<Route>> continued(fleet.vehicles.size());
+    if (!rest.tasks.empty() && rest_vehicle.empty()) {
+      for (const Task& t : rest.tasks) a.failed.push_back(t.id);
+      a.warnings.push_back(fmt::format("{} task(s) remain and no vehicle can fly another sortie", rest.tasks.size()));
+    } else if (!rest.tasks.empty()) {
+      const std::vector<bool> servable = servable_alone(map_geometry, scenario.base(), rest.vehicle_types, rest.tasks);
+      std::vector<Task> kept;
+      for (std::size_t k = 0; k < rest.tasks.size(); ++k) {
+        if (servable[k]) {
+          kept.push_back(rest.tasks[k]);
+          continue;
+        }
+        a.failed.push_back(rest.tasks[k].id);
+        a.warnings.push_back(fmt::format("no vehicle left can carry {} there and back within its range", rest.tasks[k].id));
+      }
+      rest.tasks = std::move(kept);
+    }
+    // A deadline no ready vehicle that can carry the task meets any more, even flying straight from the base
+    // the moment it is ready, would make every plan infeasible and the search trade it against payload and
+    // range: the task is served as early as the rest allows instead, and the validator reports it late.
+    for (Task& t : rest.tasks) {
+      if (!t.has_deadline()) continue;
+      const std::optional<double> earliest = earliest_arrival_alone(map_geometry, rest.base, rest.vehicle_types, t);
+      if (!earliest || !within_limit(*earliest, t.deadline_s)) {
+        a.warnings.push_back(fmt::format("{} can no longer be reached by its deadline ({:g} s): it is served late", t.id, t.deadline_s));
+        t.deadline_s = no_deadline;
+      }
+    }
+    if (!rest.tasks.empty() && !rest_vehicle.empty()) {
+      const Instance residual(std::move(rest));
+      pipeline::SolveOptions o = attempt_options;
+      o.smoothing = pipeline::Smoothing::none;
+      const RemainingPlan solved = solve_remaining(residual, o);
+      a.failed.insert(a.failed.end(), solved.failed.begin(), solved.failed.end());
+      a.warnings.insert(a.warnings.end(), solved.warnings.begin(), solved.warnings.end());
+      replanned.method = solved.plan.method.empty() ? plan.method : solved.plan.method;
+      if (solved.solves > 1) set_method(replanned.method, "replan.solves", static_cast<std::int64_t>(solved.solves));
+      for (const Route& r : solved.plan.routes) {
+        const std::size_t rv = *residual.vehicle_index(r.vehicle);
+        continued[rest_vehicle[rv]] = r;
+      }
     } else {
-      ready[s.vehicle] = s.sorties_begun > 0 ? std::max(at_s, s.back_s + type.turnaround_s) : s.free_s;
+      replanned.method = plan.method;
     }
-    sorties_left[s.vehicle] = type.sorties - s.sorties_begun;
-  }
-  // New tasks known by T and never planned.
-  std::set<std::string> planned;
-  for (const Route& r : plan.routes) planned.insert(r.tasks.begin(), r.tasks.end());
-  for (const Task& t : tl.tasks)
-    if (!planned.count(t.id) && wanted(t.id)) pool_ids.push_back(t.id);
+    set_method(replanned.method, "replan.at_s", at_s);
+    set_method(replanned.method, "replan.events", static_cast<std::int64_t>(events.size()));
 
-  // The remaining problem: one vehicle type per vehicle that can fly another sortie.
-  Instance::Data rest = scenario.data();
-  rest.name = scenario.name() + "@" + fmt::format("{:g}", at_s);
-  rest.obstacles = tl.obstacles;
-  rest.tasks.clear();
-  for (const std::string& id : pool_ids) rest.tasks.push_back(tasks_world.tasks()[*tasks_world.task_index(id)]);
-  rest.vehicle_types.clear();
-  std::vector<std::size_t> rest_vehicle;  // residual vehicle -> scenario vehicle
-  for (const VehicleState& s : fleet.vehicles) {
-    if (tl.lost_s[s.vehicle] || sorties_left[s.vehicle] <= 0) continue;
-    if (s.out && !paths[s.vehicle]) continue;
-    const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
-    VehicleType t = scenario.vehicle_types()[vehicle.type];
-    t.name = vehicle.name;
-    t.count = 1;
-    t.sorties = sorties_left[s.vehicle];
-    t.ready_s = ready[s.vehicle];
-    t.speed_mps *= tl.factor_at(s.vehicle, at_s);
-    rest.vehicle_types.push_back(std::move(t));
-    rest_vehicle.push_back(s.vehicle);
-  }
-  out.remaining_tasks = rest.tasks.size();
-  out.ready_vehicles = rest_vehicle.size();
-
-  Plan replanned;
-  replanned.scenario = plan.scenario;
-  std::vector<std::optional<Route>> continued(fleet.vehicles.size());
-  if (!rest.tasks.empty() && rest_vehicle.empty()) {
-    for (const Task& t : rest.tasks) out.failed.push_back(t.id);
-    out.warnings.push_back(fmt::format("{} task(s) remain and no vehicle can fly another sortie", rest.tasks.size()));
-  } else if (!rest.tasks.empty()) {
-    const std::vector<bool> servable = servable_alone(map_geometry, scenario.base(), rest.vehicle_types, rest.tasks);
-    std::vector<Task> kept;
-    for (std::size_t k = 0; k < rest.tasks.size(); ++k) {
-      if (servable[k]) {
-        kept.push_back(rest.tasks[k]);
-        continue;
-      }
-      out.failed.push_back(rest.tasks[k].id);
-      out.warnings.push_back(fmt::format("no vehicle left can carry {} there and back within its range", rest.tasks[k].id));
-    }
-    rest.tasks = std::move(kept);
-  }
-  // A deadline no ready vehicle that can carry the task meets any more, even flying straight from the base
-  // the moment it is ready, would make every plan infeasible and the search trade it against payload and
-  // range: the task is served as early as the rest allows instead, and the validator reports it late.
-  for (Task& t : rest.tasks) {
-    if (!t.has_deadline()) continue;
-    const std::optional<double> earliest = earliest_arrival_alone(map_geometry, rest.base, rest.vehicle_types, t);
-    if (!earliest || !within_limit(*earliest, t.deadline_s)) {
-      out.warnings.push_back(fmt::format("{} can no longer be reached by its deadline ({:g} s): it is served late", t.id, t.deadline_s));
-      t.deadline_s = no_deadline;
-    }
-  }
-  if (!rest.tasks.empty() && !rest_vehicle.empty()) {
-    const Instance residual(std::move(rest));
-    pipeline::SolveOptions o = options;
-    o.smoothing = pipeline::Smoothing::none;
-    const RemainingPlan solved = solve_remaining(residual, o);
-    out.failed.insert(out.failed.end(), solved.failed.begin(), solved.failed.end());
-    out.warnings.insert(out.warnings.end(), solved.warnings.begin(), solved.warnings.end());
-    replanned.method = solved.plan.method.empty() ? plan.method : solved.plan.method;
-    if (solved.solves > 1) set_method(replanned.method, "replan.solves", static_cast<std::int64_t>(solved.solves));
-    for (const Route& r : solved.plan.routes) {
-      const std::size_t rv = *residual.vehicle_index(r.vehicle);
-      continued[rest_vehicle[rv]] = r;
-    }
-  } else {
-    replanned.method = plan.method;
-  }
-  set_method(replanned.method, "replan.at_s", at_s);
-  set_method(replanned.method, "replan.events", static_cast<std::int64_t>(events.size()));
-
-  // Each vehicle's route: what it flew, the sortie it finished, then its new sorties.
-  for (const VehicleState& s : fleet.vehicles) {
-    const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
-    const VehicleType& type = scenario.vehicle_types()[vehicle.type];
-    const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
-    std::optional<TimedPath>& p = paths[s.vehicle];
-    if (const std::optional<Route>& next = continued[s.vehicle]) {
-      if (!p) p.emplace(geometry::Polyline{}, std::vector<double>{});
-      if (p->empty()) p->start(scenario.base(), ready[s.vehicle]);
-      p->set_clock(std::max(p->clock(), ready[s.vehicle]));
-      // Walk the continuation's path; dwell where it meets its next stop (a task, the base between sorties).
-      const std::vector<std::vector<std::string>> parts = sorties_of(*next);
-      std::vector<std::pair<geometry::Point, double>> stop_list;  // position, dwell
-      for (std::size_t k = 0; k < parts.size(); ++k) {
-        if (k > 0) stop_list.push_back({scenario.base(), type.turnaround_s});
-        for (const std::string& id : parts[k]) {
-          const Task& task = tasks_world.tasks()[*tasks_world.task_index(id)];
-          stop_list.push_back({task.position, task.service_time_s});
+    // Each vehicle's route: what it flew, the sortie it finished, then its new sorties.
+    for (const VehicleState& s : fleet.vehicles) {
+      const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
+      const VehicleType& type = scenario.vehicle_types()[vehicle.type];
+      const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
+      std::optional<TimedPath>& p = paths[s.vehicle];
+      if (const std::optional<Route>& next = continued[s.vehicle]) {
+        if (!p) p.emplace(geometry::Polyline{}, std::vector<double>{});
+        if (p->empty()) p->start(scenario.base(), ready[s.vehicle]);
+        p->set_clock(std::max(p->clock(), ready[s.vehicle]));
+        // Walk the continuation's path; dwell where it meets its next stop (a task, the base between sorties).
+        const std::vector<std::vector<std::string>> parts = sorties_of(*next);
+        std::vector<std::pair<geometry::Point, double>> stop_list;  // position, dwell
+        for (std::size_t k = 0; k < parts.size(); ++k) {
+          if (k > 0) stop_list.push_back({scenario.base(), type.turnaround_s});
+          for (const std::string& id : parts[k]) {
+            const Task& task = tasks_world.tasks()[*tasks_world.task_index(id)];
+            stop_list.push_back({task.position, task.service_time_s});
+          }
         }
-      }
-      std::size_t next_stop = 0;
-      for (std::size_t i = 1; i < next->path.size(); ++i) {
-        p->follow({p->at(), next->path[i]}, speed);
-        if (next_stop < stop_list.size() && geometry::distance(next->path[i], stop_list[next_stop].first) <= stop_tolerance_m) {
-          p->dwell(stop_list[next_stop].second);
-          ++next_stop;
+        std::size_t next_stop = 0;
+        for (std::size_t i = 1; i < next->path.size(); ++i) {
+          p->follow({p->at(), next->path[i]}, speed);
+          if (next_stop < stop_list.size() && geometry::distance(next->path[i], stop_list[next_stop].first) <= stop_tolerance_m) {
+            p->dwell(stop_list[next_stop].second);
+            ++next_stop;
+          }
         }
+        for (std::size_t k = 0; k < parts.size(); ++k) sorties[s.vehicle].push_back(parts[k]);
       }
-      for (std::size_t k = 0; k < parts.size(); ++k) sorties[s.vehicle].push_back(parts[k]);
+      if (!p || p->empty()) continue;
+      Route route;
+      route.vehicle = vehicle.name;
+      route.path = std::move(p->points());
+      route.times = std::move(p->times());
+      for (const auto& sortie : sorties[s.vehicle]) {
+        if (sortie.empty()) continue;
+        route.tasks.insert(route.tasks.end(), sortie.begin(), sortie.end());
+        route.sorties.push_back(sortie);
+      }
+      if (route.sorties.size() <= 1) route.sorties.clear();
+      if (s.route) route.notes = s.route->notes;
+      route.notes.push_back(fmt::format("replanned at {:g} s", at_s));
+      if (!notes[s.vehicle].empty()) route.notes.push_back(notes[s.vehicle]);
+      replanned.routes.push_back(std::move(route));
     }
-    if (!p || p->empty()) continue;
-    Route route;
-    route.vehicle = vehicle.name;
-    route.path = std::move(p->points());
-    route.times = std::move(p->times());
-    for (const auto& sortie : sorties[s.vehicle]) {
-      if (sortie.empty()) continue;
-      route.tasks.insert(route.tasks.end(), sortie.begin(), sortie.end());
-      route.sorties.push_back(sortie);
+    replanned = with_recomputed_metrics(tasks_world, std::move(replanned));
+    a.report = validation::validate_with_events(scenario, events, replanned);
+    a.plan = std::move(replanned);
+    return a;
+  };
+
+  // Handing tasks over is tried where some carried task is a candidate; the better replan is kept (valid
+  // first, then fewer failed tasks, then the objective), each with half the time budget.
+  std::vector<std::string> candidates;
+  attempt({}, options, &candidates, false);
+  pipeline::SolveOptions each = options;
+  if (!candidates.empty() && each.time_limit_s > 0.0) each.time_limit_s /= 2.0;
+  Replanned chosen = attempt({}, each, nullptr, true);
+  if (!candidates.empty()) {
+    Replanned handing = attempt(std::set<std::string>(candidates.begin(), candidates.end()), each, nullptr, true);
+    const auto rank = [&](const Replanned& r) {
+      return std::make_tuple(!r.report.valid(), r.failed.size(), plan_objective(r.plan, options.objective));
+    };
+    if (rank(handing) < rank(chosen)) {
+      set_method(handing.plan.method, "replan.handed_over", static_cast<std::int64_t>(candidates.size()));
+      for (const std::string& id : candidates)
+        handing.warnings.push_back(fmt::format("{} is handed over by the vehicle carrying it: another serves it sooner", id));
+      chosen = std::move(handing);
     }
-    if (route.sorties.size() <= 1) route.sorties.clear();
-    if (s.route) route.notes = s.route->notes;
-    route.notes.push_back(fmt::format("replanned at {:g} s", at_s));
-    if (!notes[s.vehicle].empty()) route.notes.push_back(notes[s.vehicle]);
-    replanned.routes.push_back(std::move(route));
   }
-  replanned = with_recomputed_metrics(tasks_world, std::move(replanned));
-  validation::ValidationReport report = validation::validate_with_events(scenario, events, replanned);
+  out.failed.insert(out.failed.end(), chosen.failed.begin(), chosen.failed.end());
+  out.warnings.insert(out.warnings.end(), chosen.warnings.begin(), chosen.warnings.end());
+  out.remaining_tasks = chosen.remaining_tasks;
+  out.ready_vehicles = chosen.ready_vehicles;
+  Plan replanned = std::move(chosen.plan);
+  validation::ValidationReport report = std::move(chosen.report);
 
   // The plan as it was, where it still holds and is no worse.
   Plan as_was = with_recomputed_metrics(tasks_world, plan);

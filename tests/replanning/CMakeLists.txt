@@ -7,5 +7,6 @@ rescueplan_add_test(replanning_tests
   event_rules_test.cpp
   simulate_test.cpp
   remaining_solve_test.cpp
+  carried_order_test.cpp
   LIBS rescueplan::replanning fmt::fmt
 )
