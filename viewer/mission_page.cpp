@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
 #include "formulation/atomic_file.h"
 #include "formulation/evaluate.h"
 #include "formulation/tolerance.h"
+#include "validation/event_rules.h"
 #include "validation/validate.h"
 #include "viewer/vehicle_track.h"
 #include "viewer/viewer_assets.h"
@@ -25,18 +27,30 @@ ojson point_json(Point p) { return ojson::array({rounded(p.x), rounded(p.y)}); }
 // A limit as a number, or null where there is none (a benchmark file's unlimited range).
 ojson limit_json(double x) { return std::isfinite(x) ? ojson(x) : ojson(nullptr); }
 
-ojson scenario_json(const Instance& instance) {
+// With a timeline (a replanned plan's events), every obstacle in force at some time, each new one with the
+// time it appears ("from"), and each task with when it became known ("known_from", new tasks) and when it
+// was cancelled ("cancelled"); `instance` then holds every task (with_all_tasks).
+ojson scenario_json(const Instance& instance, const EventTimeline* timeline) {
   ojson obstacles = ojson::array();
-  for (const Obstacle& o : instance.obstacles())
+  const std::vector<Obstacle>& in_force = timeline ? timeline->obstacles : instance.obstacles();
+  for (std::size_t k = 0; k < in_force.size(); ++k) {
+    const Obstacle& o = in_force[k];
     obstacles.push_back({{"center", point_json(o.center)}, {"radius", o.radius_m}, {"blocks", rescueplan::to_string(o.blocks)}});
+    if (timeline && timeline->obstacle_from_s[k] > 0.0) obstacles.back()["from"] = timeline->obstacle_from_s[k];
+  }
   ojson tasks = ojson::array();
-  for (const Task& t : instance.tasks())
+  for (std::size_t k = 0; k < instance.tasks().size(); ++k) {
+    const Task& t = instance.tasks()[k];
     tasks.push_back({{"id", t.id},
                      {"position", point_json(t.position)},
                      {"demand", t.demand_kg},
                      {"service_time", t.service_time_s},
                      {"priority", t.priority},
                      {"deadline", t.has_deadline() ? ojson(t.deadline_s) : ojson(nullptr)}});
+    if (!timeline) continue;
+    if (timeline->released_s[k] > 0.0) tasks.back()["known_from"] = timeline->released_s[k];
+    if (timeline->cancelled_s[k]) tasks.back()["cancelled"] = *timeline->cancelled_s[k];
+  }
   ojson types = ojson::array();
   for (const VehicleType& v : instance.vehicle_types())
     types.push_back({{"name", v.name},
@@ -153,7 +167,9 @@ std::string joined(const std::array<std::string_view, N>& chunks) {
 
 }  // namespace
 
-ojson mission_data(const Instance& instance, const Plan& plan) {
+ojson mission_data(const Instance& scenario, const Plan& plan, const MissionEvents* events) {
+  const std::optional<EventTimeline> timeline = events ? std::optional(timeline_of(scenario, *events)) : std::nullopt;
+  const Instance instance = timeline ? with_all_tasks(scenario, *timeline) : scenario;
   ojson routes = ojson::array();
   double end_s = 0.0;
   for (const Route& r : plan.routes) {
@@ -161,8 +177,9 @@ ojson mission_data(const Instance& instance, const Plan& plan) {
     const ojson& track = routes.back()["track"];
     if (!track.empty()) end_s = std::max(end_s, track.back()[2].get<double>());
   }
-  const validation::ValidationReport report = validation::validate_plan(instance, plan);
-  return {{"scenario", scenario_json(instance)},
+  const validation::ValidationReport report =
+      events ? validation::validate_with_events(scenario, *events, plan) : validation::validate_plan(instance, plan);
+  return {{"scenario", scenario_json(instance, timeline ? &*timeline : nullptr)},
           {"plan", plan_json(plan)},
           {"validation", {{"valid", report.valid()}, {"violations", violations_json(report.violations)},
                           {"warnings", violations_json(report.warnings)}}},
@@ -199,17 +216,18 @@ std::string escape_html(const std::string& text) {
   return out;
 }
 
-std::string mission_page(const Instance& instance, const Plan& plan) {
+std::string mission_page(const Instance& instance, const Plan& plan, const MissionEvents* events) {
   const std::string title = "rescueplan: " + instance.name() + " (" + rescueplan::to_string(plan.status) + ")";
   const std::vector<Placeholder> values = {{"TITLE", escape_html(title)},
                                            {"STYLE", joined(assets::style)},
                                            {"SCRIPT", joined(assets::script)},
-                                           {"DATA", json_for_script(mission_data(instance, plan))}};
+                                           {"DATA", json_for_script(mission_data(instance, plan, events))}};
   return fill_placeholders(joined(assets::page_html), values);
 }
 
-void write_mission_page(const std::filesystem::path& file, const Instance& instance, const Plan& plan) {
-  const std::string page = mission_page(instance, plan);
+void write_mission_page(const std::filesystem::path& file, const Instance& instance, const Plan& plan,
+                        const MissionEvents* events) {
+  const std::string page = mission_page(instance, plan, events);
   write_file_atomically(file, page);
 }
 

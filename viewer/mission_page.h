@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "formulation/instance.h"
+#include "formulation/mission_events.h"
 #include "formulation/plan.h"
 
 namespace rescueplan::viewer {
@@ -18,7 +19,10 @@ namespace rescueplan::viewer {
 // arrivals (recomputed, formulation/evaluate.h), late tasks, sorties and the timed track
 // (viewer/vehicle_track.h). Coordinates and times are rounded to a millimetre and a millisecond, far below
 // a pixel, to keep large plans small. The plan must be of this scenario (viewer/plan_scenario_match.h).
-nlohmann::ordered_json mission_data(const Instance& instance, const Plan& plan);
+// With `events` (a plan replanned under them), the plan names its tasks in with_all_tasks of the scenario
+// and the events, as `validate --events` reads it: the new tasks are drawn with the time they became known,
+// the new obstacles with the time they appear, and the validator's findings are validate_with_events'.
+nlohmann::ordered_json mission_data(const Instance& instance, const Plan& plan, const MissionEvents* events = nullptr);
 
 // JSON text that can stand inside <script type="application/json"> whatever its strings hold: every '<',
 // '>' and '&' written as a \u escape, so that no "</script>" or "<!--" ends or bends the block, and
@@ -29,9 +33,10 @@ std::string json_for_script(const nlohmann::ordered_json& data);
 std::string escape_html(const std::string& text);
 
 // The whole page.
-std::string mission_page(const Instance& instance, const Plan& plan);
+std::string mission_page(const Instance& instance, const Plan& plan, const MissionEvents* events = nullptr);
 
 // The page, written atomically (formulation/atomic_file.h).
-void write_mission_page(const std::filesystem::path& file, const Instance& instance, const Plan& plan);
+void write_mission_page(const std::filesystem::path& file, const Instance& instance, const Plan& plan,
+                        const MissionEvents* events = nullptr);
 
 }  // namespace rescueplan::viewer

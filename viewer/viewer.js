@@ -103,10 +103,12 @@
     if (scenario.safety_distance > 0)
       marginMarks.push(el("circle", {class: `margin ${kind}`, cx: o.center[0], cy: o.center[1],
                                      r: o.radius + scenario.safety_distance}, obstacleLayer));
-    const c = el("circle", {class: `obstacle ${kind}`, cx: o.center[0], cy: o.center[1], r: o.radius,
-                            "data-obstacle": i}, obstacleLayer);
+    // An obstacle of a replanned plan's events ("from": when it appeared) is marked apart.
+    const appears = o.from !== undefined;
+    const c = el("circle", {class: `obstacle ${kind}${appears ? " appears" : ""}`, cx: o.center[0], cy: o.center[1],
+                            r: o.radius, "data-obstacle": i}, obstacleLayer);
     el("title", {}, c).textContent = `obstacle ${i + 1}: ${kind === "no-fly" ? "blocks every vehicle"
-        : "blocks ground vehicles only"}, radius ${amount(o.radius)} m`;
+        : "blocks ground vehicles only"}, radius ${amount(o.radius)} m` + (appears ? `, from ${seconds(o.from)}` : "");
   });
 
   const routeLayer = el("g", {id: "routes"}, world);
@@ -136,6 +138,7 @@
     const cls = ["task"];
     if (!s) cls.push("unserved");
     if (s && s.late) cls.push("late");
+    if (t.known_from !== undefined) cls.push("new");
     return el("circle", {class: cls.join(" "), cx: t.position[0], cy: t.position[1], fill: triage(t.priority)[0],
                          "data-task": t.id, "data-index": i}, taskLayer);
   });
@@ -293,6 +296,8 @@
     const lines = [[`${t.id}`, "id"], [`priority ${amount(t.priority)} (${level})`],
                    [`demand ${amount(t.demand)} kg` + (t.service_time ? `, service ${amount(t.service_time)} s` : "")],
                    [t.deadline === null ? "no deadline" : `deadline ${seconds(t.deadline)}`]];
+    if (t.known_from !== undefined) lines.push([`new task, known from ${seconds(t.known_from)}`]);
+    if (t.cancelled !== undefined) lines.push([`cancelled at ${seconds(t.cancelled)}`]);
     if (!s) { lines.push(["not served by any route", "late"]); return lines; }
     const r = routes[s.route];
     lines.push([s.arrival === null ? "arrival unknown (not on the path)" : `arrival ${seconds(s.arrival)}`, "arrival"]);
@@ -380,6 +385,11 @@
   swatch("late task (red ring)", (s) =>
     el("circle", {cx: 14, cy: 8, r: 5, fill: "#ff8c00", stroke: "#d00", "stroke-width": 2.5}, s));
   swatch("unserved task", (s) => el("circle", {cx: 14, cy: 8, r: 5, fill: "#fff", stroke: "#333"}, s));
+  if (scenario.tasks.some((t) => t.known_from !== undefined))
+    swatch("new task, known during the mission (blue ring)", (s) =>
+      el("circle", {cx: 14, cy: 8, r: 5, fill: "#ff8c00", stroke: "#0a5bd6", "stroke-width": 2.5}, s));
+  if (scenario.obstacles.some((o) => o.from !== undefined))
+    swatch("obstacle appearing during the mission", (s) => el("circle", {cx: 14, cy: 8, r: 6, class: "obstacle appears"}, s));
   swatch("base", (s) => el("rect", {x: 9, y: 3, width: 10, height: 10, class: "base"}, s));
   swatch("UAV (route solid)", (s) => {
     el("line", {x1: 0, y1: 8, x2: 28, y2: 8, stroke: PALETTE[0], "stroke-width": 2, "stroke-opacity": 0.5}, s);

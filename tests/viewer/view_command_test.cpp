@@ -68,5 +68,36 @@ TEST_F(ViewCommand, AnUnreadablePlanOrMissingOutIsBadInput) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A plan replanned under events names their new tasks: the scenario alone does not know them, so `view`
+// refuses it as before; with --events it reads it as `validate --events` does and draws the new tasks.
+TEST_F(ViewCommand, AReplannedPlanIsShownWithItsEvents) {
+  const std::string scenario = test_data("mission/mission-15.json").string();
+  const std::string plan = test_data("replanning/mission-15-lost-ugv.plan.json").string();
+  const std::string events = test_data("replanning/mission-15-lost-ugv.events.json").string();
+  const fs::path out = dir / "mission.html";
+  const Result refused = rescueplan({"view", scenario, plan, "--out", out.string()});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("no task \"new-3\""), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  const Result shown = rescueplan({"view", scenario, plan, "--events", events, "--out", out.string()});
+  EXPECT_EQ(shown.exit_code, 0) << shown.err;
+  const std::string page = slurp(out);
+  EXPECT_NE(page.find("\"id\":\"new-3\""), std::string::npos);
+  EXPECT_NE(page.find("\"known_from\":233.368"), std::string::npos) << "the new task, with when it became known";
+  EXPECT_NE(page.find("\"from\":393.012"), std::string::npos) << "the collapse, with when it appeared";
+}
+
+TEST_F(ViewCommand, MalformedEventsAreBadInputAndNothingWritten) {
+  const fs::path events = dir / "events.json", out = dir / "mission.html";
+  std::ofstream(events) << R"([{"time": 10, "type": "earthquake"}])";
+  const Result r = rescueplan({"view", test_data("mission/mission-15.json").string(),
+                               test_data("replanning/mission-15-lost-ugv.plan.json").string(), "--events", events.string(),
+                               "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("events[0].type"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace rescueplan::app_testing
