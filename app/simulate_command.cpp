@@ -80,6 +80,9 @@ void add_simulate_command(CLI::App& app, Action& run) {
         draw_plan(world, sim.executed, dir / "executed.png", markers);
         draw_timeline(world, sim.executed, dir / "timeline.png", instants);
       }
+      // Each replan's warnings, so that no task left out or served late goes unnamed.
+      for (const replanning::SimulationStep& s : sim.steps)
+        for (const std::string& w : s.warnings) std::cerr << fmt::format("warning: replan at {:g} s: {}\n", s.at_s, w);
       std::cout << fmt::format("{} event(s) at {} time(s); executed mission {}\n", events.size(), sim.steps.size(),
                                verdict.valid() ? "valid under the events" : "INVALID under the events");
       for (const Violation& v : verdict.violations) std::cout << "  " << validation::format_violation(v) << "\n";

@@ -121,6 +121,7 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
     step.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     step.kept = r.kept;
     step.after = figures_of(scenario, known, r.plan);
+    step.warnings = std::move(r.warnings);
     sim.plans.push_back(std::move(r.plan));
     sim.steps.push_back(std::move(step));
   }

@@ -30,6 +30,7 @@ struct SimulationStep {
   double wall_s = 0.0;  // the replan's wall time
   bool kept = false;    // the plan as it was still held
   MissionFigures before, after;  // the plan in force before and after, as planned
+  std::vector<std::string> warnings;  // the replan's (Replanned::warnings): tasks left out or served late, named
 };
 
 struct Simulation {

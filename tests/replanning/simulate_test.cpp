@@ -60,5 +60,19 @@ TEST(Simulate, WithoutEventsTheExecutedMissionIsThePlanAtZero) {
   EXPECT_EQ(sim.flown.failed, 0);
 }
 
+// A task beyond every vehicle's reach (13.4 km out, a UGV's range there and back 25 km) fails, and the step
+// that replanned for it names it.
+TEST(Simulate, EachStepKeepsItsReplansWarnings) {
+  const MissionEvents e = events(R"([
+    {"time": 200, "type": "new_task", "task": {"id": "FAR", "position": [9500, 9500], "demand": 1}}
+  ])");
+  const Simulation sim = simulate(mission15(), e, quick_options());
+  ASSERT_EQ(sim.steps.size(), 1u);
+  bool named = false;
+  for (const std::string& w : sim.steps[0].warnings) named = named || w.find("FAR") != std::string::npos;
+  EXPECT_TRUE(named);
+  EXPECT_EQ(sim.flown.failed, 1);
+}
+
 }  // namespace
 }  // namespace rescueplan::replanning
