@@ -273,10 +273,43 @@ async function testFixture(browser, fixture) {
               `${sample.length} tooltips, screenshot ${join(outDir, `viewer-${fixture.name}.png`)}`);
 }
 
+// A replanned plan with its events (`view --events`): the new task and the collapse are drawn apart, and
+// the new task's tooltip says when it became known.
+async function testReplanned(browser) {
+  const outDir = resolve(args.out);
+  mkdirSync(outDir, {recursive: true});
+  const data = join(args.data, "..");
+  const htmlFile = join(outDir, "viewer-replanned.html");
+  execFileSync(args.rescueplan, ["view", join(data, "mission", "mission-15.json"),
+                                 join(data, "replanning", "mission-15-lost-ugv.plan.json"),
+                                 "--events", join(data, "replanning", "mission-15-lost-ugv.events.json"),
+                                 "--out", htmlFile], {stdio: "inherit"});
+  const page = await browser.newPage({viewport: {width: 1400, height: 900}});
+  const problems = [];
+  page.on("console", (m) => { if (m.type() === "error") problems.push(`console error: ${m.text()}`); });
+  page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+  await page.goto(pathToFileURL(htmlFile).href);
+  await page.waitForFunction(() => window.rescueplanViewer && window.rescueplanViewer.ready, null, {timeout: 10000});
+  check(problems.length === 0, `replanned: ${problems.join("; ")}`);
+  check(await page.locator('circle.task.new[data-task="new-3"]').count() === 1, "replanned: new-3 not drawn as a new task");
+  check(await page.locator("#obstacles circle.obstacle.appears").count() === 1, "replanned: the collapse not drawn as appearing");
+  const box = await page.locator('circle.task[data-task="new-3"]').boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  const tooltip = page.locator("#tooltip");
+  await tooltip.waitFor({state: "visible", timeout: 3000});
+  const text = await tooltip.innerText();
+  check(text.includes("known from 233.4 s"), `replanned: the tooltip of new-3 says "${text}"`);
+  await page.screenshot({path: join(outDir, "viewer-replanned.png")});
+  check(problems.length === 0, `replanned: ${problems.join("; ")}`);
+  await page.close();
+  console.log("ok replanned: the new task and the collapse drawn apart");
+}
+
 const browser = await playwright.chromium.launch({executablePath: chromium, headless: true,
                                                   args: ["--no-sandbox", "--disable-gpu"]});
 try {
   for (const f of fixtures) await testFixture(browser, f);
+  await testReplanned(browser);
 } catch (e) {
   await browser.close();
   fail(e.stack || String(e));
