@@ -1,6 +1,7 @@
 #include "replanning/replan.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -396,12 +397,20 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
   };
 
   // Handing tasks over is tried where some carried task is a candidate; the better replan is kept (valid
-  // first, then fewer failed tasks, then the objective), each with half the time budget.
+  // first, then fewer failed tasks, then the objective). Under a time limit the replan without hand-over
+  // gets half of it and the one with hand-over what is left, if a quarter of it is: a search that overran
+  // its half (the memetic's first population is not cut short) leaves no time for a second replan.
   std::vector<std::string> candidates;
   attempt({}, options, &candidates, false);
+  const bool timed = options.time_limit_s > 0.0;
+  const auto started = std::chrono::steady_clock::now();
   pipeline::SolveOptions each = options;
-  if (!candidates.empty() && each.time_limit_s > 0.0) each.time_limit_s /= 2.0;
+  if (!candidates.empty() && timed) each.time_limit_s /= 2.0;
   Replanned chosen = attempt({}, each, nullptr, true);
+  if (timed && !candidates.empty()) {
+    each.time_limit_s = options.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (each.time_limit_s < 0.25 * options.time_limit_s) candidates.clear();
+  }
   if (!candidates.empty()) {
     Replanned handing = attempt(std::set<std::string>(candidates.begin(), candidates.end()), each, nullptr, true);
     const auto rank = [&](const Replanned& r) {
