@@ -91,6 +91,12 @@ class Search {
   bool apply(const Node& node);  // false: the node admits no plan
   std::vector<std::vector<double>> pricing_penalties() const;
   Outcome solve_node(Node& node, bool root, std::vector<Node>& children);
+  // The last master solution's routes per type and arc flows per type (by node index, row-major).
+  struct Flows {
+    std::vector<double> routes;
+    std::vector<std::vector<double>> arcs;
+  };
+  Flows solution_flows() const;
   bool try_integral(double value);
   void restricted_master_heuristic();
   // False when the evaluator refuses the plan (then it is not the node's proven optimum).
@@ -113,6 +119,7 @@ class Search {
   Assignment best_;
   bool integral_costs_ = false;
   double capacity_ = inf;
+  std::vector<double> demand_;  // by task, for the cut separation
   // More than any plan can cost: at most 2n legs (n tasks, at most n routes), none longer than the longest
   // finite entry of a matrix. A node bound above it proves that the node holds no plan.
   double plan_cost_ceiling_ = inf;
@@ -189,15 +196,10 @@ bool Search::apply(const Node& node) {
     master_->set_route_bounds(k, lower_routes_[k], upper_routes_[k]);
   }
   for (const Column& c : columns_) {
-    const std::vector<double>& pen = base_penalty_[c.slot];
-    bool allowed = true;
-    std::size_t from = 0;
-    for (std::size_t t : c.tasks) {
-      allowed = allowed && pen[from * size_ + t + 1] != inf;
-      from = t + 1;
-    }
-    allowed = allowed && pen[from * size_] != inf;
-    master_->set_column_upper(c.lp_index, allowed ? COIN_DBL_MAX : 0.0);
+    // The pricer's own rule: a column keeps its type's limits, so only the forbidden arcs decide.
+    detail::PricingProblem p = slots_[c.slot].problem;
+    p.arc_penalty = &base_penalty_[c.slot];
+    master_->set_column_upper(c.lp_index, detail::route_cost_if_feasible(p, c.tasks) >= 0.0 ? COIN_DBL_MAX : 0.0);
   }
   return true;
 }
@@ -217,6 +219,24 @@ std::vector<std::vector<double>> Search::pricing_penalties() const {
     }
   }
   return pen;
+}
+
+Search::Flows Search::solution_flows() const {
+  Flows f{std::vector<double>(slots_.size(), 0.0),
+          std::vector<std::vector<double>>(slots_.size(), std::vector<double>(size_ * size_, 0.0))};
+  const double* x = master_->primal();
+  for (const Column& c : columns_) {
+    const double v = x[c.lp_index];
+    if (v <= 1e-9) continue;
+    f.routes[c.slot] += v;
+    std::size_t from = 0;
+    for (std::size_t t : c.tasks) {
+      f.arcs[c.slot][from * size_ + t + 1] += v;
+      from = t + 1;
+    }
+    f.arcs[c.slot][from * size_] += v;
+  }
+  return f;
 }
 
 Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& children) {
@@ -288,20 +308,9 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
     // Converged: the node's LP optimum over ng-routes with the cuts so far.
     if (cut_rounds < max_cut_rounds && master_->artificial_use() <= 1e-7) {
       std::vector<double> flow(size_ * size_, 0.0);
-      const double* x = master_->primal();
-      for (const Column& c : columns_) {
-        const double v = x[c.lp_index];
-        if (v <= 1e-9) continue;
-        std::size_t from = 0;
-        for (std::size_t t : c.tasks) {
-          flow[from * size_ + t + 1] += v;
-          from = t + 1;
-        }
-        flow[from * size_] += v;
-      }
-      std::vector<double> demand;
-      for (const Task& t : instance_.tasks()) demand.push_back(t.demand_kg);
-      std::vector<CapacityCut> cuts = detail::separate_capacity_cuts(flow, demand, capacity_, o_.cuts_per_round);
+      for (const std::vector<double>& of_type : solution_flows().arcs)
+        for (std::size_t a = 0; a < flow.size(); ++a) flow[a] += of_type[a];
+      std::vector<CapacityCut> cuts = detail::separate_capacity_cuts(flow, demand_, capacity_, o_.cuts_per_round);
       if (!cuts.empty()) {
         ++cut_rounds;
         for (CapacityCut& c : cuts) add_cut(std::move(c));
@@ -312,21 +321,10 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
   }
   if (root) result_.root_bound = node.bound;
 
-  // The solution's routes per type and arc flows per type.
   const double* x = master_->primal();
-  std::vector<double> routes(slots_.size(), 0.0);
-  std::vector<std::vector<double>> flow(slots_.size(), std::vector<double>(size_ * size_, 0.0));
-  for (const Column& c : columns_) {
-    const double v = x[c.lp_index];
-    if (v <= 1e-9) continue;
-    routes[c.slot] += v;
-    std::size_t from = 0;
-    for (std::size_t t : c.tasks) {
-      flow[c.slot][from * size_ + t + 1] += v;
-      from = t + 1;
-    }
-    flow[c.slot][from * size_] += v;
-  }
+  const Flows flows = solution_flows();
+  const std::vector<double>& routes = flows.routes;
+  const std::vector<std::vector<double>>& flow = flows.arcs;
   const bool artificial = master_->artificial_use() > 1e-7;
   // Branch on the number of routes of a type first (it moves the bound most where the LP splits routes),
   // then on the arc of a type whose flow is nearest 1/2 (ties: the longer arc, then the first).
@@ -492,6 +490,7 @@ BranchAndPriceResult Search::run() {
         if (std::isfinite(m(i, j)) && m(i, j) != std::floor(m(i, j))) integral_costs_ = false;
   }
   result_.integral_costs = integral_costs_;
+  for (const Task& t : instance_.tasks()) demand_.push_back(t.demand_kg);
   double longest = 0.0;
   for (const TypeSlot& s : slots_)
     for (std::size_t i = 0; i < size_; ++i)

@@ -197,19 +197,13 @@ class Labelling {
     const Task& task = (*p_.tasks)[p_.eligible[q]];
     const std::size_t to = p_.eligible[q] + 1;
     std::size_t at = 0;
+    std::uint32_t memory = 1u;  // q itself, first in its own neighbourhood
     if (from >= 0) {
-      const Label& f = pool_[from];
-      const int b = place_[f.node][q];
-      if (b >= 0 && (f.memory >> b & 1u)) return;
-      at = p_.eligible[f.node] + 1;
-      l = f;
-      l.memory = 1u;  // q itself, first in its own neighbourhood
-      for (std::size_t bit = 0; bit < neighbours_[f.node].size(); ++bit)
-        if (f.memory >> bit & 1u)
-          if (const int b2 = place_[q][neighbours_[f.node][bit]]; b2 >= 0) l.memory |= 1u << b2;
-    } else {
-      l.memory = 1u;
+      if (!ng_step(pool_[from], q, memory)) return;
+      at = p_.eligible[pool_[from].node] + 1;
+      l = pool_[from];
     }
+    l.memory = memory;
     const double leg = (*p_.matrix)(at, to);
     const double back = (p_.return_lengths != nullptr ? *p_.return_lengths : *p_.matrix)(to, 0);
     if (!std::isfinite(leg) || !std::isfinite(back) || penalty(at, to) == inf) return;
@@ -228,7 +222,23 @@ class Labelling {
     // No route through it could be returned (below column_below) or lower the bound's min(0, least); the
     // threshold is above 0 when a route-count row's lower bound binds (branching on the number of routes).
     if (l.reduced_cost + completion_[more_visits(l)][q] >= std::max(0.0, limits_.column_below)) return;
-    std::vector<int>& here = node_labels_[q];
+    keep_undominated(node_labels_[q], l, next);
+  }
+
+  // Whether a label at `from` may go on to q (q not in its ng-memory), and the memory it would have there.
+  bool ng_step(const Label& from, std::size_t q, std::uint32_t& memory) const {
+    const int b = place_[from.node][q];
+    if (b >= 0 && (from.memory >> b & 1u)) return false;
+    memory = 1u;  // q itself, first in its own neighbourhood
+    for (std::size_t bit = 0; bit < neighbours_[from.node].size(); ++bit)
+      if (from.memory >> bit & 1u)
+        if (const int b2 = place_[q][neighbours_[from.node][bit]]; b2 >= 0) memory |= 1u << b2;
+    return true;
+  }
+
+  // Stores l among the live labels `here` of its task and in the next level, unless one of them dominates
+  // it; those it dominates die.
+  void keep_undominated(std::vector<int>& here, const Label& l, std::vector<int>& next) {
     for (int other : here)
       if (pool_[other].alive && dominates(pool_[other], l)) return;
     std::size_t kept = 0;
@@ -261,19 +271,13 @@ class Labelling {
     const Task& task = (*p_.tasks)[p_.eligible[q]];
     const std::size_t at = p_.eligible[q] + 1;
     std::size_t to = 0;
+    std::uint32_t memory = 1u;
     if (from >= 0) {
-      const Label& f = pool_[from];
-      const int b = place_[f.node][q];
-      if (b >= 0 && (f.memory >> b & 1u)) return;
-      to = p_.eligible[f.node] + 1;
-      l = f;
-      l.memory = 1u;
-      for (std::size_t bit = 0; bit < neighbours_[f.node].size(); ++bit)
-        if (f.memory >> bit & 1u)
-          if (const int b2 = place_[q][neighbours_[f.node][bit]]; b2 >= 0) l.memory |= 1u << b2;
-    } else {
-      l.memory = 1u;
+      if (!ng_step(pool_[from], q, memory)) return;
+      to = p_.eligible[pool_[from].node] + 1;
+      l = pool_[from];
     }
+    l.memory = memory;
     const double leg = (*p_.matrix)(at, to);
     const double out = (p_.return_lengths != nullptr ? *p_.return_lengths : *p_.matrix)(0, at);
     if (!std::isfinite(leg) || !std::isfinite(out) || penalty(at, to) == inf) return;
@@ -287,18 +291,7 @@ class Labelling {
     l.parent = from;
     l.alive = true;
     l.backward = true;
-    std::vector<int>& here = back_labels_[q];
-    for (int other : here)
-      if (pool_[other].alive && dominates(pool_[other], l)) return;
-    std::size_t kept = 0;
-    for (int other : here) {
-      if (pool_[other].alive && dominates(l, pool_[other])) pool_[other].alive = false;
-      if (pool_[other].alive) here[kept++] = other;
-    }
-    here.resize(kept);
-    here.push_back(static_cast<int>(pool_.size()));
-    next.push_back(static_cast<int>(pool_.size()));
-    pool_.push_back(l);
+    keep_undominated(back_labels_[q], l, next);
   }
 
   // The backward labelling, then every join of a live forward label at i and a live backward label at q
