@@ -118,7 +118,7 @@ class Search {
   double incumbent_ = inf;
   Assignment best_;
   bool integral_costs_ = false;
-  double capacity_ = inf;
+  double capacity_ = 0.0;  // the largest payload of the fleet
   std::vector<double> demand_;  // by task, for the cut separation
   // More than any plan can cost: at most 2n legs (n tasks, at most n routes), none longer than the longest
   // finite entry of a matrix. A node bound above it proves that the node holds no plan.
@@ -483,7 +483,7 @@ BranchAndPriceResult Search::run() {
   }
   integral_costs_ = true;
   for (const TypeSlot& s : slots_) {
-    capacity_ = std::isfinite(capacity_) ? std::max(capacity_, s.problem.payload_kg) : s.problem.payload_kg;
+    capacity_ = std::max(capacity_, s.problem.payload_kg);  // +infinity (no payload limit) stays, and no cut is valid
     const DistanceMatrix& m = *s.problem.matrix;
     for (std::size_t i = 0; i < size_; ++i)
       for (std::size_t j = 0; j < size_; ++j)

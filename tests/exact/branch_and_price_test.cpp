@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 #include "brute_force.h"
@@ -161,6 +162,31 @@ TEST(BranchAndPrice, ReturnsThroughOtherTasksWhereTheDirectLegIsLonger) {
   EXPECT_DOUBLE_EQ(bnp.solve.cost.total_distance_m, 4.0) << bnp.summary();
   const ColumnGenerationResult cg = column_generation_distance_bound(instance, travel, {});
   EXPECT_LE(cg.bound, 4.0 + 1e-9) << cg.summary();
+}
+
+// The capacity cuts divide by the largest payload of the fleet. With an unlimited type listed before a
+// 10 kg one, that largest payload was once taken as 10 kg, and the separation added cuts such as "enter the
+// 18 kg cluster twice", which the optimum (the unlimited vehicle's one trip round the three 6 kg tasks)
+// breaks: invalid cuts, whose bounds prove nothing. No cut is valid with an unlimited payload.
+TEST(BranchAndPrice, CapacityCutsUseTheLargestPayloadEvenWhenUnlimited) {
+  Instance::Data d;
+  d.name = "unlimited-first";
+  d.bounds = {{-2000.0, -2000.0}, {2000.0, 2000.0}};
+  d.base = {0.0, 0.0};
+  d.tasks.push_back({"T1", {1000.0, 0.0}, 6.0, 0.0});
+  d.tasks.push_back({"T2", {1010.0, 0.0}, 6.0, 0.0});
+  d.tasks.push_back({"T3", {1000.0, 10.0}, 6.0, 0.0});
+  d.vehicle_types.push_back({"truck", VehicleKind::ground, 1, 1.0, 1e6, std::numeric_limits<double>::infinity(), 1.0, 0.0});
+  d.vehicle_types.push_back({"drone", VehicleKind::air, 1, 1.0, 1e6, 10.0, 1.0, 0.0});
+  const Instance instance(std::move(d));
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::euclidean);
+  const SolveResult dp = solve_exact_dp(instance, travel, {Objective::distance});
+  ASSERT_EQ(dp.status, PlanStatus::optimal) << dp.reason;
+  const BranchAndPriceResult bnp = solve_branch_and_price(instance, travel, {});
+  EXPECT_EQ(bnp.cuts, 0u) << bnp.summary();
+  EXPECT_LE(bnp.root_bound, dp.cost.total_distance_m * (1 + 1e-9)) << bnp.summary();
+  EXPECT_EQ(bnp.solve.status, PlanStatus::optimal) << bnp.summary();
+  EXPECT_NEAR(bnp.solve.cost.total_distance_m, dp.cost.total_distance_m, 1e-6 * dp.cost.total_distance_m) << bnp.summary();
 }
 
 TEST(BranchAndPrice, RefusesWhatItCannotProve) {
