@@ -7,9 +7,10 @@
 //                          of each CVRPLIB A/E/P file (the file's fleet, rounded distances), then on
 //                          paper-30/60 (geodesic) against the other bounds, distance and makespan
 //   exact_bench bnp [SECONDS=60] [CUTS=1] [FILE...]  branch-and-price on the same CVRPLIB files (or the named
-//                          ones), proven optimal or the bound at the limit, against the published optimum;
+//                          ones, paper-30 and paper-60 among them), proven optimal or the bound at the limit, against the published optimum;
 //                          then paper-30/60 distance; BNP_ROOT_CUT_ROUNDS, BNP_NODE_CUT_ROUNDS and
-//                          BNP_CUTS_PER_ROUND override the cut settings for experiments
+//                          BNP_CUTS_PER_ROUND override the cut settings for experiments, BNP_SUBSET_ROWS the
+//                          most subset-row cuts (0: none)
 //   exact_bench mission    the mission model: 12 tasks, 3 UAV + 2 UGV with 3 sorties each, priorities and
 //                          deadlines (mission_like below), proven optimal for each objective, with every bound
 
@@ -237,27 +238,30 @@ int branch_and_price_protocol(double seconds, bool cuts, const std::vector<std::
   if (const char* rounds = std::getenv("BNP_NODE_CUT_ROUNDS")) o.cut_rounds_node = static_cast<std::size_t>(std::atoi(rounds));
   if (const char* rounds = std::getenv("BNP_ROOT_CUT_ROUNDS")) o.cut_rounds_root = static_cast<std::size_t>(std::atoi(rounds));
   if (const char* per = std::getenv("BNP_CUTS_PER_ROUND")) o.cuts_per_round = static_cast<std::size_t>(std::atoi(per));
-  fmt::print("branch-and-price, ng {}, capacity cuts {}, time limit {:g} s\n", o.ng_size, cuts ? "on" : "off", seconds);
-  fmt::print("{:<10} {:>5} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>7} {:>6} {:>8}\n", "instance", "tasks", "optimum",
-             "status", "cost", "bound", "root", "root_nc", "nodes", "cuts", "time_s");
+  if (const char* rows = std::getenv("BNP_SUBSET_ROWS")) o.max_subset_row_cuts = static_cast<std::size_t>(std::atoi(rows));
+  o.subset_row_cuts = cuts && o.max_subset_row_cuts > 0;
+  fmt::print("branch-and-price, ng {}, capacity cuts {}, subset-row cuts up to {}, time limit {:g} s\n", o.ng_size,
+             cuts ? "on" : "off", o.subset_row_cuts ? o.max_subset_row_cuts : 0, seconds);
+  fmt::print("{:<10} {:>5} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>7} {:>6} {:>4} {:>8}\n", "instance", "tasks", "optimum",
+             "status", "cost", "bound", "root", "root_nc", "nodes", "cuts", "sr", "time_s");
   for (const KnownCvrp& k : known_cvrp) {
     if (!only.empty() && std::find(only.begin(), only.end(), k.file) == only.end()) continue;
     const Instance instance = read_benchmark(std::string(RESCUEPLAN_PROJECT_DIR) + "/tests/data/benchmarks/cvrp/" + k.file + ".vrp",
                                              {k.vehicles, EuclideanRule::rounded});
     const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
     const BranchAndPriceResult r = solve_branch_and_price(instance, travel, o);
-    fmt::print("{:<10} {:>5} {:>9.0f} {:>9} {:>9.2f} {:>9.2f} {:>9.2f} {:>8.2f} {:>7} {:>6} {:>8.2f}\n", k.file,
+    fmt::print("{:<10} {:>5} {:>9.0f} {:>9} {:>9.2f} {:>9.2f} {:>9.2f} {:>8.2f} {:>7} {:>6} {:>4} {:>8.2f}\n", k.file,
                instance.num_tasks(), k.optimum, to_string(r.solve.status), r.solve.cost.total_distance_m, r.bound,
-               r.root_bound, r.root_bound_without_cuts, r.nodes, r.cuts, r.solve.runtime_s);
+               r.root_bound, r.root_bound_without_cuts, r.nodes, r.cuts, r.subset_row_cuts, r.solve.runtime_s);
     std::fflush(stdout);
   }
-  if (only.empty())
-    for (const char* file : {"paper-30.json", "paper-60.json"}) {
-      const Instance instance = load_instance(std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/" + file);
-      const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
-      fmt::print("{} distance: {}\n", file, solve_branch_and_price(instance, travel, o).summary());
-      std::fflush(stdout);
-    }
+  for (const std::string file : {"paper-30", "paper-60"}) {
+    if (!only.empty() && std::find(only.begin(), only.end(), file) == only.end()) continue;
+    const Instance instance = load_instance(std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/" + file + ".json");
+    const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+    fmt::print("{} distance: {}\n", file, solve_branch_and_price(instance, travel, o).summary());
+    std::fflush(stdout);
+  }
   return 0;
 }
 

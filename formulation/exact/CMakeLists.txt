@@ -14,6 +14,7 @@ add_library(rescueplan_exact STATIC
   milp_model.cpp
   branch_and_price.cpp
   capacity_cuts.cpp
+  subset_row_cuts.cpp
   column_generation.cpp
   pricing_slots.cpp
   route_master.cpp

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <map>
 #include <memory>
+#include <optional>
 #include <queue>
 #include <stdexcept>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "formulation/exact/milp_cbc.h"
 #include "formulation/exact/pricing_slots.h"
 #include "formulation/exact/route_master.h"
+#include "formulation/exact/subset_row_cuts.h"
 
 namespace rescueplan::exact {
 namespace {
@@ -44,6 +46,18 @@ struct Decision {
   std::size_t slot = 0;
   std::size_t from = 0, to = 0;
   double routes = 0.0;
+};
+
+// A row the search added to the master, valid for every plan: a rounded capacity cut (>= its rhs) or a
+// subset-row cut, held as -floor(visits / 2) x_r >= -1 so that every cut row is a >= row with a dual >= 0.
+struct MasterCut {
+  std::optional<CapacityCut> capacity;  // else the subset-row cut on `triple`
+  std::array<std::size_t, 3> triple{};
+  double rhs = 0.0;
+
+  double coefficient(const std::vector<std::size_t>& route) const {
+    return capacity ? detail::entries_into(*capacity, route) : -detail::subset_row_coefficient(triple, route);
+  }
 };
 
 struct Node {
@@ -87,7 +101,9 @@ class Search {
   bool out_of_time() const { return Clock::now() >= deadline_; }
   bool prunable(double bound) const;
   bool add_column(std::size_t slot, std::vector<std::size_t> tasks, double cost);  // false: already held
-  void add_cut(CapacityCut cut);
+  void add_cut(MasterCut cut);
+  // Separation at a converged node: capacity cuts first, subset-row cuts when none is violated.
+  bool separate_cuts();
   bool apply(const Node& node);  // false: the node admits no plan
   std::vector<std::vector<double>> pricing_penalties() const;
   Outcome solve_node(Node& node, bool root, std::vector<Node>& children);
@@ -112,7 +128,8 @@ class Search {
   std::unique_ptr<RouteMaster> master_;
   std::vector<Column> columns_;
   std::map<std::pair<std::size_t, std::vector<std::size_t>>, std::size_t> known_;  // (slot, tasks) -> column
-  std::vector<CapacityCut> cuts_;
+  std::vector<MasterCut> cuts_;
+  std::vector<std::array<std::size_t, 3>> subset_rows_;  // the triples of the subset-row cuts held
   std::vector<std::vector<double>> base_penalty_;  // the node's forbidden arcs (+infinity) per slot
   std::vector<double> lower_routes_, upper_routes_;  // the node's route-count bounds per slot
   double incumbent_ = inf;
@@ -145,19 +162,48 @@ bool Search::add_column(std::size_t slot, std::vector<std::size_t> tasks, double
   c.tasks = std::move(tasks);
   std::vector<std::pair<int, double>> cut_entries;
   for (std::size_t k = 0; k < cuts_.size(); ++k)
-    if (const int e = detail::entries_into(cuts_[k], c.tasks); e > 0) cut_entries.emplace_back(static_cast<int>(k), e);
+    if (const double e = cuts_[k].coefficient(c.tasks); e != 0.0) cut_entries.emplace_back(static_cast<int>(k), e);
   c.lp_index = master_->add(slot, {c.tasks, c.cost, 0.0}, cut_entries);
   columns_.push_back(std::move(c));
   return true;
 }
 
-void Search::add_cut(CapacityCut cut) {
+void Search::add_cut(MasterCut cut) {
   std::vector<std::pair<int, double>> entries;
   for (const Column& c : columns_)
-    if (const int e = detail::entries_into(cut, c.tasks); e > 0) entries.emplace_back(c.lp_index, e);
+    if (const double e = cut.coefficient(c.tasks); e != 0.0) entries.emplace_back(c.lp_index, e);
   master_->add_cut(entries, cut.rhs);
+  if (!cut.capacity) {
+    subset_rows_.push_back(cut.triple);
+    ++result_.subset_row_cuts;
+  }
   cuts_.push_back(std::move(cut));
   ++result_.cuts;
+}
+
+bool Search::separate_cuts() {
+  if (o_.capacity_cuts) {
+    std::vector<double> flow(size_ * size_, 0.0);
+    for (const std::vector<double>& of_type : solution_flows().arcs)
+      for (std::size_t a = 0; a < flow.size(); ++a) flow[a] += of_type[a];
+    std::vector<CapacityCut> cuts = detail::separate_capacity_cuts(flow, demand_, capacity_, o_.cuts_per_round);
+    for (CapacityCut& c : cuts) {
+      const double rhs = c.rhs;
+      add_cut({std::move(c), {}, rhs});
+    }
+    if (!cuts.empty()) return true;
+  }
+  // The pricer holds at most 64 of them (a bit each in its labels), and the separation enumerates n^3 triples.
+  const std::size_t room = std::min<std::size_t>(o_.max_subset_row_cuts, 64) - subset_rows_.size();
+  if (!o_.subset_row_cuts || room == 0 || n_ > 100) return false;
+  std::vector<detail::WeightedRoute> routes;
+  const double* x = master_->primal();
+  for (const Column& c : columns_)
+    if (x[c.lp_index] > 1e-9) routes.push_back({&c.tasks, x[c.lp_index]});
+  const std::vector<detail::SubsetRowCut> found =
+      detail::separate_subset_row_cuts(routes, n_, subset_rows_, std::min(room, o_.cuts_per_round));
+  for (const detail::SubsetRowCut& c : found) add_cut({std::nullopt, c.tasks, -1.0});
+  return !found.empty();
 }
 
 bool Search::apply(const Node& node) {
@@ -208,8 +254,8 @@ std::vector<std::vector<double>> Search::pricing_penalties() const {
   std::vector<std::vector<double>> pen = base_penalty_;
   const std::vector<double> mu = master_->cut_duals();
   for (std::size_t c = 0; c < cuts_.size(); ++c) {
-    if (mu[c] <= 0.0) continue;
-    const std::vector<bool>& in = cuts_[c].in_set;
+    if (mu[c] <= 0.0 || !cuts_[c].capacity) continue;
+    const std::vector<bool>& in = cuts_[c].capacity->in_set;
     for (std::size_t j = 0; j < n_; ++j) {
       if (!in[j]) continue;
       for (std::size_t i = 0; i <= n_; ++i)
@@ -242,13 +288,17 @@ Search::Flows Search::solution_flows() const {
 Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& children) {
   if (!apply(node)) return Outcome::pruned;
   std::size_t cut_rounds = 0;
-  const std::size_t max_cut_rounds = o_.capacity_cuts ? (root ? o_.cut_rounds_root : o_.cut_rounds_node) : 0;
+  const std::size_t max_cut_rounds =
+      o_.capacity_cuts || o_.subset_row_cuts ? (root ? o_.cut_rounds_root : o_.cut_rounds_node) : 0;
   while (true) {
     if (out_of_time()) return Outcome::stopped;
     if (!master_->solve()) return master_->proven_infeasible() ? Outcome::pruned : Outcome::stuck;
     const std::vector<double> duals = master_->task_duals();
     const std::vector<double> mu = master_->cut_duals();
     const std::vector<std::vector<double>> penalties = pricing_penalties();
+    std::vector<detail::SubsetRowDual> row_duals;
+    for (std::size_t c = 0; c < cuts_.size(); ++c)
+      if (!cuts_[c].capacity && mu[c] > 0.0) row_duals.push_back({cuts_[c].triple, mu[c]});
     double scale = 1.0;
     for (double y : duals) scale = std::max(scale, std::abs(y));
     detail::PricingLimits limits;
@@ -261,6 +311,7 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
       for (std::size_t k = 0; k < slots_.size(); ++k) {
         detail::PricingProblem p = slots_[k].problem;
         p.arc_penalty = &penalties[k];
+        p.subset_rows = &row_duals;
         limits.column_below = master_->count_dual(k) - 1e-7 * scale;
         detail::PricingResult r = detail::price_routes(p, slots_[k].neighbourhoods, duals, limits);
         complete = complete && r.complete;
@@ -297,7 +348,7 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
     }
     for (std::size_t c = 0; c < cuts_.size(); ++c) {
       value += mu[c] * cuts_[c].rhs;
-      magnitude += mu[c] * cuts_[c].rhs;
+      magnitude += mu[c] * std::abs(cuts_[c].rhs);
     }
     price(true, value, magnitude, complete);
     node.bound = std::max(node.bound, value - 1e-9 * magnitude);
@@ -306,16 +357,9 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
     if (!complete) return Outcome::stopped;  // a limit cut the exact pricing: the bound so far stands
     if (any && add_found()) continue;
     // Converged: the node's LP optimum over ng-routes with the cuts so far.
-    if (cut_rounds < max_cut_rounds && master_->artificial_use() <= 1e-7) {
-      std::vector<double> flow(size_ * size_, 0.0);
-      for (const std::vector<double>& of_type : solution_flows().arcs)
-        for (std::size_t a = 0; a < flow.size(); ++a) flow[a] += of_type[a];
-      std::vector<CapacityCut> cuts = detail::separate_capacity_cuts(flow, demand_, capacity_, o_.cuts_per_round);
-      if (!cuts.empty()) {
-        ++cut_rounds;
-        for (CapacityCut& c : cuts) add_cut(std::move(c));
-        continue;
-      }
+    if (cut_rounds < max_cut_rounds && master_->artificial_use() <= 1e-7 && separate_cuts()) {
+      ++cut_rounds;
+      continue;
     }
     break;
   }
@@ -467,6 +511,7 @@ BranchAndPriceResult Search::run() {
   set_method(solve.method, "bnp.time_limit_s", o_.time_limit_s);
   set_method(solve.method, "bnp.ng_size", static_cast<std::int64_t>(o_.ng_size));
   set_method(solve.method, "bnp.capacity_cuts", o_.capacity_cuts);
+  set_method(solve.method, "bnp.subset_row_cuts", o_.subset_row_cuts);
   solve.assignment.routes.assign(instance_.vehicles().size(), {});
   if (n_ == 0) {
     solve.status = PlanStatus::optimal;
@@ -571,15 +616,16 @@ std::string BranchAndPriceOptions::invalid_reason() const {
   if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
   if (ng_size < 1 || ng_size > 32) return fmt::format("ng_size must be in 1..32, got {}", ng_size);
   if (cuts_per_round < 1) return "cuts_per_round must be >= 1";
+  if (max_subset_row_cuts > 64) return fmt::format("at most 64 subset-row cuts, got {}", max_subset_row_cuts);
   if (primal_heuristic_nodes < 0) return fmt::format("primal heuristic nodes must be >= 0, got {}", primal_heuristic_nodes);
   return {};
 }
 
 std::string BranchAndPriceResult::summary() const {
-  return fmt::format("{}, cost {:.4f}, bound {:.4f} (root {:.4f}, {:.4f} before cuts), {} nodes, {} open, {} cuts, "
-                     "{} routes, {:.2f} s",
+  return fmt::format("{}, cost {:.4f}, bound {:.4f} (root {:.4f}, {:.4f} before cuts), {} nodes, {} open, {} cuts "
+                     "({} subset-row), {} routes, {:.2f} s",
                      to_string(solve.status), solve.cost.total_distance_m, bound, root_bound, root_bound_without_cuts,
-                     nodes, open_nodes, cuts, columns, solve.runtime_s);
+                     nodes, open_nodes, cuts, subset_row_cuts, columns, solve.runtime_s);
 }
 
 std::string branch_and_price_unsupported(const Instance& instance, Objective objective) {

@@ -22,6 +22,11 @@ struct BranchAndPriceOptions {
   std::size_t max_nodes = 0;   // 0: no limit
   std::size_t ng_size = 8;     // ng-neighbourhoods of the pricer (1..32)
   bool capacity_cuts = true;
+  // Subset-row cuts on three tasks (subset_row_cuts.h), separated when no capacity cut is violated, up to
+  // 64 in all and only up to 100 tasks. They lift the bound where routes split in pairs, and slow the
+  // pricer (weaker dominance).
+  bool subset_row_cuts = true;
+  std::size_t max_subset_row_cuts = 64;
   std::size_t cuts_per_round = 20;
   std::size_t cut_rounds_root = 40;  // separation rounds at the root
   std::size_t cut_rounds_node = 5;   // and at every other node
@@ -43,7 +48,8 @@ struct BranchAndPriceResult {
   double root_bound_without_cuts = -std::numeric_limits<double>::infinity();
   std::size_t nodes = 0;      // solved
   std::size_t open_nodes = 0;  // left when the search stopped
-  std::size_t cuts = 0;
+  std::size_t cuts = 0;             // of both kinds
+  std::size_t subset_row_cuts = 0;
   std::size_t columns = 0;
   bool integral_costs = false;  // every route costs a whole number: bounds were rounded up
 

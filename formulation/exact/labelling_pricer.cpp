@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 
 namespace rescueplan::exact::detail {
@@ -26,6 +27,7 @@ struct Label {
   std::uint32_t node = 0;    // position in problem.eligible
   std::uint32_t visits = 0;
   std::uint32_t memory = 0;  // bit b: neighbourhood[node][b] may not be visited next (ng-memory)
+  std::uint64_t rows = 0;    // bit c: an odd number of visits so far to subset-row cut c's tasks
   bool alive = true;
   bool backward = false;  // a path from its task back to the base, extended towards the base's first leg
 };
@@ -64,6 +66,15 @@ class Labelling {
     for (std::size_t t : p.eligible) timed = timed || std::isfinite((*p.tasks)[t].deadline_s);
     both_ = !timed && least_demand > 0.0 && std::isfinite(p.payload_kg) && m_ >= 2 && m_ <= 64 && p.distance_cost;
     half_ = p.payload_kg / 2.0;
+    if (p.subset_rows != nullptr) {
+      if (p.subset_rows->size() > 64) throw std::logic_error("pricing: more than 64 subset-row cuts");
+      row_mask_.assign(m_, 0);
+      for (std::size_t c = 0; c < p.subset_rows->size(); ++c) {
+        row_dual_.push_back((*p.subset_rows)[c].dual);
+        for (std::size_t t : (*p.subset_rows)[c].tasks)
+          if (position[t] >= 0) row_mask_[static_cast<std::size_t>(position[t])] |= std::uint64_t{1} << c;
+      }
+    }
   }
 
   PricingResult run() {
@@ -157,10 +168,25 @@ class Labelling {
 
   // Every extension of b is open to a, at no greater reduced cost. The visit cap enters as the visits still
   // allowed, not the visits made: where the payload bounds them tighter than the cap, a label with more
-  // visits but less load still dominates.
+  // visits but less load still dominates. A subset-row cut where a has made an odd number of visits and b
+  // an even one can charge a's extensions once more than b's: a must be cheaper by those duals.
   bool dominates(const Label& a, const Label& b) const {
     return a.reduced_cost <= b.reduced_cost && a.load_kg <= b.load_kg && a.length_m <= b.length_m &&
-           a.time_s <= b.time_s && (a.memory & ~b.memory) == 0 && more_visits(a) >= more_visits(b);
+           a.time_s <= b.time_s && (a.memory & ~b.memory) == 0 && more_visits(a) >= more_visits(b) &&
+           (row_dual_.empty() || a.reduced_cost + row_duals(a.rows & ~b.rows) <= b.reduced_cost);
+  }
+
+  double row_duals(std::uint64_t cuts) const {
+    double sum = 0.0;
+    for (; cuts != 0; cuts &= cuts - 1) sum += row_dual_[static_cast<std::size_t>(__builtin_ctzll(cuts))];
+    return sum;
+  }
+
+  // A visit to eligible task q: each subset-row cut of q whose count turns even charges its dual.
+  void visit_rows(Label& l, std::size_t q) const {
+    if (row_mask_.empty()) return;
+    l.reduced_cost += row_duals(l.rows & row_mask_[q]);
+    l.rows ^= row_mask_[q];
   }
 
   // The most tasks a label may still visit: by the visit cap and by the payload over the least demand.
@@ -215,6 +241,7 @@ class Labelling {
         !within(l.length_m + back, p_.range_m) || !within(l.time_s + back / p_.speed_mps, p_.duration_limit_s))
       return;
     l.reduced_cost += arc_cost(at, to);
+    visit_rows(l, q);
     l.visits += 1;
     l.node = static_cast<std::uint32_t>(q);
     l.parent = from;
@@ -286,6 +313,7 @@ class Labelling {
     l.time_s = 0.0;
     if (!within(l.load_kg, p_.payload_kg) || !within(out + l.length_m, p_.range_m)) return;
     l.reduced_cost += arc_cost(at, to);
+    visit_rows(l, q);  // q's own visit: its dual comes with the joining arc, its subset rows with the label
     l.visits += 1;
     l.node = static_cast<std::uint32_t>(q);
     l.parent = from;
@@ -334,11 +362,16 @@ class Labelling {
           const double arc = arc_cost(at, to);
           for (int b : back_labels_[q]) {
             const Label& bl = pool_[b];
-            const double rc = fl.reduced_cost + arc + bl.reduced_cost;
+            double rc = fl.reduced_cost + arc + bl.reduced_cost;
             if (rc >= keep_below) break;
             if (!within(fl.load_kg + bl.load_kg, p_.payload_kg) || !within(fl.length_m + leg + bl.length_m, p_.range_m) ||
                 fl.visits + bl.visits > max_visits_ || (f_set & back_sets[static_cast<std::size_t>(b)]) != 0)
               continue;
+            // A subset-row cut with an odd count on both sides has one more pair in the whole route.
+            if (!row_dual_.empty()) {
+              rc += row_duals(fl.rows & bl.rows);
+              if (rc >= keep_below) continue;
+            }
             least = std::min(least, rc);
             if (rc < limits_.column_below) joins.emplace_back(rc, f, b);
           }
@@ -377,6 +410,8 @@ class Labelling {
   std::vector<Label> pool_;
   std::vector<std::vector<int>> node_labels_;
   std::vector<std::vector<int>> back_labels_;  // live backward labels per task
+  std::vector<std::uint64_t> row_mask_;        // by position in `eligible`: the subset-row cuts holding it
+  std::vector<double> row_dual_;               // by cut
   bool both_ = false;                          // bidirectional (see the constructor)
   double half_ = 0.0;
   std::size_t checks_ = 0;

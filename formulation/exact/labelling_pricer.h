@@ -8,6 +8,7 @@
 // the task left the route's ng-memory: the priced set contains every elementary route, so the minimum found
 // over it is a lower bound on the minimum over elementary routes.
 
+#include <array>
 #include <chrono>
 #include <cstddef>
 #include <vector>
@@ -16,6 +17,11 @@
 #include "formulation/instance.h"
 
 namespace rescueplan::exact::detail {
+
+struct SubsetRowDual {
+  std::array<std::size_t, 3> tasks{};  // 0-based
+  double dual = 0.0;                   // > 0
+};
 
 struct PricingProblem {
   // The type's travel matrix, as plans are measured (leg by leg, not closed under shortest paths).
@@ -36,6 +42,10 @@ struct PricingProblem {
   // cost of every use of the arc (the duals of branch-and-price's capacity cuts); +infinity forbids the arc
   // (its branching decisions). Null: every arc allowed at no extra cost.
   const std::vector<double>* arc_penalty = nullptr;
+  // Optional: branch-and-price's subset-row cuts with a positive dual, at most 64. A route pays `dual` for
+  // every second visit it makes to the cut's three tasks (floor(visits / 2) times): the cut's row in the
+  // master is -floor(visits / 2) x_r >= -1. Null or empty: no such cut.
+  const std::vector<SubsetRowDual>* subset_rows = nullptr;
 };
 
 // A route as the master sees it: its tasks in order (a task may repeat on an ng-route) and its cost.

@@ -24,15 +24,19 @@ Instance cvrp(const std::string& file, int vehicles) {
 // 200 random scenarios of 3-14 tasks (plain, perturbed ground matrices with unreachable pairs, and the mission
 // model where the master times it exactly): branch-and-price proves the DP's optimum, its plan is what the
 // evaluator measures, its bounds stay below it, and enough of them branch and cut for that to mean something.
+// Each is solved with the default cuts and with capacity cuts alone: the subset-row cuts close most of these
+// at the root, so the second run is what makes the branching meet the DP.
 TEST(BranchAndPrice, ProvesTheDpOptimumOnRandomScenarios) {
-  int compared = 0, branched = 0, cut = 0, below_root = 0, proven_infeasible = 0;
+  int compared = 0, branched = 0, cut = 0, subset_rows = 0, below_root = 0, proven_infeasible = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     const std::size_t tasks = 3 + seed % 12;
     const auto c = seed % 4 == 3 ? testing::random_mission_case(seed, tasks, seed % 2 == 0)
                                  : testing::random_case(seed, tasks, seed % 4 == 1);
     if (!branch_and_price_unsupported(c.instance, Objective::distance).empty()) continue;
     const SolveResult dp = solve_exact_dp(c.instance, c.travel, {Objective::distance});
+    for (const bool with_subset_rows : {true, false}) {
     BranchAndPriceOptions o;
+    o.subset_row_cuts = with_subset_rows;
     // Infeasibility is proven only where the LP needs the artificial columns by half or more; otherwise
     // the search runs to its limit, so it gets a short one.
     o.time_limit_s = dp.status == PlanStatus::optimal ? 120.0 : 0.5;
@@ -43,7 +47,7 @@ TEST(BranchAndPrice, ProvesTheDpOptimumOnRandomScenarios) {
       proven_infeasible += bnp.solve.status == PlanStatus::infeasible;
       continue;
     }
-    ++compared;
+    compared += with_subset_rows;
     const double optimum = dp.cost.total_distance_m;
     ASSERT_EQ(bnp.solve.status, PlanStatus::optimal) << c.instance.name() << ": " << bnp.summary();
     EXPECT_NEAR(bnp.solve.cost.total_distance_m, optimum, 1e-6 * optimum) << c.instance.name() << ": " << bnp.summary();
@@ -52,14 +56,21 @@ TEST(BranchAndPrice, ProvesTheDpOptimumOnRandomScenarios) {
     EXPECT_DOUBLE_EQ(measured.total_distance_m, bnp.solve.cost.total_distance_m) << c.instance.name();
     EXPECT_LE(bnp.root_bound, optimum * (1 + 1e-9)) << c.instance.name();
     EXPECT_LE(bnp.root_bound_without_cuts, bnp.root_bound * (1 + 1e-9)) << c.instance.name();
-    branched += bnp.nodes > 1;
-    cut += bnp.cuts > 0;
-    below_root += bnp.root_bound < optimum * (1 - 1e-6);
+    if (with_subset_rows) {
+      subset_rows += bnp.subset_row_cuts > 0;
+    } else {
+      EXPECT_EQ(bnp.subset_row_cuts, 0u);
+      branched += bnp.nodes > 1;
+      cut += bnp.cuts > 0;
+      below_root += bnp.root_bound < optimum * (1 - 1e-6);
+    }
+    }
   }
   EXPECT_GT(compared, 90);
-  EXPECT_GT(proven_infeasible, 5);
+  EXPECT_GT(proven_infeasible, 10);  // counted in both runs
   EXPECT_GT(branched, 5);
   EXPECT_GT(cut, 10);
+  EXPECT_GT(subset_rows, 5);
   EXPECT_GT(below_root, 5);
 }
 
@@ -86,6 +97,7 @@ TEST(BranchAndPrice, LimitsReturnAValidBound) {
   BranchAndPriceOptions o;
   o.max_nodes = 1;
   o.primal_heuristic_nodes = 0;
+  o.subset_row_cuts = false;  // with them the root closes this one
   const BranchAndPriceResult one = solve_branch_and_price(instance, travel, o);
   EXPECT_EQ(one.solve.status, PlanStatus::timeout) << one.summary();
   EXPECT_LE(one.bound, 450.0);
@@ -104,13 +116,17 @@ TEST(BranchAndPrice, LimitsReturnAValidBound) {
   }
 }
 
-// Without capacity cuts the tree is larger but proves the same optimum; the root bound without cuts is the
-// column-generation bound, which the cuts only raise.
+// Without cuts the tree is larger but proves the same optimum; the root bound without cuts is the
+// column-generation bound, which the cuts only raise, capacity cuts first and subset-row cuts beyond them.
 TEST(BranchAndPrice, CutsChangeTheTreeNotTheOptimum) {
   const Instance instance = cvrp("P-n16-k8", 8);
   const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
   BranchAndPriceOptions no_cuts;
   no_cuts.capacity_cuts = false;
+  no_cuts.subset_row_cuts = false;
+  BranchAndPriceOptions capacity_only;
+  capacity_only.subset_row_cuts = false;
+  const BranchAndPriceResult capacity = solve_branch_and_price(instance, travel, capacity_only);
   const BranchAndPriceResult plain = solve_branch_and_price(instance, travel, no_cuts);
   const BranchAndPriceResult with = solve_branch_and_price(instance, travel, {});
   EXPECT_EQ(plain.solve.status, PlanStatus::optimal) << plain.summary();
@@ -118,7 +134,11 @@ TEST(BranchAndPrice, CutsChangeTheTreeNotTheOptimum) {
   EXPECT_EQ(plain.cuts, 0u);
   const ColumnGenerationResult cg = column_generation_distance_bound(instance, travel, {});
   EXPECT_NEAR(plain.root_bound, cg.bound, 1e-6 * cg.bound) << plain.summary() << " / " << cg.summary();
-  EXPECT_GE(with.root_bound, plain.root_bound - 1e-6) << with.summary();
+  EXPECT_GE(capacity.root_bound, plain.root_bound - 1e-6) << capacity.summary();
+  EXPECT_GE(with.root_bound, capacity.root_bound - 1e-6) << with.summary();
+  EXPECT_DOUBLE_EQ(capacity.solve.cost.total_distance_m, with.solve.cost.total_distance_m);
+  EXPECT_GT(with.subset_row_cuts, 0u) << with.summary();
+  EXPECT_EQ(capacity.subset_row_cuts, 0u);
 }
 
 TEST(BranchAndPrice, IsDeterministic) {
