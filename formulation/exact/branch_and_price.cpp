@@ -51,12 +51,13 @@ struct Decision {
 // A row the search added to the master, valid for every plan: a rounded capacity cut (>= its rhs) or a
 // subset-row cut, held as -floor(visits / 2) x_r >= -1 so that every cut row is a >= row with a dual >= 0.
 struct MasterCut {
-  std::optional<CapacityCut> capacity;  // else the subset-row cut on `triple`
+  std::optional<CapacityCut> capacity;  // else the subset-row cut on `triple` with its memory
   std::array<std::size_t, 3> triple{};
+  std::vector<bool> memory;
   double rhs = 0.0;
 
   double coefficient(const std::vector<std::size_t>& route) const {
-    return capacity ? detail::entries_into(*capacity, route) : -detail::subset_row_coefficient(triple, route);
+    return capacity ? detail::entries_into(*capacity, route) : -detail::subset_row_coefficient(triple, memory, route);
   }
 };
 
@@ -189,12 +190,12 @@ bool Search::separate_cuts() {
     std::vector<CapacityCut> cuts = detail::separate_capacity_cuts(flow, demand_, capacity_, o_.cuts_per_round);
     for (CapacityCut& c : cuts) {
       const double rhs = c.rhs;
-      add_cut({std::move(c), {}, rhs});
+      add_cut({std::move(c), {}, {}, rhs});
     }
     if (!cuts.empty()) return true;
   }
-  // The pricer holds at most 64 of them (a bit each in its labels), and the separation enumerates n^3 triples.
-  const std::size_t room = std::min<std::size_t>(o_.max_subset_row_cuts, 64) - subset_rows_.size();
+  // The pricer holds at most 128 of them (a bit each in its labels), and the separation enumerates n^3 triples.
+  const std::size_t room = std::min(o_.max_subset_row_cuts, detail::max_subset_rows) - subset_rows_.size();
   if (!o_.subset_row_cuts || room == 0 || n_ > 100) return false;
   std::vector<detail::WeightedRoute> routes;
   const double* x = master_->primal();
@@ -202,7 +203,7 @@ bool Search::separate_cuts() {
     if (x[c.lp_index] > 1e-9) routes.push_back({&c.tasks, x[c.lp_index]});
   const std::vector<detail::SubsetRowCut> found =
       detail::separate_subset_row_cuts(routes, n_, subset_rows_, std::min(room, o_.cuts_per_round));
-  for (const detail::SubsetRowCut& c : found) add_cut({std::nullopt, c.tasks, -1.0});
+  for (const detail::SubsetRowCut& c : found) add_cut({std::nullopt, c.tasks, c.memory, -1.0});
   return !found.empty();
 }
 
@@ -298,7 +299,7 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
     const std::vector<std::vector<double>> penalties = pricing_penalties();
     std::vector<detail::SubsetRowDual> row_duals;
     for (std::size_t c = 0; c < cuts_.size(); ++c)
-      if (!cuts_[c].capacity && mu[c] > 0.0) row_duals.push_back({cuts_[c].triple, mu[c]});
+      if (!cuts_[c].capacity && mu[c] > 0.0) row_duals.push_back({cuts_[c].triple, cuts_[c].memory, mu[c]});
     double scale = 1.0;
     for (double y : duals) scale = std::max(scale, std::abs(y));
     detail::PricingLimits limits;
@@ -616,7 +617,8 @@ std::string BranchAndPriceOptions::invalid_reason() const {
   if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
   if (ng_size < 1 || ng_size > 32) return fmt::format("ng_size must be in 1..32, got {}", ng_size);
   if (cuts_per_round < 1) return "cuts_per_round must be >= 1";
-  if (max_subset_row_cuts > 64) return fmt::format("at most 64 subset-row cuts, got {}", max_subset_row_cuts);
+  if (max_subset_row_cuts > detail::max_subset_rows)
+    return fmt::format("at most {} subset-row cuts, got {}", detail::max_subset_rows, max_subset_row_cuts);
   if (primal_heuristic_nodes < 0) return fmt::format("primal heuristic nodes must be >= 0, got {}", primal_heuristic_nodes);
   return {};
 }

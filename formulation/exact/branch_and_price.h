@@ -22,9 +22,9 @@ struct BranchAndPriceOptions {
   std::size_t max_nodes = 0;   // 0: no limit
   std::size_t ng_size = 8;     // ng-neighbourhoods of the pricer (1..32)
   bool capacity_cuts = true;
-  // Subset-row cuts on three tasks (subset_row_cuts.h), separated when no capacity cut is violated, up to
-  // 64 in all and only up to 100 tasks. They lift the bound where routes split in pairs, and slow the
-  // pricer (weaker dominance).
+  // Subset-row cuts on three tasks with limited memory (subset_row_cuts.h), separated when no capacity cut
+  // is violated, up to max_subset_row_cuts (at most 128) in all and only up to 100 tasks. They lift the
+  // bound where routes split in pairs, and slow the pricer (weaker dominance).
   bool subset_row_cuts = true;
   std::size_t max_subset_row_cuts = 64;
   std::size_t cuts_per_round = 20;

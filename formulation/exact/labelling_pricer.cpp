@@ -18,6 +18,21 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // whatever the order of the additions; a looser pricer only prices a larger set, so the bound stays valid.
 bool within(double value, double limit) { return value <= limit + 1e-9 * std::max(1.0, std::abs(limit)); }
 
+// A set of at most 128 subset-row cuts, a bit each.
+struct CutBits {
+  std::uint64_t word[2] = {0, 0};
+
+  CutBits operator&(const CutBits& o) const { return {{word[0] & o.word[0], word[1] & o.word[1]}}; }
+  CutBits operator~() const { return {{~word[0], ~word[1]}}; }
+  CutBits& operator&=(const CutBits& o) { return *this = *this & o; }
+  CutBits& operator^=(const CutBits& o) {
+    word[0] ^= o.word[0];
+    word[1] ^= o.word[1];
+    return *this;
+  }
+  void set(std::size_t c) { word[c / 64] |= std::uint64_t{1} << (c % 64); }
+};
+
 struct Label {
   double reduced_cost = 0.0;
   double load_kg = 0.0;
@@ -27,7 +42,7 @@ struct Label {
   std::uint32_t node = 0;    // position in problem.eligible
   std::uint32_t visits = 0;
   std::uint32_t memory = 0;  // bit b: neighbourhood[node][b] may not be visited next (ng-memory)
-  std::uint64_t rows = 0;    // bit c: an odd number of visits so far to subset-row cut c's tasks
+  CutBits rows;              // bit c: an odd number of visits to subset-row cut c's tasks, not yet forgotten
   bool alive = true;
   bool backward = false;  // a path from its task back to the base, extended towards the base's first leg
 };
@@ -67,12 +82,16 @@ class Labelling {
     both_ = !timed && least_demand > 0.0 && std::isfinite(p.payload_kg) && m_ >= 2 && m_ <= 64 && p.distance_cost;
     half_ = p.payload_kg / 2.0;
     if (p.subset_rows != nullptr) {
-      if (p.subset_rows->size() > 64) throw std::logic_error("pricing: more than 64 subset-row cuts");
-      row_mask_.assign(m_, 0);
+      if (p.subset_rows->size() > max_subset_rows) throw std::logic_error("pricing: more than 128 subset-row cuts");
+      row_mask_.assign(m_, {});
+      row_memory_.assign(m_, {});
       for (std::size_t c = 0; c < p.subset_rows->size(); ++c) {
-        row_dual_.push_back((*p.subset_rows)[c].dual);
-        for (std::size_t t : (*p.subset_rows)[c].tasks)
-          if (position[t] >= 0) row_mask_[static_cast<std::size_t>(position[t])] |= std::uint64_t{1} << c;
+        const SubsetRowDual& row = (*p.subset_rows)[c];
+        row_dual_.push_back(row.dual);
+        for (std::size_t t : row.tasks)
+          if (position[t] >= 0) row_mask_[static_cast<std::size_t>(position[t])].set(c);
+        for (std::size_t i = 0; i < m_; ++i)
+          if (row.memory.empty() || row.memory[p.eligible[i]]) row_memory_[i].set(c);
       }
     }
   }
@@ -176,15 +195,19 @@ class Labelling {
            (row_dual_.empty() || a.reduced_cost + row_duals(a.rows & ~b.rows) <= b.reduced_cost);
   }
 
-  double row_duals(std::uint64_t cuts) const {
+  double row_duals(const CutBits& cuts) const {
     double sum = 0.0;
-    for (; cuts != 0; cuts &= cuts - 1) sum += row_dual_[static_cast<std::size_t>(__builtin_ctzll(cuts))];
+    for (std::size_t w = 0; w < 2; ++w)
+      for (std::uint64_t bits = cuts.word[w]; bits != 0; bits &= bits - 1)
+        sum += row_dual_[64 * w + static_cast<std::size_t>(__builtin_ctzll(bits))];
     return sum;
   }
 
-  // A visit to eligible task q: each subset-row cut of q whose count turns even charges its dual.
+  // A visit to eligible task q: the cuts whose memory q is outside forget their odd visit, and each cut of
+  // q whose visit pairs with an odd one charges its dual.
   void visit_rows(Label& l, std::size_t q) const {
     if (row_mask_.empty()) return;
+    l.rows &= row_memory_[q];
     l.reduced_cost += row_duals(l.rows & row_mask_[q]);
     l.rows ^= row_mask_[q];
   }
@@ -410,7 +433,8 @@ class Labelling {
   std::vector<Label> pool_;
   std::vector<std::vector<int>> node_labels_;
   std::vector<std::vector<int>> back_labels_;  // live backward labels per task
-  std::vector<std::uint64_t> row_mask_;        // by position in `eligible`: the subset-row cuts holding it
+  std::vector<CutBits> row_mask_;              // by position in `eligible`: the subset-row cuts holding it
+  std::vector<CutBits> row_memory_;            // and those whose memory holds it
   std::vector<double> row_dual_;               // by cut
   bool both_ = false;                          // bidirectional (see the constructor)
   double half_ = 0.0;

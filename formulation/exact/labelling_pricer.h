@@ -18,8 +18,11 @@
 
 namespace rescueplan::exact::detail {
 
+inline constexpr std::size_t max_subset_rows = 128;  // a label holds a bit for each
+
 struct SubsetRowDual {
   std::array<std::size_t, 3> tasks{};  // 0-based
+  std::vector<bool> memory;            // by task, holding `tasks`; empty: every task (subset_row_cuts.h)
   double dual = 0.0;                   // > 0
 };
 
@@ -42,9 +45,9 @@ struct PricingProblem {
   // cost of every use of the arc (the duals of branch-and-price's capacity cuts); +infinity forbids the arc
   // (its branching decisions). Null: every arc allowed at no extra cost.
   const std::vector<double>* arc_penalty = nullptr;
-  // Optional: branch-and-price's subset-row cuts with a positive dual, at most 64. A route pays `dual` for
-  // every second visit it makes to the cut's three tasks (floor(visits / 2) times): the cut's row in the
-  // master is -floor(visits / 2) x_r >= -1. Null or empty: no such cut.
+  // Optional: branch-and-price's subset-row cuts with a positive dual, at most max_subset_rows. A route pays `dual` for
+  // every pair of visits to the cut's three tasks with no task outside its memory between them (the cut's
+  // row in the master is -pairs x_r >= -1). Null or empty: no such cut.
   const std::vector<SubsetRowDual>* subset_rows = nullptr;
 };
 

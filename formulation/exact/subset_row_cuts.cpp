@@ -5,10 +5,40 @@
 
 namespace rescueplan::exact::detail {
 
-int subset_row_coefficient(const std::array<std::size_t, 3>& cut, const std::vector<std::size_t>& route) {
-  int visits = 0;
-  for (std::size_t t : route) visits += (t == cut[0] || t == cut[1] || t == cut[2]) ? 1 : 0;
-  return visits / 2;
+namespace {
+
+bool in_cut(const std::array<std::size_t, 3>& tasks, std::size_t t) { return t == tasks[0] || t == tasks[1] || t == tasks[2]; }
+
+// The tasks between the visits to S that the unlimited cut pairs (the first with the second, the third with
+// the fourth, ...), added to `memory`.
+void remember_pairs(const std::array<std::size_t, 3>& tasks, const std::vector<std::size_t>& route, std::vector<bool>& memory) {
+  std::size_t open = route.size();  // position of an unpaired visit, or none
+  for (std::size_t k = 0; k < route.size(); ++k) {
+    if (!in_cut(tasks, route[k])) continue;
+    if (open == route.size()) {
+      open = k;
+    } else {
+      for (std::size_t between = open + 1; between < k; ++between) memory[route[between]] = true;
+      open = route.size();
+    }
+  }
+}
+
+}  // namespace
+
+int subset_row_coefficient(const std::array<std::size_t, 3>& tasks, const std::vector<bool>& memory,
+                           const std::vector<std::size_t>& route) {
+  int pairs = 0;
+  bool odd = false;
+  for (std::size_t t : route) {
+    if (in_cut(tasks, t)) {
+      pairs += odd ? 1 : 0;
+      odd = !odd;
+    } else if (!memory.empty() && !memory[t]) {
+      odd = false;  // left the memory: the odd visit is forgotten
+    }
+  }
+  return pairs;
 }
 
 std::vector<SubsetRowCut> separate_subset_row_cuts(const std::vector<WeightedRoute>& routes, std::size_t n,
@@ -48,12 +78,17 @@ std::vector<SubsetRowCut> separate_subset_row_cuts(const std::vector<WeightedRou
         if (lhs[index(a, b, c)] <= 1.0 + min_violation) continue;
         const std::array<std::size_t, 3> s{a, b, c};
         if (held.count(s) != 0) continue;
-        // The exact left-hand side, with the repeated visits of ng-routes: a cut is returned only when the
+        // The memory that keeps every pair the unlimited cut counts on these routes, then the exact
+        // left-hand side with it (repeated visits of ng-routes included): a cut is returned only when the
         // solution really breaks it.
+        std::vector<bool> memory(n, false);
+        for (std::size_t t : s) memory[t] = true;
+        for (const WeightedRoute& r : routes)
+          if (r.value > 1e-9) remember_pairs(s, *r.tasks, memory);
         double exact = 0.0;
         for (const WeightedRoute& r : routes)
-          if (r.value > 1e-9) exact += r.value * subset_row_coefficient(s, *r.tasks);
-        if (exact > 1.0 + min_violation) candidates.push_back({s, exact - 1.0});
+          if (r.value > 1e-9) exact += r.value * subset_row_coefficient(s, memory, *r.tasks);
+        if (exact > 1.0 + min_violation) candidates.push_back({s, std::move(memory), exact - 1.0});
       }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const SubsetRowCut& x, const SubsetRowCut& y) { return x.violation > y.violation; });

@@ -17,12 +17,12 @@ namespace {
 using detail::SubsetRowDual;
 
 // The reduced cost of an elementary route as the master defines it: its length less its tasks' duals, plus
-// each subset-row cut's dual for every second visit to its tasks.
+// each subset-row cut's dual for every pair of visits to its tasks within its memory.
 double reduced_cost(double cost, const std::vector<std::size_t>& route, const std::vector<double>& duals,
                     const std::vector<SubsetRowDual>& rows) {
   double rc = cost;
   for (std::size_t t : route) rc -= duals[t];
-  for (const SubsetRowDual& r : rows) rc += r.dual * detail::subset_row_coefficient(r.tasks, route);
+  for (const SubsetRowDual& r : rows) rc += r.dual * detail::subset_row_coefficient(r.tasks, r.memory, route);
   return rc;
 }
 
@@ -51,7 +51,9 @@ double enumerated_minimum(const detail::PricingProblem& p, const std::vector<dou
 // With ng-neighbourhoods as large as the task set every ng-route is elementary, so the pricer's proven
 // least reduced cost must equal the enumerated one, with subset-row duals charged on the labels: in its
 // bidirectional mode (no deadlines: the plain scenarios) and forward only (the mission scenarios' deadlines),
-// where a join or a dominance test that ignored the cuts would report a route too cheap or miss one.
+// where a join or a dominance test that ignored the cuts would report a route too cheap or miss one. Half
+// the cuts have a limited memory (their three tasks and some others), half none; some cases hold more than
+// 64 cuts.
 TEST(LabellingPricer, MatchesEnumerationWithSubsetRowDuals) {
   int priced = 0, cuts_mattered = 0;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
@@ -72,12 +74,21 @@ TEST(LabellingPricer, MatchesEnumerationWithSubsetRowDuals) {
         scale = std::max(scale, duals[t]);
       }
       std::vector<SubsetRowDual> rows;
-      for (int k = 0; k < 4; ++k) {
+      // Every fifth case holds more cuts than one word of label bits, each cheaper.
+      const int cuts = seed % 5 == 0 ? 70 : 4;
+      const double share = seed % 5 == 0 ? 0.05 : 1.0;
+      for (int k = 0; k < cuts; ++k) {
         std::vector<std::size_t> pick = p.eligible;
         std::shuffle(pick.begin(), pick.end(), gen);
         std::array<std::size_t, 3> triple{pick[0], pick[1], pick[2]};
         std::sort(triple.begin(), triple.end());
-        rows.push_back({triple, std::uniform_real_distribution<double>(0.05, 0.5)(gen) * scale});
+        std::vector<bool> memory;
+        if (k % 2 == 1) {
+          memory.assign(n, false);
+          for (std::size_t t = 0; t < n; ++t) memory[t] = std::bernoulli_distribution(0.4)(gen);
+          for (std::size_t t : triple) memory[t] = true;
+        }
+        rows.push_back({triple, memory, std::uniform_real_distribution<double>(0.05, 0.5)(gen) * share * scale});
       }
       detail::PricingProblem with_rows = p;
       with_rows.subset_rows = &rows;
@@ -99,18 +110,26 @@ TEST(LabellingPricer, MatchesEnumerationWithSubsetRowDuals) {
 }
 
 // Three routes at 1/2, each through two of tasks 0, 1, 2, cover each task once and break the subset-row cut
-// on {0, 1, 2} by 1/2; a repeated visit of an ng-route counts with its multiplicity.
-TEST(SubsetRowCuts, SeparatesThreeRoutesThroughPairs) {
-  const std::vector<std::size_t> a{0, 1, 3}, b{1, 2}, c{2, 0}, d{3};
-  const std::vector<detail::WeightedRoute> routes{{&a, 0.5}, {&b, 0.5}, {&c, 0.5}, {&d, 0.5}};
-  const std::vector<detail::SubsetRowCut> cuts = detail::separate_subset_row_cuts(routes, 4, {}, 10);
+// on {0, 1, 2} by 1/2. Its memory is the three tasks and task 3, which one route visits between its pair
+// (task 4, outside any pair, is left out); a repeated visit of an ng-route counts with its multiplicity.
+TEST(SubsetRowCuts, SeparatesThreeRoutesThroughPairsWithTheirMemory) {
+  const std::vector<std::size_t> a{4, 0, 3, 1}, b{1, 2}, c{2, 0}, d{3}, e{4};
+  const std::vector<detail::WeightedRoute> routes{{&a, 0.5}, {&b, 0.5}, {&c, 0.5}, {&d, 0.5}, {&e, 0.5}};
+  const std::vector<detail::SubsetRowCut> cuts = detail::separate_subset_row_cuts(routes, 5, {}, 10);
   ASSERT_EQ(cuts.size(), 1u);
   EXPECT_EQ(cuts[0].tasks, (std::array<std::size_t, 3>{0, 1, 2}));
+  EXPECT_EQ(cuts[0].memory, (std::vector<bool>{true, true, true, true, false}));
   EXPECT_NEAR(cuts[0].violation, 0.5, 1e-12);
-  EXPECT_TRUE(detail::separate_subset_row_cuts(routes, 4, {{0, 1, 2}}, 10).empty());
-  EXPECT_EQ(detail::subset_row_coefficient({0, 1, 2}, {0, 5, 0, 1}), 1);
-  EXPECT_EQ(detail::subset_row_coefficient({0, 1, 2}, {0, 1, 0, 2}), 2);
-  EXPECT_EQ(detail::subset_row_coefficient({0, 1, 2}, {3, 1}), 0);
+  EXPECT_TRUE(detail::separate_subset_row_cuts(routes, 5, {{0, 1, 2}}, 10).empty());
+  const std::vector<bool> unlimited;
+  EXPECT_EQ(detail::subset_row_coefficient({0, 1, 2}, unlimited, {0, 5, 0, 1}), 1);
+  EXPECT_EQ(detail::subset_row_coefficient({0, 1, 2}, unlimited, {0, 1, 0, 2}), 2);
+  EXPECT_EQ(detail::subset_row_coefficient({0, 1, 2}, unlimited, {3, 1}), 0);
+  // Leaving the memory between two visits forgets the first.
+  const std::vector<bool> memory{true, true, true, false, false};
+  EXPECT_EQ(detail::subset_row_coefficient({0, 1, 2}, memory, {0, 3, 1}), 0);
+  EXPECT_EQ(detail::subset_row_coefficient({0, 1, 2}, memory, {0, 3, 1, 2}), 1);
+  EXPECT_EQ(detail::subset_row_coefficient({0, 1, 2}, memory, {0, 1, 4, 2}), 1);
 }
 
 }  // namespace
