@@ -86,9 +86,23 @@ void run_milp(const Context& c, MethodRun& run) {
 void run_bnp(const Context& c, MethodRun& run) {
   if (const std::string why = exact::branch_and_price_unsupported(c.instance, c.options.objective); !why.empty())
     throw std::invalid_argument("--allocation bnp: " + why);
+  const double budget_s = c.budget_s > 0 ? c.budget_s : 60.0;
+  const auto began = Clock::now();
+  // A plan to start from, so that a search the limit ends still returns a good one and prunes from the root:
+  // the memetic's, bounded by offspring (so that it repeats) and by a tenth of the budget (a safety on large
+  // instances; a run it stops is not reproducible).
+  heuristics::memetic::MemeticOptions m = c.options.memetic;
+  m.objective = Objective::distance;
+  m.seed = recorded_seed(c.options.seed);
+  m.max_iterations = 2000;
+  m.max_iterations_no_improvement = 500;
+  m.time_limit_s = 0.1 * budget_s;
+  const SolveResult start = heuristics::memetic::solve_memetic(c.instance, c.travel, m, c.rng);
   exact::BranchAndPriceOptions o;
-  o.time_limit_s = c.budget_s > 0 ? c.budget_s : 60.0;
-  exact::BranchAndPriceResult b = exact::solve_branch_and_price(c.instance, c.travel, o);
+  o.time_limit_s = std::max(budget_s - std::chrono::duration<double>(Clock::now() - began).count(), 1e-3);
+  exact::BranchAndPriceResult b = exact::solve_branch_and_price(c.instance, c.travel, o, &start.assignment);
+  set_method(b.solve.method, "bnp.start", std::string("memetic"));
+  set_method(b.solve.method, "bnp.start_distance_m", start.cost.total_distance_m);
   if (std::isfinite(b.bound)) {
     run.method_bound = b.bound;
     run.method_bound_name = "branch-and-price bound";

@@ -84,8 +84,10 @@ double fractional_part_distance(double v) {  // distance to the nearest integer
 
 class Search {
  public:
-  Search(const Instance& instance, const TravelMatrices& travel, const BranchAndPriceOptions& options)
-      : instance_(instance),
+  Search(const Instance& instance, const TravelMatrices& travel, const BranchAndPriceOptions& options,
+         const Assignment* start)
+      : start_plan_(start),
+        instance_(instance),
         travel_(travel),
         o_(options),
         n_(instance.num_tasks()),
@@ -119,7 +121,10 @@ class Search {
   // False when the evaluator refuses the plan (then it is not the node's proven optimum).
   bool offer(const std::vector<const Column*>& routes);
   Assignment assignment_of(const std::vector<const Column*>& routes) const;
+  // The start plan as the first incumbent, its sorties as columns.
+  void take_start(const Assignment& start);
 
+  const Assignment* start_plan_;
   const Instance& instance_;
   const TravelMatrices& travel_;
   const BranchAndPriceOptions& o_;
@@ -454,6 +459,33 @@ Assignment Search::assignment_of(const std::vector<const Column*>& routes) const
   return a;
 }
 
+void Search::take_start(const Assignment& start) {
+  if (start.routes.size() != instance_.vehicles().size()) return;
+  const AssignmentCost evaluated = assignment_cost(instance_, travel_, start);
+  if (!evaluated.feasible) return;
+  for (std::size_t v = 0; v < start.routes.size(); ++v) {
+    const std::vector<std::size_t>& route = start.routes[v];
+    std::vector<std::size_t> sizes = v < start.sortie_sizes.size() ? start.sortie_sizes[v] : std::vector<std::size_t>{};
+    std::size_t total = 0;
+    for (std::size_t s : sizes) total += s;
+    if (total != route.size()) sizes = {route.size()};  // no sortie split recorded: one sortie
+    const auto slot = std::find_if(slots_.begin(), slots_.end(),
+                                   [&](const TypeSlot& s) { return s.type == instance_.vehicles()[v].type; });
+    if (slot == slots_.end()) continue;
+    std::size_t at = 0;
+    for (std::size_t s : sizes) {
+      std::vector<std::size_t> tasks(route.begin() + static_cast<std::ptrdiff_t>(at),
+                                     route.begin() + static_cast<std::ptrdiff_t>(at + s));
+      at += s;
+      if (tasks.empty()) continue;
+      if (const double c = detail::route_cost_if_feasible(slot->problem, tasks); c >= 0.0)
+        add_column(static_cast<std::size_t>(slot - slots_.begin()), std::move(tasks), c);
+    }
+  }
+  incumbent_ = evaluated.total_distance_m;
+  best_ = start;
+}
+
 bool Search::offer(const std::vector<const Column*>& routes) {
   double cost = 0.0;
   for (const Column* c : routes) cost += c->cost;
@@ -550,6 +582,7 @@ BranchAndPriceResult Search::run() {
   for (std::size_t k = 0; k < slots_.size(); ++k)
     for (std::size_t t : slots_[k].problem.eligible)
       if (const double c = detail::route_cost_if_feasible(slots_[k].problem, {t}); c >= 0.0) add_column(k, {t}, c);
+  if (start_plan_ != nullptr) take_start(*start_plan_);
 
   std::priority_queue<Node, std::vector<Node>, LaterOrWeaker> open;
   std::vector<double> unresolved;  // bounds of nodes that a limit cut or that could not be branched
@@ -640,12 +673,12 @@ std::string branch_and_price_unsupported(const Instance& instance, Objective obj
 }
 
 BranchAndPriceResult solve_branch_and_price(const Instance& instance, const TravelMatrices& travel,
-                                            const BranchAndPriceOptions& options) {
+                                            const BranchAndPriceOptions& options, const Assignment* start) {
   if (const std::string why = options.invalid_reason(); !why.empty())
     throw std::invalid_argument("branch-and-price: " + why);
   if (const std::string why = branch_and_price_unsupported(instance, Objective::distance); !why.empty())
     throw std::invalid_argument("branch-and-price: " + why);
-  return Search(instance, travel, options).run();
+  return Search(instance, travel, options, start).run();
 }
 
 }  // namespace rescueplan::exact

@@ -61,8 +61,10 @@ struct BranchAndPriceResult {
 // later would not be.
 std::string branch_and_price_unsupported(const Instance& instance, Objective objective);
 
-// Throws std::invalid_argument for invalid options or an unsupported instance.
+// Throws std::invalid_argument for invalid options or an unsupported instance. `start`, when given and
+// feasible (as assignment_cost measures it), is the first incumbent: its sorties join the master as
+// columns, it prunes from the root on, and the plan returned is never longer. It changes no bound.
 BranchAndPriceResult solve_branch_and_price(const Instance& instance, const TravelMatrices& travel,
-                                            const BranchAndPriceOptions& options);
+                                            const BranchAndPriceOptions& options, const Assignment* start = nullptr);
 
 }  // namespace rescueplan::exact

@@ -141,6 +141,32 @@ TEST(BranchAndPrice, CutsChangeTheTreeNotTheOptimum) {
   EXPECT_EQ(capacity.subset_row_cuts, 0u);
 }
 
+// A start plan is the first incumbent: a search stopped after the root returns it (no longer), with the
+// same bound as without it; an infeasible start is ignored.
+TEST(BranchAndPrice, StartPlanIsTheFirstIncumbent) {
+  const Instance instance = cvrp("P-n16-k8", 8);
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+  const BranchAndPriceResult optimum = solve_branch_and_price(instance, travel, {});
+  ASSERT_EQ(optimum.solve.status, PlanStatus::optimal) << optimum.summary();
+  BranchAndPriceOptions o;
+  o.max_nodes = 1;
+  o.primal_heuristic_nodes = 0;
+  o.capacity_cuts = o.subset_row_cuts = false;  // a root that does not close
+  const BranchAndPriceResult alone = solve_branch_and_price(instance, travel, o);
+  ASSERT_EQ(alone.solve.status, PlanStatus::timeout) << alone.summary();
+  EXPECT_FALSE(alone.solve.cost.feasible && alone.solve.cost.total_distance_m <= 450.0) << alone.summary();
+  const BranchAndPriceResult started = solve_branch_and_price(instance, travel, o, &optimum.solve.assignment);
+  EXPECT_EQ(started.solve.status, PlanStatus::timeout) << started.summary();
+  EXPECT_TRUE(started.solve.cost.feasible);
+  EXPECT_DOUBLE_EQ(started.solve.cost.total_distance_m, 450.0) << started.summary();
+  EXPECT_DOUBLE_EQ(started.root_bound, alone.root_bound);
+  Assignment broken = optimum.solve.assignment;
+  broken.routes[0].clear();  // its tasks are then served by nobody
+  broken.sortie_sizes.clear();
+  const BranchAndPriceResult ignored = solve_branch_and_price(instance, travel, o, &broken);
+  EXPECT_EQ(ignored.solve.assignment.routes, alone.solve.assignment.routes);
+}
+
 TEST(BranchAndPrice, IsDeterministic) {
   const Instance instance = cvrp("P-n16-k8", 8);
   const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
