@@ -4,26 +4,12 @@
 
 #include <fmt/format.h>
 
+#include "core/markup_escape.h"
 #include "interchange/fleet_file.h"
 #include "interchange/plan_geometry.h"
 
 namespace rescueplan::interchange {
 namespace {
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Shortest text that reads back as the same double.
 std::string number(double v) { return fmt::format("{}", v); }
@@ -43,11 +29,11 @@ struct Writer {
   }
   void placemark(const std::string& name, const std::string& style, const std::string& geometry,
                  const std::vector<std::pair<std::string, std::string>>& data) {
-    out << "   <Placemark>\n    <name>" << escaped(name) << "</name>\n";
+    out << "   <Placemark>\n    <name>" << escape_markup(name) << "</name>\n";
     if (!style.empty()) out << "    <styleUrl>#" << style << "</styleUrl>\n";
     out << "    <ExtendedData>\n";
     for (const auto& [key, value] : data)
-      out << "     <Data name=\"" << escaped(key) << "\"><value>" << escaped(value) << "</value></Data>\n";
+      out << "     <Data name=\"" << escape_markup(key) << "\"><value>" << escape_markup(value) << "</value></Data>\n";
     out << "    </ExtendedData>\n    " << geometry << "\n   </Placemark>\n";
   }
   std::string point(Point p) { return "<Point><coordinates>" + coordinates({p}) + "</coordinates></Point>"; }
@@ -72,7 +58,7 @@ std::string kml_export(const Instance& instance, const Plan& plan, const Georefe
   Writer w{geo, {}};
   auto& out = w.out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n <Document>\n"
-      << "  <name>" << escaped(instance.name()) << "</name>\n";
+      << "  <name>" << escape_markup(instance.name()) << "</name>\n";
   // KML colours are aabbggrr.
   out << "  <Style id=\"route-air\"><LineStyle><color>ffd08020</color><width>3</width></LineStyle></Style>\n"
       << "  <Style id=\"route-ground\"><LineStyle><color>ff2080d0</color><width>3</width></LineStyle></Style>\n"
@@ -120,7 +106,7 @@ std::string kml_export(const Instance& instance, const Plan& plan, const Georefe
     if (r.path.size() < 2) continue;
     const VehicleType* type = instance.type_of_vehicle(r.vehicle);
     const std::string style = type && type->kind == VehicleKind::ground ? "route-ground" : "route-air";
-    out << "  <Folder>\n   <name>" << escaped(r.vehicle) << "</name>\n";
+    out << "  <Folder>\n   <name>" << escape_markup(r.vehicle) << "</name>\n";
     w.placemark(r.vehicle + " route", style, w.line(r.path),
                 {{"role", "route"},
                  {"vehicle", r.vehicle},

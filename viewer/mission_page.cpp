@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "core/markup_escape.h"
 #include "formulation/atomic_file.h"
 #include "formulation/evaluate.h"
 #include "formulation/tolerance.h"
@@ -201,24 +202,9 @@ std::string json_for_script(const ojson& data) {
   return out;
 }
 
-std::string escape_html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string mission_page(const Instance& instance, const Plan& plan, const MissionEvents* events) {
   const std::string title = "rescueplan: " + instance.name() + " (" + rescueplan::to_string(plan.status) + ")";
-  const std::vector<Placeholder> values = {{"TITLE", escape_html(title)},
+  const std::vector<Placeholder> values = {{"TITLE", escape_markup(title)},
                                            {"STYLE", joined(assets::style)},
                                            {"SCRIPT", joined(assets::script)},
                                            {"DATA", json_for_script(mission_data(instance, plan, events))}};

@@ -29,9 +29,6 @@ nlohmann::ordered_json mission_data(const Instance& instance, const Plan& plan, 
 // JSON.parse still reads the same strings. Invalid UTF-8 is replaced, never thrown on.
 std::string json_for_script(const nlohmann::ordered_json& data);
 
-// Text with & < > " ' written as character references, for the page's title.
-std::string escape_html(const std::string& text);
-
 // The whole page.
 std::string mission_page(const Instance& instance, const Plan& plan, const MissionEvents* events = nullptr);
 

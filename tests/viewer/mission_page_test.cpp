@@ -116,9 +116,5 @@ TEST(MissionPage, HostileNamesStayText) {
   EXPECT_EQ(data["scenario"]["tasks"][0]["id"], d.tasks[0].id);
 }
 
-TEST(EscapeHtml, WritesTheFiveSpecialCharactersAsReferences) {
-  EXPECT_EQ(escape_html(R"(a<b>&"c'd)"), "a&lt;b&gt;&amp;&quot;c&#39;d");
-}
-
 }  // namespace
 }  // namespace rescueplan::viewer
