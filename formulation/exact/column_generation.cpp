@@ -143,8 +143,12 @@ std::string ColumnGenerationResult::summary() const {
                      lp_checks > 0 ? fmt::format(", {} duration limits", lp_checks) : std::string(), runtime_s);
 }
 
-ColumnGenerationResult column_generation_distance_bound(const Instance& instance, const TravelMatrices& travel,
-                                                        const ColumnGenerationOptions& options) {
+namespace {
+
+// The least sum of route costs over the master: route lengths, or (latency) each route's priority-weighted
+// arrivals timed from 0.
+ColumnGenerationResult cost_bound(const Instance& instance, const TravelMatrices& travel,
+                                  const ColumnGenerationOptions& options, bool latency) {
   if (const std::string why = options.invalid_reason(); !why.empty())
     throw std::invalid_argument("column generation: " + why);
   const Clock::time_point start = Clock::now();
@@ -155,13 +159,36 @@ ColumnGenerationResult column_generation_distance_bound(const Instance& instance
     result.converged = true;
     return result;
   }
-  const std::vector<TypeSlot> slots = detail::type_slots(instance, travel, options.ng_size, true);
+  std::vector<TypeSlot> slots = detail::type_slots(instance, travel, options.ng_size, !latency);
+  // Latency: a column is a vehicle's whole schedule (its sorties, turnarounds and ready time), at most one
+  // per vehicle. Routes timed each from 0 would let every sortie leave at once, and with the fleets of the
+  // mission scenarios (more sorties than tasks) the bound fell to the earliest arrivals.
+  if (latency)
+    for (TypeSlot& s : slots) {
+      const VehicleType& type = instance.vehicle_types()[s.type];
+      s.problem.latency_cost = true;
+      s.problem.sorties = static_cast<std::size_t>(std::max(type.sorties, 1));
+      s.problem.turnaround_s = type.turnaround_s;
+      s.problem.start_s = type.ready_s;
+      s.max_routes = std::min(static_cast<double>(type.count), static_cast<double>(n));
+    }
   if (!every_task_servable(slots, n)) {
     result.bound = inf;
     result.converged = true;
     return result;
   }
-  const double artificial = detail::artificial_route_cost(slots, n);
+  double artificial = detail::artificial_route_cost(slots, n);
+  if (latency) {
+    // Ten times the latency of serving every task alone by its dearest type, so that artificial columns
+    // leave once real routes cover (the bound does not depend on it).
+    double alone = 0.0;
+    for (std::size_t t = 0; t < n; ++t) {
+      double dearest = 0.0;
+      for (const TypeSlot& s : slots) dearest = std::max(dearest, detail::route_cost_if_feasible(s.problem, {t}));
+      alone += dearest;
+    }
+    artificial = 10.0 * alone + 1.0;
+  }
   std::vector<std::vector<RouteColumn>> pool(slots.size());
   const Run run = generate(slots, n, false, artificial, pool,
                            options, start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s)));
@@ -173,6 +200,18 @@ ColumnGenerationResult column_generation_distance_bound(const Instance& instance
   result.columns = run.columns;
   result.runtime_s = seconds_since(start);
   return result;
+}
+
+}  // namespace
+
+ColumnGenerationResult column_generation_distance_bound(const Instance& instance, const TravelMatrices& travel,
+                                                        const ColumnGenerationOptions& options) {
+  return cost_bound(instance, travel, options, false);
+}
+
+ColumnGenerationResult column_generation_latency_bound(const Instance& instance, const TravelMatrices& travel,
+                                                       const ColumnGenerationOptions& options) {
+  return cost_bound(instance, travel, options, true);
 }
 
 ColumnGenerationResult column_generation_makespan_bound(const Instance& instance, const TravelMatrices& travel,

@@ -43,6 +43,13 @@ struct ColumnGenerationResult {
 ColumnGenerationResult column_generation_distance_bound(const Instance& instance, const TravelMatrices& travel,
                                                         const ColumnGenerationOptions& options);
 
+// The weighted latency (sum of priority x arrival): min sum over a master whose columns are whole vehicle
+// schedules (up to the type's sorties, each with its turnaround, from the type's ready time; at most one per
+// vehicle) of their latencies. Every plan's vehicles fly such schedules, so this is a lower bound under the
+// whole mission model (deadlines included: they only remove schedules).
+ColumnGenerationResult column_generation_latency_bound(const Instance& instance, const TravelMatrices& travel,
+                                                       const ColumnGenerationOptions& options);
+
 // The makespan: the largest duration limit T for which the master with routes of duration <= T is proven
 // LP-infeasible (so every plan has a longer route), found by bisection from `proven_lower` (a valid bound,
 // returned if nothing better is proven) towards `upper_bound` (a plan's makespan, or +infinity).

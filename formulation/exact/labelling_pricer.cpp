@@ -43,8 +43,10 @@ struct Label {
   std::uint32_t visits = 0;
   std::uint32_t memory = 0;  // bit b: neighbourhood[node][b] may not be visited next (ng-memory)
   CutBits rows;              // bit c: an odd number of visits to subset-row cut c's tasks, not yet forgotten
+  std::uint32_t sortie = 0;  // sorties finished before the current one (multi-sortie schedules)
   bool alive = true;
-  bool backward = false;  // a path from its task back to the base, extended towards the base's first leg
+  bool backward = false;    // a path from its task back to the base, extended towards the base's first leg
+  bool new_sortie = false;  // its task is the first of a sortie after a turnaround at the base
 };
 
 
@@ -68,8 +70,11 @@ class Labelling {
     // An elementary route visits each eligible task at most once, and no more tasks than the payload holds
     // of the lightest: the cap keeps every elementary route and ends ng-cycles of weightless tasks.
     max_visits_ = m_;
+    sorties_ = std::max<std::size_t>(p.sorties, 1);
+    per_sortie_ = m_;
     if (least_demand > 0.0 && std::isfinite(p.payload_kg))
-      max_visits_ = std::min<std::size_t>(m_, static_cast<std::size_t>(std::floor(p.payload_kg / least_demand + 1e-9)));
+      per_sortie_ = std::min<std::size_t>(m_, static_cast<std::size_t>(std::floor(p.payload_kg / least_demand + 1e-9)));
+    max_visits_ = std::min(m_, per_sortie_ * sorties_);
     completion_bounds();
     // Bidirectional labelling, split at half the payload, where load is a resource every task consumes and
     // time binds nothing (no deadline, no duration limit): forward labels are extended while they carry at
@@ -122,6 +127,8 @@ class Labelling {
         }
         if (visits < max_visits_ && (!both_ || l.load_kg <= half_))
           for (std::size_t q = 0; q < m_; ++q) extend(id, q, next);
+        if (visits < max_visits_ && pool_[id].sortie + 1 < sorties_)
+          for (std::size_t q = 0; q < m_; ++q) extend(id, q, next, true);
         if (out_of_budget()) {
           cut = true;
           // Every route not yet closed extends a label not yet extended (the rest of this level, or the
@@ -159,9 +166,17 @@ class Labelling {
     for (const auto& [rc, f, b] : joins) {
       if (result.columns.size() >= limits_.max_columns) break;
       RouteColumn column;
-      for (int at = f; at >= 0; at = pool_[at].parent) column.tasks.push_back(p_.eligible[pool_[at].node]);
+      std::vector<bool> opens;  // by visit: the first of a later sortie
+      for (int at = f; at >= 0; at = pool_[at].parent) {
+        column.tasks.push_back(p_.eligible[pool_[at].node]);
+        opens.push_back(pool_[at].new_sortie);
+      }
       std::reverse(column.tasks.begin(), column.tasks.end());
-      for (int at = b; at >= 0; at = pool_[at].parent) column.tasks.push_back(p_.eligible[pool_[at].node]);
+      std::reverse(opens.begin(), opens.end());
+      for (int at = b; at >= 0; at = pool_[at].parent) {
+        column.tasks.push_back(p_.eligible[pool_[at].node]);
+        opens.push_back(false);
+      }
       if (!seen.insert(column.tasks).second) continue;
       double length = 0.0;
       std::size_t from = 0;
@@ -169,7 +184,7 @@ class Labelling {
         length += (*p_.matrix)(from, t + 1);
         from = t + 1;
       }
-      column.cost = p_.distance_cost ? length + (*p_.matrix)(from, 0) : 0.0;
+      column.cost = p_.distance_cost ? length + (*p_.matrix)(from, 0) : p_.latency_cost ? schedule_latency(column.tasks, opens) : 0.0;
       column.reduced_cost = rc;
       result.columns.push_back(std::move(column));
     }
@@ -180,7 +195,26 @@ class Labelling {
   double penalty(std::size_t from, std::size_t to) const {
     return p_.arc_penalty == nullptr ? 0.0 : (*p_.arc_penalty)[from * (p_.tasks->size() + 1) + to];
   }
-  // +infinity for a forbidden arc.
+  // Timed as the labels are: from start_s, each later sortie after the way home and the turnaround.
+  double schedule_latency(const std::vector<std::size_t>& tasks, const std::vector<bool>& opens) const {
+    double time = p_.start_s, latency = 0.0;
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < tasks.size(); ++k) {
+      const std::size_t t = tasks[k];
+      if (opens[k]) {
+        time += (*p_.matrix)(at, 0) / p_.speed_mps + p_.turnaround_s;
+        at = 0;
+      }
+      time += (*p_.matrix)(at, t + 1) / p_.speed_mps;
+      latency += (*p_.tasks)[t].priority * time;
+      time += (*p_.tasks)[t].service_time_s;
+      at = t + 1;
+    }
+    return latency;
+  }
+
+  // +infinity for a forbidden arc. Without the latency, which only adds (priorities are >= 0): the
+  // completion bounds built on it stay lower bounds for the latency cost.
   double arc_cost(std::size_t from, std::size_t to) const {
     return (p_.distance_cost ? (*p_.matrix)(from, to) : 0.0) - (to == 0 ? 0.0 : duals_[to - 1]) + penalty(from, to);
   }
@@ -191,7 +225,8 @@ class Labelling {
   // an even one can charge a's extensions once more than b's: a must be cheaper by those duals.
   bool dominates(const Label& a, const Label& b) const {
     return a.reduced_cost <= b.reduced_cost && a.load_kg <= b.load_kg && a.length_m <= b.length_m &&
-           a.time_s <= b.time_s && (a.memory & ~b.memory) == 0 && more_visits(a) >= more_visits(b) &&
+           a.time_s <= b.time_s && a.sortie <= b.sortie && (a.memory & ~b.memory) == 0 &&
+           more_visits(a) >= more_visits(b) &&
            (row_dual_.empty() || a.reduced_cost + row_duals(a.rows & ~b.rows) <= b.reduced_cost);
   }
 
@@ -212,11 +247,13 @@ class Labelling {
     l.rows ^= row_mask_[q];
   }
 
-  // The most tasks a label may still visit: by the visit cap and by the payload over the least demand.
+  // The most tasks a label may still visit: by the visit cap, and by the payload left over the least demand
+  // plus what the sorties left can carry.
   std::size_t more_visits(const Label& l) const {
     std::size_t more = max_visits_ - std::min<std::size_t>(max_visits_, l.visits);
     if (least_demand_ > 0.0 && std::isfinite(p_.payload_kg))
-      more = std::min(more, static_cast<std::size_t>(std::max(0.0, std::floor((p_.payload_kg - l.load_kg) / least_demand_ + 1e-9))));
+      more = std::min(more, static_cast<std::size_t>(std::max(0.0, std::floor((p_.payload_kg - l.load_kg) / least_demand_ + 1e-9))) +
+                                (sorties_ - 1 - std::min<std::size_t>(sorties_ - 1, l.sortie)) * per_sortie_);
     return more;
   }
 
@@ -241,8 +278,11 @@ class Labelling {
       }
   }
 
-  void extend(int from, std::size_t q, std::vector<int>& next) {
+  // From label `from` (-1: the base at the start) to eligible task q; `via_base`: back to the base first,
+  // the turnaround there, and q opens the schedule's next sortie.
+  void extend(int from, std::size_t q, std::vector<int>& next, bool via_base = false) {
     Label l;
+    l.time_s = p_.start_s;
     const Task& task = (*p_.tasks)[p_.eligible[q]];
     const std::size_t to = p_.eligible[q] + 1;
     std::size_t at = 0;
@@ -253,6 +293,19 @@ class Labelling {
       l = pool_[from];
     }
     l.memory = memory;
+    l.new_sortie = via_base;
+    if (via_base) {
+      const double home = (*p_.matrix)(at, 0);
+      if (!std::isfinite(home) || penalty(at, 0) == inf || !within(l.length_m + home, p_.range_m) ||
+          !within(l.time_s + home / p_.speed_mps, p_.duration_limit_s))
+        return;
+      l.reduced_cost += arc_cost(at, 0);
+      l.time_s += home / p_.speed_mps + p_.turnaround_s;
+      l.load_kg = 0.0;
+      l.length_m = 0.0;
+      l.sortie += 1;
+      at = 0;
+    }
     const double leg = (*p_.matrix)(at, to);
     const double back = (p_.return_lengths != nullptr ? *p_.return_lengths : *p_.matrix)(to, 0);
     if (!std::isfinite(leg) || !std::isfinite(back) || penalty(at, to) == inf) return;
@@ -264,6 +317,7 @@ class Labelling {
         !within(l.length_m + back, p_.range_m) || !within(l.time_s + back / p_.speed_mps, p_.duration_limit_s))
       return;
     l.reduced_cost += arc_cost(at, to);
+    if (p_.latency_cost) l.reduced_cost += task.priority * arrival;
     visit_rows(l, q);
     l.visits += 1;
     l.node = static_cast<std::uint32_t>(q);
@@ -426,6 +480,7 @@ class Labelling {
   const PricingLimits& limits_;
   std::size_t m_ = 0;
   std::size_t max_visits_ = 0;
+  std::size_t sorties_ = 1, per_sortie_ = 0;  // a schedule's sorties, and the visits one can hold
   double least_demand_ = 0.0;
   std::vector<std::vector<std::size_t>> neighbours_;
   std::vector<std::vector<int>> place_;
@@ -473,12 +528,13 @@ PricingResult price_routes(const PricingProblem& problem, const std::vector<std:
 }
 
 double route_cost_if_feasible(const PricingProblem& p, const std::vector<std::size_t>& tasks) {
-  double load = 0.0, length = 0.0, time = 0.0;
+  double load = 0.0, length = 0.0, time = p.start_s, latency = 0.0;
   std::size_t at = 0;
   for (std::size_t t : tasks) {
     const Task& task = (*p.tasks)[t];
     length += (*p.matrix)(at, t + 1);
     time += (*p.matrix)(at, t + 1) / p.speed_mps;
+    latency += task.priority * time;
     if (!within(time, task.deadline_s)) return -1.0;
     time += task.service_time_s;
     load += task.demand_kg;
@@ -498,7 +554,7 @@ double route_cost_if_feasible(const PricingProblem& p, const std::vector<std::si
   if (!within(load, p.payload_kg) || !within(length, p.range_m) || !within(time, p.duration_limit_s) ||
       !std::isfinite(length))
     return -1.0;
-  return p.distance_cost ? length : 0.0;
+  return p.distance_cost ? length : p.latency_cost ? latency : 0.0;
 }
 
 }  // namespace rescueplan::exact::detail

@@ -39,7 +39,16 @@ struct PricingProblem {
   double payload_kg = 0.0;
   double range_m = 0.0;
   double duration_limit_s = 0.0;  // +infinity: none
-  bool distance_cost = true;      // a route costs its length; otherwise nothing (the feasibility master)
+  bool distance_cost = true;      // a route costs its length; otherwise nothing (the feasibility master) ...
+  // ... or, with latency_cost (distance_cost false), the sum over its tasks of priority x arrival, timed from
+  // 0: a later sortie of a plan arrives later, so this is a lower bound on the route's latency in any plan.
+  bool latency_cost = false;
+  // A column may be a vehicle's whole schedule: up to `sorties` sorties, each back at the base and
+  // `turnaround_s` there before the next, the first leaving at `start_s` (arrivals and deadlines count from 0
+  // of the mission). route_cost_if_feasible takes a task list as one sortie.
+  std::size_t sorties = 1;
+  double turnaround_s = 0.0;
+  double start_s = 0.0;
   std::size_t ng_size = 8;        // each task's ng-neighbourhood: itself and its ng_size - 1 nearest
   // Optional, by node index (0 the base, t + 1 task t) row-major over (tasks + 1)^2: added to the reduced
   // cost of every use of the arc (the duals of branch-and-price's capacity cuts); +infinity forbids the arc

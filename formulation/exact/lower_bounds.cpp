@@ -121,15 +121,15 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
     add(detail::set_partitioning_bound(instance, travel, options.objective, cheap, options.upper_bound),
         "set-partitioning LP (Ipopt, Lagrangian dual)");
   }
-  if (options.column_generation_time_limit_s > 0.0 && options.objective != Objective::latency) {
+  if (options.column_generation_time_limit_s > 0.0) {
     ColumnGenerationOptions cg;
     cg.time_limit_s = options.column_generation_time_limit_s;
     double proven = 0.0;
     for (const LowerBound& b : report.bounds) proven = std::max(proven, b.value);
     const ColumnGenerationResult r =
-        options.objective == Objective::distance
-            ? column_generation_distance_bound(instance, travel, cg)
-            : column_generation_makespan_bound(instance, travel, cg, proven, options.upper_bound);
+        options.objective == Objective::distance  ? column_generation_distance_bound(instance, travel, cg)
+        : options.objective == Objective::latency ? column_generation_latency_bound(instance, travel, cg)
+                                                  : column_generation_makespan_bound(instance, travel, cg, proven, options.upper_bound);
     // Without a round priced exactly nothing is proven: the row is left out rather than shown as 0.
     if (r.bound > -inf) add(r.bound, "column-generation");
   }

@@ -25,7 +25,7 @@ struct LowerBoundOptions {
   // A known feasible objective value (a heuristic's or the optimum), or +infinity: only narrows the makespan
   // bisection; the bound stays valid whatever is passed.
   double upper_bound = std::numeric_limits<double>::infinity();
-  // > 0: also the column-generation bound (makespan and distance, any size) within this many seconds; its
+  // > 0: also the column-generation bound (makespan, distance and latency, any size) within this many seconds; its
   // value is then whatever was proven by the limit, so two runs may differ when the limit cuts one.
   double column_generation_time_limit_s = 0.0;
 

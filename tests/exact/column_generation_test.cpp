@@ -74,6 +74,32 @@ TEST(ColumnGeneration, NeverExceedsTheOptimumAndDominatesTheBoundsItExtends) {
   EXPECT_GT(above_round_trip, 10);
 }
 
+// The latency bound (routes timed from 0) on 120 random scenarios, most with the mission model (priorities,
+// deadlines, sorties, turnarounds): never above the DP's latency optimum, at least the earliest-arrival bound
+// it dominates in theory (each route reaches each task no sooner than the fastest direct trip), and above the
+// best other latency bound often enough that it adds something.
+TEST(ColumnGeneration, LatencyBoundNeverExceedsTheOptimum) {
+  int compared = 0, above_others = 0;
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    const std::size_t tasks = 3 + seed % 6;
+    const auto c = seed % 3 == 0 ? testing::random_case(seed, tasks, seed % 2 == 1)
+                                 : testing::random_mission_case(seed, tasks, seed % 2 == 0);
+    const SolveResult dp = solve_exact_dp(c.instance, c.travel, {Objective::latency});
+    const ColumnGenerationResult cg = column_generation_latency_bound(c.instance, c.travel, elementary());
+    ASSERT_GT(cg.bound, -std::numeric_limits<double>::infinity()) << c.instance.name();
+    if (dp.status != PlanStatus::optimal) continue;
+    ++compared;
+    const double optimum = dp.cost.weighted_latency_s;
+    EXPECT_TRUE(cg.converged) << c.instance.name();
+    EXPECT_LE(cg.bound, optimum * (1 + 1e-9)) << c.instance.name() << ": " << cg.summary();
+    const LowerBoundReport cheap = lower_bounds(c.instance, c.travel, {Objective::latency});
+    EXPECT_GE(cg.bound, bound_named(cheap, "earliest arrival") - 1e-6 * optimum) << c.instance.name();
+    above_others += cg.bound > cheap.best.value * (1 + 1e-6);
+  }
+  EXPECT_GT(compared, 60);
+  EXPECT_GT(above_others, 20);
+}
+
 // With every elementary route enumerated, CLP solves the same master at once: column generation must reach
 // its optimum, neither less (it stopped early) nor more (its bound would be invalid).
 TEST(ColumnGeneration, EqualsTheEnumeratedMasterOnTinyInstances) {
