@@ -107,6 +107,9 @@ int run_mission_bench(const MissionBenchOptions& o) {
       }
       exact::LowerBoundOptions lb;
       lb.objective = Objective::latency;
+      // The column-generation bound over vehicle schedules: on these fleets it is the one that certifies
+      // (docs/BENCHMARKS.md, "Column generation"); the others sit 30-50 % below the plans.
+      lb.column_generation_time_limit_s = 20.0;
       const exact::LowerBoundReport bound = exact::lower_bounds(instance, geodesic, lb);
       runs.push_back({setting.label(), "best lower bound", seed, bound.best.value, NAN, 0, 0, true});
       ++bound_names[setting.label()][bound.best.name];
