@@ -37,7 +37,11 @@ void add_gap_command(CLI::App& app, Action& run) {
   auto format = std::make_shared<std::string>("table");
   CLI::App* cmd = app.add_subcommand("gap", "each method beside the proven optimum or the best valid lower bound");
   input->add_to(*cmd);
-  add_method_options(*cmd, settings->heuristics);
+  // gap runs each heuristic on its own (pipeline/gap.h): the limit is each one's allocation, not the command's.
+  add_method_options(*cmd, settings->heuristics,
+                     "seconds for each heuristic row's allocation (ga, ega, memetic), 0 for none; the exact rows and "
+                     "the bounds have their own limits below, and CMA-ES after a heuristic runs to its evaluation "
+                     "budget (a run it stops is not reproducible)");
   cmd->add_option("--methods", *methods,
                   "comma-separated: exact, milp, bnp and any --allocation method (milp: CBC for --milp-time-limit "
                   "seconds; bnp: branch-and-price, total distance, for --bnp-time-limit seconds)")

@@ -36,7 +36,8 @@ void add_solve_command(CLI::App& app, Action& run) {
   add_smoothing_choice(*cmd, *options);
   cmd->callback([&run, input, options, out, picture, timeline, curvature] {
     run = [input, options, out, picture, timeline, curvature] {
-      // The time limit covers the whole command, reading the scenario included.
+      // The time limit covers the whole command, reading the scenario included; solve() leaves part of it
+      // for writing what follows (pipeline/stage_budget.h).
       const auto started = std::chrono::steady_clock::now();
       check_outputs({{"", input->path}}, {{"--out", *out}, {"--picture", *picture, OutputKind::picture}, {"--timeline-picture", *timeline, OutputKind::picture},
                                            {"--curvature-picture", *curvature, OutputKind::picture}});
@@ -54,6 +55,7 @@ void add_solve_command(CLI::App& app, Action& run) {
       if (!timeline->empty()) draw_timeline(instance, plan, *timeline);
       if (!curvature->empty()) draw_curvature(instance, plan, *curvature);
       print_plan_summary(instance, plan, seconds, std::cout);
+      for (const std::string& w : solved.warnings) std::cerr << "warning: " << w << "\n";
       for (const paths::LegReport& r : solved.rrt_legs) std::cout << "  rrt leg " << paths::brief_report(r) << "\n";
       if (!out->empty()) std::cout << "plan written to " << *out << "\n";
       return plan.status == PlanStatus::optimal || plan.status == PlanStatus::feasible ? 0 : 1;

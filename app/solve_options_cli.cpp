@@ -7,7 +7,15 @@
 
 namespace rescueplan::app {
 
-void add_method_options(CLI::App& command, pipeline::SolveOptions& o) {
+const char* const kWholeCommandTimeLimitHelp =
+    "seconds for the whole command, 0 for none: after reading the scenario and the distance matrices the "
+    "allocation (ga, ega, memetic, milp, bnp) gets what is left less a share kept for each later stage that runs "
+    "(CMA-ES 12 %, certificate 8 %, paths 2 %, smoothing 25 %, validation and writing 5-7 %; docs/time-limits.md), "
+    "CMA-ES keeps its best orders at its share, a lower bound not finished in time is left out of the "
+    "certificate, and routes not smoothed in time keep their unsmoothed paths (a warning says how many); "
+    "validation always runs. A run it stops is not reproducible";
+
+void add_method_options(CLI::App& command, pipeline::SolveOptions& o, const std::string& time_limit_help) {
   using namespace pipeline;
   command
       .add_option_function<std::string>(
@@ -49,12 +57,7 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o) {
       ->check(CLI::IsMember({"geodesic", "euclidean"}))
       ->default_str(o.distances == DistanceModel::euclidean ? "euclidean" : "geodesic");
   add_seed_option(command, o.seed);
-  command.add_option("--time-limit", o.time_limit_s,
-                     "seconds for the whole command, 0 for none: the allocation (ga, ega, memetic, milp) gets what is "
-                     "left after reading the scenario and the distance matrices; sequencing, the certificate's lower "
-                     "bounds, paths and smoothing run after it with their own budgets, not bounded by this (a run it "
-                     "stops is not reproducible)")
-      ->check(CLI::NonNegativeNumber);
+  command.add_option("--time-limit", o.time_limit_s, time_limit_help)->check(CLI::NonNegativeNumber);
   // The GA and the EGA keep their own defaults (docs/heuristics.md); an option given sets both.
   const auto both = [&o](auto field) {
     return [&o, field](const auto& value) {

@@ -10,8 +10,11 @@
 namespace rescueplan::app {
 
 // --allocation, --sequencing, --paths, RRT*, --objective, --distances, --seed, --time-limit and every GA,
-// EGA, memetic and CMA-ES option. `options` must outlive the parse.
-void add_method_options(CLI::App& command, pipeline::SolveOptions& options);
+// EGA, memetic and CMA-ES option. `options` must outlive the parse. `time_limit_help` says what
+// --time-limit bounds in this command (solve's: the whole command, pipeline/stage_budget.h).
+extern const char* const kWholeCommandTimeLimitHelp;
+void add_method_options(CLI::App& command, pipeline::SolveOptions& options,
+                        const std::string& time_limit_help = kWholeCommandTimeLimitHelp);
 
 // --smooth ceres|none and the smoothing options below.
 void add_smoothing_choice(CLI::App& command, pipeline::SolveOptions& options);

@@ -23,6 +23,13 @@ std::vector<std::size_t> apply_order(std::span<const std::size_t> route, const s
   return tasks;
 }
 
+bool past(const std::optional<std::chrono::steady_clock::time_point>& deadline) {
+  return deadline && std::chrono::steady_clock::now() >= *deadline;
+}
+
+// A route's evaluation budget, the weight of its share of the time left under a deadline.
+double budget_weight(std::size_t tasks) { return tasks < 2 ? 0.0 : static_cast<double>(tasks) * static_cast<double>(tasks); }
+
 }  // namespace
 
 std::string SequencingOptions::invalid_reason() const {
@@ -69,7 +76,7 @@ RouteSequence sequence_route_by(const OrderCost& cost, std::span<const std::size
   std::vector<std::size_t> best_order;
   const std::vector<double> start = identity_keys(n);
   int lambda = options.cmaes.lambda;
-  for (int run = 0; run <= options.restarts && !spent(progress); ++run) {
+  for (int run = 0; run <= options.restarts && !spent(progress) && !out.stopped_by_deadline; ++run) {
     Eigen::VectorXd x0(static_cast<Eigen::Index>(n));
     for (std::size_t i = 0; i < n; ++i) x0[static_cast<Eigen::Index>(i)] = run == 0 ? start[i] : rng.uniform();
     CmaesOptions cmaes = options.cmaes;
@@ -78,6 +85,10 @@ RouteSequence sequence_route_by(const OrderCost& cost, std::span<const std::size
     CmaEs es(x0, options.sigma0, cmaes, rng);
     std::vector<double> fitness;
     while (!es.stopped()) {
+      if (past(options.deadline)) {
+        out.stopped_by_deadline = true;
+        break;
+      }
       const auto& xs = es.ask();
       fitness.clear();
       for (const auto& x : xs) {
@@ -112,18 +123,30 @@ SequencingResult sequence_with_cmaes(const Instance& instance, const TravelMatri
   SequencingResult out;
   out.assignment.routes.resize(assignment.routes.size());
   const bool mission = needs_mission_timing(instance, options.objective);
+  double weight_left = 0.0;
+  for (const auto& route : assignment.routes) weight_left += budget_weight(route.size());
   for (std::size_t v = 0; v < assignment.routes.size(); ++v) {
     Rng route_rng(rng.next());
+    SequencingOptions route_options = options;
+    const double weight = budget_weight(assignment.routes[v].size());
+    if (options.deadline && weight > 0.0) {
+      // This route's share of the time left, so that a long first route cannot starve the others.
+      const auto now = std::chrono::steady_clock::now();
+      const auto left = std::max(*options.deadline - now, std::chrono::steady_clock::duration::zero());
+      route_options.deadline = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(left * (weight / weight_left));
+      weight_left -= weight;
+    }
     const DistanceMatrix& m = matrix_of(instance, travel, v);
     const VehicleType& type = type_of(instance, v);
     const OrderCost mission_cost = [&](std::span<const std::size_t> order) {
       const RouteScore score = score_route(instance, type, m, order, options.objective, Penalties{});
       return route_objective(score.schedule, options.objective) + score.penalty;
     };
-    out.routes.push_back(mission ? sequence_route_by(mission_cost, assignment.routes[v], options, route_rng)
-                                 : sequence_route(m, assignment.routes[v], options, route_rng));
+    out.routes.push_back(mission ? sequence_route_by(mission_cost, assignment.routes[v], route_options, route_rng)
+                                 : sequence_route(m, assignment.routes[v], route_options, route_rng));
     out.assignment.routes[v] = out.routes.back().tasks;
     out.evaluations += out.routes.back().evaluations;
+    out.routes_stopped_by_deadline += out.routes.back().stopped_by_deadline;
   }
   out.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
@@ -136,6 +159,8 @@ SolveResult sequence_solution(const Instance& instance, const TravelMatrices& tr
   set_method(method, "sequencing", std::string("cmaes"));
   options.record(method, "cmaes.");
   set_method(method, "cmaes.evaluations_run", sequenced.evaluations);
+  if (sequenced.routes_stopped_by_deadline > 0)
+    set_method(method, "cmaes.routes_stopped_by_time_limit", static_cast<std::int64_t>(sequenced.routes_stopped_by_deadline));
   SolveResult out = make_solve_result(instance, travel, std::move(sequenced.assignment.routes), std::move(method),
                                       result.runtime_s + sequenced.runtime_s, "", options.objective);
   if (result.status == PlanStatus::timeout && out.status == PlanStatus::infeasible) {

@@ -2,7 +2,9 @@
 // Sequencing (the paper's Section 3.3): CMA-ES over random keys reorders each vehicle's tasks to shorten its
 // route. The allocation is kept; only visiting orders change, and a route is never made longer.
 
+#include <chrono>
 #include <cstdint>
+#include <optional>
 #include <functional>
 #include <span>
 #include <string>
@@ -34,6 +36,10 @@ struct SequencingOptions {
   // is served by the shortest route; with sorties, deadlines or latency, each order is cut into sorties and
   // scored by the objective with penalties (heuristics/route_score.h).
   Objective objective = Objective::makespan;
+  // When given, the search stops there (checked once per CMA-ES generation) and keeps the best order seen;
+  // sequence_with_cmaes shares what is left among the routes still to do, by their evaluation budgets.
+  // Not recorded: a run it cuts is not reproducible.
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
 
   std::string invalid_reason() const;
   void record(MethodRecord& method, const std::string& prefix) const;
@@ -44,6 +50,7 @@ struct RouteSequence {
   double length_before = 0.0;  // the route's cost: its length in the paper's model, else its mission score
   double length_after = 0.0;
   std::int64_t evaluations = 0;
+  bool stopped_by_deadline = false;  // options.deadline came before the evaluation budget was spent
 };
 
 // Reorders one route (0-based task indices) under matrix m. The first run starts from the input order; the
@@ -62,6 +69,7 @@ struct SequencingResult {
   std::vector<RouteSequence> routes;  // per vehicle
   std::int64_t evaluations = 0;
   double runtime_s = 0.0;
+  std::size_t routes_stopped_by_deadline = 0;
 };
 
 // Every vehicle's route by its kind's matrix. One number is drawn from `rng` per vehicle (empty routes

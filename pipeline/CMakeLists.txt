@@ -9,6 +9,7 @@ add_library(rescueplan_pipeline STATIC
   plan_status.cpp
   smooth_safely.cpp
   solve.cpp
+  stage_budget.cpp
 )
 add_library(rescueplan::pipeline ALIAS rescueplan_pipeline)
 target_include_directories(rescueplan_pipeline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

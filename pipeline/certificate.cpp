@@ -28,10 +28,11 @@ Certificate certify(const Instance& instance, const TravelMatrices& geodesic, co
     exact::LowerBoundOptions options;
     options.objective = input.objective;
     if (std::isfinite(c.objective_value)) options.upper_bound = c.objective_value;
+    options.deadline = input.deadline;
     const exact::LowerBoundReport bounds = exact::lower_bounds(instance, geodesic, options);
     c.lower_bound = bounds.best.value;
     c.lower_bound_name = bounds.best.name;
-    if (input.extra_bound && *input.extra_bound > c.lower_bound) {
+    if (input.extra_bound && (std::isnan(c.lower_bound) || *input.extra_bound > c.lower_bound)) {
       c.lower_bound = *input.extra_bound;
       c.lower_bound_name = input.extra_bound_name;
     }

@@ -3,6 +3,7 @@
 // geodesic model beside the best proof about the optimum there, the exact DP's optimum where it ran, else the
 // best valid lower bound.
 
+#include <chrono>
 #include <optional>
 #include <string>
 
@@ -23,6 +24,9 @@ struct CertificateInput {
   std::string proven_by = "exact DP";
   std::optional<double> extra_bound;  // a further valid bound under the geodesic matrices (CBC's, B&P's), if any
   std::string extra_bound_name = "milp-cbc best bound";
+  // When given, the lower bounds stop there (exact::LowerBoundOptions::deadline): the certificate carries
+  // the best bound finished by then, or none (NaN) when none was.
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
 };
 
 // `geodesic` must be the geodesic matrices of `instance`.

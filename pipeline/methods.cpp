@@ -200,6 +200,11 @@ Sequencing sequencing_of(const SolveOptions& options) {
 
 MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const SolveOptions& options, Rng& rng,
                    Clock::time_point started) {
+  return allocate_within(instance, travel, options, rng, allocation_budget_s(options, started));
+}
+
+MethodRun allocate_within(const Instance& instance, const TravelMatrices& travel, const SolveOptions& options, Rng& rng,
+                          double budget_s) {
   MethodRun run;
   // An instance that cannot have a plan gets its infeasible plan at once, with the reason, whatever the
   // method: a search would only run to its limit (or, unbounded, for ever) and could not name the cause.
@@ -214,15 +219,16 @@ MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const
     run.allocation = run.result;
     return run;
   }
-  method_of(options.allocation).run({instance, travel, options, rng, allocation_budget_s(options, started)}, run);
+  method_of(options.allocation).run({instance, travel, options, rng, budget_s}, run);
   run.allocation = run.result;
   return run;
 }
 
 void sequence(const Instance& instance, const TravelMatrices& travel, const SolveOptions& options, Rng& rng,
-              MethodRun& run) {
+              MethodRun& run, std::optional<Clock::time_point> deadline) {
   if (sequencing_of(options) != Sequencing::cmaes || !run.infeasible_on_its_face.empty()) return;
   heuristics::SequencingOptions o = options.cmaes;
+  o.deadline = deadline;
   o.seed = recorded_seed(options.seed);
   o.objective = options.objective;
   run.result = heuristics::sequence_solution(instance, travel, run.result, o, rng);

@@ -48,10 +48,14 @@ using Clock = std::chrono::steady_clock;
 // Throws std::invalid_argument on invalid options.
 MethodRun allocate(const Instance& instance, const TravelMatrices& travel, const SolveOptions& options, Rng& rng,
                    Clock::time_point started);
+// The same within `budget_s` seconds from now (0: the methods' own stopping rules only), when the caller
+// shares the time limit among later stages too (pipeline/stage_budget.h).
+MethodRun allocate_within(const Instance& instance, const TravelMatrices& travel, const SolveOptions& options, Rng& rng,
+                          double budget_s);
 // The sequencing stage: run.result re-sequenced where sequencing_of(options) says so, continuing the
-// allocation's generator.
+// allocation's generator. With a deadline CMA-ES stops there and keeps the best orders found.
 void sequence(const Instance& instance, const TravelMatrices& travel, const SolveOptions& options, Rng& rng,
-              MethodRun& run);
+              MethodRun& run, std::optional<Clock::time_point> deadline = std::nullopt);
 // The plan's method record: the stages' choices, the seed, the time limit, the RRT* options when they
 // apply, then everything the methods recorded.
 void record_method(const SolveOptions& options, SolveResult& result);

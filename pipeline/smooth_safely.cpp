@@ -10,7 +10,8 @@ namespace rescueplan::pipeline {
 
 SmoothingStep smooth_safely(const Instance& instance, const Plan& plan, const smoothing::PlanSmoothingOptions& options) {
   smoothing::PlanSmoothing smoothed = smoothing::smooth_plan(instance, plan, options);
-  SmoothingStep step{std::move(smoothed.plan), {}};
+  SmoothingStep step{std::move(smoothed.plan), {}, {}};
+  if (smoothed.stopped_routes > 0) step.warnings.push_back(smoothing::stopped_by_deadline_warning(smoothed.stopped_routes));
   for (std::size_t k = 0; k < step.plan.routes.size(); ++k) {
     Route& route = step.plan.routes[k];
     if (validation::less_safe(instance, plan.routes[k], route)) {

@@ -10,6 +10,7 @@
 #include "pipeline/legs.h"
 #include "pipeline/plan_status.h"
 #include "pipeline/smooth_safely.h"
+#include "pipeline/stage_budget.h"
 
 namespace rescueplan::pipeline {
 namespace {
@@ -37,6 +38,7 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
              Clock::time_point started) {
   Solved out;
   Stages stages(out.stages, observer);
+  StageBudget budget(options, started);
   const bool geodesic_seen = options.distances == DistanceModel::geodesic;
 
   // Each kind's graph and geodesic matrix, built once: the allocation (geodesic model), the certificate
@@ -47,10 +49,11 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
   stages.done("geometry", fmt::format("{} distance matrices", geodesic_seen ? "geodesic" : "euclidean"));
 
   const auto allocation_started = Clock::now();
+  budget.share_out(allocation_started);
   Rng rng(options.seed);
-  MethodRun run = allocate(instance, travel, options, rng, started);
+  MethodRun run = allocate_within(instance, travel, options, rng, budget.seconds_for(Stage::allocation));
   stages.done("allocation", fmt::format("{}: {}", name_of(options.allocation), heuristics::brief_report(run.result)));
-  sequence(instance, travel, options, rng, run);
+  sequence(instance, travel, options, rng, run, budget.end_of(Stage::sequencing));
   run.result.runtime_s = std::chrono::duration<double>(Clock::now() - allocation_started).count();
   record_method(options, run.result);
   stages.done("sequencing", name_of(sequencing_of(options)));
@@ -67,6 +70,7 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
     proof.extra_bound = run.method_bound;
     proof.extra_bound_name = run.method_bound_name;
   }
+  proof.deadline = budget.end_of(Stage::certificate);
   std::optional<Certificate> certificate;
   if (run.infeasible_on_its_face.empty()) {
     certificate = geodesic_seen ? certify(instance, travel, proof)
@@ -86,10 +90,14 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
   stages.done("paths", name_of(options.paths));
 
   if (options.smoothing == Smoothing::ceres) {
-    SmoothingStep step = smooth_safely(instance, plan, options.smoothing_options);
+    smoothing::PlanSmoothingOptions smoothing_options = options.smoothing_options;
+    smoothing_options.smoothing.deadline = budget.end_of(Stage::smoothing);
+    SmoothingStep step = smooth_safely(instance, plan, smoothing_options);
     plan = std::move(step.plan);
     out.smoothing_report = std::move(step.report);
-    stages.done("smoothing", fmt::format("ceres, {} route(s)", plan.routes.size()));
+    out.warnings.insert(out.warnings.end(), step.warnings.begin(), step.warnings.end());
+    stages.done("smoothing", fmt::format("ceres, {} route(s){}", plan.routes.size(),
+                                         step.warnings.empty() ? "" : "; " + step.warnings.front()));
   } else {
     stages.done("smoothing", "none");
   }

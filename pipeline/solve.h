@@ -31,12 +31,17 @@ struct Solved {
   std::vector<StageReport> stages;
   std::vector<paths::LegReport> rrt_legs;  // every RRT* leg asked for (paths rrt only)
   std::vector<std::string> smoothing_report;  // one line per route (smoothing ceres only)
+  std::vector<std::string> warnings;  // what a time limit cut short (smoothing left out on some routes)
 };
 
 // Called after each stage, so that a long run can show where it is.
 using StageObserver = std::function<void(const StageReport&)>;
 
-// A time limit counts from `started` (the caller may have spent some of it reading the scenario). Throws
+// A time limit counts from `started` (the caller may have spent some of it reading the scenario) and bounds
+// every stage (pipeline/stage_budget.h): the allocation gets a share of what is left after the geometry,
+// CMA-ES and the certificate's bounds stop at theirs keeping what they found (a bound not finished is left
+// out), and routes not smoothed by the smoothing's end keep their unsmoothed paths, named in `warnings`;
+// validation always runs. What remains after solve() returns is for the caller to write the plan. Throws
 // std::invalid_argument on invalid options or an instance a method refuses.
 Solved solve(const Instance& instance, const SolveOptions& options, const StageObserver& observer = {},
              Clock::time_point started = Clock::now());

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <chrono>
 #include <exception>
 #include <optional>
 #include <stdexcept>
@@ -31,6 +32,10 @@ std::string PlanSmoothingOptions::invalid_reason() const {
   if (!(longitudinal_accel_mps2 > 0.0) || !(lateral_accel_mps2 > 0.0)) return "acceleration limits must be > 0";
   if (threads < 0) return "threads must be >= 0";
   return "";
+}
+
+std::string stopped_by_deadline_warning(std::size_t routes) {
+  return fmt::format("smoothing stopped by the time limit: {} route(s) keep their unsmoothed paths", routes);
 }
 
 SmoothingInput smoothing_input(const Instance& instance, const Route& route, const PlanSmoothingOptions& options) {
@@ -99,11 +104,21 @@ PlanSmoothing smooth_plan(const Instance& instance, const Plan& plan, const Plan
   // order) are the same whatever the threads did first.
   std::vector<std::optional<SmoothingResult>> results(routes.size());
   std::vector<std::exception_ptr> errors(routes.size());
+  std::vector<char> stopped(routes.size(), 0);
   const auto smooth_one = [&](std::size_t k) {
     const Route& route = routes[k];
     if (route.tasks.empty() || route.path.size() < 2) return;
+    if (options.smoothing.deadline && std::chrono::steady_clock::now() >= *options.smoothing.deadline) {
+      stopped[k] = 1;
+      return;
+    }
     try {
       results[k] = smooth_path(smoothing_input(instance, route, options), options.smoothing);
+      // Waypoints the clock cut short are not the smoother's answer: the route keeps its input path.
+      if (results[k]->stopped_by_deadline) {
+        results[k].reset();
+        stopped[k] = 1;
+      }
     } catch (...) {
       errors[k] = std::current_exception();
     }
@@ -120,6 +135,11 @@ PlanSmoothing smooth_plan(const Instance& instance, const Plan& plan, const Plan
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
   for (std::size_t k = 0; k < routes.size(); ++k) {
+    if (stopped[k]) {
+      routes[k].notes.push_back(kStoppedByDeadlineNote);
+      out.routes.push_back({routes[k].vehicle, "not smoothed: stopped by the time limit"});
+      ++out.stopped_routes;
+    }
     if (!results[k]) continue;
     Route& route = routes[k];
     SmoothingResult& result = *results[k];
@@ -137,6 +157,8 @@ PlanSmoothing smooth_plan(const Instance& instance, const Plan& plan, const Plan
   set_method(out.plan.method, "smoothing.spacing_m", options.smoothing.spacing_m);
   set_method(out.plan.method, "smoothing.longitudinal_accel_mps2", options.longitudinal_accel_mps2);
   set_method(out.plan.method, "smoothing.lateral_accel_mps2", options.lateral_accel_mps2);
+  if (out.stopped_routes > 0)
+    set_method(out.plan.method, "smoothing.routes_stopped_by_time_limit", static_cast<std::int64_t>(out.stopped_routes));
   if (options.air_min_turn_radius_m > 0) set_method(out.plan.method, "smoothing.air_min_turn_radius_m", options.air_min_turn_radius_m);
   out.plan = with_recomputed_metrics(instance, std::move(out.plan));
   return out;

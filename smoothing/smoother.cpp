@@ -120,6 +120,7 @@ SmoothingResult smooth_path(const SmoothingInput& input, const SmoothingOptions&
   result.iterations = run.iterations;
   result.continuation_rounds = run.rounds;
   result.penalty_weight_final = std::max(run.clearance_weight, run.curvature_weight);
+  result.stopped_by_deadline = run.stopped_by_deadline;
 
   const std::size_t leg_count = input.fixed_indices.size() - 1;
   std::vector<Polyline> original(leg_count), smoothed(leg_count), chosen(leg_count);

@@ -4,6 +4,7 @@
 // then check the result exactly and keep the unsmoothed path on any leg that could not be smoothed safely.
 // See docs/smoothing.md.
 
+#include <chrono>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -30,6 +31,10 @@ struct SmoothingOptions {
   int max_iterations_per_round = 200;
   bool seed_turn_loops = true;        // a teardrop loop where a ground route doubles back at a task
   double loop_turn_threshold_deg = 150.0;
+  // When given, Ceres stops at this point in time (Solver::Options::max_solver_time_in_seconds) and no
+  // further round starts; the result then says stopped_by_deadline and its waypoints are not converged, so
+  // a caller keeps the unsmoothed path. Not set, the result does not depend on the clock.
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
 
   // Empty, or why the options are unusable (Ceres' Solver::Options::IsValid style).
   std::string invalid_reason() const;
@@ -80,6 +85,7 @@ struct SmoothingResult {
   int iterations = 0;            // Ceres iterations over every round
   int continuation_rounds = 0;
   double penalty_weight_final = 0.0;
+  bool stopped_by_deadline = false;  // options.deadline came before the last round ended
 
   std::string BriefReport() const;
 };

@@ -1,6 +1,7 @@
 #include "smoothing/waypoint_problem.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iterator>
 #include <memory>
@@ -149,6 +150,14 @@ CeresRun solve_with_ceres(WaypointProblem& problem, std::vector<Point>& w, std::
   // Point is two contiguous doubles, but copy to plain arrays rather than rely on its layout.
   std::vector<double> xy(2 * n);
   for (int round = 0; round < options.max_continuation_rounds; ++round) {
+    double seconds_left = 0.0;
+    if (options.deadline) {
+      seconds_left = std::chrono::duration<double>(*options.deadline - std::chrono::steady_clock::now()).count();
+      if (seconds_left <= 0.0) {
+        run.stopped_by_deadline = true;
+        break;
+      }
+    }
     for (std::size_t i = 0; i < n; ++i) {
       xy[2 * i] = w[i].x;
       xy[2 * i + 1] = w[i].y;
@@ -203,6 +212,7 @@ CeresRun solve_with_ceres(WaypointProblem& problem, std::vector<Point>& w, std::
     so.function_tolerance = 1e-14;
     so.gradient_tolerance = 1e-14;
     so.parameter_tolerance = 1e-12;
+    if (options.deadline) so.max_solver_time_in_seconds = seconds_left;
     ceres::Solver::Summary summary;
     ceres::Solve(so, &cp, &summary);
     run.iterations += static_cast<int>(summary.iterations.size());
@@ -213,6 +223,11 @@ CeresRun solve_with_ceres(WaypointProblem& problem, std::vector<Point>& w, std::
     const bool clear_ok = run.violations.clearance_m <= options.violation_tolerance_m;
     const bool curv_ok = run.violations.curvature_m <= options.violation_tolerance_m;
     if (clear_ok && curv_ok) break;
+    // Ceres stopped by the clock, or no time for the next round: not converged, the caller keeps the input.
+    if (options.deadline && std::chrono::steady_clock::now() >= *options.deadline) {
+      run.stopped_by_deadline = true;
+      break;
+    }
     if (!clear_ok) run.clearance_weight *= options.penalty_growth;
     if (!curv_ok) run.curvature_weight *= options.penalty_growth;
   }

@@ -49,6 +49,7 @@ struct CeresRun {
   int rounds = 0;
   double clearance_weight = 0.0, curvature_weight = 0.0;
   Violations violations;
+  bool stopped_by_deadline = false;  // options.deadline passed before the continuation ended
 };
 
 // Penalty continuation: solve, measure, raise the weight of each violated kind, until within tolerance.

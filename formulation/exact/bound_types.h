@@ -3,9 +3,11 @@
 // and the shortest tour of a task pair.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/distance_matrix.h"
@@ -19,9 +21,12 @@ namespace rescueplan::exact::detail {
 // traffic; tiles stay in cache and the inner loop vectorises. Rows with no way to k are skipped (inf + x never
 // lowers a distance). The minima may be summed in another order than the plain loop's (a few ulps), which
 // the bounds' 1e-12 lowering covers.
-inline DistanceMatrix shortest_paths(DistanceMatrix m) {
+// With a deadline it stops between blocks of k once that has passed and returns false: `m` is then not
+// closed, and no bound may be taken from it.
+inline bool close_under_shortest_paths(DistanceMatrix& m,
+                                       const std::optional<std::chrono::steady_clock::time_point>& deadline) {
   const std::size_t n = m.size();
-  if (n == 0) return m;
+  if (n == 0) return true;
   constexpr std::size_t tile = 64;
   double* d = &m(0, 0);
   const auto relax = [d, n](std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, std::size_t k0, std::size_t k1) {
@@ -36,6 +41,7 @@ inline DistanceMatrix shortest_paths(DistanceMatrix m) {
     }
   };
   for (std::size_t k0 = 0; k0 < n; k0 += tile) {
+    if (deadline && std::chrono::steady_clock::now() >= *deadline) return false;
     const std::size_t k1 = std::min(n, k0 + tile);
     relax(k0, k1, k0, k1, k0, k1);  // the diagonal tile first, then its row and column, then the rest
     for (std::size_t j0 = 0; j0 < n; j0 += tile)
@@ -47,6 +53,11 @@ inline DistanceMatrix shortest_paths(DistanceMatrix m) {
         for (std::size_t j0 = 0; j0 < n; j0 += tile)
           if (j0 != k0) relax(i0, std::min(n, i0 + tile), j0, std::min(n, j0 + tile), k0, k1);
   }
+  return true;
+}
+
+inline DistanceMatrix shortest_paths(DistanceMatrix m) {
+  close_under_shortest_paths(m, std::nullopt);
   return m;
 }
 

@@ -1,6 +1,7 @@
 #include "formulation/exact/lower_bounds.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -21,8 +22,20 @@ namespace rescueplan::exact {
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-using detail::shortest_paths;
 using detail::TypeData;
+
+bool past(const std::optional<std::chrono::steady_clock::time_point>& deadline) {
+  return deadline && std::chrono::steady_clock::now() >= *deadline;
+}
+
+// The best of the bounds computed; none (NaN) when a deadline left none.
+LowerBoundReport& with_best(LowerBoundReport& report) {
+  if (report.bounds.empty()) {
+    report.best = {std::numeric_limits<double>::quiet_NaN(), "none: stopped by the time limit"};
+    return report;
+  }
+  return with_best(report);
+}
 
 }  // namespace
 
@@ -41,6 +54,8 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
   const auto& tasks = instance.tasks();
   LowerBoundReport report;
   const auto add = [&report](double value, std::string name) { report.bounds.push_back({value, std::move(name)}); };
+  // Whether the deadline has passed, noted in the report: the caller then omits what is left.
+  const auto stop = [&] { return report.stopped_by_deadline = report.stopped_by_deadline || past(options.deadline); };
 
   // Per type: its matrix closed under shortest paths; which tasks it could serve on a route of its own.
   std::vector<std::size_t> types;
@@ -48,7 +63,11 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
   for (std::size_t k = 0; k < instance.vehicle_types().size(); ++k)
     if (instance.vehicle_types()[k].count > 0) {
       types.push_back(k);
-      closed.push_back(shortest_paths(travel.of(instance.vehicle_types()[k].kind)));
+      closed.push_back(travel.of(instance.vehicle_types()[k].kind));
+      if (!detail::close_under_shortest_paths(closed.back(), options.deadline)) {
+        report.stopped_by_deadline = true;
+        return with_best(report);
+      }
     }
   const auto eligible = [&](std::size_t slot, std::size_t t) {
     const VehicleType& type = instance.vehicle_types()[types[slot]];
@@ -84,11 +103,11 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
     round_trip *= 1.0 - 1e-12;
     add(round_trip, "round-trip");
     add(n == 0 ? 0.0 : work / fleet * (1.0 - 1e-12), "workload");
-    add(detail::distinct_vehicles_bound(type_data(), tasks, round_trip), "distinct-vehicles");
-    add(detail::sortie_workload_bound(type_data(), tasks), "sortie workload");
+    if (!stop()) add(detail::distinct_vehicles_bound(type_data(), tasks, round_trip), "distinct-vehicles");
+    if (!stop()) add(detail::sortie_workload_bound(type_data(), tasks), "sortie workload");
   } else if (options.objective == Objective::latency) {
     add(detail::earliest_arrival_bound(type_data(), tasks), "earliest arrival");
-    add(detail::positional_latency_bound(type_data(), tasks), "positional assignment (Hungarian, dual)");
+    if (!stop()) add(detail::positional_latency_bound(type_data(), tasks), "positional assignment (Hungarian, dual)");
   } else {
     // Cheapest entry: every task is entered once and the base at least once, by some eligible type.
     double entries = 0.0, home = n == 0 ? 0.0 : inf;
@@ -103,7 +122,9 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
       entries += entry;
     }
     add(entries + home, "cheapest-entry");
+    if (stop()) return with_best(report);
     add(detail::assignment_bound(type_data(), tasks), "assignment (Hungarian, dual)");
+    if (stop()) return with_best(report);
     std::vector<detail::WalkType> walk_types;
     for (std::size_t slot = 0; slot < types.size(); ++slot) {
       const VehicleType& type = instance.vehicle_types()[types[slot]];
@@ -116,14 +137,19 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
   }
 
   // The set-partitioning LP is a makespan or distance bound: latency has none.
-  if (n > 0 && n <= options.max_enumerated_tasks && options.objective != Objective::latency) {
+  if (n > 0 && n <= options.max_enumerated_tasks && options.objective != Objective::latency && !stop()) {
     const double cheap = std::max(report.bounds[0].value, report.bounds[1].value);
     add(detail::set_partitioning_bound(instance, travel, options.objective, cheap, options.upper_bound),
         "set-partitioning LP (Ipopt, Lagrangian dual)");
   }
-  if (options.column_generation_time_limit_s > 0.0 && options.objective != Objective::latency) {
+  if (options.column_generation_time_limit_s > 0.0 && options.objective != Objective::latency && !stop()) {
     ColumnGenerationOptions cg;
     cg.time_limit_s = options.column_generation_time_limit_s;
+    if (options.deadline) {
+      // Its own limit holds what it proves by then valid (column_generation.h): the time left is such a limit.
+      const double left = std::chrono::duration<double>(*options.deadline - std::chrono::steady_clock::now()).count();
+      cg.time_limit_s = std::max(std::min(cg.time_limit_s, left), 1e-3);
+    }
     double proven = 0.0;
     for (const LowerBound& b : report.bounds) proven = std::max(proven, b.value);
     const ColumnGenerationResult r =

@@ -2,7 +2,9 @@
 // Valid lower bounds on the optimum of the allocation problem, for any size, each with its name; the best
 // is the largest. Which bound is computed when, and why each is valid: docs/exact.md.
 
+#include <chrono>
 #include <cstddef>
+#include <optional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -28,13 +30,18 @@ struct LowerBoundOptions {
   // > 0: also the column-generation bound (makespan and distance, any size) within this many seconds; its
   // value is then whatever was proven by the limit, so two runs may differ when the limit cuts one.
   double column_generation_time_limit_s = 0.0;
+  // When given, no bound starts after this point in time (the shortest-path closure they all need is checked
+  // as it goes, the column-generation bound gets at most the time left): the report holds the bounds
+  // finished by then, each valid, and none at all when the closure did not finish.
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
 
   std::string invalid_reason() const;  // empty when valid
 };
 
 struct LowerBoundReport {
   std::vector<LowerBound> bounds;  // every bound computed, in the order computed
-  LowerBound best;                 // the largest of them
+  LowerBound best;                 // the largest of them; value NaN when options.deadline left none
+  bool stopped_by_deadline = false;  // some bound was left out for options.deadline
 };
 
 // For any size: round-trip, workload, distinct-vehicles and sortie workload (makespan), cheapest-entry,

@@ -1,6 +1,6 @@
 // Time limits hold: the `rescueplan` child's wall time stays within 10 % of the --time-limit asked for,
-// plus a fixed allowance for loading the scenario, computing the geodesics and writing the plan. These tests
-// measure that the limit is read, not the speed of the machine.
+// plus a fixed allowance (process start, the last step of a stage that reads the clock between steps, a
+// loaded machine). These tests measure that the limit is read, not the speed of the machine.
 
 #include <chrono>
 
@@ -14,10 +14,12 @@ namespace {
 using namespace app_testing;
 using nlohmann::json;
 
-// Reading the scenario, the geodesics, and the stages after the allocation that --time-limit does not bound
-// (solve --help: the certificate's lower bounds, paths, validation, writing): about 0.5-1 s on paper-15
-// alone on the machine, twice that with a build beside it.
+// What a small run spends outside any stage's clock (process start; validation and writing, which always
+// run): about 0.5-1 s on paper-15 alone on the machine, twice that with a build beside it.
 constexpr double setup_allowance_s = 2.5;
+// The same for the whole-command runs at 200 tasks below, where the limit also ends CMA-ES between
+// generations, the bounds between steps and Ceres between iterations, and the plan written is a few MB.
+constexpr double whole_command_allowance_s = 2.0;
 
 // A fleet that can carry its load: the memetic search runs until the limit (its local search used to cycle
 // past any limit on such 30-task fleets, at large penalty weights).
@@ -37,6 +39,45 @@ class TimeLimit : public Command {
   }
   Result result;
 };
+
+// 200 tasks, 96 vehicles: large enough that the stages after the allocation matter. Before --time-limit
+// bounded the whole command, `solve --time-limit 3` on it ended after 35 s (CMA-ES and smoothing unbounded).
+class WholeCommandTimeLimit : public TimeLimit {
+ protected:
+  void SetUp() override {
+    TimeLimit::SetUp();
+    scenario = (dir / "g200.json").string();
+    const Result made = rescueplan({"generate", "--tasks", "200", "--uavs", "64", "--ugvs", "32", "--obstacles", "30",
+                                    "--seed", "1", "--out", scenario});
+    ASSERT_EQ(made.exit_code, 0) << made.err;
+  }
+  // Solves with `args` under a 4 s limit: ends within it, writes a plan the validator accepts.
+  void expect_within_the_limit(std::vector<std::string> args) {
+    const double limit_s = 4.0;
+    const std::string plan = (dir / "plan.json").string();
+    args.insert(args.begin(), {"solve", scenario, "--time-limit", "4", "--out", plan});
+    const double wall_s = timed(args);
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_LE(wall_s, 1.1 * limit_s + whole_command_allowance_s) << result.err;
+    const Result checked = rescueplan({"validate", scenario, plan});
+    EXPECT_EQ(checked.exit_code, 0) << checked.out << checked.err;
+    const json p = json::parse(slurp(plan));
+    EXPECT_EQ(p["method"]["time_limit_s"], 4.0);
+  }
+  std::string scenario;
+};
+
+TEST_F(WholeCommandTimeLimit, TheDefaultSolveWithCmaesAndSmoothingEndsWithinTheLimit) {
+  expect_within_the_limit({});
+}
+
+TEST_F(WholeCommandTimeLimit, TheMemeticWithSmoothingEndsWithinTheLimit) {
+  expect_within_the_limit({"--allocation", "memetic"});
+}
+
+TEST_F(WholeCommandTimeLimit, TheMemeticWithoutSmoothingEndsWithinTheLimit) {
+  expect_within_the_limit({"--allocation", "memetic", "--smooth", "none"});
+}
 
 TEST_F(TimeLimit, MemeticStopsAtTheLimit) {
   const double limit_s = 3.0;

@@ -2,6 +2,7 @@
 #include "heuristics/sequencing.h"
 
 #include <algorithm>
+#include <chrono>
 #include <numeric>
 
 #include <gtest/gtest.h>
@@ -112,6 +113,38 @@ TEST(Sequencing, DeterministicForASeed) {
   const SequencingResult s2 = sequence_with_cmaes(instance, travel, allocated.assignment, {}, r2);
   EXPECT_EQ(s1.assignment.routes, s2.assignment.routes);
   EXPECT_EQ(s1.evaluations, s2.evaluations);
+}
+
+// A deadline already passed: every route keeps its input order (the best seen), the search says it was
+// stopped, and the method record counts the routes; a deadline far ahead changes nothing.
+TEST(Sequencing, ADeadlineStopsTheSearchKeepingTheBestOrderSoFar) {
+  const Instance instance = paper_instance(3, 30);
+  const TravelMatrices travel = euclidean(instance);
+  Rng a0(3);
+  const SolveResult allocated = allocate_random(instance, travel, {}, a0);
+  SequencingOptions late;
+  late.deadline = std::chrono::steady_clock::now();
+  Rng r0(10);
+  const SequencingResult stopped = sequence_with_cmaes(instance, travel, allocated.assignment, late, r0);
+  EXPECT_EQ(stopped.assignment.routes, allocated.assignment.routes);
+  EXPECT_EQ(stopped.evaluations, 0);
+  std::size_t long_routes = 0;
+  for (const auto& route : allocated.assignment.routes) long_routes += route.size() >= 2;
+  ASSERT_GT(long_routes, 0u);
+  EXPECT_EQ(stopped.routes_stopped_by_deadline, long_routes);
+  Rng r1(10);
+  const SolveResult recorded = sequence_solution(instance, travel, allocated, late, r1);
+  EXPECT_EQ(std::get<std::int64_t>(*find_method(recorded.method, "cmaes.routes_stopped_by_time_limit")),
+            static_cast<std::int64_t>(long_routes));
+
+  SequencingOptions early;
+  early.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  Rng r2(10), r3(10);
+  const SequencingResult timed = sequence_with_cmaes(instance, travel, allocated.assignment, early, r2);
+  const SequencingResult free = sequence_with_cmaes(instance, travel, allocated.assignment, {}, r3);
+  EXPECT_EQ(timed.assignment.routes, free.assignment.routes);
+  EXPECT_EQ(timed.evaluations, free.evaluations);
+  EXPECT_EQ(timed.routes_stopped_by_deadline, 0u);
 }
 
 TEST(Sequencing, SolutionRecordsTheStepAndRecosts) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,45 @@ TEST(PlanSmoothing, OfSeveralBadRoutesTheFirstInPlanOrderIsReported) {
       EXPECT_NE(std::string(e.what()).find("T9"), std::string::npos) << e.what();
     }
   }
+}
+
+// A deadline already passed: no route is smoothed, each keeps its input path and times exactly (valid as they
+// were), says why in a note, and the plan's method record counts them.
+TEST(PlanSmoothing, RoutesTheDeadlineStopsKeepTheirPathsWithANote) {
+  const Instance instance = read_scenario("tests/data/validation/Scenario.json");
+  const Plan plan = read_plan("tests/data/validation/Valid.json");
+  PlanSmoothingOptions options;
+  options.threads = 2;
+  options.smoothing.deadline = std::chrono::steady_clock::now();
+  const PlanSmoothing out = smooth_plan(instance, plan, options);
+  std::size_t with_tasks = 0;
+  ASSERT_EQ(out.plan.routes.size(), plan.routes.size());
+  for (std::size_t k = 0; k < plan.routes.size(); ++k) {
+    const Route& before = plan.routes[k];
+    const Route& after = out.plan.routes[k];
+    if (before.tasks.empty()) continue;
+    ++with_tasks;
+    EXPECT_EQ(after.path, before.path) << after.vehicle;
+    EXPECT_EQ(after.times, before.times) << after.vehicle;
+    ASSERT_FALSE(after.notes.empty()) << after.vehicle;
+    EXPECT_EQ(after.notes.back(), kStoppedByDeadlineNote);
+  }
+  ASSERT_GT(with_tasks, 0u);
+  EXPECT_EQ(out.stopped_routes, with_tasks);
+  const MethodValue* counted = find_method(out.plan.method, "smoothing.routes_stopped_by_time_limit");
+  ASSERT_NE(counted, nullptr);
+  EXPECT_EQ(std::get<std::int64_t>(*counted), static_cast<std::int64_t>(with_tasks));
+}
+
+// A deadline that does not come in time changes nothing: the same bytes as without one.
+TEST(PlanSmoothing, ADeadlineNotReachedLeavesThePlanAsWithout) {
+  const Instance instance = read_scenario("tests/data/validation/Scenario.json");
+  const Plan plan = read_plan("tests/data/validation/Valid.json");
+  PlanSmoothingOptions free, timed;
+  timed.smoothing.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  const PlanSmoothing with = smooth_plan(instance, plan, timed);
+  EXPECT_EQ(with.stopped_routes, 0u);
+  EXPECT_EQ(plan_to_json(with.plan), plan_to_json(smooth_plan(instance, plan, free).plan));
 }
 
 TEST(PlanSmoothing, NegativeThreadCountsAreRefused) {

@@ -1,5 +1,6 @@
 #include "smoothing/smoother.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -48,6 +49,23 @@ TEST(Smoother, FixedPointsStayExactlyFixedAndPathIsClear) {
   EXPECT_LT(result.objective_final, result.objective_initial);
   EXPECT_GT(result.path.size(), input.path.size());
   EXPECT_FALSE(result.BriefReport().empty());
+}
+
+// Past its deadline no Ceres round runs and the result says so; before it, the result is as without one.
+TEST(Smoother, ADeadlinePassedStopsTheOptimisationAndSaysSo) {
+  const SmoothingInput input = detour_route();
+  SmoothingOptions late;
+  late.deadline = std::chrono::steady_clock::now();
+  const SmoothingResult stopped = smooth_path(input, late);
+  EXPECT_TRUE(stopped.stopped_by_deadline);
+  EXPECT_EQ(stopped.iterations, 0);
+  SmoothingOptions early;
+  early.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  const SmoothingResult timed = smooth_path(input, early);
+  const SmoothingResult free = smooth_path(input, SmoothingOptions{});
+  EXPECT_FALSE(timed.stopped_by_deadline);
+  EXPECT_EQ(timed.path, free.path);
+  EXPECT_EQ(timed.iterations, free.iterations);
 }
 
 TEST(Smoother, SharpCornerMeetsTurningRadius) {

@@ -1,0 +1,48 @@
+#include "pipeline/stage_budget.h"
+
+#include <algorithm>
+
+namespace rescueplan::pipeline {
+
+// Chosen from the stage times of docs/BENCHMARKS.md ("Scale") at 1,000 tasks, where without a limit CMA-ES
+// takes about a third of the EGA's time, the bounds a sixth and Ceres twice the EGA: the allocation, which
+// decides the plan's quality, keeps at least half of the time; smoothing, which only refines paths a valid
+// plan already has, is cut before it.
+double stage_reserve_share(Stage stage, const SolveOptions& options) {
+  switch (stage) {
+    case Stage::allocation: return 0.0;
+    case Stage::sequencing: return sequencing_of(options) == Sequencing::cmaes ? 0.12 : 0.0;
+    case Stage::certificate: return 0.08;
+    case Stage::paths: return options.paths == LegKind::rrt ? 0.15 : 0.02;
+    case Stage::smoothing: return options.smoothing == Smoothing::ceres ? 0.25 : 0.0;
+    case Stage::finish: return options.smoothing == Smoothing::ceres ? 0.07 : 0.05;
+  }
+  return 0.0;
+}
+
+StageBudget::StageBudget(const SolveOptions& options, Clock::time_point started) : options_(options) {
+  if (options.time_limit_s > 0)
+    deadline_ = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s));
+}
+
+void StageBudget::share_out(Clock::time_point now) {
+  if (!deadline_) return;
+  const auto left = std::max(*deadline_ - now, Clock::duration::zero());
+  for (std::size_t s = 0; s < reserve_.size(); ++s)
+    reserve_[s] = std::chrono::duration_cast<Clock::duration>(left * stage_reserve_share(static_cast<Stage>(s), options_));
+}
+
+std::optional<Clock::time_point> StageBudget::end_of(Stage stage) const {
+  if (!deadline_) return std::nullopt;
+  Clock::time_point end = *deadline_;
+  for (std::size_t s = static_cast<std::size_t>(stage) + 1; s < reserve_.size(); ++s) end -= reserve_[s];
+  return end;
+}
+
+double StageBudget::seconds_for(Stage stage, Clock::time_point now) const {
+  const auto end = end_of(stage);
+  if (!end) return 0.0;
+  return std::max(std::chrono::duration<double>(*end - now).count(), 1e-3);
+}
+
+}  // namespace rescueplan::pipeline

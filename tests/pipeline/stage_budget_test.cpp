@@ -1,0 +1,145 @@
+// The whole-command time limit: how it is shared among the stages, and what each stage the deadline stops
+// leaves behind (a valid certificate, valid paths with a warning).
+
+#include <chrono>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "formulation/exact/exact_dp.h"
+#include "formulation/load_instance.h"
+#include "formulation/plan_io.h"
+#include "pipeline/certificate.h"
+#include "pipeline/smooth_safely.h"
+#include "pipeline/solve.h"
+#include "pipeline/stage_budget.h"
+#include "validation/validate.h"
+
+namespace rescueplan::pipeline {
+namespace {
+
+using std::chrono::duration;
+
+Instance fixture() { return load_instance("tests/data/validation/Scenario.json"); }
+
+double seconds_between(Clock::time_point a, Clock::time_point b) { return duration<double>(b - a).count(); }
+
+TEST(StageBudget, WithoutALimitNoStageHasAnEnd) {
+  const SolveOptions options;
+  StageBudget budget(options, Clock::now());
+  budget.share_out();
+  EXPECT_FALSE(budget.limited());
+  EXPECT_FALSE(budget.end_of(Stage::smoothing));
+  EXPECT_EQ(budget.seconds_for(Stage::allocation), 0.0);
+}
+
+// Stages end in data-flow order, the last at the deadline less the finish reserve; the allocation keeps at
+// least half of what is left in the default run.
+TEST(StageBudget, StagesEndInOrderBeforeTheDeadline) {
+  SolveOptions options;
+  options.time_limit_s = 30.0;
+  const Clock::time_point started = Clock::now();
+  StageBudget budget(options, started);
+  budget.share_out(started);
+  Clock::time_point previous = started;
+  for (Stage s : {Stage::allocation, Stage::sequencing, Stage::certificate, Stage::paths, Stage::smoothing}) {
+    ASSERT_TRUE(budget.end_of(s));
+    EXPECT_GE(*budget.end_of(s), previous);
+    previous = *budget.end_of(s);
+  }
+  EXPECT_NEAR(seconds_between(started, *budget.end_of(Stage::finish)), 30.0, 1e-6);
+  EXPECT_LT(seconds_between(started, *budget.end_of(Stage::smoothing)), 30.0);
+  EXPECT_GE(seconds_between(started, *budget.end_of(Stage::allocation)), 15.0);
+  EXPECT_NEAR(budget.seconds_for(Stage::allocation, started), seconds_between(started, *budget.end_of(Stage::allocation)), 1e-6);
+}
+
+// A stage that does not run keeps nothing back: without CMA-ES and smoothing the allocation gets more.
+TEST(StageBudget, StagesThatDoNotRunReserveNothing) {
+  SolveOptions full, lean;
+  full.time_limit_s = lean.time_limit_s = 30.0;
+  lean.allocation = Allocation::memetic;
+  lean.smoothing = Smoothing::none;
+  EXPECT_EQ(stage_reserve_share(Stage::sequencing, lean), 0.0);
+  EXPECT_EQ(stage_reserve_share(Stage::smoothing, lean), 0.0);
+  const Clock::time_point started = Clock::now();
+  StageBudget a(full, started), b(lean, started);
+  a.share_out(started);
+  b.share_out(started);
+  EXPECT_GT(b.seconds_for(Stage::allocation, started), a.seconds_for(Stage::allocation, started));
+  EXPECT_EQ(*b.end_of(Stage::sequencing), *b.end_of(Stage::allocation));
+}
+
+// Nothing left: still a positive budget, so that no method reads 0 as "no limit".
+TEST(StageBudget, APassedDeadlineStillGivesAPositiveBudget) {
+  SolveOptions options;
+  options.time_limit_s = 1.0;
+  const Clock::time_point started = Clock::now() - std::chrono::seconds(5);
+  StageBudget budget(options, started);
+  budget.share_out();
+  EXPECT_GT(budget.seconds_for(Stage::allocation), 0.0);
+}
+
+// The deadline passed before the bounds: the certificate has no bound rather than a wrong one, and a bound
+// the method proved itself is still carried.
+TEST(StageBudgetCertificate, BoundsStoppedByTheDeadlineAreLeftOut) {
+  const Instance instance = fixture();
+  const TravelMatrices geodesic = travel_matrices(instance, DistanceModel::geodesic);
+  const SolveResult optimum = exact::solve_exact_dp(instance, geodesic, {});
+  ASSERT_EQ(optimum.status, PlanStatus::optimal) << optimum.reason;
+  CertificateInput input;
+  input.allocation = &optimum;
+  input.final = &optimum;
+  input.deadline = Clock::now();
+  const Certificate none = certify(instance, geodesic, input);
+  EXPECT_TRUE(std::isnan(none.lower_bound));
+  EXPECT_TRUE(std::isnan(none.gap_pct));
+  EXPECT_EQ(none.lower_bound_name, "none: stopped by the time limit");
+  input.extra_bound = 0.5 * none.objective_value;
+  input.extra_bound_name = "the method's bound";
+  const Certificate carried = certify(instance, geodesic, input);
+  EXPECT_EQ(carried.lower_bound, 0.5 * none.objective_value);
+  EXPECT_EQ(carried.lower_bound_name, "the method's bound");
+  // Without the deadline the same bounds as ever, and a bound never above the optimum.
+  input.deadline.reset();
+  input.extra_bound.reset();
+  const Certificate full = certify(instance, geodesic, input);
+  EXPECT_LE(full.lower_bound, full.objective_value);
+  EXPECT_NE(full.lower_bound_name, "none: stopped by the time limit");
+}
+
+// Smoothing the deadline stops: the plan keeps its unsmoothed paths, the validator accepts it, and a warning
+// says how many routes were left.
+TEST(StageBudgetSmoothing, ASmoothingStoppedByTheDeadlineKeepsValidPathsWithAWarning) {
+  const Instance instance = fixture();
+  SolveOptions options;
+  options.allocation = Allocation::exact;
+  options.smoothing = Smoothing::none;
+  const Plan unsmoothed = solve(instance, options).plan;
+  ASSERT_TRUE(validation::validate_plan(instance, unsmoothed).valid());
+  smoothing::PlanSmoothingOptions late;
+  late.smoothing.deadline = Clock::now();
+  const SmoothingStep step = smooth_safely(instance, unsmoothed, late);
+  ASSERT_EQ(step.warnings.size(), 1u);
+  EXPECT_NE(step.warnings[0].find("stopped by the time limit"), std::string::npos) << step.warnings[0];
+  const validation::ValidationReport verdict = validation::validate_plan(instance, step.plan);
+  EXPECT_TRUE(verdict.valid()) << verdict.violations.size() << " violation(s)";
+  ASSERT_EQ(step.plan.routes.size(), unsmoothed.routes.size());
+  for (std::size_t k = 0; k < step.plan.routes.size(); ++k) EXPECT_EQ(step.plan.routes[k].path, unsmoothed.routes[k].path);
+}
+
+// Through solve(): a run whose limit has long passed when it starts still writes a validated plan, with the
+// smoothing warning among its warnings.
+TEST(StageBudgetSmoothing, ASolveStartedPastItsLimitStillValidates) {
+  SolveOptions options;
+  options.allocation = Allocation::exact;
+  options.time_limit_s = 0.01;
+  const Solved run = solve(fixture(), options, {}, Clock::now() - std::chrono::seconds(1));
+  EXPECT_TRUE(run.plan.status == PlanStatus::optimal || run.plan.status == PlanStatus::feasible) << run.plan.reason;
+  ASSERT_EQ(run.warnings.size(), 1u);
+  EXPECT_NE(run.warnings[0].find("unsmoothed"), std::string::npos) << run.warnings[0];
+  EXPECT_EQ(run.stages.back().name, "validation");
+  EXPECT_EQ(run.stages.back().text, "valid");
+}
+
+}  // namespace
+}  // namespace rescueplan::pipeline
