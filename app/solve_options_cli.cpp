@@ -10,7 +10,7 @@ namespace rescueplan::app {
 const char* const kWholeCommandTimeLimitHelp =
     "seconds for the whole command, 0 for none: after reading the scenario and the distance matrices the "
     "allocation (ga, ega, memetic, milp, bnp) gets what is left less a share kept for each later stage that runs "
-    "(CMA-ES 12 %, certificate 8 %, paths 2 %, smoothing 25 %, validation and writing 5-7 %; docs/time-limits.md), "
+    "(CMA-ES 12 %, certificate 8 %, paths 4 %, smoothing 22 %, validation and writing 4-5 %; docs/time-limits.md), "
     "CMA-ES keeps its best orders at its share, a lower bound not finished in time is left out of the "
     "certificate, and routes not smoothed in time keep their unsmoothed paths (a warning says how many); "
     "validation always runs. A run it stops is not reproducible";

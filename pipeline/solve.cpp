@@ -56,7 +56,10 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
   sequence(instance, travel, options, rng, run, budget.end_of(Stage::sequencing));
   run.result.runtime_s = std::chrono::duration<double>(Clock::now() - allocation_started).count();
   record_method(options, run.result);
-  stages.done("sequencing", name_of(sequencing_of(options)));
+  const MethodValue* cut = find_method(run.result.method, "cmaes.routes_stopped_by_time_limit");
+  stages.done("sequencing", cut ? fmt::format("{}, stopped by the time limit on {} route(s)", name_of(sequencing_of(options)),
+                                              std::get<std::int64_t>(*cut))
+                                : std::string(name_of(sequencing_of(options))));
 
   // The proof is about the geodesic model, whatever the allocation saw.
   CertificateInput proof;

@@ -4,18 +4,20 @@
 
 namespace rescueplan::pipeline {
 
-// Chosen from the stage times of docs/BENCHMARKS.md ("Scale") at 1,000 tasks, where without a limit CMA-ES
-// takes about a third of the EGA's time, the bounds a sixth and Ceres twice the EGA: the allocation, which
-// decides the plan's quality, keeps at least half of the time; smoothing, which only refines paths a valid
-// plan already has, is cut before it.
+// Chosen from the stage times at 1,000 tasks (docs/BENCHMARKS.md, "Scale"; docs/time-limits.md): without a
+// limit CMA-ES takes about a third of the EGA's time, the bounds' shortest-path closure 2-3 s, geodesic
+// paths about 1 s, validation and writing under a second without smoothing, and Ceres twice the EGA. The
+// allocation, which decides the plan's quality, keeps about half of the time; smoothing, which only refines
+// paths a valid plan already has, is cut before it.
 double stage_reserve_share(Stage stage, const SolveOptions& options) {
+  const bool smoothing = options.smoothing == Smoothing::ceres;
   switch (stage) {
     case Stage::allocation: return 0.0;
     case Stage::sequencing: return sequencing_of(options) == Sequencing::cmaes ? 0.12 : 0.0;
     case Stage::certificate: return 0.08;
-    case Stage::paths: return options.paths == LegKind::rrt ? 0.15 : 0.02;
-    case Stage::smoothing: return options.smoothing == Smoothing::ceres ? 0.25 : 0.0;
-    case Stage::finish: return options.smoothing == Smoothing::ceres ? 0.07 : 0.05;
+    case Stage::paths: return options.paths == LegKind::rrt ? 0.15 : 0.04;
+    case Stage::smoothing: return smoothing ? 0.22 : 0.0;
+    case Stage::finish: return smoothing ? 0.05 : 0.04;
   }
   return 0.0;
 }

@@ -34,7 +34,92 @@ LowerBoundReport& with_best(LowerBoundReport& report) {
     report.best = {std::numeric_limits<double>::quiet_NaN(), "none: stopped by the time limit"};
     return report;
   }
-  return with_best(report);
+  report.best = report.bounds.front();
+  for (const LowerBound& b : report.bounds)
+    if (b.value > report.best.value) report.best = b;
+  return report;
+}
+
+// Shortest distances from node 0 (the base) to every node, or from every node to it (`to_base`), by
+// Dijkstra on the dense matrix in O(n^2): exactly row (or column) 0 of the matrix closed under shortest
+// paths, without the O(n^3) closure.
+std::vector<double> base_distances(const DistanceMatrix& m, bool to_base) {
+  const std::size_t n = m.size();
+  std::vector<double> d(n, inf);
+  std::vector<char> done(n, 0);
+  if (n == 0) return d;
+  d[0] = 0.0;
+  for (std::size_t step = 0; step < n; ++step) {
+    std::size_t u = n;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!done[i] && (u == n || d[i] < d[u])) u = i;
+    if (d[u] == inf) break;
+    done[u] = 1;
+    for (std::size_t v = 0; v < n; ++v)
+      if (!done[v]) d[v] = std::min(d[v], d[u] + (to_base ? m(v, u) : m(u, v)));
+  }
+  return d;
+}
+
+// The bounds that need no more of the closed matrix than its distances to and from the base, for a run
+// whose deadline stopped the closure: round trip and workload (makespan), cheapest entry (distance), as in
+// lower_bounds. The least entry into a task over all nodes is the same in the raw and the closed matrix
+// (a shortest path into t ends with one edge into t), so the raw matrix gives it.
+void base_only_bounds(const Instance& instance, const TravelMatrices& travel, Objective objective,
+                      std::vector<LowerBound>& bounds) {
+  if (objective == Objective::latency) return;
+  const std::size_t n = instance.num_tasks();
+  const auto& tasks = instance.tasks();
+  struct Slot {
+    const VehicleType* type;
+    const DistanceMatrix* m;
+    std::vector<double> from, to;
+  };
+  std::vector<Slot> slots;
+  int fleet = 0;
+  for (const VehicleType& type : instance.vehicle_types())
+    if (type.count > 0) {
+      const DistanceMatrix& m = travel.of(type.kind);
+      slots.push_back({&type, &m, base_distances(m, false), base_distances(m, true)});
+      fleet += type.count;
+    }
+  const auto eligible = [&](const Slot& s, std::size_t t) {
+    const double trip = s.from[t + 1] + s.to[t + 1];
+    return tasks[t].demand_kg <= s.type->payload_kg && std::isfinite(trip) && trip <= s.type->range_m;
+  };
+  const auto least_entry = [&](const Slot& s, std::size_t t) {
+    double entry = inf;
+    for (std::size_t i = 0; i <= n; ++i)
+      if (i != t + 1) entry = std::min(entry, (*s.m)(i, t + 1));
+    return entry;
+  };
+  if (objective == Objective::makespan) {
+    double round_trip = 0.0, work = 0.0;
+    for (std::size_t t = 0; t < n; ++t) {
+      double trip = inf, entry = inf;
+      for (const Slot& s : slots) {
+        if (!eligible(s, t)) continue;
+        trip = std::min(trip, (s.from[t + 1] + s.to[t + 1]) / s.type->speed_mps);
+        entry = std::min(entry, least_entry(s, t) / s.type->speed_mps);
+      }
+      round_trip = std::max(round_trip, trip + tasks[t].service_time_s);
+      work += entry + tasks[t].service_time_s;
+    }
+    bounds.push_back({round_trip * (1.0 - 1e-12), "round-trip"});
+    bounds.push_back({n == 0 ? 0.0 : work / fleet * (1.0 - 1e-12), "workload"});
+  } else {
+    double entries = 0.0, home = n == 0 ? 0.0 : inf;
+    for (std::size_t t = 0; t < n; ++t) {
+      double entry = inf;
+      for (const Slot& s : slots) {
+        if (!eligible(s, t)) continue;
+        entry = std::min(entry, least_entry(s, t));
+        home = std::min(home, s.to[t + 1]);
+      }
+      entries += entry;
+    }
+    bounds.push_back({entries + home, "cheapest-entry"});
+  }
 }
 
 }  // namespace
@@ -65,7 +150,9 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
       types.push_back(k);
       closed.push_back(travel.of(instance.vehicle_types()[k].kind));
       if (!detail::close_under_shortest_paths(closed.back(), options.deadline)) {
+        // The bounds the base's shortest distances give still hold; the others are left out.
         report.stopped_by_deadline = true;
+        base_only_bounds(instance, travel, options.objective, report.bounds);
         return with_best(report);
       }
     }

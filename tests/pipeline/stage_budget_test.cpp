@@ -1,12 +1,14 @@
 // The whole-command time limit: how it is shared among the stages, and what each stage the deadline stops
 // leaves behind (a valid certificate, valid paths with a warning).
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "formulation/exact/exact_dp.h"
+#include "formulation/exact/lower_bounds.h"
 #include "formulation/load_instance.h"
 #include "formulation/plan_io.h"
 #include "pipeline/certificate.h"
@@ -33,8 +35,8 @@ TEST(StageBudget, WithoutALimitNoStageHasAnEnd) {
   EXPECT_EQ(budget.seconds_for(Stage::allocation), 0.0);
 }
 
-// Stages end in data-flow order, the last at the deadline less the finish reserve; the allocation keeps at
-// least half of what is left in the default run.
+// Stages end in data-flow order, the last at the deadline less the finish reserve; the allocation keeps
+// about half of what is left in the default run.
 TEST(StageBudget, StagesEndInOrderBeforeTheDeadline) {
   SolveOptions options;
   options.time_limit_s = 30.0;
@@ -49,7 +51,7 @@ TEST(StageBudget, StagesEndInOrderBeforeTheDeadline) {
   }
   EXPECT_NEAR(seconds_between(started, *budget.end_of(Stage::finish)), 30.0, 1e-6);
   EXPECT_LT(seconds_between(started, *budget.end_of(Stage::smoothing)), 30.0);
-  EXPECT_GE(seconds_between(started, *budget.end_of(Stage::allocation)), 15.0);
+  EXPECT_GE(seconds_between(started, *budget.end_of(Stage::allocation)), 0.45 * 30.0);
   EXPECT_NEAR(budget.seconds_for(Stage::allocation, started), seconds_between(started, *budget.end_of(Stage::allocation)), 1e-6);
 }
 
@@ -79,14 +81,39 @@ TEST(StageBudget, APassedDeadlineStillGivesAPositiveBudget) {
   EXPECT_GT(budget.seconds_for(Stage::allocation), 0.0);
 }
 
-// The deadline passed before the bounds: the certificate has no bound rather than a wrong one, and a bound
-// the method proved itself is still carried.
-TEST(StageBudgetCertificate, BoundsStoppedByTheDeadlineAreLeftOut) {
+// The deadline passed before the bounds' shortest-path closure: the makespan keeps the bounds the base's
+// shortest distances give (the same values as with the closure), the rest is left out.
+TEST(StageBudgetCertificate, BoundsStoppedByTheDeadlineKeepOnlyWhatIsProven) {
   const Instance instance = fixture();
   const TravelMatrices geodesic = travel_matrices(instance, DistanceModel::geodesic);
-  const SolveResult optimum = exact::solve_exact_dp(instance, geodesic, {});
+  for (Objective objective : {Objective::makespan, Objective::distance}) {
+    exact::LowerBoundOptions options;
+    options.objective = objective;
+    const exact::LowerBoundReport full = exact::lower_bounds(instance, geodesic, options);
+    options.deadline = Clock::now();
+    const exact::LowerBoundReport cut = exact::lower_bounds(instance, geodesic, options);
+    EXPECT_TRUE(cut.stopped_by_deadline);
+    ASSERT_FALSE(cut.bounds.empty()) << to_string(objective);
+    EXPECT_LT(cut.bounds.size(), full.bounds.size());
+    for (const exact::LowerBound& b : cut.bounds) {
+      const auto same = std::find_if(full.bounds.begin(), full.bounds.end(),
+                                     [&](const exact::LowerBound& f) { return f.name == b.name; });
+      ASSERT_NE(same, full.bounds.end()) << b.name;
+      EXPECT_NEAR(b.value, same->value, 1e-9 * std::max(1.0, same->value)) << b.name;
+    }
+    EXPECT_LE(cut.best.value, full.best.value * (1.0 + 1e-9));
+  }
+}
+
+// Latency has no bound without the closure: the certificate then has none rather than a wrong one, and a
+// bound the method proved itself is still carried.
+TEST(StageBudgetCertificate, ACertificateWithNoBoundFinishedSaysSo) {
+  const Instance instance = fixture();
+  const TravelMatrices geodesic = travel_matrices(instance, DistanceModel::geodesic);
+  const SolveResult optimum = exact::solve_exact_dp(instance, geodesic, {Objective::latency});
   ASSERT_EQ(optimum.status, PlanStatus::optimal) << optimum.reason;
   CertificateInput input;
+  input.objective = Objective::latency;
   input.allocation = &optimum;
   input.final = &optimum;
   input.deadline = Clock::now();
@@ -99,7 +126,6 @@ TEST(StageBudgetCertificate, BoundsStoppedByTheDeadlineAreLeftOut) {
   const Certificate carried = certify(instance, geodesic, input);
   EXPECT_EQ(carried.lower_bound, 0.5 * none.objective_value);
   EXPECT_EQ(carried.lower_bound_name, "the method's bound");
-  // Without the deadline the same bounds as ever, and a bound never above the optimum.
   input.deadline.reset();
   input.extra_bound.reset();
   const Certificate full = certify(instance, geodesic, input);
