@@ -140,7 +140,8 @@ TEST_F(SolveOptions, TheTimeLimitCoversTheWholeCommand) {
   const Result help = rescueplan({"solve", "--help"});
   EXPECT_NE(help.out.find("seconds for the whole command"), std::string::npos) << help.out;
   EXPECT_NE(help.out.find("memetic"), std::string::npos);
-  // An allocation that would run for minutes, stopped by the limit: the whole command ends soon after it.
+  // An allocation that would run for minutes, stopped at its share of the limit (most of it without
+  // smoothing, docs/time-limits.md): the whole command ends by the limit.
   const double limit = 3.0;
   const auto start = std::chrono::steady_clock::now();
   const Result r = rescueplan({"solve", kPaper15, "--allocation", "memetic", "--memetic-iterations", "100000000",
@@ -148,8 +149,8 @@ TEST_F(SolveOptions, TheTimeLimitCoversTheWholeCommand) {
                                (dir / "plan.json").string()});
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_GE(wall, limit * 0.9);
-  EXPECT_LE(wall, limit + 3.0) << "the certificate's bounds, paths and validation after the allocation";
+  EXPECT_GE(wall, limit * 0.5);
+  EXPECT_LE(wall, limit + 3.0) << "process start and the last steps of the stages after the allocation";
 }
 
 }  // namespace
