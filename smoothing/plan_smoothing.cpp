@@ -4,8 +4,10 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -124,12 +126,22 @@ PlanSmoothing smooth_plan(const Instance& instance, const Plan& plan, const Plan
     }
   };
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Under a deadline the shortest paths (the fewest waypoints) go first, so that the time smooths as many
+  // routes as it can rather than spending itself on a long one the deadline then cuts. Each result has its
+  // slot, so the order changes nothing else.
+  std::vector<std::size_t> order(routes.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (options.smoothing.deadline) {
+    std::vector<double> length(routes.size());
+    for (std::size_t k = 0; k < routes.size(); ++k) length[k] = geometry::length(routes[k].path);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return length[a] < length[b]; });
+  }
   if (threads == 1) {
-    for (std::size_t k = 0; k < routes.size(); ++k) smooth_one(k);
+    for (std::size_t k : order) smooth_one(k);
   } else {
     tbb::task_arena arena(threads);
     arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, routes.size(), [&](std::size_t k) { smooth_one(k); });
+      tbb::parallel_for(std::size_t{0}, order.size(), [&](std::size_t i) { smooth_one(order[i]); });
     });
   }
   for (const std::exception_ptr& e : errors)
