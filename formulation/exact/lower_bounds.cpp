@@ -1,6 +1,7 @@
 #include "formulation/exact/lower_bounds.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -21,8 +22,105 @@ namespace rescueplan::exact {
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-using detail::shortest_paths;
 using detail::TypeData;
+
+bool past(const std::optional<std::chrono::steady_clock::time_point>& deadline) {
+  return deadline && std::chrono::steady_clock::now() >= *deadline;
+}
+
+// The best of the bounds computed; none (NaN) when a deadline left none.
+LowerBoundReport& with_best(LowerBoundReport& report) {
+  if (report.bounds.empty()) {
+    report.best = {std::numeric_limits<double>::quiet_NaN(), "none: stopped by the time limit"};
+    return report;
+  }
+  report.best = report.bounds.front();
+  for (const LowerBound& b : report.bounds)
+    if (b.value > report.best.value) report.best = b;
+  return report;
+}
+
+// Shortest distances from node 0 (the base) to every node, or from every node to it (`to_base`), by
+// Dijkstra on the dense matrix in O(n^2): exactly row (or column) 0 of the matrix closed under shortest
+// paths, without the O(n^3) closure.
+std::vector<double> base_distances(const DistanceMatrix& m, bool to_base) {
+  const std::size_t n = m.size();
+  std::vector<double> d(n, inf);
+  std::vector<char> done(n, 0);
+  if (n == 0) return d;
+  d[0] = 0.0;
+  for (std::size_t step = 0; step < n; ++step) {
+    std::size_t u = n;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!done[i] && (u == n || d[i] < d[u])) u = i;
+    if (d[u] == inf) break;
+    done[u] = 1;
+    for (std::size_t v = 0; v < n; ++v)
+      if (!done[v]) d[v] = std::min(d[v], d[u] + (to_base ? m(v, u) : m(u, v)));
+  }
+  return d;
+}
+
+// The bounds that need no more of the closed matrix than its distances to and from the base, for a run
+// whose deadline stopped the closure: round trip and workload (makespan), cheapest entry (distance), as in
+// lower_bounds. The least entry into a task over all nodes is the same in the raw and the closed matrix
+// (a shortest path into t ends with one edge into t), so the raw matrix gives it.
+void base_only_bounds(const Instance& instance, const TravelMatrices& travel, Objective objective,
+                      std::vector<LowerBound>& bounds) {
+  if (objective == Objective::latency) return;
+  const std::size_t n = instance.num_tasks();
+  const auto& tasks = instance.tasks();
+  struct Slot {
+    const VehicleType* type;
+    const DistanceMatrix* m;
+    std::vector<double> from, to;
+  };
+  std::vector<Slot> slots;
+  int fleet = 0;
+  for (const VehicleType& type : instance.vehicle_types())
+    if (type.count > 0) {
+      const DistanceMatrix& m = travel.of(type.kind);
+      slots.push_back({&type, &m, base_distances(m, false), base_distances(m, true)});
+      fleet += type.count;
+    }
+  const auto eligible = [&](const Slot& s, std::size_t t) {
+    const double trip = s.from[t + 1] + s.to[t + 1];
+    return tasks[t].demand_kg <= s.type->payload_kg && std::isfinite(trip) && trip <= s.type->range_m;
+  };
+  const auto least_entry = [&](const Slot& s, std::size_t t) {
+    double entry = inf;
+    for (std::size_t i = 0; i <= n; ++i)
+      if (i != t + 1) entry = std::min(entry, (*s.m)(i, t + 1));
+    return entry;
+  };
+  if (objective == Objective::makespan) {
+    double round_trip = 0.0, work = 0.0;
+    for (std::size_t t = 0; t < n; ++t) {
+      double trip = inf, entry = inf;
+      for (const Slot& s : slots) {
+        if (!eligible(s, t)) continue;
+        trip = std::min(trip, (s.from[t + 1] + s.to[t + 1]) / s.type->speed_mps);
+        entry = std::min(entry, least_entry(s, t) / s.type->speed_mps);
+      }
+      round_trip = std::max(round_trip, trip + tasks[t].service_time_s);
+      work += entry + tasks[t].service_time_s;
+    }
+    bounds.push_back({round_trip * (1.0 - 1e-12), "round-trip"});
+    bounds.push_back({n == 0 ? 0.0 : work / fleet * (1.0 - 1e-12), "workload"});
+  } else {
+    double entries = 0.0, home = n == 0 ? 0.0 : inf;
+    for (std::size_t t = 0; t < n; ++t) {
+      double entry = inf;
+      for (const Slot& s : slots) {
+        if (!eligible(s, t)) continue;
+        entry = std::min(entry, least_entry(s, t));
+        home = std::min(home, s.to[t + 1]);
+      }
+      entries += entry;
+    }
+    bounds.push_back({entries + home, "cheapest-entry"});
+  }
+}
 
 }  // namespace
 
@@ -41,6 +139,8 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
   const auto& tasks = instance.tasks();
   LowerBoundReport report;
   const auto add = [&report](double value, std::string name) { report.bounds.push_back({value, std::move(name)}); };
+  // Whether the deadline has passed, noted in the report: the caller then omits what is left.
+  const auto stop = [&] { return report.stopped_by_deadline = report.stopped_by_deadline || past(options.deadline); };
 
   // Per type: its matrix closed under shortest paths; which tasks it could serve on a route of its own.
   std::vector<std::size_t> types;
@@ -48,7 +148,13 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
   for (std::size_t k = 0; k < instance.vehicle_types().size(); ++k)
     if (instance.vehicle_types()[k].count > 0) {
       types.push_back(k);
-      closed.push_back(shortest_paths(travel.of(instance.vehicle_types()[k].kind)));
+      closed.push_back(travel.of(instance.vehicle_types()[k].kind));
+      if (!detail::close_under_shortest_paths(closed.back(), options.deadline)) {
+        // The bounds the base's shortest distances give still hold; the others are left out.
+        report.stopped_by_deadline = true;
+        base_only_bounds(instance, travel, options.objective, report.bounds);
+        return with_best(report);
+      }
     }
   const auto eligible = [&](std::size_t slot, std::size_t t) {
     const VehicleType& type = instance.vehicle_types()[types[slot]];
@@ -84,11 +190,11 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
     round_trip *= 1.0 - 1e-12;
     add(round_trip, "round-trip");
     add(n == 0 ? 0.0 : work / fleet * (1.0 - 1e-12), "workload");
-    add(detail::distinct_vehicles_bound(type_data(), tasks, round_trip), "distinct-vehicles");
-    add(detail::sortie_workload_bound(type_data(), tasks), "sortie workload");
+    if (!stop()) add(detail::distinct_vehicles_bound(type_data(), tasks, round_trip), "distinct-vehicles");
+    if (!stop()) add(detail::sortie_workload_bound(type_data(), tasks), "sortie workload");
   } else if (options.objective == Objective::latency) {
     add(detail::earliest_arrival_bound(type_data(), tasks), "earliest arrival");
-    add(detail::positional_latency_bound(type_data(), tasks), "positional assignment (Hungarian, dual)");
+    if (!stop()) add(detail::positional_latency_bound(type_data(), tasks), "positional assignment (Hungarian, dual)");
   } else {
     // Cheapest entry: every task is entered once and the base at least once, by some eligible type.
     double entries = 0.0, home = n == 0 ? 0.0 : inf;
@@ -103,7 +209,9 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
       entries += entry;
     }
     add(entries + home, "cheapest-entry");
+    if (stop()) return with_best(report);
     add(detail::assignment_bound(type_data(), tasks), "assignment (Hungarian, dual)");
+    if (stop()) return with_best(report);
     std::vector<detail::WalkType> walk_types;
     for (std::size_t slot = 0; slot < types.size(); ++slot) {
       const VehicleType& type = instance.vehicle_types()[types[slot]];
@@ -116,14 +224,19 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
   }
 
   // The set-partitioning LP is a makespan or distance bound: latency has none.
-  if (n > 0 && n <= options.max_enumerated_tasks && options.objective != Objective::latency) {
+  if (n > 0 && n <= options.max_enumerated_tasks && options.objective != Objective::latency && !stop()) {
     const double cheap = std::max(report.bounds[0].value, report.bounds[1].value);
     add(detail::set_partitioning_bound(instance, travel, options.objective, cheap, options.upper_bound),
         "set-partitioning LP (Ipopt, Lagrangian dual)");
   }
-  if (options.column_generation_time_limit_s > 0.0) {
+  if (options.column_generation_time_limit_s > 0.0 && !stop()) {
     ColumnGenerationOptions cg;
     cg.time_limit_s = options.column_generation_time_limit_s;
+    if (options.deadline) {
+      // Its own limit holds what it proves by then valid (column_generation.h): the time left is such a limit.
+      const double left = std::chrono::duration<double>(*options.deadline - std::chrono::steady_clock::now()).count();
+      cg.time_limit_s = std::max(std::min(cg.time_limit_s, left), 1e-3);
+    }
     double proven = 0.0;
     for (const LowerBound& b : report.bounds) proven = std::max(proven, b.value);
     const ColumnGenerationResult r =
