@@ -7,6 +7,7 @@ add_library(rescueplan_heuristics STATIC
   genetic_algorithm.cpp
   genetic_options.cpp
   kmeans.cpp
+  memetic/circle_sector.h
   memetic/cost_evaluator.h
   memetic/crossover.cpp
   memetic/local_search.cpp
@@ -20,6 +21,7 @@ add_library(rescueplan_heuristics STATIC
   memetic/search_data.cpp
   memetic/search_solution.cpp
   memetic/split.cpp
+  memetic/swap_star.cpp
   memetic/swap_tasks.cpp
   memetic/transfer_task.cpp
   memetic/two_opt.cpp

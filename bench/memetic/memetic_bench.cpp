@@ -10,7 +10,7 @@
 //   memetic_bench large [seeds] [time_s] [tasks] a generated scenario (tasks, 0.32 x tasks UAVs, 0.16 x tasks
 //                                          UGVs, 80 obstacles, seed 1), makespan: wall time, offspring, when
 //                                          the first offspring came
-// Seeds are 1..seeds; the Rng of a run is Rng(seed).
+// Seeds are 1..seeds; the Rng of a run is Rng(seed). --no-swap-star anywhere: the memetic without SWAP*.
 
 #include <algorithm>
 #include <chrono>
@@ -44,6 +44,14 @@ namespace {
 // The shared directory beside the checkout; RESCUEPLAN_SHARED in the environment overrides it (a git
 // worktree sits one level deeper than the checkout it came from).
 const std::string benchmarks = std::string(std::getenv("RESCUEPLAN_SHARED") ? std::getenv("RESCUEPLAN_SHARED") : RESCUEPLAN_SHARED_DIR) + "/benchmarks/";
+
+// The defaults, but for SWAP*, which --no-swap-star (anywhere on the command line) turns off to compare.
+bool use_swap_star = true;
+MemeticOptions bench_options() {
+  MemeticOptions o;
+  o.swap_star = use_swap_star;
+  return o;
+}
 
 // A gap of -1e-13 % is rounding in the sums, not a run below the optimum; print it as 0.
 double clean(double percent) { return std::abs(percent) < 1e-9 ? 0.0 : percent; }
@@ -132,7 +140,7 @@ void small(int seeds, double time_s) {
         continue;
       }
       const double opt = value_of(dp, obj);
-      MemeticOptions o;
+      MemeticOptions o = bench_options();
       o.objective = obj;
       o.time_limit_s = time_s;
       std::vector<double> values;
@@ -204,7 +212,7 @@ void paper(int seeds, double time_s) {
       return ega;
     };
     const Stats paper_ega = baseline(Objective::distance), makespan_ega = baseline(Objective::makespan);
-    MemeticOptions o;
+    MemeticOptions o = bench_options();
     o.time_limit_s = time_s;
     const Stats m = run_seeds(inst, tm, o, seeds);
     exact::LowerBoundOptions lo;
@@ -235,7 +243,7 @@ void cvrp(int seeds, double time_s) {
     const int vehicles = std::stoi(key.substr(key.rfind('/') + 1));
     const Instance inst = read_benchmark(benchmarks + "cvrp/" + name + ".vrp", {vehicles, EuclideanRule::rounded});
     const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
-    MemeticOptions o;
+    MemeticOptions o = bench_options();
     o.objective = Objective::distance;
     o.time_limit_s = time_s;
     const Stats s = run_seeds(inst, tm, o, seeds);
@@ -258,7 +266,7 @@ void mtsp(int seeds, double time_s) {
       const double bk = known.at(std::string(name) + "/mtsp-minmax/" + std::to_string(m));
       const Instance inst = read_benchmark(benchmarks + "tsp/" + name + ".tsp", {m, EuclideanRule::real});
       const TravelMatrices tm = travel_matrices(inst, DistanceModel::geodesic);
-      MemeticOptions o;
+      MemeticOptions o = bench_options();
       o.objective = Objective::makespan;
       o.time_limit_s = time_s;
       const Stats s = run_seeds(inst, tm, o, seeds);
@@ -288,7 +296,7 @@ void mission(int seeds, double time_s) {
       Stats latency, makespan;
       double offspring = 0.0;
       for (int seed = 1; seed <= seeds; ++seed) {
-        MemeticOptions o;
+        MemeticOptions o = bench_options();
         o.objective = objective;
         o.time_limit_s = time_s;
         o.seed = seed;
@@ -334,7 +342,7 @@ void x_set(int seeds, double time_s, int max_n, int min_n) {
     Stats s;
     double offspring = 0.0;
     for (int seed = 1; seed <= seeds; ++seed) {
-      MemeticOptions o;
+      MemeticOptions o = bench_options();
       o.objective = Objective::distance;
       o.time_limit_s = time_s;
       o.seed = seed;
@@ -371,7 +379,7 @@ void large(int seeds, double time_s, int tasks) {
   std::printf("| Seed | Limit s | Wall s | Offspring | First offspring s | Makespan s | Distance m | Status |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (int seed = 1; seed <= seeds; ++seed) {
-    MemeticOptions o;
+    MemeticOptions o = bench_options();
     o.time_limit_s = time_s;
     o.seed = seed;
     Rng rng(static_cast<std::uint64_t>(seed));
@@ -386,6 +394,13 @@ void large(int seeds, double time_s, int tasks) {
 }
 
 int main(int argc, char** argv) {
+  std::vector<char*> args;
+  for (int k = 0; k < argc; ++k) {
+    if (std::string(argv[k]) == "--no-swap-star") use_swap_star = false;
+    else args.push_back(argv[k]);
+  }
+  argc = static_cast<int>(args.size());
+  argv = args.data();
   const std::string mode = argc > 1 ? argv[1] : "small";
   const int seeds = argc > 2 ? std::stoi(argv[2]) : 10;
   const double time_s = argc > 3 ? std::stod(argv[3]) : 2.0;
@@ -397,7 +412,7 @@ int main(int argc, char** argv) {
   else if (mode == "x") x_set(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1001, argc > 5 ? std::stoi(argv[5]) : 0);
   else if (mode == "large") large(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1000);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star]\n");
     return 2;
   }
   return 0;

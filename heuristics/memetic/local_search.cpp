@@ -8,6 +8,7 @@
 #include "heuristics/memetic/or_opt.h"
 #include "heuristics/memetic/relocate.h"
 #include "heuristics/memetic/resequence_route.h"
+#include "heuristics/memetic/swap_star.h"
 #include "heuristics/memetic/swap_tasks.h"
 #include "heuristics/memetic/transfer_task.h"
 #include "heuristics/memetic/two_opt.h"
@@ -22,7 +23,8 @@ class Search {
   Search(SearchSolution& s, const CostEvaluator& ce, const LocalSearchOptions& o, const Termination& stop,
          const Progress& progress)
       : s_(s), ce_(ce), o_(o), stop_(stop), progress_(progress), changed_at_(s.num_routes(), 0),
-        resequenced_at_(s.num_routes(), -1) {}
+        resequenced_at_(s.num_routes(), -1), swap_star_at_(s.num_routes(), -1),
+        swap_star_longest_(s.num_routes(), 0) {}
 
   // Moves applied so far (a clock), and whether routes r1 and r2 are unchanged since clock value t.
   std::int64_t clock() const { return clock_; }
@@ -99,6 +101,32 @@ class Search {
     return false;
   }
 
+  // SWAP* between the pairs of non-empty routes (a before b in route index) whose sectors overlap, in the
+  // given route order, skipping a pair when neither route changed since a's last try (and, under the
+  // makespan objective, the longest routes stood still: a move's change depends on them), as HGS-CVRP does.
+  bool swap_star(const std::vector<std::size_t>& order) {
+    const bool watch_longest = ce_.objective() == Objective::makespan;
+    bool any = false;
+    for (std::size_t ra : order) {
+      if (should_stop()) break;
+      const std::int64_t last = swap_star_at_[ra];
+      const bool skip = last >= 0 && (!watch_longest || swap_star_longest_[ra] == s_.longest_version());
+      swap_star_at_[ra] = clock_;
+      swap_star_longest_[ra] = s_.longest_version();
+      for (std::size_t rb : order) {
+        if (rb <= ra || s_.route(ra).empty() || s_.route(rb).empty()) continue;
+        if (skip && std::max(changed_at_[ra], changed_at_[rb]) <= last) continue;
+        if (!swap_star_.sectors_overlap(s_, ra, changed_at_[ra], rb, changed_at_[rb])) continue;
+        const SwapStarMove m = swap_star_.best(s_, ce_, ra, changed_at_[ra], rb, changed_at_[rb]);
+        // The estimate only picks the move; the sums from scratch decide.
+        if (m.found() && attempt(ra, rb, [&] { return SwapStar::exact_delta(s_, ce_, m); },
+                                 [&] { SwapStar::apply(s_, m); }))
+          any = true;
+      }
+    }
+    return any;
+  }
+
   bool resequence() {
     bool any = false;
     for (std::size_t r = 0; r < s_.num_routes() && !should_stop(); ++r) {
@@ -163,8 +191,11 @@ class Search {
   TwoOptStar two_opt_star_;
   TransferTask transfer_;
   ResequenceRoute reseq_;
+  SwapStar swap_star_;
   std::int64_t clock_ = 0;
   std::vector<std::int64_t> changed_at_, resequenced_at_;  // per route: clock of its last change, last try
+  std::vector<std::int64_t> swap_star_at_;                 // per route: clock of its last SWAP* try as route a
+  std::vector<std::uint64_t> swap_star_longest_;           // ... and the longest routes' version then
   std::vector<std::size_t> candidates_;                    // try_transfer's routes
 };
 
@@ -189,6 +220,14 @@ LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const 
   // latency the makespan is only the tie-break, and a move that would improve the tie-break alone after a
   // change elsewhere is given up.
   const bool watch_longest = ce.objective() == Objective::makespan;
+  // SWAP*'s route order is drawn only when it runs, so that without it the search draws what it drew before.
+  const bool swap_star = options.swap_star && !s.data().mission();
+  std::vector<std::size_t> route_order;
+  if (swap_star) {
+    route_order.resize(s.num_routes());
+    std::iota(route_order.begin(), route_order.end(), std::size_t{0});
+    rng.shuffle(route_order);
+  }
   std::vector<std::int64_t> searched_at(n + 1, -1);  // per task: the clock when its neighbourhood was searched
   std::vector<std::uint64_t> searched_longest(n + 1, 0);
   for (bool improved = true; improved && !search.stats.stopped;) {
@@ -206,6 +245,7 @@ LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const 
       if (skip && search.clock() <= last) continue;  // no route changed: every transfer was rejected then
       if (search.try_transfer(u, neighbours[u])) improved = true;
     }
+    if (swap_star && !search.stats.stopped && search.swap_star(route_order)) improved = true;
     if (!improved && !search.stats.stopped && search.resequence()) improved = true;
   }
   return search.stats;

@@ -3,7 +3,10 @@
 // nearest tasks v) with Relocate (u after v, u before v), SwapTasks, OrOpt (segments of 2 and 3, both
 // directions), TwoOpt (same route) and TwoOptStar (different routes); TransferTask of u into the routes of
 // another type that serve u's neighbours and into one empty vehicle per type; then ResequenceRoute
-// (Held-Karp) on short routes changed since their last try.
+// (Held-Karp) on short routes changed since their last try. With swap_star, after each pass over the tasks,
+// SWAP* (swap_star.h) between every two non-empty routes whose sectors around the base overlap and one of
+// which changed since the last try; not under the mission model, where a route's cost is not a function of
+// its length and SWAP*'s cheapest positions mean nothing.
 // Repeats until no move improves the evaluator's cost by more than improvement_tolerance (relative), or until
 // the termination condition holds.
 
@@ -25,6 +28,7 @@ inline constexpr double improvement_tolerance = 1e-9;
 
 struct LocalSearchOptions {
   int held_karp_max_tasks = 10;
+  bool swap_star = true;
 };
 
 struct LocalSearchStats {

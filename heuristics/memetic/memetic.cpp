@@ -70,7 +70,7 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
       needs_mission_timing(instance, options.objective) ? std::optional(options.objective) : std::nullopt;
   const SearchData data(instance, travel, options.granular_neighbours, mission);
   PenaltyManager penalties(data, options);
-  const LocalSearchOptions ls_options{options.held_karp_max_tasks};
+  const LocalSearchOptions ls_options{options.held_karp_max_tasks, options.swap_star};
   const CostEvaluator exact(options.objective, options.tie_weight, 0.0, 0.0);  // compares feasible solutions
   Population population({options.min_population, options.generation_size, options.elite, options.close});
 

@@ -45,6 +45,7 @@ void MemeticOptions::record(MethodRecord& method, const std::string& prefix) con
   set_method(method, prefix + "restart_after", restart_after);
   set_method(method, prefix + "granular_neighbours", std::int64_t{granular_neighbours});
   set_method(method, prefix + "held_karp_max_tasks", std::int64_t{held_karp_max_tasks});
+  set_method(method, prefix + "swap_star", swap_star);
   set_method(method, prefix + "target_feasible", target_feasible);
   set_method(method, prefix + "penalty_update_interval", std::int64_t{penalty_update_interval});
   set_method(method, prefix + "repair_probability", repair_probability);

@@ -38,6 +38,9 @@ struct MemeticOptions {
   // held_karp_max_tasks tasks are resequenced exactly (Held-Karp) when the moves are exhausted.
   int granular_neighbours = 20;
   int held_karp_max_tasks = 10;
+  // SWAP* between routes whose sectors around the base overlap (heuristics/memetic/swap_star.h); not under
+  // the mission model.
+  bool swap_star = true;
 
   // Penalties for payload and range excess, adapted every penalty_update_interval local searches towards
   // target_feasible feasible local-search outcomes; infeasible outcomes are repaired with probability

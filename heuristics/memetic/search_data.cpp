@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 namespace rescueplan::heuristics::memetic {
@@ -35,6 +36,14 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
   for (std::size_t i = 1; i <= n; ++i)
     for (const DistanceMatrix* m : {&travel.air, &travel.ground})
       if (m->reachable(0, i)) max_distance_ = std::max(max_distance_, (*m)(0, i));
+
+  angle_.assign(n + 1, 0);
+  for (std::size_t i = 1; i <= n; ++i) {
+    const geometry::Point d = instance.location(i) - instance.base();
+    if (d.x == 0.0 && d.y == 0.0) continue;
+    const double turns = std::atan2(d.y, d.x) / (2.0 * std::numbers::pi);  // in [-1/2, 1/2]
+    angle_[i] = static_cast<int>(std::lround(turns * 65536.0)) & 0xffff;
+  }
 
   auto closeness = [&](std::size_t i, std::size_t j) {
     return std::min(travel.air(i, j) + travel.air(j, i), travel.ground(i, j) + travel.ground(j, i));

@@ -53,6 +53,9 @@ class SearchData {
   // The vehicles of a type, in instance order.
   const std::vector<std::size_t>& vehicles_of_type(std::size_t type) const { return vehicles_of_type_[type]; }
   const std::vector<std::size_t>& neighbours(std::size_t node) const { return neighbours_[node]; }
+  // The polar angle of a task around the base, in 1/65536 of a turn (0 for the base and for a task on it):
+  // SWAP* compares the circle sectors of routes in these units (circle_sector.h).
+  int angle(std::size_t node) const { return angle_[node]; }
   double max_demand() const { return max_demand_; }
   double max_distance() const { return max_distance_; }  // largest finite base-task distance over kinds
   double min_speed() const { return min_speed_; }
@@ -63,6 +66,7 @@ class SearchData {
   std::vector<int> type_counts_;
   std::vector<std::vector<std::size_t>> vehicles_of_type_;
   std::vector<std::vector<std::size_t>> neighbours_;
+  std::vector<int> angle_;
   double max_demand_ = 0.0, max_distance_ = 0.0, min_speed_ = 1.0, max_priority_ = 1.0;
   const Instance* instance_;
   std::optional<Objective> mission_;

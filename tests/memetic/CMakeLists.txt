@@ -6,6 +6,7 @@ rescueplan_add_test(memetic_tests
   relocate_test.cpp
   resequence_route_test.cpp
   split_test.cpp
+  swap_star_test.cpp
   swap_tasks_test.cpp
   transfer_task_test.cpp
   two_opt_star_test.cpp

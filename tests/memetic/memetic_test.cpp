@@ -36,6 +36,7 @@ TEST(Memetic, ResultIsFeasibleAndRecordsItsOptions) {
     ASSERT_NE(alloc, nullptr);
     EXPECT_EQ(std::get<std::string>(*alloc), "memetic");
     EXPECT_NE(find_method(r.result.method, "memetic.restart_after"), nullptr);
+    EXPECT_NE(find_method(r.result.method, "memetic.swap_star"), nullptr);
     EXPECT_NE(find_method(r.result.method, "seed"), nullptr);
   }
 }
@@ -85,11 +86,16 @@ TEST(Memetic, FindsTheBruteForceOptimumOnTinyInstances) {
     const TravelMatrices tm = testing::euclidean(inst);
     for (Objective objective : {Objective::makespan, Objective::distance}) {
       const double optimum = brute_force_optimum(inst, tm, objective);
-      Rng rng(seed);
-      const SolveResult r = solve_memetic(inst, tm, iterations(objective, 200), rng);
-      ASSERT_EQ(r.status, PlanStatus::feasible) << r.reason << " seed " << seed << " " << to_string(objective);
-      const double got = objective == Objective::makespan ? r.cost.makespan_s : r.cost.total_distance_m;
-      EXPECT_NEAR(got, optimum, 1e-6 * optimum) << "seed " << seed << " " << to_string(objective);
+      for (bool swap_star : {true, false}) {
+        Rng rng(seed);
+        MemeticOptions o = iterations(objective, 200);
+        o.swap_star = swap_star;
+        const SolveResult r = solve_memetic(inst, tm, o, rng);
+        ASSERT_EQ(r.status, PlanStatus::feasible) << r.reason << " seed " << seed << " " << to_string(objective);
+        const double got = objective == Objective::makespan ? r.cost.makespan_s : r.cost.total_distance_m;
+        EXPECT_NEAR(got, optimum, 1e-6 * optimum)
+            << "seed " << seed << " " << to_string(objective) << " swap_star " << swap_star;
+      }
     }
   }
 }

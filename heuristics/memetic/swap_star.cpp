@@ -1,0 +1,198 @@
+#include "heuristics/memetic/swap_star.h"
+
+#include <cmath>
+
+namespace rescueplan::heuristics::memetic {
+
+namespace {
+
+// Length change of removing the task at position i of r.
+double removal(const SearchRoute& r, std::size_t i) {
+  const auto& n = r.nodes;
+  const DistanceMatrix& m = r.matrix();
+  return m(n[i - 1], n[i + 1]) - m(n[i - 1], n[i]) - m(n[i], n[i + 1]);
+}
+
+// Length change of putting x after position p of r (between nodes p and p + 1).
+double insertion(const SearchRoute& r, std::size_t p, std::size_t x) {
+  const auto& n = r.nodes;
+  const DistanceMatrix& m = r.matrix();
+  return m(n[p], x) + m(x, n[p + 1]) - m(n[p], n[p + 1]);
+}
+
+// A position to put a task after, and the change of length.
+struct Cheapest {
+  double cost = std::numeric_limits<double>::infinity();
+  std::size_t after = no_position;
+};
+
+}  // namespace
+
+void SwapStar::ThreeBest::add(double c, std::size_t position) {
+  if (!(c < cost[2])) return;  // also drops NaN (an unreachable leg)
+  std::size_t k = 2;
+  for (; k > 0 && c < cost[k - 1]; --k) {
+    cost[k] = cost[k - 1];
+    after[k] = after[k - 1];
+  }
+  cost[k] = c;
+  after[k] = position;
+}
+
+SwapStar::RouteCache& SwapStar::cache(const SearchSolution& s, std::size_t r, std::int64_t version) {
+  if (routes_.size() < s.num_routes()) routes_.resize(s.num_routes());
+  RouteCache& c = routes_[r];
+  if (c.version != version) {
+    c.version = version;
+    c.insertions.clear();
+    const auto& n = s.route(r).nodes;
+    c.sector = CircleSector(n.size() > 2 ? s.data().angle(n[1]) : 0);
+    for (std::size_t k = 2; k + 1 < n.size(); ++k) c.sector.extend(s.data().angle(n[k]));
+  }
+  return c;
+}
+
+const SwapStar::ThreeBest& SwapStar::insertions(const SearchSolution& s, RouteCache& c, std::size_t r,
+                                                std::size_t node) {
+  auto [it, added] = c.insertions.try_emplace(node);
+  if (added) {
+    const SearchRoute& route = s.route(r);
+    for (std::size_t p = 0; p + 1 < route.nodes.size(); ++p) it->second.add(insertion(route, p, node), p);
+  }
+  return it->second;
+}
+
+bool SwapStar::sectors_overlap(const SearchSolution& s, std::size_t ra, std::int64_t version_a, std::size_t rb,
+                               std::int64_t version_b) {
+  const CircleSector a = cache(s, ra, version_a).sector;
+  return overlap(a, cache(s, rb, version_b).sector);
+}
+
+namespace {
+
+// The cheapest position for x in r once the task at position j leaves (j = 0: none leaves), from x's three
+// cheapest insertions into r as it stands: j spoils only the two positions beside it, and j's own place
+// (between its neighbours) is priced apart.
+template <class Best>
+Cheapest cheapest_without(const SearchRoute& r, const Best& best, std::size_t x, std::size_t j) {
+  Cheapest out;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::size_t p = best.after[k];
+    if (p == no_position) break;
+    if (j != 0 && (p == j - 1 || p == j)) continue;
+    out = {best.cost[k], p};
+    break;
+  }
+  if (j != 0) {
+    const auto& n = r.nodes;
+    const DistanceMatrix& m = r.matrix();
+    const double c = m(n[j - 1], x) + m(x, n[j + 1]) - m(n[j - 1], n[j + 1]);
+    if (out.after == no_position || c < out.cost) out = {c, j - 1};
+  }
+  return out;
+}
+
+}  // namespace
+
+SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, std::size_t ra, std::int64_t version_a,
+                            std::size_t rb, std::int64_t version_b) {
+  RouteCache& ca = cache(s, ra, version_a);
+  RouteCache& cb = cache(s, rb, version_b);
+  const SearchRoute& a = s.route(ra);
+  const SearchRoute& b = s.route(rb);
+  const SearchData& d = s.data();
+  const std::size_t na = a.size(), nb = b.size();
+  of_a_.assign(na + 1, nullptr);
+  of_b_.assign(nb + 1, nullptr);
+  for (std::size_t i = 1; i <= na; ++i) of_a_[i] = &insertions(s, cb, rb, a.nodes[i]);
+  for (std::size_t j = 1; j <= nb; ++j) of_b_[j] = &insertions(s, ca, ra, b.nodes[j]);
+
+  SwapStarMove out;
+  out.route_a = ra;
+  out.route_b = rb;
+  const RouteStats sa0 = a.stats(), sb0 = b.stats();
+  auto consider = [&](std::size_t i, std::size_t j, const Cheapest& into_b, const Cheapest& into_a) {
+    RouteStats sa = sa0, sb = sb0;
+    if (i != 0) {
+      const std::size_t u = a.nodes[i];
+      sa.length_m += removal(a, i);
+      sa.load_kg -= d.demand(u);
+      sa.service_s -= d.service(u);
+      sb.length_m += into_b.cost;
+      sb.load_kg += d.demand(u);
+      sb.service_s += d.service(u);
+    }
+    if (j != 0) {
+      const std::size_t v = b.nodes[j];
+      sb.length_m += removal(b, j);
+      sb.load_kg -= d.demand(v);
+      sb.service_s -= d.service(v);
+      sa.length_m += into_a.cost;
+      sa.load_kg += d.demand(v);
+      sa.service_s += d.service(v);
+    }
+    const double delta = s.delta(ce, ra, sa, rb, sb);
+    if (delta < out.delta) {
+      out.delta = delta;
+      out.i = i;
+      out.j = j;
+      out.into_b_after = i != 0 ? into_b.after : no_position;
+      out.into_a_after = j != 0 ? into_a.after : no_position;
+    }
+  };
+  for (std::size_t i = 1; i <= na; ++i) {
+    for (std::size_t j = 1; j <= nb; ++j) {
+      const Cheapest into_b = cheapest_without(b, *of_a_[i], a.nodes[i], j);
+      const Cheapest into_a = cheapest_without(a, *of_b_[j], b.nodes[j], i);
+      if (into_b.after == no_position || into_a.after == no_position) continue;
+      consider(i, j, into_b, into_a);
+    }
+  }
+  for (std::size_t i = 1; i <= na; ++i)
+    if (of_a_[i]->after[0] != no_position) consider(i, 0, {of_a_[i]->cost[0], of_a_[i]->after[0]}, {});
+  for (std::size_t j = 1; j <= nb; ++j)
+    if (of_b_[j]->after[0] != no_position) consider(0, j, {}, {of_b_[j]->cost[0], of_b_[j]->after[0]});
+  if (!std::isfinite(out.delta)) return SwapStarMove{};
+  return out;
+}
+
+std::vector<std::size_t> SwapStar::tasks_after(const SearchSolution& s, const SwapStarMove& m, bool route_a) {
+  const SearchRoute& r = s.route(route_a ? m.route_a : m.route_b);
+  const std::size_t leaving = route_a ? m.i : m.j;
+  const std::size_t after = route_a ? m.into_a_after : m.into_b_after;
+  const std::size_t entering = after == no_position ? 0 : route_a ? s.route(m.route_b).nodes[m.j] : s.route(m.route_a).nodes[m.i];
+  std::vector<std::size_t> tasks;
+  tasks.reserve(r.size() + 1);
+  for (std::size_t k = 0; k <= r.size(); ++k) {
+    if (k >= 1 && k != leaving) tasks.push_back(r.nodes[k]);
+    if (k == after) tasks.push_back(entering);
+  }
+  return tasks;
+}
+
+double SwapStar::exact_delta(const SearchSolution& s, const CostEvaluator& ce, const SwapStarMove& m) {
+  if (!m.found()) return std::numeric_limits<double>::infinity();
+  auto stats_of = [&](std::size_t r, const std::vector<std::size_t>& tasks) {
+    const DistanceMatrix& mat = s.route(r).matrix();
+    RouteStats st;
+    std::size_t prev = 0;
+    for (std::size_t x : tasks) {  // in set_route's order, so the sums round alike
+      st.length_m += mat(prev, x);
+      st.load_kg += s.data().demand(x);
+      st.service_s += s.data().service(x);
+      prev = x;
+    }
+    st.length_m += mat(prev, 0);
+    return st;
+  };
+  return s.delta(ce, m.route_a, stats_of(m.route_a, tasks_after(s, m, true)), m.route_b,
+                 stats_of(m.route_b, tasks_after(s, m, false)));
+}
+
+void SwapStar::apply(SearchSolution& s, const SwapStarMove& m) {
+  const std::vector<std::size_t> ta = tasks_after(s, m, true), tb = tasks_after(s, m, false);
+  s.set_route(m.route_a, ta);
+  s.set_route(m.route_b, tb);
+}
+
+}  // namespace rescueplan::heuristics::memetic
