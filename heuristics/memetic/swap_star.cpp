@@ -132,6 +132,7 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
       sa.service_s += d.service(v);
     }
     const double delta = s.delta(ce, ra, sa, rb, sb);
+    // Fixed order and strict comparison: the first of equal moves wins, on any machine.
     if (delta < out.delta) {
       out.delta = delta;
       out.i = i;
@@ -140,8 +141,24 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
       out.into_a_after = j != 0 ? into_a.after : no_position;
     }
   };
+  // HGS-CVRP's filter: with the triangle inequality no insertion shortens a route, and the cost grows with
+  // the routes' lengths, so the change with the removals alone bounds a pair's change from below; a pair
+  // whose bound gains no more than the best pair so far is not priced further. Where the inequality fails
+  // (rounded distances) it may skip a pair that would gain; it never lets a move through.
+  rem_a_.assign(na + 1, 0.0);
+  rem_b_.assign(nb + 1, 0.0);
+  for (std::size_t i = 1; i <= na; ++i) rem_a_[i] = removal(a, i);
+  for (std::size_t j = 1; j <= nb; ++j) rem_b_[j] = removal(b, j);
+  auto bound = [&](std::size_t i, std::size_t j) {
+    const std::size_t u = a.nodes[i], v = b.nodes[j];
+    const double dl = d.demand(v) - d.demand(u), ds = d.service(v) - d.service(u);
+    const RouteStats sa{sa0.length_m + rem_a_[i], sa0.load_kg + dl, sa0.service_s + ds};
+    const RouteStats sb{sb0.length_m + rem_b_[j], sb0.load_kg - dl, sb0.service_s - ds};
+    return s.delta(ce, ra, sa, rb, sb);
+  };
   for (std::size_t i = 1; i <= na; ++i) {
     for (std::size_t j = 1; j <= nb; ++j) {
+      if (!(bound(i, j) < std::min(out.delta, 0.0))) continue;
       const Cheapest into_b = cheapest_without(b, *of_a_[i], a.nodes[i], j);
       const Cheapest into_a = cheapest_without(a, *of_b_[j], b.nodes[j], i);
       if (into_b.after == no_position || into_a.after == no_position) continue;

@@ -77,6 +77,7 @@ class SwapStar {
 
   std::vector<RouteCache> routes_;
   std::vector<const ThreeBest*> of_a_, of_b_;  // scratch: per task of route a, its insertions into b; and back
+  std::vector<double> rem_a_, rem_b_;            // scratch: per task, the change of length of removing it
 };
 
 }  // namespace rescueplan::heuristics::memetic

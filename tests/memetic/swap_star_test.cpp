@@ -70,8 +70,8 @@ double brute_force_best(const SearchSolution& s, const CostEvaluator& ce, std::s
 }
 
 // Random solutions of small heterogeneous instances (UAVs and UGVs: two matrices, speeds, payloads and
-// ranges), both objectives: the best move found from the three cheapest insertions is the best of all
-// exchanges, its estimate is its exact change, and applying it changes the cost by that much.
+// ranges), both objectives: when some exchange gains, the move found from the three cheapest insertions is
+// the best of all exchanges, its estimate is its exact change, and applying it changes the cost by that much.
 TEST(SwapStar, FindsTheBestExchangeOfBruteForce) {
   int compared = 0, improving = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
@@ -90,6 +90,11 @@ TEST(SwapStar, FindsTheBestExchangeOfBruteForce) {
         SwapStar star;
         const SwapStarMove m = star.best(s, ce, ra, 0, rb, 0);
         const double brute = brute_force_best(s, ce, ra, rb);
+        // Pairs that cannot gain are not priced to the end (the filter), so only a gain is matched.
+        if (brute >= -tolerance) {
+          EXPECT_TRUE(!m.found() || m.delta >= -tolerance) << "seed " << seed << " trial " << trial;
+          continue;
+        }
         ASSERT_TRUE(m.found()) << "seed " << seed << " trial " << trial;
         EXPECT_NEAR(m.delta, brute, tolerance) << "seed " << seed << " trial " << trial << " " << to_string(objective);
         const double exact = SwapStar::exact_delta(s, ce, m);
@@ -106,7 +111,7 @@ TEST(SwapStar, FindsTheBestExchangeOfBruteForce) {
       }
     }
   }
-  EXPECT_GE(compared, 200);
+  EXPECT_GE(compared, 50);
   EXPECT_GE(improving, 50);
 }
 
