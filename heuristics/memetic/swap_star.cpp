@@ -40,7 +40,6 @@ void SwapStar::ThreeBest::add(double c, std::size_t position) {
 }
 
 SwapStar::RouteCache& SwapStar::cache(const SearchSolution& s, std::size_t r, std::int64_t version) {
-  if (routes_.size() < s.num_routes()) routes_.resize(s.num_routes());
   RouteCache& c = routes_[r];
   if (c.version != version) {
     c.version = version;
@@ -64,6 +63,7 @@ const SwapStar::ThreeBest& SwapStar::insertions(const SearchSolution& s, RouteCa
 
 bool SwapStar::sectors_overlap(const SearchSolution& s, std::size_t ra, std::int64_t version_a, std::size_t rb,
                                std::int64_t version_b) {
+  if (routes_.size() < s.num_routes()) routes_.resize(s.num_routes());
   const CircleSector a = cache(s, ra, version_a).sector;
   return overlap(a, cache(s, rb, version_b).sector);
 }
@@ -96,16 +96,26 @@ Cheapest cheapest_without(const SearchRoute& r, const Best& best, std::size_t x,
 
 SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, std::size_t ra, std::int64_t version_a,
                             std::size_t rb, std::int64_t version_b) {
+  if (routes_.size() < s.num_routes()) routes_.resize(s.num_routes());  // before references into it are held
   RouteCache& ca = cache(s, ra, version_a);
   RouteCache& cb = cache(s, rb, version_b);
   const SearchRoute& a = s.route(ra);
   const SearchRoute& b = s.route(rb);
   const SearchData& d = s.data();
   const std::size_t na = a.size(), nb = b.size();
+  // A task's insertions are looked up (and computed, when its route changed) only for a pair the filter
+  // below lets through: at 1,000 customers computing them for every task of both routes was a sixth of the
+  // search's time.
   of_a_.assign(na + 1, nullptr);
   of_b_.assign(nb + 1, nullptr);
-  for (std::size_t i = 1; i <= na; ++i) of_a_[i] = &insertions(s, cb, rb, a.nodes[i]);
-  for (std::size_t j = 1; j <= nb; ++j) of_b_[j] = &insertions(s, ca, ra, b.nodes[j]);
+  auto into_b_of = [&](std::size_t i) -> const ThreeBest& {
+    if (!of_a_[i]) of_a_[i] = &insertions(s, cb, rb, a.nodes[i]);
+    return *of_a_[i];
+  };
+  auto into_a_of = [&](std::size_t j) -> const ThreeBest& {
+    if (!of_b_[j]) of_b_[j] = &insertions(s, ca, ra, b.nodes[j]);
+    return *of_b_[j];
+  };
 
   SwapStarMove out;
   out.route_a = ra;
@@ -156,19 +166,33 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
     const RouteStats sb{sb0.length_m + rem_b_[j], sb0.load_kg - dl, sb0.service_s - ds};
     return s.delta(ce, ra, sa, rb, sb);
   };
+  // The same bound for a task that moves alone (i = 0 or j = 0: none leaves that route).
+  auto one_sided_bound = [&](std::size_t i, std::size_t j) {
+    const std::size_t x = i != 0 ? a.nodes[i] : b.nodes[j];
+    const double dl = i != 0 ? -d.demand(x) : d.demand(x), ds = i != 0 ? -d.service(x) : d.service(x);
+    const RouteStats sa{sa0.length_m + (i != 0 ? rem_a_[i] : 0.0), sa0.load_kg + dl, sa0.service_s + ds};
+    const RouteStats sb{sb0.length_m + (j != 0 ? rem_b_[j] : 0.0), sb0.load_kg - dl, sb0.service_s - ds};
+    return s.delta(ce, ra, sa, rb, sb);
+  };
   for (std::size_t i = 1; i <= na; ++i) {
     for (std::size_t j = 1; j <= nb; ++j) {
       if (!(bound(i, j) < std::min(out.delta, 0.0))) continue;
-      const Cheapest into_b = cheapest_without(b, *of_a_[i], a.nodes[i], j);
-      const Cheapest into_a = cheapest_without(a, *of_b_[j], b.nodes[j], i);
+      const Cheapest into_b = cheapest_without(b, into_b_of(i), a.nodes[i], j);
+      const Cheapest into_a = cheapest_without(a, into_a_of(j), b.nodes[j], i);
       if (into_b.after == no_position || into_a.after == no_position) continue;
       consider(i, j, into_b, into_a);
     }
   }
-  for (std::size_t i = 1; i <= na; ++i)
-    if (of_a_[i]->after[0] != no_position) consider(i, 0, {of_a_[i]->cost[0], of_a_[i]->after[0]}, {});
-  for (std::size_t j = 1; j <= nb; ++j)
-    if (of_b_[j]->after[0] != no_position) consider(0, j, {}, {of_b_[j]->cost[0], of_b_[j]->after[0]});
+  for (std::size_t i = 1; i <= na; ++i) {
+    if (!(one_sided_bound(i, 0) < std::min(out.delta, 0.0))) continue;
+    const ThreeBest& best = into_b_of(i);
+    if (best.after[0] != no_position) consider(i, 0, {best.cost[0], best.after[0]}, {});
+  }
+  for (std::size_t j = 1; j <= nb; ++j) {
+    if (!(one_sided_bound(0, j) < std::min(out.delta, 0.0))) continue;
+    const ThreeBest& best = into_a_of(j);
+    if (best.after[0] != no_position) consider(0, j, {}, {best.cost[0], best.after[0]});
+  }
   if (!std::isfinite(out.delta)) return SwapStarMove{};
   return out;
 }
