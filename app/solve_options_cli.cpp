@@ -91,6 +91,9 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o, const std:
                      "memetic: offspring without improvement before it stops")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command.add_option("--memetic-swap-star", o.memetic.swap_star,
+                     "memetic: SWAP* between routes (true/false; never under the mission model, docs/heuristics.md)")
+      ->capture_default_str();
   command.add_option("--cmaes-sigma", o.cmaes.sigma0, "CMA-ES initial step in key space")->capture_default_str();
 }
 

@@ -37,6 +37,20 @@ TEST_F(SolveOptions, GaRunsWithTheGaMutationRateAndEgaWithItsOwn) {
   EXPECT_EQ(p["method"]["ga.max_generations"], 5);
 }
 
+TEST_F(SolveOptions, SwapStarIsOnByDefaultAndCanBeTurnedOff) {
+  const std::string plan = (dir / "plan.json").string();
+  for (const bool off : {false, true}) {
+    std::vector<std::string> args{"solve", kSmall, "--allocation", "memetic", "--memetic-iterations", "50", "--smooth", "none", "--out", plan};
+    if (off) {
+      args.push_back("--memetic-swap-star");
+      args.push_back("false");
+    }
+    ASSERT_EQ(rescueplan(args).exit_code, 0);
+    EXPECT_EQ(json::parse(slurp(plan))["method"]["memetic.swap_star"].get<bool>(), !off);
+  }
+  EXPECT_EQ(rescueplan({"solve", kSmall, "--allocation", "memetic", "--memetic-swap-star", "maybe", "--out", plan}).exit_code, 2);
+}
+
 TEST_F(SolveOptions, ExactIsNotResequencedByDefaultAndSaysOptimal) {
   const std::string plan = (dir / "plan.json").string();
   const Result r = rescueplan({"solve", kSmall, "--allocation", "exact", "--out", plan});
