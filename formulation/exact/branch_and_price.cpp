@@ -465,10 +465,9 @@ void Search::take_start(const Assignment& start) {
   if (!evaluated.feasible) return;
   for (std::size_t v = 0; v < start.routes.size(); ++v) {
     const std::vector<std::size_t>& route = start.routes[v];
-    std::vector<std::size_t> sizes = v < start.sortie_sizes.size() ? start.sortie_sizes[v] : std::vector<std::size_t>{};
-    std::size_t total = 0;
-    for (std::size_t s : sizes) total += s;
-    if (total != route.size()) sizes = {route.size()};  // no sortie split recorded: one sortie
+    // assignment_cost accepted the plan, so its sortie sizes (if any) sum to the route's size.
+    std::vector<std::size_t> sizes(start.sorties_of(v).begin(), start.sorties_of(v).end());
+    if (sizes.empty()) sizes = {route.size()};  // no sortie split recorded: one sortie
     const auto slot = std::find_if(slots_.begin(), slots_.end(),
                                    [&](const TypeSlot& s) { return s.type == instance_.vehicles()[v].type; });
     if (slot == slots_.end()) continue;

@@ -121,26 +121,20 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
   out.route_a = ra;
   out.route_b = rb;
   const RouteStats sa0 = a.stats(), sb0 = b.stats();
+  // Task x leaves `from` (its length changes by `removed`) and enters `to` at `inserted` more length.
+  auto shift = [&](std::size_t x, double removed, double inserted, RouteStats& from, RouteStats& to) {
+    from.length_m += removed;
+    from.load_kg -= d.demand(x);
+    from.service_s -= d.service(x);
+    to.length_m += inserted;
+    to.load_kg += d.demand(x);
+    to.service_s += d.service(x);
+  };
+  // Called only once rem_a_ and rem_b_ (below) hold every task's removal change.
   auto consider = [&](std::size_t i, std::size_t j, const Cheapest& into_b, const Cheapest& into_a) {
     RouteStats sa = sa0, sb = sb0;
-    if (i != 0) {
-      const std::size_t u = a.nodes[i];
-      sa.length_m += removal(a, i);
-      sa.load_kg -= d.demand(u);
-      sa.service_s -= d.service(u);
-      sb.length_m += into_b.cost;
-      sb.load_kg += d.demand(u);
-      sb.service_s += d.service(u);
-    }
-    if (j != 0) {
-      const std::size_t v = b.nodes[j];
-      sb.length_m += removal(b, j);
-      sb.load_kg -= d.demand(v);
-      sb.service_s -= d.service(v);
-      sa.length_m += into_a.cost;
-      sa.load_kg += d.demand(v);
-      sa.service_s += d.service(v);
-    }
+    if (i != 0) shift(a.nodes[i], rem_a_[i], into_b.cost, sa, sb);
+    if (j != 0) shift(b.nodes[j], rem_b_[j], into_a.cost, sb, sa);
     const double delta = s.delta(ce, ra, sa, rb, sb);
     // Fixed order and strict comparison: the first of equal moves wins, on any machine.
     if (delta < out.delta) {
