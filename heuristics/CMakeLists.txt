@@ -10,6 +10,7 @@ add_library(rescueplan_heuristics STATIC
   memetic/circle_sector.h
   memetic/cost_evaluator.h
   memetic/crossover.cpp
+  memetic/island.cpp
   memetic/local_search.cpp
   memetic/memetic.cpp
   memetic/memetic_options.cpp
@@ -40,8 +41,9 @@ add_library(rescueplan_heuristics STATIC
   swap_between_vehicles.cpp
 )
 add_library(rescueplan::heuristics ALIAS rescueplan_heuristics)
+find_package(Threads REQUIRED)  # the memetic's islands
 target_include_directories(rescueplan_heuristics PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(rescueplan_heuristics
   PUBLIC rescueplan::formulation Eigen3::Eigen
-  PRIVATE rescueplan::exact fmt::fmt)
+  PRIVATE rescueplan::exact fmt::fmt Threads::Threads)
 rescueplan_warnings(rescueplan_heuristics)

@@ -10,7 +10,8 @@
 //   memetic_bench large [seeds] [time_s] [tasks] a generated scenario (tasks, 0.32 x tasks UAVs, 0.16 x tasks
 //                                          UGVs, 80 obstacles, seed 1), makespan: wall time, offspring, when
 //                                          the first offspring came
-// Seeds are 1..seeds; the Rng of a run is Rng(seed). --no-swap-star anywhere: the memetic without SWAP*.
+// Seeds are 1..seeds; the Rng of a run is Rng(seed). --no-swap-star anywhere: the memetic without SWAP*;
+// --threads N anywhere: N islands in parallel (docs/heuristics.md, "Islands").
 
 #include <algorithm>
 #include <chrono>
@@ -45,11 +46,14 @@ namespace {
 // worktree sits one level deeper than the checkout it came from).
 const std::string benchmarks = std::string(std::getenv("RESCUEPLAN_SHARED") ? std::getenv("RESCUEPLAN_SHARED") : RESCUEPLAN_SHARED_DIR) + "/benchmarks/";
 
-// The defaults, but for SWAP*, which --no-swap-star (anywhere on the command line) turns off to compare.
+// The defaults, but for SWAP*, which --no-swap-star (anywhere on the command line) turns off to compare,
+// and the islands, which --threads N sets.
 bool use_swap_star = true;
+int threads = 1;
 MemeticOptions bench_options() {
   MemeticOptions o;
   o.swap_star = use_swap_star;
+  o.threads = threads;
   return o;
 }
 
@@ -397,6 +401,7 @@ int main(int argc, char** argv) {
   std::vector<char*> args;
   for (int k = 0; k < argc; ++k) {
     if (std::string(argv[k]) == "--no-swap-star") use_swap_star = false;
+    else if (std::string(argv[k]) == "--threads" && k + 1 < argc) threads = std::stoi(argv[++k]);
     else args.push_back(argv[k]);
   }
   argc = static_cast<int>(args.size());
@@ -412,7 +417,7 @@ int main(int argc, char** argv) {
   else if (mode == "x") x_set(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1001, argc > 5 ? std::stoi(argv[5]) : 0);
   else if (mode == "large") large(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1000);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--threads N]\n");
     return 2;
   }
   return 0;

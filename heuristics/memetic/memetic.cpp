@@ -7,10 +7,9 @@
 #include <optional>
 #include <stdexcept>
 
-#include "heuristics/memetic/crossover.h"
-#include "heuristics/memetic/local_search.h"
-#include "heuristics/memetic/population.h"
-#include "heuristics/memetic/split.h"
+#include <thread>
+
+#include "heuristics/memetic/island.h"
 #include "heuristics/route_score.h"
 #include "heuristics/solve_result.h"
 
@@ -20,43 +19,144 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Adapts the penalty weights towards a target share of feasible local-search outcomes (HGS-CVRP).
-class PenaltyManager {
+// The stop conditions of the whole run on {offspring, offspring since the best improved}.
+Termination run_termination(const MemeticOptions& o, Clock::time_point start) {
+  const Termination budget = o.max_iterations > 0 ? Termination::after_iterations(o.max_iterations) : Termination{};
+  return budget || Termination::after_no_improvement(o.max_iterations_no_improvement) ||
+         Termination::after_seconds(o.time_limit_s, start);
+}
+
+struct Outcome {
+  std::vector<CurvePoint> curve;
+  std::int64_t iterations = 0;
+  double first_offspring_s = -1.0;
+  int restarts = 0;
+  std::string stop_reason;
+  const Individual* best = nullptr;
+  const Individual* best_infeasible = nullptr;
+};
+
+std::vector<CurvePoint> curve_of(const std::vector<IslandImprovement>& improvements, std::int64_t scale) {
+  std::vector<CurvePoint> curve;
+  for (const IslandImprovement& p : improvements)
+    curve.push_back({p.time_s, p.iteration * scale, p.makespan_s, p.distance_m, p.latency_s});
+  return curve;
+}
+
+// Several islands, each with its own data copy (the mission memo is not shared), generator and population,
+// evolve in parallel for `migration_interval` offspring each; then, in island order, each takes a copy of
+// the best feasible solution of all if it is better than its own. Every decision is made at these
+// synchronisation points, from the offspring counts, so a run not stopped by the clock is the same for a
+// given seed and number of threads.
+class Archipelago {
  public:
-  PenaltyManager(const SearchData& data, const MemeticOptions& o) : target_(o.target_feasible) {
-    // Cost units per metre: 1 for distance, the slowest vehicle's seconds per metre for makespan; a kg over
-    // payload initially costs a round trip to the farthest task per heaviest demand (HGS: maxDist/maxDemand).
-    // Latency: a metre of delay costs the slowest vehicle's seconds per metre for the most urgent task.
-    unit_ = o.objective == Objective::distance ? 1.0 : 1.0 / data.min_speed();
-    if (o.objective == Objective::latency) unit_ *= std::max(data.max_priority(), 1.0);
-    range_weight_ = unit_;
-    const double demand = data.max_demand() > 0.0 ? data.max_demand() : 1.0;
-    load_weight_ = std::clamp(2.0 * unit_ * data.max_distance() / demand, 0.1 * unit_, 1e5 * unit_);
+  Archipelago(const SearchData& data, const MemeticOptions& o, Rng& rng, Clock::time_point start)
+      : options_(o), start_(start) {
+    const std::size_t n = static_cast<std::size_t>(o.threads);
+    data_.reserve(n);
+    rngs_.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      data_.push_back(data);
+      rngs_.emplace_back(rng.next());
+    }
+    for (std::size_t i = 0; i < n; ++i) islands_.push_back(std::make_unique<Island>(data_[i], o, rngs_[i], start));
   }
-  CostEvaluator evaluator(Objective objective, double tie_weight, double factor = 1.0) const {
-    return CostEvaluator(objective, tie_weight, factor * load_weight_, factor * range_weight_);
-  }
-  void record(const SearchSolution& s) {
-    load_ok_ += s.load_excess() <= 0.0;
-    range_ok_ += s.range_excess() <= 0.0;
-    ++count_;
-  }
-  void update() {
-    if (count_ == 0) return;
-    auto adapt = [&](double& w, int ok) {
-      const double share = static_cast<double>(ok) / static_cast<double>(count_);
-      if (share < target_ - 0.05) w *= 1.2;
-      else if (share > target_ + 0.05) w *= 0.85;
-      w = std::clamp(w, 1e-3 * unit_, 1e6 * unit_);
-    };
-    adapt(load_weight_, load_ok_);
-    adapt(range_weight_, range_ok_);
-    load_ok_ = range_ok_ = count_ = 0;
+
+  Outcome run() {
+    const std::size_t n = islands_.size();
+    const Termination clock = Termination::after_seconds(options_.time_limit_s, start_);
+    // The offspring budget is shared out, the first islands taking the remainder.
+    std::vector<std::int64_t> share(n, 0);
+    if (options_.max_iterations > 0)
+      for (std::size_t i = 0; i < n; ++i)
+        share[i] = options_.max_iterations / static_cast<std::int64_t>(n) +
+                   (static_cast<std::int64_t>(i) < options_.max_iterations % static_cast<std::int64_t>(n));
+    std::vector<std::string> reasons(n);
+    std::int64_t since_best = 0;  // offspring of all islands since the best of all improved, per round
+    std::optional<double> best_cost;
+    Outcome out;
+    for (std::int64_t round = 1;; ++round) {
+      std::vector<std::thread> workers;
+      auto evolve = [&](std::size_t i) {
+        std::int64_t until = round * options_.migration_interval;
+        if (options_.max_iterations > 0) until = std::min(until, share[i]);
+        reasons[i] = islands_[i]->evolve(clock || Termination::after_iterations(until, "round"));
+      };
+      const std::int64_t before = total_iterations();
+      for (std::size_t i = 1; i < n; ++i) workers.emplace_back(evolve, i);
+      evolve(0);
+      for (std::thread& w : workers) w.join();
+
+      const std::size_t leader = best_island();
+      const bool improved = leader < n && (!best_cost || islands_[leader]->best_cost() < *best_cost - 1e-9);
+      since_best = improved ? 0 : since_best + (total_iterations() - before);
+      if (leader < n) best_cost = islands_[leader]->best_cost();
+
+      if (std::find(reasons.begin(), reasons.end(), "time_limit") != reasons.end()) out.stop_reason = "time_limit";
+      else if (std::all_of(reasons.begin(), reasons.end(), [](const std::string& r) { return r == "no_split"; }))
+        out.stop_reason = "no_split";
+      else if (options_.max_iterations > 0 && total_iterations() >= options_.max_iterations) out.stop_reason = "max_iterations";
+      else if (options_.max_iterations_no_improvement > 0 && since_best >= options_.max_iterations_no_improvement)
+        out.stop_reason = "no_improvement";
+      if (!out.stop_reason.empty()) break;
+      if (leader < n)
+        for (std::size_t i = 0; i < n; ++i)
+          if (i != leader && (!islands_[i]->best() || islands_[i]->best_cost() > *best_cost + 1e-9))
+            islands_[i]->receive(*islands_[leader]->best());
+    }
+
+    for (const auto& island : islands_) {
+      out.iterations += island->iterations();
+      out.restarts += island->restarts();
+      if (island->first_offspring_s() >= 0.0 && (out.first_offspring_s < 0.0 || island->first_offspring_s() < out.first_offspring_s))
+        out.first_offspring_s = island->first_offspring_s();
+    }
+    // The curve: the improvements of all islands in time order, those that improved on every earlier one.
+    std::vector<CurvePoint> merged;
+    for (const auto& island : islands_) {
+      auto c = curve_of(island->improvements(), static_cast<std::int64_t>(n));
+      merged.insert(merged.end(), c.begin(), c.end());
+    }
+    std::stable_sort(merged.begin(), merged.end(), [](const CurvePoint& a, const CurvePoint& b) { return a.time_s < b.time_s; });
+    const CostEvaluator exact(options_.objective, options_.tie_weight, 0.0, 0.0);
+    std::optional<double> running;
+    for (const CurvePoint& p : merged) {
+      const double c = exact.cost(p.makespan_s, p.total_distance_m, 0.0, p.weighted_latency_s);
+      if (!running || c < *running - 1e-9) {
+        running = c;
+        out.curve.push_back(p);
+      }
+    }
+    const std::size_t leader = best_island();
+    if (leader < n) out.best = &*islands_[leader]->best();
+    for (const auto& island : islands_)
+      if (!out.best && island->best_infeasible() &&
+          (!out.best_infeasible || island->best_infeasible_cost() < infeasible_cost_))
+        out.best_infeasible = &*island->best_infeasible(), infeasible_cost_ = island->best_infeasible_cost();
+    return out;
   }
 
  private:
-  double target_, unit_ = 1.0, load_weight_ = 1.0, range_weight_ = 1.0;
-  int load_ok_ = 0, range_ok_ = 0, count_ = 0;
+  std::int64_t total_iterations() const {
+    std::int64_t t = 0;
+    for (const auto& island : islands_) t += island->iterations();
+    return t;
+  }
+  // The island with the best feasible solution (the first of equals), or islands_.size() when none has one.
+  std::size_t best_island() const {
+    std::size_t leader = islands_.size();
+    for (std::size_t i = 0; i < islands_.size(); ++i)
+      if (islands_[i]->best() && (leader == islands_.size() || islands_[i]->best_cost() < islands_[leader]->best_cost() - 1e-9))
+        leader = i;
+    return leader;
+  }
+
+  const MemeticOptions& options_;
+  Clock::time_point start_;
+  std::vector<SearchData> data_;
+  std::vector<Rng> rngs_;
+  std::vector<std::unique_ptr<Island>> islands_;
+  double infeasible_cost_ = 0.0;
 };
 
 }  // namespace
@@ -69,109 +169,30 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   const std::optional<Objective> mission =
       needs_mission_timing(instance, options.objective) ? std::optional(options.objective) : std::nullopt;
   const SearchData data(instance, travel, options.granular_neighbours, mission);
-  PenaltyManager penalties(data, options);
-  const LocalSearchOptions ls_options{options.held_karp_max_tasks, options.swap_star};
-  const CostEvaluator exact(options.objective, options.tie_weight, 0.0, 0.0);  // compares feasible solutions
-  Population population({options.min_population, options.generation_size, options.elite, options.close});
 
   MemeticResult out;
-  std::optional<Individual> best, best_infeasible;
-  double best_infeasible_cost = 0.0;
-  std::int64_t since_best = 0, since_restart_best = 0;
-  std::optional<double> restart_best;
-  std::int64_t educated = 0;  // local searches run, for the penalty updates
-
-  // The clock alone also bounds every local search (the offspring counts cannot change inside one).
-  const Termination clock = Termination::after_seconds(options.time_limit_s, start);
-  const Termination budget = options.max_iterations > 0 ? Termination::after_iterations(options.max_iterations) : Termination{};
-  const Termination termination = budget ||
-                                  Termination::after_no_improvement(options.max_iterations_no_improvement) || clock;
-  auto stop = [&]() -> bool {
-    if (!out.stop_reason.empty()) return true;
-    if (auto why = termination.reason({out.iterations, since_best})) out.stop_reason = *why;
-    return !out.stop_reason.empty();
-  };
-
-  // Local search, repair, and bookkeeping for one decoded tour.
-  auto educate = [&](const std::vector<std::size_t>& tour) {
-    const CostEvaluator ce = penalties.evaluator(options.objective, options.tie_weight);
-    auto routes = split_giant_tour(data, ce, tour);
-    if (!routes) return;
-    SearchSolution s(data, *routes);
-    local_search(s, ce, ls_options, rng, clock);
-    penalties.record(s);
-    if (++educated % options.penalty_update_interval == 0) penalties.update();
-    std::vector<SearchSolution> outcomes{s};
-    if (!s.feasible() && rng.bernoulli(options.repair_probability)) {
-      SearchSolution repaired = s;
-      for (double factor : {10.0, 100.0}) {
-        local_search(repaired, penalties.evaluator(options.objective, options.tie_weight, factor), ls_options, rng, clock);
-        if (repaired.feasible() || clock({})) break;
-      }
-      if (repaired.feasible()) outcomes.push_back(std::move(repaired));
-    }
-    for (const SearchSolution& o : outcomes) {
-      auto ind = std::make_unique<Individual>(o);
-      if (ind->feasible) {
-        const double c = ind->cost(exact);
-        if (!restart_best || c < *restart_best - 1e-9) {
-          restart_best = c;
-          since_restart_best = -1;
-        }
-        if (!best || c < best->cost(exact) - 1e-9) {
-          best = *ind;
-          since_best = -1;
-          out.curve.push_back({elapsed(), out.iterations, ind->makespan_s, ind->distance_m, ind->latency_s});
-        }
-      } else {
-        const double c = ind->cost(ce);
-        if (!best_infeasible || c < best_infeasible_cost) {
-          best_infeasible = *ind;
-          best_infeasible_cost = c;
-        }
-      }
-      population.add(std::move(ind), ce);
-    }
-  };
-
-  // The random giant tours of a (re)start: initial_batch of them before the first offspring, the rest one
-  // after each offspring, so that at 1,000 tasks (a quarter of a second per search from a random tour) the
-  // crossover starts within a second instead of after the whole initial population.
-  std::vector<std::size_t> tour(data.num_tasks());
-  std::iota(tour.begin(), tour.end(), std::size_t{1});
-  int random_left = 0;
-  auto educate_random = [&] {
-    rng.shuffle(tour);
-    educate(tour);
-    --random_left;
-  };
-  auto initialise = [&] {
-    random_left = options.initial_individuals;
-    const int batch = std::min(options.initial_individuals, options.initial_batch);
-    for (int k = 0; k < batch && !stop(); ++k) educate_random();
-    while (population.size() == 0 && random_left > 0 && !stop()) educate_random();  // no split yet
-  };
-
-  initialise();
-  while (population.size() > 0 && !stop()) {
-    const CostEvaluator ce = penalties.evaluator(options.objective, options.tie_weight);
-    const Individual& p1 = population.select_parent(ce, rng);
-    const Individual& p2 = population.select_parent(ce, rng);
-    const std::vector<std::size_t> child = order_crossover(p1.giant, p2.giant, rng);
-    if (++out.iterations == 1) out.first_offspring_s = elapsed();
-    ++since_best;
-    ++since_restart_best;
-    educate(child);
-    if (random_left > 0 && !stop()) educate_random();
-    if (options.restart_after > 0 && since_restart_best >= options.restart_after) {
-      population.clear();
-      restart_best.reset();
-      since_restart_best = 0;
-      ++out.restarts;
-      initialise();
-    }
+  const Individual* chosen = nullptr;
+  // One island runs in this thread on the caller's generator, as the solver did before islands existed.
+  std::optional<Island> single;
+  std::optional<Archipelago> archipelago;
+  if (options.threads == 1) {
+    single.emplace(data, options, rng, start);
+    out.stop_reason = single->evolve(run_termination(options, start));
+    out.curve = curve_of(single->improvements(), 1);
+    out.iterations = single->iterations();
+    out.first_offspring_s = single->first_offspring_s();
+    out.restarts = single->restarts();
+    chosen = single->best() ? &*single->best() : single->best_infeasible() ? &*single->best_infeasible() : nullptr;
+  } else {
+    archipelago.emplace(data, options, rng, start);
+    Outcome o = archipelago->run();
+    out.stop_reason = o.stop_reason;
+    out.curve = std::move(o.curve);
+    out.iterations = o.iterations;
+    out.first_offspring_s = o.first_offspring_s;
+    out.restarts = o.restarts;
+    chosen = o.best ? o.best : o.best_infeasible;
   }
-  if (out.stop_reason.empty()) out.stop_reason = population.size() == 0 ? "no_split" : "max_iterations";
 
   MethodRecord method;
   set_method(method, "allocation", std::string("memetic"));
@@ -180,7 +201,6 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   set_method(method, "memetic.iterations", out.iterations);
   set_method(method, "memetic.restarts", std::int64_t{out.restarts});
 
-  const Individual* chosen = best ? &*best : best_infeasible ? &*best_infeasible : nullptr;
   Routes routes(instance.vehicles().size());
   if (chosen)
     for (std::size_t v = 0; v < routes.size(); ++v)

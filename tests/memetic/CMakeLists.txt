@@ -1,4 +1,5 @@
 rescueplan_add_test(memetic_tests
+  islands_test.cpp
   local_search_test.cpp
   memetic_test.cpp
   mission_test.cpp

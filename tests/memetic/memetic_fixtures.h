@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "core/random.h"
@@ -27,6 +28,25 @@ inline Instance small_instance(std::uint64_t seed, int tasks, int uavs, int ugvs
   o.obstacles = 0;
   o.seed = seed;
   return generate_scenario(o);
+}
+
+// A small mission scenario on a tight fleet (two UAVs, one UGV, two sorties each), or nothing when the
+// generator finds no scenario that fleet can serve.
+inline std::optional<Instance> small_mission(std::uint64_t seed, int tasks) {
+  GeneratorOptions o;
+  o.tasks = tasks;
+  o.uavs = 2;
+  o.ugvs = 1;
+  o.obstacles = 0;
+  o.seed = seed;
+  o.mission = true;
+  o.uav_sorties = 2;
+  o.ugv_sorties = 2;
+  try {
+    return generate_scenario(o);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
 }
 
 inline TravelMatrices euclidean(const Instance& instance) { return travel_matrices(instance, DistanceModel::euclidean); }

@@ -23,25 +23,6 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// A small mission scenario on a tight fleet (two UAVs, one UGV), or nothing when the generator finds no
-// scenario that fleet can serve.
-std::optional<Instance> small_mission(std::uint64_t seed, int tasks) {
-  GeneratorOptions o;
-  o.tasks = tasks;
-  o.uavs = 2;
-  o.ugvs = 1;
-  o.obstacles = 0;
-  o.seed = seed;
-  o.mission = true;
-  o.uav_sorties = 2;
-  o.ugv_sorties = 2;
-  try {
-    return generate_scenario(o);
-  } catch (const std::invalid_argument&) {
-    return std::nullopt;
-  }
-}
-
 MemeticOptions iterations(Objective objective, std::int64_t n) {
   MemeticOptions o;
   o.objective = objective;
@@ -91,7 +72,7 @@ double brute_force_optimum(const Instance& inst, const TravelMatrices& tm, Objec
 TEST(MemeticMission, RouteScoreMatchesTheBestCut) {
   int infeasible = 0, checked = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    const std::optional<Instance> inst = small_mission(seed, 7);
+    const std::optional<Instance> inst = testing::small_mission(seed, 7);
     if (!inst) continue;
     const TravelMatrices tm = testing::euclidean(*inst);
     const SearchData data(*inst, tm, 5, Objective::latency);
@@ -126,7 +107,7 @@ TEST(MemeticMission, NeverFeasibleWithALateTaskAndMostlyOptimal) {
   int scenarios = 0, latency_optimal = 0, makespan_optimal = 0;
   for (std::uint64_t seed = 1; seed <= 24; ++seed) {
     const int tasks = 4 + static_cast<int>(seed % 4);
-    const std::optional<Instance> inst = small_mission(seed, tasks);
+    const std::optional<Instance> inst = testing::small_mission(seed, tasks);
     if (!inst) continue;
     ++scenarios;
     const TravelMatrices tm = testing::euclidean(*inst);

@@ -1,0 +1,157 @@
+#include "heuristics/memetic/island.h"
+
+#include <algorithm>
+#include <memory>
+#include <numeric>
+
+#include "heuristics/memetic/crossover.h"
+#include "heuristics/memetic/split.h"
+
+namespace rescueplan::heuristics::memetic {
+
+PenaltyManager::PenaltyManager(const SearchData& data, const MemeticOptions& o) : target_(o.target_feasible) {
+  // Cost units per metre: 1 for distance, the slowest vehicle's seconds per metre for makespan; a kg over
+  // payload initially costs a round trip to the farthest task per heaviest demand (HGS: maxDist/maxDemand).
+  // Latency: a metre of delay costs the slowest vehicle's seconds per metre for the most urgent task.
+  unit_ = o.objective == Objective::distance ? 1.0 : 1.0 / data.min_speed();
+  if (o.objective == Objective::latency) unit_ *= std::max(data.max_priority(), 1.0);
+  range_weight_ = unit_;
+  const double demand = data.max_demand() > 0.0 ? data.max_demand() : 1.0;
+  load_weight_ = std::clamp(2.0 * unit_ * data.max_distance() / demand, 0.1 * unit_, 1e5 * unit_);
+}
+
+void PenaltyManager::record(const SearchSolution& s) {
+  load_ok_ += s.load_excess() <= 0.0;
+  range_ok_ += s.range_excess() <= 0.0;
+  ++count_;
+}
+
+void PenaltyManager::update() {
+  if (count_ == 0) return;
+  auto adapt = [&](double& w, int ok) {
+    const double share = static_cast<double>(ok) / static_cast<double>(count_);
+    if (share < target_ - 0.05) w *= 1.2;
+    else if (share > target_ + 0.05) w *= 0.85;
+    w = std::clamp(w, 1e-3 * unit_, 1e6 * unit_);
+  };
+  adapt(load_weight_, load_ok_);
+  adapt(range_weight_, range_ok_);
+  load_ok_ = range_ok_ = count_ = 0;
+}
+
+Island::Island(const SearchData& data, const MemeticOptions& options, Rng& rng, Clock::time_point start)
+    : data_(data),
+      options_(options),
+      rng_(rng),
+      start_(start),
+      penalties_(data, options),
+      ls_options_{options.held_karp_max_tasks, options.swap_star},
+      exact_(options.objective, options.tie_weight, 0.0, 0.0),
+      population_({options.min_population, options.generation_size, options.elite, options.close}),
+      clock_(Termination::after_seconds(options.time_limit_s, start)),
+      tour_(data.num_tasks()) {
+  std::iota(tour_.begin(), tour_.end(), std::size_t{1});
+}
+
+bool Island::stop() {
+  if (!stop_reason_.empty()) return true;
+  if (auto why = termination_.reason({iterations_, since_best_})) stop_reason_ = *why;
+  return !stop_reason_.empty();
+}
+
+void Island::admit(std::unique_ptr<Individual> ind, const CostEvaluator& ce, bool migrant) {
+  // An educated individual counts from -1: the offspring counters were raised before its search.
+  const std::int64_t improved = migrant ? 0 : -1;
+  if (ind->feasible) {
+    const double c = ind->cost(exact_);
+    if (!restart_best_ || c < *restart_best_ - 1e-9) {
+      restart_best_ = c;
+      since_restart_best_ = improved;
+    }
+    if (!best_ || c < best_->cost(exact_) - 1e-9) {
+      best_ = *ind;
+      since_best_ = improved;
+      if (!migrant) improvements_.push_back({elapsed(), iterations_, ind->makespan_s, ind->distance_m, ind->latency_s});
+    }
+  } else {
+    const double c = ind->cost(ce);
+    if (!best_infeasible_ || c < best_infeasible_cost_) {
+      best_infeasible_ = *ind;
+      best_infeasible_cost_ = c;
+    }
+  }
+  population_.add(std::move(ind), ce);
+}
+
+// Local search, repair, and bookkeeping for one decoded tour.
+void Island::educate(const std::vector<std::size_t>& tour) {
+  const CostEvaluator ce = penalties_.evaluator(options_.objective, options_.tie_weight);
+  auto routes = split_giant_tour(data_, ce, tour);
+  if (!routes) return;
+  SearchSolution s(data_, *routes);
+  local_search(s, ce, ls_options_, rng_, clock_);
+  penalties_.record(s);
+  if (++educated_ % options_.penalty_update_interval == 0) penalties_.update();
+  std::vector<SearchSolution> outcomes{s};
+  if (!s.feasible() && rng_.bernoulli(options_.repair_probability)) {
+    SearchSolution repaired = s;
+    for (double factor : {10.0, 100.0}) {
+      local_search(repaired, penalties_.evaluator(options_.objective, options_.tie_weight, factor), ls_options_, rng_, clock_);
+      if (repaired.feasible() || clock_({})) break;
+    }
+    if (repaired.feasible()) outcomes.push_back(std::move(repaired));
+  }
+  for (const SearchSolution& o : outcomes) admit(std::make_unique<Individual>(o), ce, false);
+}
+
+void Island::receive(const Individual& migrant) {
+  admit(std::make_unique<Individual>(migrant), penalties_.evaluator(options_.objective, options_.tie_weight), true);
+}
+
+void Island::educate_random() {
+  rng_.shuffle(tour_);
+  educate(tour_);
+  --random_left_;
+}
+
+// The random giant tours of a (re)start: initial_batch of them before the first offspring, the rest one
+// after each offspring, so that at 1,000 tasks (a quarter of a second per search from a random tour) the
+// crossover starts within seconds instead of after the whole initial population.
+void Island::initialise() {
+  random_left_ = options_.initial_individuals;
+  const int batch = std::min(options_.initial_individuals, options_.initial_batch);
+  for (int k = 0; k < batch && !stop(); ++k) educate_random();
+  while (population_.size() == 0 && random_left_ > 0 && !stop()) educate_random();  // no split yet
+}
+
+std::string Island::evolve(const Termination& termination) {
+  termination_ = termination;
+  stop_reason_.clear();
+  for (;;) {
+    if (stop()) break;
+    if (!initialised_) {
+      initialised_ = true;
+      initialise();
+    }
+    if (population_.size() == 0 || stop()) break;
+    const CostEvaluator ce = penalties_.evaluator(options_.objective, options_.tie_weight);
+    const Individual& p1 = population_.select_parent(ce, rng_);
+    const Individual& p2 = population_.select_parent(ce, rng_);
+    const std::vector<std::size_t> child = order_crossover(p1.giant, p2.giant, rng_);
+    if (++iterations_ == 1) first_offspring_s_ = elapsed();
+    ++since_best_;
+    ++since_restart_best_;
+    educate(child);
+    if (random_left_ > 0 && !stop()) educate_random();
+    if (options_.restart_after > 0 && since_restart_best_ >= options_.restart_after) {
+      population_.clear();
+      restart_best_.reset();
+      since_restart_best_ = 0;
+      ++restarts_;
+      initialised_ = false;
+    }
+  }
+  return stop_reason_.empty() ? "no_split" : stop_reason_;
+}
+
+}  // namespace rescueplan::heuristics::memetic

@@ -1,0 +1,101 @@
+#pragma once
+// One population of the memetic solver and the search that evolves it: random giant tours decoded by the
+// split and educated by the local search under adaptive penalties, then offspring by order crossover, with
+// restarts. run_memetic (memetic.h) runs one island, or several in parallel that exchange their best
+// solution at fixed offspring counts (docs/heuristics.md, "Memetic", "Islands").
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/random.h"
+#include "formulation/termination.h"
+#include "heuristics/memetic/local_search.h"
+#include "heuristics/memetic/memetic_options.h"
+#include "heuristics/memetic/population.h"
+#include "heuristics/memetic/search_data.h"
+
+namespace rescueplan::heuristics::memetic {
+
+// One improvement of an island's best feasible solution, with the island's own offspring count.
+struct IslandImprovement {
+  double time_s = 0.0;
+  std::int64_t iteration = 0;
+  double makespan_s = 0.0, distance_m = 0.0, latency_s = 0.0;
+};
+
+// Adapts the penalty weights towards a target share of feasible local-search outcomes (HGS-CVRP).
+class PenaltyManager {
+ public:
+  PenaltyManager(const SearchData& data, const MemeticOptions& o);
+  CostEvaluator evaluator(Objective objective, double tie_weight, double factor = 1.0) const {
+    return CostEvaluator(objective, tie_weight, factor * load_weight_, factor * range_weight_);
+  }
+  void record(const SearchSolution& s);
+  void update();
+
+ private:
+  double target_, unit_ = 1.0, load_weight_ = 1.0, range_weight_ = 1.0;
+  int load_ok_ = 0, range_ok_ = 0, count_ = 0;
+};
+
+class Island {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  // `data` and `rng` are the island's own (neither is shared between threads); `start` is when the run
+  // began, for the improvement times and the clock that bounds each local search.
+  Island(const SearchData& data, const MemeticOptions& options, Rng& rng, Clock::time_point start);
+
+  // Generates offspring (after the initial population, on the first call) until `termination` holds for
+  // {offspring, offspring since the best feasible improved}; returns its reason, or "no_split" when no
+  // giant tour could be split onto the fleet.
+  std::string evolve(const Termination& termination);
+
+  // A copy of another island's solution, added to the population as if educated here (no local search).
+  void receive(const Individual& migrant);
+
+  const std::optional<Individual>& best() const { return best_; }
+  double best_cost() const { return best_->cost(exact_); }
+  const std::optional<Individual>& best_infeasible() const { return best_infeasible_; }
+  double best_infeasible_cost() const { return best_infeasible_cost_; }
+  std::int64_t iterations() const { return iterations_; }
+  double first_offspring_s() const { return first_offspring_s_; }
+  int restarts() const { return restarts_; }
+  const std::vector<IslandImprovement>& improvements() const { return improvements_; }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  void educate(const std::vector<std::size_t>& tour);
+  void admit(std::unique_ptr<Individual> individual, const CostEvaluator& ce, bool migrant);
+  void educate_random();
+  void initialise();
+  bool stop();
+
+  const SearchData& data_;
+  const MemeticOptions& options_;
+  Rng& rng_;
+  Clock::time_point start_;
+  PenaltyManager penalties_;
+  LocalSearchOptions ls_options_;
+  CostEvaluator exact_;  // compares feasible solutions
+  Population population_;
+  Termination clock_;        // bounds every local search (offspring counts cannot change inside one)
+  Termination termination_;  // of the current evolve()
+  std::string stop_reason_;
+
+  std::optional<Individual> best_, best_infeasible_;
+  double best_infeasible_cost_ = 0.0;
+  std::int64_t iterations_ = 0, since_best_ = 0, since_restart_best_ = 0, educated_ = 0;
+  std::optional<double> restart_best_;
+  double first_offspring_s_ = -1.0;
+  int restarts_ = 0;
+  bool initialised_ = false;
+  std::vector<IslandImprovement> improvements_;
+  std::vector<std::size_t> tour_;
+  int random_left_ = 0;
+};
+
+}  // namespace rescueplan::heuristics::memetic
