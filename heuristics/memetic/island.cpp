@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "heuristics/memetic/crossover.h"
+#include "heuristics/memetic/nearest_neighbour_tour.h"
 #include "heuristics/memetic/split.h"
 
 namespace rescueplan::heuristics::memetic {
@@ -114,13 +115,17 @@ void Island::educate_random() {
   --random_left_;
 }
 
-// The random giant tours of a (re)start: initial_batch of them before the first offspring, the rest one
-// after each offspring, so that at 1,000 tasks (a quarter of a second per search from a random tour) the
-// crossover starts within seconds instead of after the whole initial population.
+// The initial giant tours of a (re)start: initial_batch nearest-neighbour tours before the first offspring,
+// then random ones, one after each offspring, so that at 1,000 tasks (half a second per search from a
+// random tour, a third of that from a nearest-neighbour one) the crossover starts within a second instead
+// of after the whole initial population.
 void Island::initialise() {
   random_left_ = options_.initial_individuals;
   const int batch = std::min(options_.initial_individuals, options_.initial_batch);
-  for (int k = 0; k < batch && !stop(); ++k) educate_random();
+  for (int k = 0; k < batch && !stop(); ++k) {
+    educate(nearest_neighbour_tour(data_, rng_));
+    --random_left_;
+  }
   while (population_.size() == 0 && random_left_ > 0 && !stop()) educate_random();  // no split yet
 }
 

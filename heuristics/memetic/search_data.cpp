@@ -50,14 +50,16 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
   };
   neighbours_.assign(n + 1, {});
   const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(std::max(neighbours, 0)), n > 0 ? n - 1 : 0);
+  // The k nearest by (closeness, index): each closeness computed once and only the k kept sorted, which made
+  // this a third of a second at 1,000 tasks with a full sort that recomputed both per comparison.
+  std::vector<std::pair<double, std::size_t>> others;
   for (std::size_t i = 1; i <= n; ++i) {
-    std::vector<std::size_t> others;
+    others.clear();
     for (std::size_t j = 1; j <= n; ++j)
-      if (j != i) others.push_back(j);
-    std::stable_sort(others.begin(), others.end(),
-                     [&](std::size_t a, std::size_t b) { return closeness(i, a) < closeness(i, b); });
-    others.resize(k);
-    neighbours_[i] = std::move(others);
+      if (j != i) others.emplace_back(closeness(i, j), j);
+    std::partial_sort(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(k), others.end());
+    neighbours_[i].reserve(k);
+    for (std::size_t q = 0; q < k; ++q) neighbours_[i].push_back(others[q].second);
   }
 }
 

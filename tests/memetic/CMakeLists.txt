@@ -3,6 +3,7 @@ rescueplan_add_test(memetic_tests
   local_search_test.cpp
   memetic_test.cpp
   mission_test.cpp
+  nearest_neighbour_tour_test.cpp
   or_opt_test.cpp
   relocate_test.cpp
   resequence_route_test.cpp
