@@ -244,7 +244,9 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
         : options.objective == Objective::latency ? column_generation_latency_bound(instance, travel, cg)
                                                   : column_generation_makespan_bound(instance, travel, cg, proven, options.upper_bound);
     // Without a round priced exactly nothing is proven: the row is left out rather than shown as 0.
-    if (r.bound > -inf) add(r.bound, "column-generation");
+    // Early in the run the Lagrangian bound can be below 0, which no plan's distance, makespan or latency is;
+    // the row then reads 0, the weakest true bound, rather than a negative number.
+    if (r.bound > -inf) add(std::max(r.bound, 0.0), "column-generation");
   }
   report.best = report.bounds.front();
   for (const LowerBound& b : report.bounds)
