@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -77,15 +78,23 @@ class Archipelago {
     Outcome out;
     for (std::int64_t round = 1;; ++round) {
       std::vector<std::thread> workers;
+      // An exception in a worker would end the process; it is carried to this thread and thrown here.
+      std::vector<std::exception_ptr> failures(n);
       auto evolve = [&](std::size_t i) {
-        std::int64_t until = round * options_.migration_interval;
-        if (options_.max_iterations > 0) until = std::min(until, share[i]);
-        reasons[i] = islands_[i]->evolve(clock || Termination::after_iterations(until, "round"));
+        try {
+          std::int64_t until = round * options_.migration_interval;
+          if (options_.max_iterations > 0) until = std::min(until, share[i]);
+          reasons[i] = islands_[i]->evolve(clock || Termination::after_iterations(until, "round"));
+        } catch (...) {
+          failures[i] = std::current_exception();
+        }
       };
       const std::int64_t before = total_iterations();
       for (std::size_t i = 1; i < n; ++i) workers.emplace_back(evolve, i);
       evolve(0);
       for (std::thread& w : workers) w.join();
+      for (const std::exception_ptr& f : failures)
+        if (f) std::rethrow_exception(f);
 
       const std::size_t leader = best_island();
       const bool improved = leader < n && (!best_cost || islands_[leader]->best_cost() < *best_cost - 1e-9);
