@@ -56,11 +56,19 @@ class Archipelago {
     const std::size_t n = static_cast<std::size_t>(o.threads);
     data_.reserve(n);
     rngs_.reserve(n);
+    options_of_.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
       data_.push_back(data);
       rngs_.emplace_back(rng.next());
+      // The initial individuals are shared out like the offspring budget, so that the islands together
+      // spend on their random starts what one population would (at least one each).
+      MemeticOptions own = o;
+      const int count = static_cast<int>(n), k = static_cast<int>(i);
+      own.initial_individuals = std::max(1, o.initial_individuals / count + (k < o.initial_individuals % count));
+      options_of_.push_back(own);
     }
-    for (std::size_t i = 0; i < n; ++i) islands_.push_back(std::make_unique<Island>(data_[i], o, rngs_[i], start));
+    for (std::size_t i = 0; i < n; ++i)
+      islands_.push_back(std::make_unique<Island>(data_[i], options_of_[i], rngs_[i], start));
   }
 
   Outcome run() {
@@ -164,6 +172,7 @@ class Archipelago {
   Clock::time_point start_;
   std::vector<SearchData> data_;
   std::vector<Rng> rngs_;
+  std::vector<MemeticOptions> options_of_;  // per island
   std::vector<std::unique_ptr<Island>> islands_;
   double infeasible_cost_ = 0.0;
 };
