@@ -11,7 +11,8 @@
 //                                          UGVs, 80 obstacles, seed 1), makespan: wall time, offspring, when
 //                                          the first offspring came
 // Seeds are 1..seeds; the Rng of a run is Rng(seed). --no-swap-star anywhere: the memetic without SWAP*;
-// --threads N anywhere: N islands in parallel (docs/heuristics.md, "Islands").
+// --threads N anywhere: N islands in parallel (docs/heuristics.md, "Islands"); --offspring N: the x set
+// stops after N offspring, not at time_s (a fixed amount of work, to time the search under perf stat).
 
 #include <algorithm>
 #include <chrono>
@@ -50,6 +51,7 @@ const std::string benchmarks = std::string(std::getenv("RESCUEPLAN_SHARED") ? st
 // and the islands, which --threads N sets.
 bool use_swap_star = true;
 int threads = 1;
+std::int64_t fixed_offspring = 0;  // --offspring N: x stops after N offspring instead of at time_s
 MemeticOptions bench_options() {
   MemeticOptions o;
   o.swap_star = use_swap_star;
@@ -349,6 +351,10 @@ void x_set(int seeds, double time_s, int max_n, int min_n) {
       MemeticOptions o = bench_options();
       o.objective = Objective::distance;
       o.time_limit_s = time_s;
+      if (fixed_offspring > 0) {  // the same work on any machine: for timing the search itself
+        o.time_limit_s = 0.0;
+        o.max_iterations = fixed_offspring;
+      }
       o.seed = seed;
       Rng rng(static_cast<std::uint64_t>(seed));
       const memetic::MemeticResult m = memetic::run_memetic(inst, tm, o, rng);
@@ -402,6 +408,7 @@ int main(int argc, char** argv) {
   for (int k = 0; k < argc; ++k) {
     if (std::string(argv[k]) == "--no-swap-star") use_swap_star = false;
     else if (std::string(argv[k]) == "--threads" && k + 1 < argc) threads = std::stoi(argv[++k]);
+    else if (std::string(argv[k]) == "--offspring" && k + 1 < argc) fixed_offspring = std::stoll(argv[++k]);
     else args.push_back(argv[k]);
   }
   argc = static_cast<int>(args.size());
@@ -417,7 +424,7 @@ int main(int argc, char** argv) {
   else if (mode == "x") x_set(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1001, argc > 5 ? std::stoi(argv[5]) : 0);
   else if (mode == "large") large(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1000);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--threads N]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--threads N] [--offspring N]\n");
     return 2;
   }
   return 0;
