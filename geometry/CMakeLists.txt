@@ -21,5 +21,6 @@ add_library(rescueplan_geometry STATIC
 add_library(rescueplan::geometry ALIAS rescueplan_geometry)
 target_include_directories(rescueplan_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_compile_features(rescueplan_geometry PUBLIC cxx_std_20)
-target_link_libraries(rescueplan_geometry PUBLIC rescueplan::core PRIVATE CGAL::CGAL)
+find_package(Threads REQUIRED)  # the distance matrix's rows
+target_link_libraries(rescueplan_geometry PUBLIC rescueplan::core PRIVATE CGAL::CGAL Threads::Threads)
 rescueplan_warnings(rescueplan_geometry)

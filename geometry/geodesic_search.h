@@ -56,7 +56,8 @@ Path build_path(const VisibilityGraph& graph, const QueryPoint& source, const Qu
                 const SearchTree& tree, const Route& route);
 
 // All pairwise geodesic lengths among `points`: every point attached once, one Dijkstra per point filling
-// its row to the right, the rest by symmetry (docs/geometry.md, "Matrix").
-DistanceMatrix geodesic_matrix(const VisibilityGraph& graph, std::span<const Point> points);
+// its row to the right, the rest by symmetry (docs/geometry.md, "Matrix"). The rows are shared among
+// `threads` threads (0: one per core), which changes no entry.
+DistanceMatrix geodesic_matrix(const VisibilityGraph& graph, std::span<const Point> points, std::size_t threads = 0);
 
 }  // namespace rescueplan::geometry::detail

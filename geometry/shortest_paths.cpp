@@ -28,8 +28,8 @@ std::optional<double> ShortestPaths::distance(Point from, Point to) const {
   return route.length;
 }
 
-DistanceMatrix ShortestPaths::distance_matrix(std::span<const Point> points) const {
-  return detail::geodesic_matrix(*graph_, points);
+DistanceMatrix ShortestPaths::distance_matrix(std::span<const Point> points, std::size_t threads) const {
+  return detail::geodesic_matrix(*graph_, points, threads);
 }
 
 GraphStatistics ShortestPaths::statistics() const {

@@ -44,8 +44,10 @@ class ShortestPaths {
 
   // All pairwise geodesic lengths among `points` (one Dijkstra per point over the shared graph), in metres,
   // +infinity when unreachable. Exactly symmetric; the diagonal is 0 except for a point strictly inside a
-  // disc, which reaches nothing. The path behind m(i, j) is path(points[i], points[j]).
-  DistanceMatrix distance_matrix(std::span<const Point> points) const;
+  // disc, which reaches nothing. The path behind m(i, j) is path(points[i], points[j]). The rows are
+  // computed on `threads` threads (0: one per core, at most one per 64 points); every entry is the same
+  // for any number.
+  DistanceMatrix distance_matrix(std::span<const Point> points, std::size_t threads = 0) const;
 
   // The validity checker for the same disc set.
   const ObstacleField& field() const { return field_; }

@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <vector>
 
+#include "core/random.h"
 #include "geometry/shortest_paths.h"
 
 namespace rescueplan::geometry {
@@ -44,6 +46,31 @@ TEST(GeodesicMatrix, MatchesSingleQueriesAndMarksUnreachablePairs) {
   EXPECT_NEAR(matrix(3, 5), std::sqrt(0.5), 1e-12);
   EXPECT_FALSE(matrix.reachable(0, 3));
   EXPECT_DOUBLE_EQ(matrix(0, 0), 0.0);
+}
+
+TEST(GeodesicMatrix, AnyNumberOfThreadsGivesTheSameMatrix) {
+  // Random overlapping discs and points, some inside: the rows dealt out to threads in turn must give
+  // every entry bit for bit as one thread does.
+  Rng rng(17);
+  std::vector<Disc> discs;
+  for (int k = 0; k < 30; ++k) discs.push_back({{rng.uniform(0, 100), rng.uniform(0, 100)}, rng.uniform(1, 8)});
+  const ShortestPaths paths(discs);
+  std::vector<Point> points;
+  for (int k = 0; k < 150; ++k) points.push_back({rng.uniform(0, 100), rng.uniform(0, 100)});
+  points.push_back(points[3]);  // a repeated point
+  const DistanceMatrix one = paths.distance_matrix(points, 1);
+  std::size_t unreachable = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t j = 0; j < points.size(); ++j) unreachable += !one.reachable(i, j);
+  EXPECT_GT(unreachable, 0u);  // some points fell inside a disc
+  for (std::size_t threads : {2u, 3u, 7u, 0u}) {
+    const DistanceMatrix many = paths.distance_matrix(points, threads);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for (std::size_t j = 0; j < points.size(); ++j) {
+        const double a = one(i, j), b = many(i, j);
+        ASSERT_EQ(std::memcmp(&a, &b, sizeof(double)), 0) << i << "," << j << " threads " << threads;
+      }
+  }
 }
 
 TEST(GeodesicMatrix, EmptyAndSinglePointMatrices) {
