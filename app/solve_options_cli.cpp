@@ -94,10 +94,10 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o, const std:
   command.add_option("--memetic-swap-star", o.memetic.swap_star,
                      "memetic: SWAP* between routes (true/false; never under the mission model, docs/heuristics.md)")
       ->capture_default_str();
-  command.add_option("--memetic-threads", o.memetic.threads,
-                     "memetic: islands searched in parallel, one thread each, exchanging their best every "
+  command.add_option("--memetic-islands", o.memetic.islands,
+                     "memetic: populations searched in parallel, one thread each, exchanging their best every "
                      "--memetic-migration offspring (docs/heuristics.md, \"Islands\"); a seed gives the same plan "
-                     "for the same number of threads")
+                     "for the same number of islands")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   command.add_option("--memetic-migration", o.memetic.migration_interval,

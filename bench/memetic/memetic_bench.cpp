@@ -11,7 +11,7 @@
 //                                          UGVs, 80 obstacles, seed 1), makespan: wall time, offspring, when
 //                                          the first offspring came
 // Seeds are 1..seeds; the Rng of a run is Rng(seed). --no-swap-star anywhere: the memetic without SWAP*;
-// --threads N anywhere: N islands in parallel (docs/heuristics.md, "Islands"); --offspring N: the x set
+// --islands N anywhere: N islands in parallel (docs/heuristics.md, "Islands"); --offspring N: the x set
 // stops after N offspring, not at time_s (a fixed amount of work, to time the search under perf stat).
 
 #include <algorithm>
@@ -48,14 +48,14 @@ namespace {
 const std::string benchmarks = std::string(std::getenv("RESCUEPLAN_SHARED") ? std::getenv("RESCUEPLAN_SHARED") : RESCUEPLAN_SHARED_DIR) + "/benchmarks/";
 
 // The defaults, but for SWAP*, which --no-swap-star (anywhere on the command line) turns off to compare,
-// and the islands, which --threads N sets.
+// and the islands, which --islands N sets.
 bool use_swap_star = true;
-int threads = 1;
+int islands = 1;
 std::int64_t fixed_offspring = 0;  // --offspring N: x stops after N offspring instead of at time_s
 MemeticOptions bench_options() {
   MemeticOptions o;
   o.swap_star = use_swap_star;
-  o.threads = threads;
+  o.islands = islands;
   return o;
 }
 
@@ -407,7 +407,7 @@ int main(int argc, char** argv) {
   std::vector<char*> args;
   for (int k = 0; k < argc; ++k) {
     if (std::string(argv[k]) == "--no-swap-star") use_swap_star = false;
-    else if (std::string(argv[k]) == "--threads" && k + 1 < argc) threads = std::stoi(argv[++k]);
+    else if (std::string(argv[k]) == "--islands" && k + 1 < argc) islands = std::stoi(argv[++k]);
     else if (std::string(argv[k]) == "--offspring" && k + 1 < argc) fixed_offspring = std::stoll(argv[++k]);
     else args.push_back(argv[k]);
   }
@@ -424,7 +424,7 @@ int main(int argc, char** argv) {
   else if (mode == "x") x_set(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1001, argc > 5 ? std::stoi(argv[5]) : 0);
   else if (mode == "large") large(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1000);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--threads N] [--offspring N]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--islands N] [--offspring N]\n");
     return 2;
   }
   return 0;

@@ -48,12 +48,12 @@ std::vector<CurvePoint> curve_of(const std::vector<IslandImprovement>& improveme
 // evolve in parallel for `migration_interval` offspring each; then, in island order, each takes a copy of
 // the best feasible solution of all if it is better than its own. Every decision is made at these
 // synchronisation points, from the offspring counts, so a run not stopped by the clock is the same for a
-// given seed and number of threads.
+// given seed and number of islands.
 class Archipelago {
  public:
   Archipelago(const SearchData& data, const MemeticOptions& o, Rng& rng, Clock::time_point start)
       : options_(o), start_(start) {
-    const std::size_t n = static_cast<std::size_t>(o.threads);
+    const std::size_t n = static_cast<std::size_t>(o.islands);
     data_.reserve(n);
     rngs_.reserve(n);
     options_of_.reserve(n);
@@ -193,7 +193,7 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   // One island runs in this thread on the caller's generator, as the solver did before islands existed.
   std::optional<Island> single;
   std::optional<Archipelago> archipelago;
-  if (options.threads == 1) {
+  if (options.islands == 1) {
     single.emplace(data, options, rng, start);
     out.stop_reason = single->evolve(run_termination(options, start));
     out.curve = curve_of(single->improvements(), 1);

@@ -26,7 +26,7 @@ std::string MemeticOptions::invalid_reason() const {
   if (!(target_feasible > 0.0 && target_feasible < 1.0)) return "target_feasible must be in (0, 1)";
   if (penalty_update_interval < 1) return "penalty_update_interval must be >= 1";
   if (!(repair_probability >= 0.0 && repair_probability <= 1.0)) return "repair_probability must be in [0, 1]";
-  if (threads < 1 || threads > 64) return fmt::format("threads must be in [1, 64], got {}", threads);
+  if (islands < 1 || islands > 64) return fmt::format("islands must be in [1, 64], got {}", islands);
   if (migration_interval < 1) return fmt::format("migration_interval must be >= 1, got {}", migration_interval);
   return "";
 }
@@ -51,7 +51,7 @@ void MemeticOptions::record(MethodRecord& method, const std::string& prefix) con
   set_method(method, prefix + "target_feasible", target_feasible);
   set_method(method, prefix + "penalty_update_interval", std::int64_t{penalty_update_interval});
   set_method(method, prefix + "repair_probability", repair_probability);
-  set_method(method, prefix + "threads", std::int64_t{threads});
+  set_method(method, prefix + "islands", std::int64_t{islands});
   set_method(method, prefix + "migration_interval", migration_interval);
 }
 

@@ -49,12 +49,12 @@ struct MemeticOptions {
   int penalty_update_interval = 100;
   double repair_probability = 0.5;
 
-  // Islands (docs/heuristics.md, "Islands"): with threads > 1, that many populations evolve in parallel, each
+  // Islands (docs/heuristics.md, "Islands"): with islands > 1, that many populations evolve in parallel, each
   // on its own generator drawn from the caller's, and after every migration_interval offspring of each, the
   // best feasible solution of all is copied into the others. The offspring budget is shared among them; the
-  // stall count is checked at these points only. threads = 1 is the single population on the caller's
-  // generator. Results depend on the seed and on threads, not on the machine (unless the clock stops them).
-  int threads = 1;
+  // stall count is checked at these points only. islands = 1 is the single population on the caller's
+  // generator. Results depend on the seed and on islands, not on the machine (unless the clock stops them).
+  int islands = 1;
   std::int64_t migration_interval = 100;
 
   std::int64_t seed = -1;  // recorded only (the Rng passed in must come from it); -1: not recorded

@@ -77,14 +77,14 @@ INSTANTIATE_TEST_SUITE_P(
                       MethodCase{"Random", {"--allocation", "random"}}, MethodCase{"KMeans", {"--allocation", "kmeans"}},
                       MethodCase{"Ga", {"--allocation", "ga"}}, MethodCase{"EgaEuclidean", {"--allocation", "ega", "--distances", "euclidean"}},
                       MethodCase{"Memetic", {"--allocation", "memetic", "--sequencing", "none"}},
-                      MethodCase{"MemeticIslands", {"--allocation", "memetic", "--memetic-threads", "3"}},
+                      MethodCase{"MemeticIslands", {"--allocation", "memetic", "--memetic-islands", "3"}},
                       MethodCase{"Rrt", {"--paths", "rrt", "--rrt-iterations", "500"}}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST_F(SolveCommand, SameSeedGivesTheSameBytes) {
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{}, {"--paths", "rrt", "--rrt-iterations", "500"}, {"--allocation", "memetic"},
-        {"--allocation", "memetic", "--memetic-threads", "2", "--memetic-migration", "50"}}) {
+        {"--allocation", "memetic", "--memetic-islands", "2", "--memetic-migration", "50"}}) {
     std::vector<std::string> a{"solve", kPaper15, "--out", (dir / "a.json").string()};
     std::vector<std::string> b{"solve", kPaper15, "--out", (dir / "b.json").string()};
     a.insert(a.end(), extra.begin(), extra.end());

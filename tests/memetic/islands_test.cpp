@@ -1,4 +1,4 @@
-// The memetic solver's islands (threads > 1): the same plan for a seed and a number of threads, the
+// The memetic solver's islands (islands > 1): the same plan for a seed and a number of islands, the
 // offspring budget shared out exactly, the stall checked where the islands meet, and a migrant that
 // becomes the receiving island's best.
 
@@ -15,34 +15,34 @@
 namespace rescueplan::heuristics::memetic {
 namespace {
 
-MemeticOptions islands(Objective objective, int threads, std::int64_t offspring) {
+MemeticOptions islands(Objective objective, int count, std::int64_t offspring) {
   MemeticOptions o;
   o.objective = objective;
   o.time_limit_s = 0.0;  // not stopped by time: reproducible
   o.max_iterations = offspring;
-  o.threads = threads;
+  o.islands = count;
   o.migration_interval = 30;
   return o;
 }
 
-TEST(MemeticIslands, SameSeedAndThreadsSameResult) {
+TEST(MemeticIslands, SameSeedAndIslandCountSameResult) {
   const Instance inst = testing::small_instance(12, 18, 3, 2);
   const TravelMatrices tm = testing::euclidean(inst);
-  for (int threads : {2, 3})
+  for (int count : {2, 3})
     for (Objective objective : {Objective::makespan, Objective::distance}) {
       Rng a(9), b(9);
-      const MemeticResult ra = run_memetic(inst, tm, islands(objective, threads, 200), a);
-      const MemeticResult rb = run_memetic(inst, tm, islands(objective, threads, 200), b);
-      EXPECT_EQ(ra.result.assignment.routes, rb.result.assignment.routes) << threads << " threads";
+      const MemeticResult ra = run_memetic(inst, tm, islands(objective, count, 200), a);
+      const MemeticResult rb = run_memetic(inst, tm, islands(objective, count, 200), b);
+      EXPECT_EQ(ra.result.assignment.routes, rb.result.assignment.routes) << count << " islands";
       EXPECT_EQ(ra.result.cost.makespan_s, rb.result.cost.makespan_s);
       EXPECT_EQ(ra.result.cost.total_distance_m, rb.result.cost.total_distance_m);
       EXPECT_EQ(ra.restarts, rb.restarts);
       EXPECT_EQ(a.next(), b.next());  // the caller's generator advanced alike
       ASSERT_EQ(ra.result.status, PlanStatus::feasible) << ra.result.reason;
       EXPECT_TRUE(assignment_cost(inst, tm, ra.result.assignment).feasible);
-      const MethodValue* recorded = find_method(ra.result.method, "memetic.threads");
+      const MethodValue* recorded = find_method(ra.result.method, "memetic.islands");
       ASSERT_NE(recorded, nullptr);
-      EXPECT_EQ(std::get<std::int64_t>(*recorded), threads);
+      EXPECT_EQ(std::get<std::int64_t>(*recorded), count);
     }
 }
 
@@ -117,11 +117,11 @@ TEST(MemeticIslands, AMigrantBecomesTheReceiversBest) {
   EXPECT_LE(weak.best_cost(), strong.best_cost());
 }
 
-TEST(MemeticIslands, InvalidThreadsThrow) {
+TEST(MemeticIslands, InvalidIslandCountsThrow) {
   const Instance inst = testing::small_instance(1, 5, 2, 1);
   const TravelMatrices tm = testing::euclidean(inst);
-  for (int threads : {0, -1, 65}) {
-    MemeticOptions o = islands(Objective::makespan, threads, 10);
+  for (int count : {0, -1, 65}) {
+    MemeticOptions o = islands(Objective::makespan, count, 10);
     EXPECT_FALSE(o.invalid_reason().empty());
     Rng rng(1);
     EXPECT_THROW(solve_memetic(inst, tm, o, rng), std::invalid_argument);

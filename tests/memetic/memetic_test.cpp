@@ -86,18 +86,18 @@ TEST(Memetic, FindsTheBruteForceOptimumOnTinyInstances) {
     const TravelMatrices tm = testing::euclidean(inst);
     for (Objective objective : {Objective::makespan, Objective::distance}) {
       const double optimum = brute_force_optimum(inst, tm, objective);
-      for (int threads : {1, 2})
+      for (int islands : {1, 2})
         for (bool swap_star : {true, false}) {
           Rng rng(seed);
           MemeticOptions o = iterations(objective, 200);
           o.swap_star = swap_star;
-          o.threads = threads;
+          o.islands = islands;
           o.migration_interval = 20;
           const SolveResult r = solve_memetic(inst, tm, o, rng);
           ASSERT_EQ(r.status, PlanStatus::feasible) << r.reason << " seed " << seed << " " << to_string(objective);
           const double got = objective == Objective::makespan ? r.cost.makespan_s : r.cost.total_distance_m;
           EXPECT_NEAR(got, optimum, 1e-6 * optimum)
-              << "seed " << seed << " " << to_string(objective) << " swap_star " << swap_star << " threads " << threads;
+              << "seed " << seed << " " << to_string(objective) << " swap_star " << swap_star << " islands " << islands;
         }
     }
   }
