@@ -31,7 +31,11 @@ void add_replan_command(CLI::App& app, Action& run) {
   cmd->add_option("--at", *at, "mission time (s) to replan from")->required();
   cmd->add_option("--events", *events_path, "events file (docs/formats.md, \"Events\"); those after --at are ignored");
   cmd->add_option("--out", *out, "new plan to write")->required();
-  add_method_options(*cmd, *options);
+  add_method_options(*cmd, *options,
+                     "seconds for the whole command, 0 for none: one deadline for reading the inputs and every solve of the "
+                     "remaining problem (a solve again after relaxing it, the replan with carried tasks handed over), each "
+                     "getting what the ones before it left and sharing it among its stages as in solve "
+                     "(docs/time-limits.md). A run it stops is not reproducible");
   cmd->callback([&run, input, options, plan_path, events_path, at, out] {
     run = [input, options, plan_path, events_path, at, out] {
       const auto started = std::chrono::steady_clock::now();
@@ -46,7 +50,7 @@ void add_replan_command(CLI::App& app, Action& run) {
       std::size_t future = 0;
       for (const MissionEvent& e : events) future += e.time_s > *at;
       if (future > 0) std::cerr << fmt::format("warning: {} event(s) after {:g} s are not known yet and are ignored\n", future, *at);
-      const replanning::Replanned r = replanning::replan(scenario, events, plan, *at, *options, *plan_path);
+      const replanning::Replanned r = replanning::replan(scenario, events, plan, *at, *options, *plan_path, started);
       write_plan(*out, r.plan);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       for (const std::string& w : r.warnings) std::cerr << "warning: " << w << "\n";

@@ -43,7 +43,10 @@ void add_simulate_command(CLI::App& app, Action& run) {
   cmd->add_option("--events", *events_path, "events file (docs/formats.md, \"Events\")")->required();
   cmd->add_option("--out", *out, "run folder: executed.plan.json, plan-<k>.json, log.csv")->required();
   cmd->add_flag("--picture", *picture, "also draw the executed plan (executed.png) and its timeline (timeline.png)");
-  add_method_options(*cmd, *options);
+  add_method_options(*cmd, *options,
+                     "seconds for each planning run, 0 for none: the plan at 0, each replan (the whole replan, its solves "
+                     "again included; docs/time-limits.md) and the offline plan each get this limit, so the command takes "
+                     "several times it. A run it stops is not reproducible");
   add_smoothing_choice(*cmd, *options);  // the plan at 0; replanned continuations are geodesic
   cmd->callback([&run, input, options, events_path, out, picture] {
     run = [input, options, events_path, out, picture] {

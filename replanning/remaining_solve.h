@@ -18,6 +18,7 @@
 
 #include "formulation/instance.h"
 #include "formulation/plan.h"
+#include "pipeline/methods.h"
 #include "pipeline/solve_options.h"
 
 namespace rescueplan::replanning {
@@ -31,8 +32,11 @@ struct RemainingPlan {
   int solves = 0;
 };
 
-// `remaining` is the remaining problem (one vehicle type per vehicle, named like the vehicle). Each solve
-// runs with `options` as given (its time limit is per solve). Throws like pipeline::solve.
-RemainingPlan solve_remaining(const Instance& remaining, const pipeline::SolveOptions& options);
+// `remaining` is the remaining problem (one vehicle type per vehicle, named like the vehicle). The solves
+// share one time limit, options.time_limit_s counted from `started` (one deadline, pipeline/stage_budget.h):
+// a solve again gets only what the solves before it left, and once the deadline has passed each method
+// stops at its first check. Throws like pipeline::solve.
+RemainingPlan solve_remaining(const Instance& remaining, const pipeline::SolveOptions& options,
+                              pipeline::Clock::time_point started = pipeline::Clock::now());
 
 }  // namespace rescueplan::replanning

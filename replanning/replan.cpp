@@ -128,7 +128,7 @@ double plan_objective(const Plan& plan, Objective objective) {
 }
 
 Replanned replan(const Instance& scenario, const MissionEvents& all_events, const Plan& plan, double at_s,
-                 const pipeline::SolveOptions& options, const std::string& source) {
+                 const pipeline::SolveOptions& options, const std::string& source, pipeline::Clock::time_point started) {
   if (scenario.fixed_distances()) throw std::invalid_argument("replanning needs a scenario with a map, not fixed distances");
   MissionEvents events;
   for (const MissionEvent& e : all_events)
@@ -329,10 +329,12 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
       const Instance residual(std::move(rest));
       pipeline::SolveOptions o = attempt_options;
       o.smoothing = pipeline::Smoothing::none;
-      const RemainingPlan solved = solve_remaining(residual, o);
+      const RemainingPlan solved = solve_remaining(residual, o, started);
       a.failed.insert(a.failed.end(), solved.failed.begin(), solved.failed.end());
       a.warnings.insert(a.warnings.end(), solved.warnings.begin(), solved.warnings.end());
       replanned.method = solved.plan.method.empty() ? plan.method : solved.plan.method;
+      // The limit the replan was given, not the share of it this attempt's solves counted to.
+      if (!solved.plan.method.empty() && options.time_limit_s > 0.0) set_method(replanned.method, "time_limit_s", options.time_limit_s);
       if (solved.solves > 1) set_method(replanned.method, "replan.solves", static_cast<std::int64_t>(solved.solves));
       for (const Route& r : solved.plan.routes) {
         const std::size_t rv = *residual.vehicle_index(r.vehicle);
@@ -397,19 +399,24 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
   };
 
   // Handing tasks over is tried where some carried task is a candidate; the better replan is kept (valid
-  // first, then fewer failed tasks, then the objective). Under a time limit the replan without hand-over
-  // gets half of it and the one with hand-over what is left, if a quarter of it is: a search that overran
-  // its half (the memetic's first population is not cut short) leaves no time for a second replan.
+  // first, then fewer failed tasks, then the objective). Under a time limit both replans count from
+  // `started` (each solve's time_limit_s is its deadline less `started`): the one without hand-over ends
+  // halfway through what is left, the one with hand-over at the replan's deadline, and is tried only if a
+  // quarter of the limit is left: a search that overran its half (the memetic's first population is not
+  // cut short) leaves no time for a second replan.
   std::vector<std::string> candidates;
   attempt({}, options, &candidates, false);
   const bool timed = options.time_limit_s > 0.0;
-  const auto started = std::chrono::steady_clock::now();
+  const auto spent_s = [&] { return std::chrono::duration<double>(pipeline::Clock::now() - started).count(); };
   pipeline::SolveOptions each = options;
-  if (!candidates.empty() && timed) each.time_limit_s /= 2.0;
+  if (!candidates.empty() && timed) {
+    const double spent = spent_s();
+    each.time_limit_s = spent + std::max(options.time_limit_s - spent, 0.0) / 2.0;
+  }
   Replanned chosen = attempt({}, each, nullptr, true);
   if (timed && !candidates.empty()) {
-    each.time_limit_s = options.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    if (each.time_limit_s < 0.25 * options.time_limit_s) candidates.clear();
+    each.time_limit_s = options.time_limit_s;
+    if (options.time_limit_s - spent_s() < 0.25 * options.time_limit_s) candidates.clear();
   }
   if (!candidates.empty()) {
     Replanned handing = attempt(std::set<std::string>(candidates.begin(), candidates.end()), each, nullptr, true);

@@ -18,6 +18,7 @@
 
 #include "formulation/mission_events.h"
 #include "formulation/plan.h"
+#include "pipeline/methods.h"
 #include "pipeline/solve_options.h"
 #include "validation/validate.h"
 
@@ -36,10 +37,13 @@ struct Replanned {
 // `events` may hold events after T: they are not known yet and are ignored. `source` names the plan in
 // messages. The allocation runs with options.smoothing ignored: the continuations are geodesic (their times
 // follow from the vehicles' ready times, which a smoothed speed profile does not know).
+// options.time_limit_s bounds the whole replan, counted from `started` (a command passes its own start): one
+// deadline shared by every solve of the remaining problem, each getting what is left (docs/time-limits.md).
 // Throws InputError on a plan that does not say where its vehicles are, std::invalid_argument on options a
 // method refuses.
 Replanned replan(const Instance& scenario, const MissionEvents& events, const Plan& plan, double at_s,
-                 const pipeline::SolveOptions& options, const std::string& source = "plan");
+                 const pipeline::SolveOptions& options, const std::string& source = "plan",
+                 pipeline::Clock::time_point started = pipeline::Clock::now());
 
 // The objective value of a plan as replanning compares them (makespan, distance or weighted latency).
 double plan_objective(const Plan& plan, Objective objective);

@@ -116,9 +116,9 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
     }
     MissionEvents known(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(i));
     step.before = figures_of(scenario, known, sim.plans.back());
-    const auto started = std::chrono::steady_clock::now();
-    Replanned r = replan(scenario, known, sim.plans.back(), t, options);
-    step.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const auto started = pipeline::Clock::now();
+    Replanned r = replan(scenario, known, sim.plans.back(), t, options, "plan", started);
+    step.wall_s = std::chrono::duration<double>(pipeline::Clock::now() - started).count();
     step.kept = r.kept;
     step.after = figures_of(scenario, known, r.plan);
     step.warnings = std::move(r.warnings);

@@ -28,6 +28,13 @@ const std::string kFeasible30 = test_data("regressions/memetic-time-limit-feasib
 // past a 15 s limit; now no method searches at all, the plan says why at once.
 const std::string kInfeasible30 = test_data("regressions/memetic-time-limit-infeasible-30.json").string();
 const std::string kPaper15 = std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/paper-15.json";
+// Two drones of 5 kg, one sortie each, and three 3 kg tasks each reachable alone by its deadline but not
+// two together: every plan of all three is infeasible, so a replan relaxes the remaining problem and solves
+// it again three times (the deadlines of the late tasks, the rest, then one task left out).
+const std::string kThreeTasksTwoPayloads = test_data("replanning/three-tasks-two-payloads.json").string();
+// What a replan of three tasks spends outside its clock: process start (the dynamic linker, about 0.1 s)
+// and exit, on a loaded machine.
+constexpr double replan_allowance_s = 1.0;
 
 class TimeLimit : public Command {
  protected:
@@ -100,6 +107,25 @@ TEST_F(TimeLimit, MemeticOnAnInfeasibleFleetWritesItsInfeasiblePlanAtOnce) {
   const json p = json::parse(slurp(plan));
   EXPECT_EQ(p["status"], "infeasible");
   EXPECT_NE(p["reason"].get<std::string>().find("exceeds what the whole fleet can carry"), std::string::npos) << p["reason"];
+}
+
+// Before the replan held one deadline, each solve again took another whole limit: 3.4 s with --time-limit 1
+// on this case. The memetic is stopped by the clock alone, so without the one deadline each solve would
+// run its whole limit.
+TEST_F(TimeLimit, ReplanThatSolvesTheRemainingProblemAgainEndsWithinTheLimit) {
+  const double limit_s = 2.0;
+  const std::string plan0 = (dir / "plan-0.json").string();
+  const std::string plan1 = (dir / "plan-1.json").string();
+  const Result first = rescueplan({"solve", kThreeTasksTwoPayloads, "--allocation", "constructive", "--smooth", "none", "--out", plan0});
+  ASSERT_EQ(first.exit_code, 1) << first.err;  // no plan serves all three: the greedy one leaves C out
+  const double wall_s = timed({"replan", kThreeTasksTwoPayloads, plan0, "--at", "0", "--allocation", "memetic",
+                               "--objective", "latency", "--memetic-iterations", "100000000", "--memetic-stall",
+                               "100000000", "--time-limit", "2", "--out", plan1});
+  EXPECT_NE(result.exit_code, 2) << result.err;
+  EXPECT_LE(wall_s, 1.05 * limit_s + replan_allowance_s) << result.out;
+  const json p = json::parse(slurp(plan1));
+  EXPECT_GE(p["method"]["replan.solves"].get<int>(), 3) << "the case solves the remaining problem again";
+  EXPECT_EQ(p["method"]["time_limit_s"], 2.0);
 }
 
 // CBC's own limit is read at its main tree's nodes only; the deadline handler stops root cuts and heuristics.
