@@ -22,6 +22,10 @@ namespace rescueplan {
 class KindGeometry {
  public:
   KindGeometry(const Instance& instance, VehicleKind kind);
+  // The profile of `instance` sharing the graph of `same_discs`, built for an instance with the same
+  // blocking discs (other tasks): only the matrix is computed. Throws std::invalid_argument when the discs
+  // differ.
+  KindGeometry(const Instance& instance, const KindGeometry& same_discs);
 
   VehicleKind kind() const { return kind_; }
   // Exact geodesics among instance.blocking_discs(kind).
@@ -41,6 +45,9 @@ class KindGeometry {
 class GeometryProfiles {
  public:
   explicit GeometryProfiles(const Instance& instance);
+  // The profiles of `instance` reusing the graphs of `same_map`, the profiles of an instance with the same
+  // obstacles and safety distance (a replan's map, its remaining problem): each kind's matrix only.
+  GeometryProfiles(const Instance& instance, const GeometryProfiles& same_map);
 
   const KindGeometry& of(VehicleKind kind) const { return kind == VehicleKind::air ? air_ : ground_; }
 

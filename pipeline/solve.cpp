@@ -35,7 +35,7 @@ class Stages {
 }  // namespace
 
 Solved solve(const Instance& instance, const SolveOptions& options, const StageObserver& observer,
-             Clock::time_point started) {
+             Clock::time_point started, const GeometryProfiles* same_map) {
   Solved out;
   Stages stages(out.stages, observer);
   StageBudget budget(options, started);
@@ -44,7 +44,7 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
   // Each kind's graph and geodesic matrix, built once: the allocation (geodesic model), the certificate
   // (always in the geodesic model) and the legs all read them.
   stages.start();
-  const GeometryProfiles profiles(instance);
+  const GeometryProfiles profiles = same_map ? GeometryProfiles(instance, *same_map) : GeometryProfiles(instance);
   const TravelMatrices travel = travel_matrices(instance, profiles, options.distances);
   stages.done("geometry", fmt::format("{} distance matrices", geodesic_seen ? "geodesic" : "euclidean"));
 
@@ -75,7 +75,9 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
   }
   proof.deadline = budget.end_of(Stage::certificate);
   std::optional<Certificate> certificate;
-  if (run.infeasible_on_its_face.empty()) {
+  if (!options.certificate) {
+    stages.done("certificate", "none: not asked for");
+  } else if (run.infeasible_on_its_face.empty()) {
     certificate = geodesic_seen ? certify(instance, travel, proof)
                                 : certify(instance, travel_matrices(instance, profiles, DistanceModel::geodesic), proof);
     stages.done("certificate", fmt::format("lower bound: {}", certificate->lower_bound_name));

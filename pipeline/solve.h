@@ -18,6 +18,10 @@
 #include "pipeline/methods.h"
 #include "pipeline/solve_options.h"
 
+namespace rescueplan {
+class GeometryProfiles;
+}
+
 namespace rescueplan::pipeline {
 
 struct StageReport {
@@ -42,8 +46,10 @@ using StageObserver = std::function<void(const StageReport&)>;
 // CMA-ES and the certificate's bounds stop at theirs keeping what they found (a bound not finished is left
 // out), and routes not smoothed by the smoothing's end keep their unsmoothed paths, named in `warnings`;
 // validation always runs. What remains after solve() returns is for the caller to write the plan. Throws
-// std::invalid_argument on invalid options or an instance a method refuses.
+// std::invalid_argument on invalid options or an instance a method refuses. `same_map`, when given, holds
+// the profiles of an instance with the same obstacles and safety distance (a replan's map): its visibility
+// graphs are reused and only the matrices over this instance's tasks are computed.
 Solved solve(const Instance& instance, const SolveOptions& options, const StageObserver& observer = {},
-             Clock::time_point started = Clock::now());
+             Clock::time_point started = Clock::now(), const GeometryProfiles* same_map = nullptr);
 
 }  // namespace rescueplan::pipeline

@@ -32,6 +32,10 @@ struct SolveOptions {
   // The whole run's budget, counted from the clock solve() is given; 0: each method's own stopping rule
   // only. The allocation gets what is left of it; the later stages have budgets of their own.
   double time_limit_s = 0.0;
+  // false: no certificate stage, for a caller that discards the plan's certificate (replanning: a bound on
+  // the remaining problem proves nothing about the replanned mission); its share of a time limit then goes
+  // to the allocation.
+  bool certificate = true;
 
   heuristics::GaOptions ga;    // the standard GA (mutation rate 0.2)
   heuristics::EgaOptions ega;  // the paper's EGA (mu0 0.5)

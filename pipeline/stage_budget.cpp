@@ -14,7 +14,7 @@ double stage_reserve_share(Stage stage, const SolveOptions& options) {
   switch (stage) {
     case Stage::allocation: return 0.0;
     case Stage::sequencing: return sequencing_of(options) == Sequencing::cmaes ? 0.12 : 0.0;
-    case Stage::certificate: return 0.08;
+    case Stage::certificate: return options.certificate ? 0.08 : 0.0;
     case Stage::paths: return options.paths == LegKind::rrt ? 0.15 : 0.04;
     case Stage::smoothing: return smoothing ? 0.22 : 0.0;
     case Stage::finish: return smoothing ? 0.05 : 0.04;

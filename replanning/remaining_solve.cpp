@@ -82,7 +82,7 @@ bool valid(const Plan& plan) {
 }  // namespace
 
 RemainingPlan solve_remaining(const Instance& remaining, const pipeline::SolveOptions& options,
-                              pipeline::Clock::time_point started) {
+                              pipeline::Clock::time_point started, const GeometryProfiles* same_map) {
   RemainingPlan out;
   Instance::Data data = remaining.data();
   // Every round lifts a deadline or leaves a task out, so this many rounds always end with a plan or
@@ -90,7 +90,7 @@ RemainingPlan solve_remaining(const Instance& remaining, const pipeline::SolveOp
   const std::size_t rounds = 2 * data.tasks.size() + 2;
   for (std::size_t round = 0; round < rounds && !data.tasks.empty(); ++round) {
     const Instance current(data);
-    out.plan = pipeline::solve(current, options, {}, started).plan;
+    out.plan = pipeline::solve(current, options, {}, started, same_map).plan;
     ++out.solves;
     out.valid = valid(out.plan);
     if (out.valid) return out;

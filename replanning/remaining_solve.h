@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "formulation/geometry_profiles.h"
 #include "formulation/instance.h"
 #include "formulation/plan.h"
 #include "pipeline/methods.h"
@@ -35,8 +36,10 @@ struct RemainingPlan {
 // `remaining` is the remaining problem (one vehicle type per vehicle, named like the vehicle). The solves
 // share one time limit, options.time_limit_s counted from `started` (one deadline, pipeline/stage_budget.h):
 // a solve again gets only what the solves before it left, and once the deadline has passed each method
-// stops at its first check. Throws like pipeline::solve.
+// stops at its first check. `same_map`: the profiles of the map the remaining problem is on (its obstacles),
+// whose visibility graphs every solve reuses (pipeline::solve). Throws like pipeline::solve.
 RemainingPlan solve_remaining(const Instance& remaining, const pipeline::SolveOptions& options,
-                              pipeline::Clock::time_point started = pipeline::Clock::now());
+                              pipeline::Clock::time_point started = pipeline::Clock::now(),
+                              const GeometryProfiles* same_map = nullptr);
 
 }  // namespace rescueplan::replanning

@@ -329,7 +329,9 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
       const Instance residual(std::move(rest));
       pipeline::SolveOptions o = attempt_options;
       o.smoothing = pipeline::Smoothing::none;
-      const RemainingPlan solved = solve_remaining(residual, o, started);
+      o.certificate = false;  // reset below: a bound on the remaining problem proves nothing about the mission
+      // The residual's obstacles are the map's: its graphs are not built again.
+      const RemainingPlan solved = solve_remaining(residual, o, started, &map_geometry);
       a.failed.insert(a.failed.end(), solved.failed.begin(), solved.failed.end());
       a.warnings.insert(a.warnings.end(), solved.warnings.begin(), solved.warnings.end());
       replanned.method = solved.plan.method.empty() ? plan.method : solved.plan.method;

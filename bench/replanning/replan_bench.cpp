@@ -1,11 +1,12 @@
-// What one replan costs in the process (docs/BENCHMARKS.md, "Replanning"): mission-60 planned at 0 by the
-// memetic, one new critical casualty at 600 s, replanned by greedy insertion and by the memetic with a 0.1 s
+// What one replan costs in the process (docs/BENCHMARKS.md, "Replanning"): a memetic plan of mission-60 at 0
+// (latency), one new critical casualty at 600 s, replanned by greedy insertion and by the memetic with a 0.1 s
 // budget, the validated plan built (not written). Also the geometry a replan rebuilds: the visibility
 // graphs of the map with one more obstacle, against those of the map as it was.
 
 #include <benchmark/benchmark.h>
 
 #include "formulation/geometry_profiles.h"
+#include "formulation/plan_io.h"
 #include "formulation/scenario_io.h"
 #include "pipeline/solve.h"
 #include "replanning/replan.h"
@@ -19,15 +20,11 @@ const Instance& mission60() {
   return instance;
 }
 
+// Read, not solved: a memetic plan of mission-60 stopped by an iteration count took over 15 minutes to make,
+// and one stopped by the clock is not reproducible. The file is `rescueplan solve data/scenarios/mission-60.json
+// --allocation memetic --objective latency --time-limit 5 --smooth none`, written once.
 const Plan& plan_at_zero() {
-  static const Plan plan = [] {
-    pipeline::SolveOptions o;
-    o.allocation = pipeline::Allocation::memetic;
-    o.objective = Objective::latency;
-    o.smoothing = pipeline::Smoothing::none;
-    o.memetic.max_iterations = 2000;
-    return pipeline::solve(mission60(), o).plan;
-  }();
+  static const Plan plan = read_plan(std::string(RESCUEPLAN_PROJECT_DIR) + "/bench/replanning/mission-60-latency.plan.json");
   return plan;
 }
 

@@ -1,6 +1,7 @@
 // GeometryProfiles: one graph, field and matrix per vehicle kind, the same figures the travel matrices and
 // the legs used when each built its own.
 
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -36,6 +37,25 @@ TEST(GeometryProfiles, EachKindHasTheGeodesicsOfItsOwnDiscs) {
   // The ground-only obstacle at (-500, -500): the ground field has one disc more than the air field.
   EXPECT_EQ(profiles.of(VehicleKind::ground).field().discs().size(), 2u);
   EXPECT_EQ(profiles.of(VehicleKind::air).field().discs().size(), 1u);
+}
+
+// A replan's remaining problem is on the replan's map: its profiles share the map's graphs and compute only
+// their matrices, the same as built alone; on other obstacles the graphs are refused.
+TEST(GeometryProfiles, ProfilesOnTheSameMapShareItsGraphsAndGiveTheSameMatrices) {
+  const Instance instance = read_scenario(testing::scenario_fixture("Valid"));
+  Instance::Data map_data = instance.data();
+  map_data.tasks.clear();
+  const GeometryProfiles map(Instance(std::move(map_data)));
+  const GeometryProfiles shared(instance, map);
+  const GeometryProfiles alone(instance);
+  for (VehicleKind kind : {VehicleKind::air, VehicleKind::ground}) {
+    EXPECT_EQ(shared.of(kind).kind(), kind);
+    EXPECT_EQ(shared.of(kind).matrix(), alone.of(kind).matrix());
+    EXPECT_EQ(shared.of(kind).field().discs(), instance.blocking_discs(kind));
+  }
+  Instance::Data other = instance.data();
+  other.obstacles.pop_back();
+  EXPECT_THROW(GeometryProfiles(Instance(std::move(other)), map), std::invalid_argument);
 }
 
 TEST(GeometryProfiles, TravelMatricesReadOffTheProfilesEqualTheSelfBuiltOnes) {

@@ -13,6 +13,8 @@
 #include "pipeline/gap.h"
 #include "pipeline/methods.h"
 #include "pipeline/solve.h"
+#include "pipeline/stage_budget.h"
+#include "formulation/geometry_profiles.h"
 
 namespace rescueplan::pipeline {
 namespace {
@@ -31,6 +33,33 @@ TEST(PipelineSolve, ReportsEveryStageInDataFlowOrder) {
   EXPECT_EQ(run.plan.status, PlanStatus::optimal);
   ASSERT_TRUE(run.plan.certificate);
   EXPECT_EQ(run.plan.certificate->gap_pct, 0.0);
+}
+
+// A caller that discards the certificate (replanning) asks for none: the stage reports it and the plan
+// carries none, its routes unchanged. Given the profiles of the same map, solve reuses its graphs and the
+// plan is the same.
+TEST(PipelineSolve, WithoutACertificateAndWithTheMapsGraphsThePlanIsTheSame) {
+  SolveOptions options;
+  options.allocation = Allocation::constructive;
+  options.smoothing = Smoothing::none;
+  const Instance instance = fixture();
+  const Solved full = solve(instance, options);
+  options.certificate = false;
+  Instance::Data map_data = instance.data();
+  map_data.tasks.clear();
+  const GeometryProfiles map(Instance(std::move(map_data)));
+  const Solved lean = solve(instance, options, {}, Clock::now(), &map);
+  EXPECT_FALSE(lean.plan.certificate);
+  const auto stage = std::find_if(lean.stages.begin(), lean.stages.end(), [](const StageReport& s) { return s.name == "certificate"; });
+  ASSERT_NE(stage, lean.stages.end());
+  EXPECT_EQ(stage->text, "none: not asked for");
+  ASSERT_EQ(lean.plan.routes.size(), full.plan.routes.size());
+  for (std::size_t r = 0; r < full.plan.routes.size(); ++r) {
+    EXPECT_EQ(lean.plan.routes[r].tasks, full.plan.routes[r].tasks);
+    EXPECT_EQ(lean.plan.routes[r].path, full.plan.routes[r].path);
+  }
+  EXPECT_EQ(lean.plan.summary.makespan_s, full.plan.summary.makespan_s);
+  EXPECT_EQ(stage_reserve_share(Stage::certificate, options), 0.0) << "its share of a limit goes to the allocation";
 }
 
 // --allocation bnp: the plan is the proven optimum of total distance, certified as such, and the validator
