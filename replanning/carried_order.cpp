@@ -10,15 +10,18 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// Geodesic distances: index 0 the start, 1..n the tasks, n + 1 the base; inf where there is no way.
+// Geodesic distances: index 0 the start, 1..n the tasks, n + 1 the base; inf where there is no way. One
+// matrix (a graph search per point) rather than a search per pair: a third of a greedy replan's time went
+// to the pairs.
 std::vector<std::vector<double>> distances(const KindGeometry& geometry, const CarriedLeg& leg, const std::vector<Task>& tasks) {
   std::vector<geometry::Point> at{leg.from};
   for (const Task& t : tasks) at.push_back(t.position);
   at.push_back(leg.base);
+  const DistanceMatrix m = geometry.paths().distance_matrix(at);
   std::vector<std::vector<double>> d(at.size(), std::vector<double>(at.size(), 0.0));
   for (std::size_t i = 0; i < at.size(); ++i)
     for (std::size_t j = 0; j < at.size(); ++j)
-      if (i != j) d[i][j] = geometry.paths().distance(at[i], at[j]).value_or(inf);
+      if (i != j) d[i][j] = m.reachable(i, j) ? m(i, j) : inf;
   return d;
 }
 
