@@ -53,14 +53,15 @@ void BM_GraphBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_GraphBuild)->ArgName("discs")->Arg(5)->Arg(50)->Arg(500)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The matrix on a prebuilt graph: attaching every point, point-to-point visibility, one Dijkstra per point.
+// The matrix on a prebuilt graph: attaching every point, point-to-point visibility, one Dijkstra per point,
+// on one thread and on one per core.
 void BM_DistanceMatrix(benchmark::State& state) {
   const auto discs = random_discs(static_cast<int>(state.range(0)));
   const auto points = random_points(discs, static_cast<int>(state.range(1)));
   const rescueplan::geometry::ShortestPaths paths(discs);
   std::size_t unreachable = 0;
   for (auto _ : state) {
-    const auto matrix = paths.distance_matrix(points);
+    const auto matrix = paths.distance_matrix(points, static_cast<std::size_t>(state.range(2)));
     unreachable = 0;
     for (double d : matrix.values()) unreachable += rescueplan::is_reachable(d) ? 0 : 1;
     benchmark::DoNotOptimize(matrix);
@@ -68,8 +69,8 @@ void BM_DistanceMatrix(benchmark::State& state) {
   state.counters["unreachable"] = static_cast<double>(unreachable);
 }
 BENCHMARK(BM_DistanceMatrix)
-    ->ArgNames({"discs", "points"})
-    ->ArgsProduct({{5, 50, 500}, {15, 100, 1000}})
+    ->ArgNames({"discs", "points", "threads"})  // threads 0: one per core
+    ->ArgsProduct({{5, 50, 500}, {15, 100, 1000}, {1, 0}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
