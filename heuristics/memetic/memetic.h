@@ -3,7 +3,9 @@
 // (Vidal 2022) on giant tours, decoded by an exact heterogeneous split (split.h) and improved by the local
 // search of local_search.h under penalties with adaptive weights (cost_evaluator.h), with diversity
 // management (population.h) and restarts. Under the mission model (sorties, deadlines, latency) routes are
-// scored by their best sortie cut (mission_route.h). docs/heuristics.md, "Memetic".
+// scored by their best sortie cut (mission_route.h). The population and its search are an Island
+// (island.h); with MemeticOptions::islands > 1 that many run in parallel and exchange their best.
+// docs/heuristics.md, "Memetic" and "Islands".
 
 #include <cstdint>
 #include <string>
