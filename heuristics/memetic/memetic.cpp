@@ -7,7 +7,6 @@
 #include <numeric>
 #include <optional>
 #include <stdexcept>
-
 #include <thread>
 
 #include "heuristics/memetic/island.h"
@@ -27,21 +26,66 @@ Termination run_termination(const MemeticOptions& o, Clock::time_point start) {
          Termination::after_seconds(o.time_limit_s, start);
 }
 
-struct Outcome {
+// `total` shared out among `parts` as evenly as it goes, the first parts taking the remainder.
+template <class Int>
+Int share_of(Int total, std::size_t parts, std::size_t part) {
+  const Int n = static_cast<Int>(parts), k = static_cast<Int>(part);
+  return total / n + (k < total % n ? 1 : 0);
+}
+
+// What the islands found together; for one island, exactly its own.
+struct Collected {
   std::vector<CurvePoint> curve;
   std::int64_t iterations = 0;
   double first_offspring_s = -1.0;
   int restarts = 0;
-  std::string stop_reason;
-  const Individual* best = nullptr;
-  const Individual* best_infeasible = nullptr;
+  const Individual* chosen = nullptr;  // the best feasible solution, else the least-penalised infeasible one
 };
 
-std::vector<CurvePoint> curve_of(const std::vector<IslandImprovement>& improvements, std::int64_t scale) {
-  std::vector<CurvePoint> curve;
-  for (const IslandImprovement& p : improvements)
-    curve.push_back({p.time_s, p.iteration * scale, p.makespan_s, p.distance_m, p.latency_s});
-  return curve;
+// The island with the best feasible solution (the first of equals), or islands.size() when none has one.
+std::size_t best_island(const std::vector<std::unique_ptr<Island>>& islands) {
+  std::size_t leader = islands.size();
+  for (std::size_t i = 0; i < islands.size(); ++i)
+    if (islands[i]->best() && (leader == islands.size() || islands[i]->best_cost() < islands[leader]->best_cost() - 1e-9))
+      leader = i;
+  return leader;
+}
+
+Collected collect(const std::vector<std::unique_ptr<Island>>& islands, const MemeticOptions& o) {
+  Collected out;
+  for (const auto& island : islands) {
+    out.iterations += island->iterations();
+    out.restarts += island->restarts();
+    if (island->first_offspring_s() >= 0.0 && (out.first_offspring_s < 0.0 || island->first_offspring_s() < out.first_offspring_s))
+      out.first_offspring_s = island->first_offspring_s();
+  }
+  // The curve: the improvements of all islands in time order, those that improved on every earlier one; an
+  // island's iteration counts stand for islands x its own.
+  std::vector<CurvePoint> merged;
+  for (const auto& island : islands)
+    for (const IslandImprovement& p : island->improvements())
+      merged.push_back({p.time_s, p.iteration * static_cast<std::int64_t>(islands.size()), p.makespan_s, p.distance_m, p.latency_s});
+  std::stable_sort(merged.begin(), merged.end(), [](const CurvePoint& a, const CurvePoint& b) { return a.time_s < b.time_s; });
+  const CostEvaluator exact(o.objective, o.tie_weight, 0.0, 0.0);
+  std::optional<double> running;
+  for (const CurvePoint& p : merged) {
+    const double c = exact.cost(p.makespan_s, p.total_distance_m, 0.0, p.weighted_latency_s);
+    if (!running || c < *running - 1e-9) {
+      running = c;
+      out.curve.push_back(p);
+    }
+  }
+  if (const std::size_t leader = best_island(islands); leader < islands.size()) {
+    out.chosen = &*islands[leader]->best();
+    return out;
+  }
+  double infeasible_cost = 0.0;
+  for (const auto& island : islands)
+    if (island->best_infeasible() && (!out.chosen || island->best_infeasible_cost() < infeasible_cost)) {
+      out.chosen = &*island->best_infeasible();
+      infeasible_cost = island->best_infeasible_cost();
+    }
+  return out;
 }
 
 // Several islands, each with its own data copy (the mission memo is not shared), generator and population,
@@ -63,27 +107,22 @@ class Archipelago {
       // The initial individuals are shared out like the offspring budget, so that the islands together
       // spend on their random starts what one population would (at least one each).
       MemeticOptions own = o;
-      const int count = static_cast<int>(n), k = static_cast<int>(i);
-      own.initial_individuals = std::max(1, o.initial_individuals / count + (k < o.initial_individuals % count));
+      own.initial_individuals = std::max(1, share_of(o.initial_individuals, n, i));
       options_of_.push_back(own);
     }
     for (std::size_t i = 0; i < n; ++i)
       islands_.push_back(std::make_unique<Island>(data_[i], options_of_[i], rngs_[i], start));
   }
 
-  Outcome run() {
+  const std::vector<std::unique_ptr<Island>>& islands() const { return islands_; }
+
+  // Evolves the islands to the end of the run; returns the stop reason.
+  std::string run() {
     const std::size_t n = islands_.size();
     const Termination clock = Termination::after_seconds(options_.time_limit_s, start_);
-    // The offspring budget is shared out, the first islands taking the remainder.
-    std::vector<std::int64_t> share(n, 0);
-    if (options_.max_iterations > 0)
-      for (std::size_t i = 0; i < n; ++i)
-        share[i] = options_.max_iterations / static_cast<std::int64_t>(n) +
-                   (static_cast<std::int64_t>(i) < options_.max_iterations % static_cast<std::int64_t>(n));
     std::vector<std::string> reasons(n);
     std::int64_t since_best = 0;  // offspring of all islands since the best of all improved, per round
     std::optional<double> best_cost;
-    Outcome out;
     for (std::int64_t round = 1;; ++round) {
       std::vector<std::thread> workers;
       // An exception in a worker would end the process; it is carried to this thread and thrown here.
@@ -91,7 +130,7 @@ class Archipelago {
       auto evolve = [&](std::size_t i) {
         try {
           std::int64_t until = round * options_.migration_interval;
-          if (options_.max_iterations > 0) until = std::min(until, share[i]);
+          if (options_.max_iterations > 0) until = std::min(until, share_of(options_.max_iterations, n, i));
           reasons[i] = islands_[i]->evolve(clock || Termination::after_iterations(until, "round"));
         } catch (...) {
           failures[i] = std::current_exception();
@@ -104,53 +143,21 @@ class Archipelago {
       for (const std::exception_ptr& f : failures)
         if (f) std::rethrow_exception(f);
 
-      const std::size_t leader = best_island();
+      const std::size_t leader = best_island(islands_);
       const bool improved = leader < n && (!best_cost || islands_[leader]->best_cost() < *best_cost - 1e-9);
       since_best = improved ? 0 : since_best + (total_iterations() - before);
       if (leader < n) best_cost = islands_[leader]->best_cost();
 
-      if (std::find(reasons.begin(), reasons.end(), "time_limit") != reasons.end()) out.stop_reason = "time_limit";
-      else if (std::all_of(reasons.begin(), reasons.end(), [](const std::string& r) { return r == "no_split"; }))
-        out.stop_reason = "no_split";
-      else if (options_.max_iterations > 0 && total_iterations() >= options_.max_iterations) out.stop_reason = "max_iterations";
-      else if (options_.max_iterations_no_improvement > 0 && since_best >= options_.max_iterations_no_improvement)
-        out.stop_reason = "no_improvement";
-      if (!out.stop_reason.empty()) break;
+      if (std::find(reasons.begin(), reasons.end(), "time_limit") != reasons.end()) return "time_limit";
+      if (std::all_of(reasons.begin(), reasons.end(), [](const std::string& r) { return r == "no_split"; })) return "no_split";
+      if (options_.max_iterations > 0 && total_iterations() >= options_.max_iterations) return "max_iterations";
+      if (options_.max_iterations_no_improvement > 0 && since_best >= options_.max_iterations_no_improvement)
+        return "no_improvement";
       if (leader < n)
         for (std::size_t i = 0; i < n; ++i)
           if (i != leader && (!islands_[i]->best() || islands_[i]->best_cost() > *best_cost + 1e-9))
             islands_[i]->receive(*islands_[leader]->best());
     }
-
-    for (const auto& island : islands_) {
-      out.iterations += island->iterations();
-      out.restarts += island->restarts();
-      if (island->first_offspring_s() >= 0.0 && (out.first_offspring_s < 0.0 || island->first_offspring_s() < out.first_offspring_s))
-        out.first_offspring_s = island->first_offspring_s();
-    }
-    // The curve: the improvements of all islands in time order, those that improved on every earlier one.
-    std::vector<CurvePoint> merged;
-    for (const auto& island : islands_) {
-      auto c = curve_of(island->improvements(), static_cast<std::int64_t>(n));
-      merged.insert(merged.end(), c.begin(), c.end());
-    }
-    std::stable_sort(merged.begin(), merged.end(), [](const CurvePoint& a, const CurvePoint& b) { return a.time_s < b.time_s; });
-    const CostEvaluator exact(options_.objective, options_.tie_weight, 0.0, 0.0);
-    std::optional<double> running;
-    for (const CurvePoint& p : merged) {
-      const double c = exact.cost(p.makespan_s, p.total_distance_m, 0.0, p.weighted_latency_s);
-      if (!running || c < *running - 1e-9) {
-        running = c;
-        out.curve.push_back(p);
-      }
-    }
-    const std::size_t leader = best_island();
-    if (leader < n) out.best = &*islands_[leader]->best();
-    for (const auto& island : islands_)
-      if (!out.best && island->best_infeasible() &&
-          (!out.best_infeasible || island->best_infeasible_cost() < infeasible_cost_))
-        out.best_infeasible = &*island->best_infeasible(), infeasible_cost_ = island->best_infeasible_cost();
-    return out;
   }
 
  private:
@@ -159,14 +166,6 @@ class Archipelago {
     for (const auto& island : islands_) t += island->iterations();
     return t;
   }
-  // The island with the best feasible solution (the first of equals), or islands_.size() when none has one.
-  std::size_t best_island() const {
-    std::size_t leader = islands_.size();
-    for (std::size_t i = 0; i < islands_.size(); ++i)
-      if (islands_[i]->best() && (leader == islands_.size() || islands_[i]->best_cost() < islands_[leader]->best_cost() - 1e-9))
-        leader = i;
-    return leader;
-  }
 
   const MemeticOptions& options_;
   Clock::time_point start_;
@@ -174,7 +173,6 @@ class Archipelago {
   std::vector<Rng> rngs_;
   std::vector<MemeticOptions> options_of_;  // per island
   std::vector<std::unique_ptr<Island>> islands_;
-  double infeasible_cost_ = 0.0;
 };
 
 }  // namespace
@@ -189,28 +187,22 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   const SearchData data(instance, travel, options.granular_neighbours, mission);
 
   MemeticResult out;
-  const Individual* chosen = nullptr;
   // One island runs in this thread on the caller's generator, as the solver did before islands existed.
-  std::optional<Island> single;
+  std::vector<std::unique_ptr<Island>> single;
   std::optional<Archipelago> archipelago;
   if (options.islands == 1) {
-    single.emplace(data, options, rng, start);
-    out.stop_reason = single->evolve(run_termination(options, start));
-    out.curve = curve_of(single->improvements(), 1);
-    out.iterations = single->iterations();
-    out.first_offspring_s = single->first_offspring_s();
-    out.restarts = single->restarts();
-    chosen = single->best() ? &*single->best() : single->best_infeasible() ? &*single->best_infeasible() : nullptr;
+    single.push_back(std::make_unique<Island>(data, options, rng, start));
+    out.stop_reason = single.front()->evolve(run_termination(options, start));
   } else {
     archipelago.emplace(data, options, rng, start);
-    Outcome o = archipelago->run();
-    out.stop_reason = o.stop_reason;
-    out.curve = std::move(o.curve);
-    out.iterations = o.iterations;
-    out.first_offspring_s = o.first_offspring_s;
-    out.restarts = o.restarts;
-    chosen = o.best ? o.best : o.best_infeasible;
+    out.stop_reason = archipelago->run();
   }
+  const Collected found = collect(archipelago ? archipelago->islands() : single, options);
+  out.curve = found.curve;
+  out.iterations = found.iterations;
+  out.first_offspring_s = found.first_offspring_s;
+  out.restarts = found.restarts;
+  const Individual* chosen = found.chosen;
 
   MethodRecord method;
   set_method(method, "allocation", std::string("memetic"));
