@@ -16,10 +16,7 @@ namespace rescueplan::heuristics::memetic {
 namespace {
 
 MemeticOptions islands(Objective objective, int count, std::int64_t offspring) {
-  MemeticOptions o;
-  o.objective = objective;
-  o.time_limit_s = 0.0;  // not stopped by time: reproducible
-  o.max_iterations = offspring;
+  MemeticOptions o = testing::after_offspring(objective, offspring);
   o.islands = count;
   o.migration_interval = 30;
   return o;

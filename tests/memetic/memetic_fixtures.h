@@ -15,6 +15,7 @@
 #include "formulation/scenario_generator.h"
 #include "formulation/travel_matrices.h"
 #include "heuristics/memetic/cost_evaluator.h"
+#include "heuristics/memetic/memetic_options.h"
 #include "heuristics/memetic/search_data.h"
 #include "heuristics/memetic/search_solution.h"
 
@@ -47,6 +48,17 @@ inline std::optional<Instance> small_mission(std::uint64_t seed, int tasks) {
   } catch (const std::invalid_argument&) {
     return std::nullopt;
   }
+}
+
+// The default options stopped after `offspring` offspring and never by the clock, so that a run is the same
+// on any machine.
+inline MemeticOptions after_offspring(Objective objective, std::int64_t offspring) {
+  MemeticOptions o;
+  o.objective = objective;
+  o.time_limit_s = 0.0;
+  o.max_iterations = offspring;
+  o.seed = 5;
+  return o;
 }
 
 inline TravelMatrices euclidean(const Instance& instance) { return travel_matrices(instance, DistanceModel::euclidean); }

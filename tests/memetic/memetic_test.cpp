@@ -10,14 +10,7 @@
 namespace rescueplan::heuristics::memetic {
 namespace {
 
-MemeticOptions iterations(Objective objective, std::int64_t n) {
-  MemeticOptions o;
-  o.objective = objective;
-  o.time_limit_s = 0.0;  // not stopped by time: reproducible
-  o.max_iterations = n;
-  o.seed = 5;
-  return o;
-}
+MemeticOptions iterations(Objective objective, std::int64_t n) { return testing::after_offspring(objective, n); }
 
 TEST(Memetic, ResultIsFeasibleAndRecordsItsOptions) {
   const Instance inst = testing::small_instance(11, 15, 3, 2);

@@ -24,12 +24,8 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 MemeticOptions iterations(Objective objective, std::int64_t n) {
-  MemeticOptions o;
-  o.objective = objective;
-  o.time_limit_s = 0.0;  // not stopped by time: reproducible
-  o.max_iterations = n;
+  MemeticOptions o = testing::after_offspring(objective, n);
   o.initial_individuals = 20;
-  o.seed = 5;
   return o;
 }
 
