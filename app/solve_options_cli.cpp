@@ -1,5 +1,7 @@
 #include "app/solve_options_cli.h"
 
+#include <cstdint>
+
 #include <fmt/format.h>
 
 #include "app/seed_option.h"
@@ -102,7 +104,7 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o, const std:
       ->capture_default_str();
   command.add_option("--memetic-migration", o.memetic.migration_interval,
                      "memetic: offspring of each island between exchanges of the best solution")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000}))
       ->capture_default_str();
   command.add_option("--cmaes-sigma", o.cmaes.sigma0, "CMA-ES initial step in key space")->capture_default_str();
 }

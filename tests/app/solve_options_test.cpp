@@ -106,6 +106,19 @@ TEST_F(SolveOptions, AHeuristicPlanIsCertifiedByAValidLowerBound) {
   }
 }
 
+TEST_F(SolveOptions, IslandCountsAndMigrationIntervalsOutOfRangeAreRefused) {
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+           {"--memetic-islands", "0"}, {"--memetic-islands", "65"}, {"--memetic-islands", "two"},
+           {"--memetic-migration", "0"}, {"--memetic-migration", "-5"}}) {
+    std::vector<std::string> args{"solve", kSmall, "--allocation", "memetic", "--out", (dir / "plan.json").string()};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const Result s = rescueplan(args);
+    EXPECT_EQ(s.exit_code, 2) << bad[0] << " " << bad[1];
+    EXPECT_NE(s.err.find(bad[0]), std::string::npos) << s.err;
+  }
+  EXPECT_TRUE(files_in_dir().empty());
+}
+
 TEST_F(SolveOptions, SeedsOutsideZeroToTwoToTheSixtyFourAreRefused) {
   for (const char* bad : {"-1", "18446744073709551616", "1e23", "1.5", "", "+3", " 7"}) {
     const Result s = rescueplan({"solve", kSmall, "--seed", bad, "--out", (dir / "plan.json").string()});
