@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "formulation/exact/subset_row_charges.h"
+
 namespace rescueplan::exact::detail {
 namespace {
 
@@ -17,21 +19,6 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // Limits are checked loosely (1e-9 relative): a route the plan's evaluator accepts must never be cut here,
 // whatever the order of the additions; a looser pricer only prices a larger set, so the bound stays valid.
 bool within(double value, double limit) { return value <= limit + 1e-9 * std::max(1.0, std::abs(limit)); }
-
-// A set of at most 128 subset-row cuts, a bit each.
-struct CutBits {
-  std::uint64_t word[2] = {0, 0};
-
-  CutBits operator&(const CutBits& o) const { return {{word[0] & o.word[0], word[1] & o.word[1]}}; }
-  CutBits operator~() const { return {{~word[0], ~word[1]}}; }
-  CutBits& operator&=(const CutBits& o) { return *this = *this & o; }
-  CutBits& operator^=(const CutBits& o) {
-    word[0] ^= o.word[0];
-    word[1] ^= o.word[1];
-    return *this;
-  }
-  void set(std::size_t c) { word[c / 64] |= std::uint64_t{1} << (c % 64); }
-};
 
 struct Label {
   double reduced_cost = 0.0;
@@ -86,19 +73,7 @@ class Labelling {
     for (std::size_t t : p.eligible) timed = timed || std::isfinite((*p.tasks)[t].deadline_s);
     both_ = !timed && least_demand > 0.0 && std::isfinite(p.payload_kg) && m_ >= 2 && m_ <= 64 && p.distance_cost;
     half_ = p.payload_kg / 2.0;
-    if (p.subset_rows != nullptr) {
-      if (p.subset_rows->size() > max_subset_rows) throw std::logic_error("pricing: more than 128 subset-row cuts");
-      row_mask_.assign(m_, {});
-      row_memory_.assign(m_, {});
-      for (std::size_t c = 0; c < p.subset_rows->size(); ++c) {
-        const SubsetRowDual& row = (*p.subset_rows)[c];
-        row_dual_.push_back(row.dual);
-        for (std::size_t t : row.tasks)
-          if (position[t] >= 0) row_mask_[static_cast<std::size_t>(position[t])].set(c);
-        for (std::size_t i = 0; i < m_; ++i)
-          if (row.memory.empty() || row.memory[p.eligible[i]]) row_memory_[i].set(c);
-      }
-    }
+    rows_ = SubsetRowCharges(p.subset_rows, p.eligible, p.tasks->size());
   }
 
   PricingResult run() {
@@ -227,24 +202,7 @@ class Labelling {
     return a.reduced_cost <= b.reduced_cost && a.load_kg <= b.load_kg && a.length_m <= b.length_m &&
            a.time_s <= b.time_s && a.sortie <= b.sortie && (a.memory & ~b.memory) == 0 &&
            more_visits(a) >= more_visits(b) &&
-           (row_dual_.empty() || a.reduced_cost + row_duals(a.rows & ~b.rows) <= b.reduced_cost);
-  }
-
-  double row_duals(const CutBits& cuts) const {
-    double sum = 0.0;
-    for (std::size_t w = 0; w < 2; ++w)
-      for (std::uint64_t bits = cuts.word[w]; bits != 0; bits &= bits - 1)
-        sum += row_dual_[64 * w + static_cast<std::size_t>(__builtin_ctzll(bits))];
-    return sum;
-  }
-
-  // A visit to eligible task q: the cuts whose memory q is outside forget their odd visit, and each cut of
-  // q whose visit pairs with an odd one charges its dual.
-  void visit_rows(Label& l, std::size_t q) const {
-    if (row_mask_.empty()) return;
-    l.rows &= row_memory_[q];
-    l.reduced_cost += row_duals(l.rows & row_mask_[q]);
-    l.rows ^= row_mask_[q];
+           (rows_.empty() || a.reduced_cost + rows_.duals(a.rows & ~b.rows) <= b.reduced_cost);
   }
 
   // The most tasks a label may still visit: by the visit cap, and by the payload left over the least demand
@@ -318,7 +276,7 @@ class Labelling {
       return;
     l.reduced_cost += arc_cost(at, to);
     if (p_.latency_cost) l.reduced_cost += task.priority * arrival;
-    visit_rows(l, q);
+    l.reduced_cost += rows_.visit(l.rows, q);
     l.visits += 1;
     l.node = static_cast<std::uint32_t>(q);
     l.parent = from;
@@ -390,7 +348,7 @@ class Labelling {
     l.time_s = 0.0;
     if (!within(l.load_kg, p_.payload_kg) || !within(out + l.length_m, p_.range_m)) return;
     l.reduced_cost += arc_cost(at, to);
-    visit_rows(l, q);  // q's own visit: its dual comes with the joining arc, its subset rows with the label
+    l.reduced_cost += rows_.visit(l.rows, q);  // q's own visit: its dual comes with the joining arc, its subset rows with the label
     l.visits += 1;
     l.node = static_cast<std::uint32_t>(q);
     l.parent = from;
@@ -445,8 +403,8 @@ class Labelling {
                 fl.visits + bl.visits > max_visits_ || (f_set & back_sets[static_cast<std::size_t>(b)]) != 0)
               continue;
             // A subset-row cut with an odd count on both sides has one more pair in the whole route.
-            if (!row_dual_.empty()) {
-              rc += row_duals(fl.rows & bl.rows);
+            if (!rows_.empty()) {
+              rc += rows_.duals(fl.rows & bl.rows);
               if (rc >= keep_below) continue;
             }
             least = std::min(least, rc);
@@ -488,9 +446,7 @@ class Labelling {
   std::vector<Label> pool_;
   std::vector<std::vector<int>> node_labels_;
   std::vector<std::vector<int>> back_labels_;  // live backward labels per task
-  std::vector<CutBits> row_mask_;              // by position in `eligible`: the subset-row cuts holding it
-  std::vector<CutBits> row_memory_;            // and those whose memory holds it
-  std::vector<double> row_dual_;               // by cut
+  SubsetRowCharges rows_;
   bool both_ = false;                          // bidirectional (see the constructor)
   double half_ = 0.0;
   std::size_t checks_ = 0;
