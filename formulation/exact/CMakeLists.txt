@@ -19,6 +19,7 @@ add_library(rescueplan_exact STATIC
   pricing_slots.cpp
   route_master.cpp
   labelling_pricer.cpp
+  route_enumeration.cpp
   route_table.cpp
   vehicle_plans.cpp
   set_partitioning_bound.cpp

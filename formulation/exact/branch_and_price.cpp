@@ -17,6 +17,7 @@
 #include "formulation/exact/labelling_pricer.h"
 #include "formulation/exact/milp_cbc.h"
 #include "formulation/exact/pricing_slots.h"
+#include "formulation/exact/route_enumeration.h"
 #include "formulation/exact/route_master.h"
 #include "formulation/exact/subset_row_cuts.h"
 
@@ -116,7 +117,18 @@ class Search {
     std::vector<std::vector<double>> arcs;
   };
   Flows solution_flows() const;
-  bool try_integral(double value);
+  // The node's LP duals at convergence, as the enumeration needs them: the Lagrangian value they give and
+  // each slot's least reduced cost (min(0, least) of the exact pricing).
+  struct Duals {
+    const std::vector<double>* tasks = nullptr;
+    const std::vector<std::vector<double>>* penalties = nullptr;
+    const std::vector<detail::SubsetRowDual>* rows = nullptr;
+    double value = 0.0;
+    std::vector<double> slot_least;
+  };
+  // Nothing when it does not apply or a limit ended it; else the node is closed (pruned, with any better
+  // plan taken) or the clock stopped CBC.
+  std::optional<Outcome> solve_by_enumeration(const Duals& d);
   void restricted_master_heuristic();
   // False when the evaluator refuses the plan (then it is not the node's proven optimum).
   bool offer(const std::vector<const Column*>& routes);
@@ -146,6 +158,7 @@ class Search {
   // More than any plan can cost: at most 2n legs (n tasks, at most n routes), none longer than the longest
   // finite entry of a matrix. A node bound above it proves that the node holds no plan.
   double plan_cost_ceiling_ = inf;
+  double failed_gap_ = inf;  // the least gap at which an enumeration gave up
   BranchAndPriceResult result_;
 };
 
@@ -311,6 +324,7 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
     limits.max_columns = 30;
     limits.deadline = deadline_;
     std::vector<std::vector<RouteColumn>> found(slots_.size());
+    std::vector<double> slot_least(slots_.size(), 0.0);
     bool any = false;
     const auto price = [&](bool exact, double& value, double& magnitude, bool& complete) {
       limits.exact = exact;
@@ -321,6 +335,7 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
         limits.column_below = master_->count_dual(k) - 1e-7 * scale;
         detail::PricingResult r = detail::price_routes(p, slots_[k].neighbourhoods, duals, limits);
         complete = complete && r.complete;
+        slot_least[k] = r.min_reduced_cost;
         value += upper_routes_[k] * r.min_reduced_cost;
         magnitude += upper_routes_[k] * std::abs(r.min_reduced_cost);
         found[k] = std::move(r.columns);
@@ -367,9 +382,12 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
       ++cut_rounds;
       continue;
     }
+    if (root) result_.root_bound = node.bound;
+    if (const std::optional<Outcome> closed =
+            solve_by_enumeration({&duals, &penalties, &row_duals, value - 1e-9 * magnitude, slot_least}))
+      return *closed;
     break;
   }
-  if (root) result_.root_bound = node.bound;
 
   const double* x = master_->primal();
   const Flows flows = solution_flows();
@@ -537,6 +555,94 @@ void Search::restricted_master_heuristic() {
   offer(chosen);
 }
 
+std::optional<Search::Outcome> Search::solve_by_enumeration(const Duals& d) {
+  if (!o_.route_enumeration || !std::isfinite(incumbent_) || out_of_time()) return std::nullopt;
+  for (const TypeSlot& s : slots_)
+    if (!detail::enumeration_unsupported(s.problem).empty()) return std::nullopt;
+  // A cheaper plan costs at most `target`. Its cost is at least the Lagrangian value plus, for each of its
+  // routes, that route's reduced cost less its slot's least (the value counts every slot's routes at their
+  // least): so none of its routes has a reduced cost above target - value + least.
+  const double target = integral_costs_ ? incumbent_ - 1.0 : incumbent_;
+  const double gap = target - d.value;
+  if (gap < 0.0 || gap >= 0.8 * failed_gap_) return std::nullopt;
+  ++result_.enumerations;
+  const double slack = 1e-7 * std::max(1.0, std::abs(incumbent_));
+  std::vector<std::vector<RouteColumn>> routes(slots_.size());
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < slots_.size(); ++k) {
+    detail::PricingProblem p = slots_[k].problem;
+    p.arc_penalty = &(*d.penalties)[k];
+    p.subset_rows = d.rows;
+    detail::EnumerationLimits limits;
+    limits.threshold = gap + d.slot_least[k] + slack;
+    limits.max_routes = o_.max_enumerated_routes - std::min(o_.max_enumerated_routes, total);
+    limits.max_labels = o_.max_enumeration_labels;
+    limits.deadline = deadline_;
+    detail::EnumerationResult r = detail::enumerate_routes(p, *d.tasks, limits);
+    if (!r.complete) {
+      failed_gap_ = std::min(failed_gap_, gap);
+      return std::nullopt;
+    }
+    total += r.routes.size();
+    routes[k] = std::move(r.routes);
+  }
+  result_.enumerated_routes = std::max(result_.enumerated_routes, total);
+
+  // The node's plans over these routes: each task once, each slot within the node's route counts. Only
+  // plans of at most `target` are sought (CBC's cutoff, one above it with whole-number costs, so that the
+  // proof holds whether CBC takes the cutoff as reachable or as to be beaten by its increment): finishing
+  // without one proves there is none. The master's cuts are left out: with them CBC's root is higher but
+  // its nodes dearer, and E-n30-k3 took longer (docs/BENCHMARKS.md).
+  OsiClpSolverInterface lp;
+  lp.messageHandler()->setLogLevel(0);
+  CoinPackedMatrix matrix(true, 0, 0);  // column-ordered
+  matrix.setDimensions(static_cast<int>(n_ + slots_.size()), 0);
+  std::vector<double> cost, col_lo, col_hi;
+  std::vector<std::pair<std::size_t, std::size_t>> which;  // (slot, route) by column
+  for (std::size_t k = 0; k < slots_.size(); ++k)
+    for (std::size_t r = 0; r < routes[k].size(); ++r) {
+      std::vector<int> rows;
+      std::vector<double> values;
+      for (std::size_t t : routes[k][r].tasks) rows.push_back(static_cast<int>(t));
+      rows.push_back(static_cast<int>(n_ + k));
+      values.assign(rows.size(), 1.0);
+      matrix.appendCol(static_cast<int>(rows.size()), rows.data(), values.data());
+      cost.push_back(routes[k][r].cost);
+      col_lo.push_back(0.0);
+      col_hi.push_back(1.0);
+      which.emplace_back(k, r);
+    }
+  std::vector<double> row_lo(n_, 1.0), row_hi(n_, 1.0);
+  for (std::size_t k = 0; k < slots_.size(); ++k) {
+    row_lo.push_back(lower_routes_[k]);
+    row_hi.push_back(upper_routes_[k]);
+  }
+  lp.loadProblem(matrix, col_lo.data(), col_hi.data(), cost.data(), row_lo.data(), row_hi.data());
+  for (int j = 0; j < static_cast<int>(which.size()); ++j) lp.setInteger(j);
+  CbcLimits limits;
+  limits.stop = Termination::deadline(deadline_);
+  limits.cutoff = integral_costs_ ? target + 1.0 : target + 1e-4 * std::max(1.0, std::abs(target));
+  const CbcRun run = run_cbc(lp, limits, 0);
+  // Stopped by the clock, the node's bound stands; stopped otherwise, the node is branched as before.
+  if (!run.proven_optimal && !run.proven_infeasible) return out_of_time() ? std::optional(Outcome::stopped) : std::nullopt;
+  ++result_.enumerated_nodes;
+  if (run.has_solution && run.proven_optimal) {
+    // The plan's routes join the master as columns, so that the incumbent is made of columns like any other.
+    std::vector<std::pair<std::size_t, std::vector<std::size_t>>> keys;
+    for (std::size_t j = 0; j < which.size(); ++j)
+      if (run.solution[j] > 0.5) {
+        const auto [k, r] = which[j];
+        add_column(k, routes[k][r].tasks, routes[k][r].cost);
+        keys.emplace_back(k, routes[k][r].tasks);
+      }
+    std::vector<const Column*> chosen;
+    for (const auto& key : keys) chosen.push_back(&columns_[known_.at(key)]);
+    // A plan the evaluator refuses leaves the node open, as at an integral node.
+    if (!offer(chosen)) return Outcome::stuck;
+  }
+  return Outcome::pruned;
+}
+
 BranchAndPriceResult Search::run() {
   SolveResult& solve = result_.solve;
   set_method(solve.method, "allocation", std::string("bnp"));
@@ -638,6 +744,8 @@ BranchAndPriceResult Search::run() {
                                result_.bound, std::isfinite(incumbent_) ? "" : ", no plan found");
   }
   set_method(solve.method, "bnp.nodes", static_cast<std::int64_t>(result_.nodes));
+  set_method(solve.method, "bnp.route_enumeration", o_.route_enumeration);
+  set_method(solve.method, "bnp.enumerated_nodes", static_cast<std::int64_t>(result_.enumerated_nodes));
   if (std::isfinite(result_.bound)) set_method(solve.method, "bnp.bound", result_.bound);
   solve.runtime_s = std::chrono::duration<double>(Clock::now() - start_).count();
   return result_;
@@ -657,9 +765,10 @@ std::string BranchAndPriceOptions::invalid_reason() const {
 
 std::string BranchAndPriceResult::summary() const {
   return fmt::format("{}, cost {:.4f}, bound {:.4f} (root {:.4f}, {:.4f} before cuts), {} nodes, {} open, {} cuts "
-                     "({} subset-row), {} routes, {:.2f} s",
+                     "({} subset-row), {} routes, {} enumerations ({} nodes closed, up to {} routes), {:.2f} s",
                      to_string(solve.status), solve.cost.total_distance_m, bound, root_bound, root_bound_without_cuts,
-                     nodes, open_nodes, cuts, subset_row_cuts, columns, solve.runtime_s);
+                     nodes, open_nodes, cuts, subset_row_cuts, columns, enumerations, enumerated_nodes,
+                     enumerated_routes, solve.runtime_s);
 }
 
 std::string branch_and_price_unsupported(const Instance& instance, Objective objective) {

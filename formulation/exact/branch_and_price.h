@@ -3,8 +3,10 @@
 // generation (column_generation.h): at each node the master's LP is solved by column generation with the
 // labelling pricer, strengthened by rounded capacity cuts (capacity_cuts.h), and the node is branched on the
 // number of routes of a vehicle type or on an arc of a type, best bound first. A restricted master solved as
-// an integer program by CBC over the columns found gives plans early. What is proven, and why the bound
-// stays valid when a limit cuts the search: docs/exact.md, "Branch-and-price".
+// an integer program by CBC over the columns found gives plans early. Where a node's bound comes within a
+// small gap of the best plan, every route a cheaper plan could use is listed (route_enumeration.h) and CBC
+// solves the node over them. What is proven, and why the bound stays valid when a limit cuts the search:
+// docs/exact.md, "Branch-and-price".
 
 #include <cstddef>
 #include <limits>
@@ -33,6 +35,12 @@ struct BranchAndPriceOptions {
   // CBC on the restricted master (its columns as binaries), at the root and every 100 nodes, for at most this
   // many CBC nodes (0: off). A node limit, not a clock, so that the same run finds the same plans.
   int primal_heuristic_nodes = 100;
+  // Route enumeration (route_enumeration.h): at a converged node within a small gap of the best plan, every
+  // route a cheaper plan could use is listed, and CBC solves the node over them instead of branching. An
+  // attempt gives up beyond these many routes or labels; the next is made only where the gap is smaller.
+  bool route_enumeration = true;
+  std::size_t max_enumerated_routes = 200'000;
+  std::size_t max_enumeration_labels = 3'000'000;
 
   std::string invalid_reason() const;  // empty when valid
 };
@@ -51,6 +59,9 @@ struct BranchAndPriceResult {
   std::size_t cuts = 0;             // of both kinds
   std::size_t subset_row_cuts = 0;
   std::size_t columns = 0;
+  std::size_t enumerations = 0;        // attempts
+  std::size_t enumerated_nodes = 0;    // nodes solved over their enumerated routes
+  std::size_t enumerated_routes = 0;   // the most routes of a complete enumeration
   bool integral_costs = false;  // every route costs a whole number: bounds were rounded up
 
   std::string summary() const;  // one line

@@ -47,6 +47,10 @@ CbcRun run_cbc(const OsiClpSolverInterface& lp, const CbcLimits& limits, int log
     for (const char* a : {"-timeMode", "elapsed", "-sec"}) args.emplace_back(a);
     args.push_back(fmt::format("{:.3f}", std::max(0.9 * *left, 0.001)));
   }
+  if (std::isfinite(limits.cutoff)) {
+    args.emplace_back("-cutoff");
+    args.push_back(fmt::format("{:.17g}", limits.cutoff));
+  }
   if (limits.max_nodes > 0) {
     args.emplace_back("-maxNodes");
     args.push_back(std::to_string(limits.max_nodes));

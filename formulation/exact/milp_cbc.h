@@ -13,6 +13,8 @@ struct CbcLimits {
   Termination stop;   // its earliest deadline is CBC's wall-clock limit (none: no clock)
   int max_nodes = 0;  // 0: none
   int seed = 1;       // CBC's and Clp's random seeds (CBC treats 0 as "the time of day", so never 0)
+  // Only solutions below it are sought (CBC's -cutoff): finishing without one proves that none exists.
+  double cutoff = std::numeric_limits<double>::infinity();
 };
 
 struct CbcRun {

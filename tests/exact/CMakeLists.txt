@@ -11,6 +11,7 @@ rescueplan_add_test(exact_tests
   exact_dp_mission_test.cpp
   gap_report_test.cpp
   labelling_pricer_test.cpp
+  route_enumeration_test.cpp
   LIBS rescueplan::exact fmt::fmt nlohmann_json::nlohmann_json
   # The cross-checks over a hundred random scenarios and the 30/60-task bounds: tens of seconds each.
   SLOW Milp.AgreesWithDpAndBruteForceOnRandomScenarios

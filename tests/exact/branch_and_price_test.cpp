@@ -24,10 +24,12 @@ Instance cvrp(const std::string& file, int vehicles) {
 // 200 random scenarios of 3-14 tasks (plain, perturbed ground matrices with unreachable pairs, and the mission
 // model where the master times it exactly): branch-and-price proves the DP's optimum, its plan is what the
 // evaluator measures, its bounds stay below it, and enough of them branch and cut for that to mean something.
-// Each is solved with the default cuts and with capacity cuts alone: the subset-row cuts close most of these
-// at the root, so the second run is what makes the branching meet the DP.
+// Each is solved with the defaults (both cuts, route enumeration) and with capacity cuts alone: the
+// subset-row cuts close most of these at the root, so the second run is what makes the branching meet the
+// DP, with route enumeration on every other seed (where the tree has found a plan, it closes nodes over
+// their listed routes and must find any cheaper plan there).
 TEST(BranchAndPrice, ProvesTheDpOptimumOnRandomScenarios) {
-  int compared = 0, branched = 0, cut = 0, subset_rows = 0, below_root = 0, proven_infeasible = 0;
+  int compared = 0, branched = 0, cut = 0, subset_rows = 0, below_root = 0, proven_infeasible = 0, enumerated = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     const std::size_t tasks = 3 + seed % 12;
     const auto c = seed % 4 == 3 ? testing::random_mission_case(seed, tasks, seed % 2 == 0)
@@ -37,6 +39,7 @@ TEST(BranchAndPrice, ProvesTheDpOptimumOnRandomScenarios) {
     for (const bool with_subset_rows : {true, false}) {
     BranchAndPriceOptions o;
     o.subset_row_cuts = with_subset_rows;
+    o.route_enumeration = with_subset_rows || seed % 2 == 0;
     // Infeasibility is proven only where the LP needs the artificial columns by half or more; otherwise
     // the search runs to its limit, so it gets a short one.
     o.time_limit_s = dp.status == PlanStatus::optimal ? 120.0 : 0.5;
@@ -56,6 +59,10 @@ TEST(BranchAndPrice, ProvesTheDpOptimumOnRandomScenarios) {
     EXPECT_DOUBLE_EQ(measured.total_distance_m, bnp.solve.cost.total_distance_m) << c.instance.name();
     EXPECT_LE(bnp.root_bound, optimum * (1 + 1e-9)) << c.instance.name();
     EXPECT_LE(bnp.root_bound_without_cuts, bnp.root_bound * (1 + 1e-9)) << c.instance.name();
+    enumerated += bnp.enumerated_nodes > 0;
+    if (!o.route_enumeration) {
+      EXPECT_EQ(bnp.enumerations, 0u);
+    }
     if (with_subset_rows) {
       subset_rows += bnp.subset_row_cuts > 0;
     } else {
@@ -72,6 +79,7 @@ TEST(BranchAndPrice, ProvesTheDpOptimumOnRandomScenarios) {
   EXPECT_GT(cut, 10);
   EXPECT_GT(subset_rows, 5);
   EXPECT_GT(below_root, 5);
+  EXPECT_GT(enumerated, 5);
 }
 
 // Published CVRPLIB optima (the file's fleet, rounded distances): proven, the plan's length is the optimum.
@@ -152,6 +160,7 @@ TEST(BranchAndPrice, StartPlanIsTheFirstIncumbent) {
   o.max_nodes = 1;
   o.primal_heuristic_nodes = 0;
   o.capacity_cuts = o.subset_row_cuts = false;  // a root that does not close
+  o.route_enumeration = false;                   // nor by its routes, once the start is the incumbent
   const BranchAndPriceResult alone = solve_branch_and_price(instance, travel, o);
   ASSERT_EQ(alone.solve.status, PlanStatus::timeout) << alone.summary();
   EXPECT_FALSE(alone.solve.cost.feasible && alone.solve.cost.total_distance_m <= 450.0) << alone.summary();
@@ -165,6 +174,58 @@ TEST(BranchAndPrice, StartPlanIsTheFirstIncumbent) {
   broken.sortie_sizes.clear();
   const BranchAndPriceResult ignored = solve_branch_and_price(instance, travel, o, &broken);
   EXPECT_EQ(ignored.solve.assignment.routes, alone.solve.assignment.routes);
+}
+
+// From the optimal plan as the start, the root's gap is small enough to list every route a cheaper plan could
+// use, and CBC over them proves the start optimal at the root: no branching, with or without the cuts.
+// Without the enumeration the same search needs a tree.
+TEST(BranchAndPrice, RouteEnumerationProvesTheStartOptimalAtTheRoot) {
+  const Instance instance = cvrp("P-n16-k8", 8);
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
+  const BranchAndPriceResult optimum = solve_branch_and_price(instance, travel, {});
+  ASSERT_EQ(optimum.solve.status, PlanStatus::optimal) << optimum.summary();
+  BranchAndPriceOptions o;
+  o.capacity_cuts = o.subset_row_cuts = false;
+  o.primal_heuristic_nodes = 0;
+  const BranchAndPriceResult listed = solve_branch_and_price(instance, travel, o, &optimum.solve.assignment);
+  EXPECT_EQ(listed.solve.status, PlanStatus::optimal) << listed.summary();
+  EXPECT_EQ(listed.nodes, 1u) << listed.summary();
+  EXPECT_EQ(listed.enumerated_nodes, 1u) << listed.summary();
+  EXPECT_GT(listed.enumerated_routes, 0u) << listed.summary();
+  EXPECT_DOUBLE_EQ(listed.solve.cost.total_distance_m, 450.0) << listed.summary();
+  EXPECT_DOUBLE_EQ(listed.bound, 450.0) << listed.summary();
+  o.route_enumeration = false;
+  const BranchAndPriceResult branched = solve_branch_and_price(instance, travel, o, &optimum.solve.assignment);
+  EXPECT_EQ(branched.solve.status, PlanStatus::optimal) << branched.summary();
+  EXPECT_GT(branched.nodes, 1u) << branched.summary();
+  EXPECT_EQ(branched.enumerations, 0u);
+}
+
+// Started from the makespan optimum, a worse plan by distance, the root lists its routes within the gap and
+// CBC over them must find the distance optimum there: on random scenarios the result is the DP's, and in
+// enough of them it was found that way (the root closed by enumeration with a plan better than the start).
+TEST(BranchAndPrice, RouteEnumerationFindsTheCheaperPlanFromAWorseStart) {
+  int improved_by_enumeration = 0, compared = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const auto c = testing::random_case(seed, 5 + seed % 8, seed % 3 == 1);
+    const SolveResult distance = solve_exact_dp(c.instance, c.travel, {Objective::distance});
+    if (distance.status != PlanStatus::optimal) continue;
+    const SolveResult makespan = solve_exact_dp(c.instance, c.travel, {Objective::makespan});
+    ASSERT_EQ(makespan.status, PlanStatus::optimal) << c.instance.name();
+    BranchAndPriceOptions o;
+    o.subset_row_cuts = false;
+    o.primal_heuristic_nodes = 0;
+    const BranchAndPriceResult r = solve_branch_and_price(c.instance, c.travel, o, &makespan.assignment);
+    ASSERT_EQ(r.solve.status, PlanStatus::optimal) << c.instance.name() << ": " << r.summary();
+    const double optimum = distance.cost.total_distance_m;
+    EXPECT_NEAR(r.solve.cost.total_distance_m, optimum, 1e-6 * optimum) << c.instance.name() << ": " << r.summary();
+    EXPECT_TRUE(assignment_cost(c.instance, c.travel, r.solve.assignment).feasible) << c.instance.name();
+    ++compared;
+    improved_by_enumeration += r.nodes == 1 && r.enumerated_nodes == 1 &&
+                               makespan.cost.total_distance_m > optimum * (1 + 1e-6);
+  }
+  EXPECT_GT(compared, 45);
+  EXPECT_GT(improved_by_enumeration, 30);
 }
 
 TEST(BranchAndPrice, IsDeterministic) {
