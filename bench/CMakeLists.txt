@@ -16,7 +16,7 @@ target_link_libraries(cross_check_bench PRIVATE rescueplan::smoothing rescueplan
 rescueplan_warnings(cross_check_bench)
 
 add_executable(exact_bench exact/exact_bench.cpp)
-target_link_libraries(exact_bench PRIVATE rescueplan::exact fmt::fmt)
+target_link_libraries(exact_bench PRIVATE rescueplan::exact rescueplan::heuristics fmt::fmt)
 target_compile_definitions(exact_bench PRIVATE RESCUEPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   RESCUEPLAN_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 rescueplan_warnings(exact_bench)

@@ -10,7 +10,9 @@
 //                          ones, paper-30 and paper-60 among them), proven optimal or the bound at the limit, against the published optimum;
 //                          then paper-30/60 distance; BNP_ROOT_CUT_ROUNDS, BNP_NODE_CUT_ROUNDS and
 //                          BNP_CUTS_PER_ROUND override the cut settings for experiments, BNP_SUBSET_ROWS the
-//                          most subset-row cuts (0: none)
+//                          most subset-row cuts (0: none), BNP_ENUMERATION=0 turns route enumeration off,
+//                          BNP_START=none starts without the memetic's plan (which `solve --allocation bnp`
+//                          starts from: 2,000 offspring or 500 without improvement, at most a tenth of the time)
 //   exact_bench mission    the mission model: 12 tasks, 3 UAV + 2 UGV with 3 sorties each, priorities and
 //                          deadlines (mission_like below), proven optimal for each objective, with every bound
 
@@ -31,6 +33,7 @@
 #include "formulation/load_instance.h"
 #include "core/random.h"
 #include "formulation/scenario_generator.h"
+#include "heuristics/memetic/memetic.h"
 
 using namespace rescueplan;
 using namespace rescueplan::exact;
@@ -231,35 +234,66 @@ int column_generation_protocol(double seconds, std::size_t ng_size) {
   return 0;
 }
 
+// Branch-and-price as `solve --allocation bnp` runs it (pipeline/methods.cpp): from the memetic's distance
+// plan, unless BNP_START=none, within one time limit for both.
+BranchAndPriceResult branch_and_price_from_start(const Instance& instance, const TravelMatrices& travel,
+                                                 BranchAndPriceOptions o, double& start_cost) {
+  start_cost = std::numeric_limits<double>::quiet_NaN();
+  const char* start = std::getenv("BNP_START");
+  if (start != nullptr && std::string(start) == "none") return solve_branch_and_price(instance, travel, o);
+  const auto began = std::chrono::steady_clock::now();
+  heuristics::memetic::MemeticOptions m;
+  m.objective = Objective::distance;
+  m.seed = 1;
+  m.max_iterations = 2000;
+  m.max_iterations_no_improvement = 500;
+  m.time_limit_s = 0.1 * o.time_limit_s;
+  Rng rng(1);
+  const SolveResult plan = heuristics::memetic::solve_memetic(instance, travel, m, rng);
+  start_cost = plan.cost.total_distance_m;
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  o.time_limit_s = std::max(o.time_limit_s - spent, 1e-3);
+  BranchAndPriceResult r = solve_branch_and_price(instance, travel, o, &plan.assignment);
+  r.solve.runtime_s += spent;
+  return r;
+}
+
 int branch_and_price_protocol(double seconds, bool cuts, const std::vector<std::string>& only) {
   BranchAndPriceOptions o;
   o.time_limit_s = seconds;
+  if (const char* e = std::getenv("BNP_ENUMERATION")) o.route_enumeration = std::atoi(e) != 0;
   o.capacity_cuts = cuts;
   if (const char* rounds = std::getenv("BNP_NODE_CUT_ROUNDS")) o.cut_rounds_node = static_cast<std::size_t>(std::atoi(rounds));
   if (const char* rounds = std::getenv("BNP_ROOT_CUT_ROUNDS")) o.cut_rounds_root = static_cast<std::size_t>(std::atoi(rounds));
   if (const char* per = std::getenv("BNP_CUTS_PER_ROUND")) o.cuts_per_round = static_cast<std::size_t>(std::atoi(per));
   if (const char* rows = std::getenv("BNP_SUBSET_ROWS")) o.max_subset_row_cuts = static_cast<std::size_t>(std::atoi(rows));
   o.subset_row_cuts = cuts && o.max_subset_row_cuts > 0;
-  fmt::print("branch-and-price, ng {}, capacity cuts {}, subset-row cuts up to {}, time limit {:g} s\n", o.ng_size,
-             cuts ? "on" : "off", o.subset_row_cuts ? o.max_subset_row_cuts : 0, seconds);
-  fmt::print("{:<10} {:>5} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>7} {:>6} {:>4} {:>8}\n", "instance", "tasks", "optimum",
-             "status", "cost", "bound", "root", "root_nc", "nodes", "cuts", "sr", "time_s");
+  fmt::print("branch-and-price, ng {}, capacity cuts {}, subset-row cuts up to {}, route enumeration {}, time limit "
+             "{:g} s\n", o.ng_size, cuts ? "on" : "off", o.subset_row_cuts ? o.max_subset_row_cuts : 0,
+             o.route_enumeration ? "on" : "off", seconds);
+  fmt::print("{:<10} {:>5} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>7} {:>6} {:>4} {:>5} {:>7} {:>8}\n", "instance",
+             "tasks", "optimum", "status", "start", "cost", "bound", "root", "root_nc", "nodes", "cuts", "sr", "enum",
+             "routes", "time_s");
   for (const KnownCvrp& k : known_cvrp) {
     if (!only.empty() && std::find(only.begin(), only.end(), k.file) == only.end()) continue;
     const Instance instance = read_benchmark(std::string(RESCUEPLAN_PROJECT_DIR) + "/tests/data/benchmarks/cvrp/" + k.file + ".vrp",
                                              {k.vehicles, EuclideanRule::rounded});
     const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
-    const BranchAndPriceResult r = solve_branch_and_price(instance, travel, o);
-    fmt::print("{:<10} {:>5} {:>9.0f} {:>9} {:>9.2f} {:>9.2f} {:>9.2f} {:>8.2f} {:>7} {:>6} {:>4} {:>8.2f}\n", k.file,
-               instance.num_tasks(), k.optimum, to_string(r.solve.status), r.solve.cost.total_distance_m, r.bound,
-               r.root_bound, r.root_bound_without_cuts, r.nodes, r.cuts, r.subset_row_cuts, r.solve.runtime_s);
+    double start = 0.0;
+    const BranchAndPriceResult r = branch_and_price_from_start(instance, travel, o, start);
+    fmt::print("{:<10} {:>5} {:>9.0f} {:>9} {:>9.2f} {:>9.2f} {:>9.2f} {:>9.2f} {:>8.2f} {:>7} {:>6} {:>4} {:>5} {:>7} {:>8.2f}\n",
+               k.file, instance.num_tasks(), k.optimum, to_string(r.solve.status), start, r.solve.cost.total_distance_m,
+               r.bound, r.root_bound, r.root_bound_without_cuts, r.nodes, r.cuts, r.subset_row_cuts, r.enumerated_nodes,
+               r.enumerated_routes, r.solve.runtime_s);
     std::fflush(stdout);
   }
   for (const std::string file : {"paper-30", "paper-60"}) {
     if (!only.empty() && std::find(only.begin(), only.end(), file) == only.end()) continue;
     const Instance instance = load_instance(std::string(RESCUEPLAN_PROJECT_DIR) + "/data/scenarios/" + file + ".json");
     const TravelMatrices travel = travel_matrices(instance, DistanceModel::geodesic);
-    fmt::print("{} distance: {}\n", file, solve_branch_and_price(instance, travel, o).summary());
+    double start = 0.0;
+    const BranchAndPriceResult r = branch_and_price_from_start(instance, travel, o, start);
+    fmt::print("{} distance: start {:.2f}, {}\n", file, start, r.summary());
     std::fflush(stdout);
   }
   return 0;
