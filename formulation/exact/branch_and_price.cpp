@@ -373,6 +373,7 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
     }
     price(true, value, magnitude, complete);
     node.bound = std::max(node.bound, value - 1e-9 * magnitude);
+    if (root) result_.root_bound = node.bound;  // so far: the root may close before its cuts are done
     if (root && cuts_.empty()) result_.root_bound_without_cuts = std::max(result_.root_bound_without_cuts, node.bound);
     if (prunable(node.bound)) return Outcome::pruned;
     if (!complete) return Outcome::stopped;  // a limit cut the exact pricing: the bound so far stands
@@ -382,7 +383,6 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
       ++cut_rounds;
       continue;
     }
-    if (root) result_.root_bound = node.bound;
     if (const std::optional<Outcome> closed =
             solve_by_enumeration({&duals, &penalties, &row_duals, value - 1e-9 * magnitude, slot_least}))
       return *closed;
