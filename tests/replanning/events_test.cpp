@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "formulation/input_error.h"
-#include "replanning_fixture.h"
+#include "replanning_inputs.h"
 
 namespace rescueplan::replanning {
 namespace {

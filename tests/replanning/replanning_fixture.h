@@ -2,21 +2,11 @@
 // The fixtures of the replanning tests: the 15-task mission scenario and a plan for it, made once per test
 // binary (deterministic: the memetic stopped by an iteration count).
 
-#include <string>
-
-#include "formulation/mission_events.h"
 #include "formulation/plan.h"
-#include "formulation/scenario_io.h"
 #include "pipeline/solve.h"
+#include "replanning_inputs.h"
 
 namespace rescueplan::replanning::testing {
-
-inline std::string data_path(const std::string& relative) { return std::string(RESCUEPLAN_TEST_DATA_DIR) + "/" + relative; }
-
-inline const Instance& mission15() {
-  static const Instance instance = read_scenario(data_path("mission/mission-15.json"));
-  return instance;
-}
 
 inline pipeline::SolveOptions quick_options(Objective objective = Objective::latency) {
   pipeline::SolveOptions o;
@@ -43,7 +33,5 @@ inline const Plan& mission15_smoothed_plan() {
   }();
   return plan;
 }
-
-inline MissionEvents events(const std::string& json) { return parse_events(json, "events.json", mission15()); }
 
 }  // namespace rescueplan::replanning::testing

@@ -4,7 +4,7 @@
 
 #include "formulation/evaluate.h"
 #include "formulation/route_clock.h"
-#include "replanning_fixture.h"
+#include "replanning_inputs.h"
 
 namespace rescueplan::replanning {
 namespace {
