@@ -11,13 +11,20 @@ namespace {
 
 bool is_exact(const std::string& m) { return m == "exact" || m == "milp" || m == "bnp"; }
 
-// A heuristic's row: its assignment measured by the same geodesic matrices as the exact rows.
-exact::GapRow heuristic_row(const Instance& instance, const TravelMatrices& travel, SolveOptions options,
-                            Allocation method, const exact::GapReport& report) {
-  options.allocation = method;
-  const MethodRun run = run_method(instance, travel, options);
-  const AssignmentCost cost = assignment_cost(instance, travel, run.result.assignment);
+// A heuristic's row, its assignment measured by the same geodesic matrices as the exact rows; its gap is
+// filled in once the table's reference is known.
+struct HeuristicRun {
   exact::GapRow row;
+  Assignment assignment;
+  bool feasible = false;
+};
+
+HeuristicRun heuristic_run(const Instance& instance, const TravelMatrices& travel, SolveOptions options, Allocation method) {
+  options.allocation = method;
+  MethodRun run = run_method(instance, travel, options);
+  const AssignmentCost cost = assignment_cost(instance, travel, run.result.assignment);
+  HeuristicRun h;
+  exact::GapRow& row = h.row;
   row.method = sequencing_of(options) == Sequencing::cmaes ? std::string(name_of(method)) + "+cmaes" : name_of(method);
   row.status = cost.feasible ? run.result.status : PlanStatus::infeasible;
   row.reason = cost.feasible ? run.result.reason : cost.reason;
@@ -25,9 +32,9 @@ exact::GapRow heuristic_row(const Instance& instance, const TravelMatrices& trav
   row.total_distance_m = cost.total_distance_m;
   row.weighted_latency_s = cost.weighted_latency_s;
   row.runtime_s = run.result.runtime_s;
-  const double value = objective_value(cost, options.objective);
-  row.gap_pct = cost.feasible ? exact::gap_percent(value, report.reference) : std::nan("");
-  return row;
+  h.assignment = std::move(run.result.assignment);
+  h.feasible = cost.feasible;
+  return h;
 }
 
 }  // namespace
@@ -49,9 +56,21 @@ exact::GapReport gap(const Instance& instance, const GapSettings& settings) {
   options.methods.clear();
   for (const std::string& m : settings.methods)
     if (is_exact(m)) options.methods.push_back(m);
-  exact::GapReport report = exact::gap_report(instance, travel, options);
+  // The heuristics first, so that branch-and-price starts from the best of their plans by the objective.
+  std::vector<HeuristicRun> heuristics;
   for (const std::string& m : settings.methods)
-    if (!is_exact(m)) report.rows.push_back(heuristic_row(instance, travel, settings.heuristics, *allocation_from_name(m), report));
+    if (!is_exact(m)) heuristics.push_back(heuristic_run(instance, travel, settings.heuristics, *allocation_from_name(m)));
+  const HeuristicRun* best = nullptr;
+  for (const HeuristicRun& h : heuristics)
+    if (h.feasible && (best == nullptr || exact::objective_value(h.row, options.objective) < exact::objective_value(best->row, options.objective)))
+      best = &h;
+  if (best != nullptr) options.bnp_start = &best->assignment;
+  exact::GapReport report = exact::gap_report(instance, travel, options);
+  for (HeuristicRun& h : heuristics) {
+    if (h.feasible) h.row.gap_pct = exact::gap_percent(exact::objective_value(h.row, options.objective), report.reference);
+    else h.row.gap_pct = std::nan("");
+    report.rows.push_back(std::move(h.row));
+  }
   return report;
 }
 

@@ -12,7 +12,6 @@
 #include "formulation/exact/milp.h"
 
 namespace rescueplan::exact {
-namespace {
 
 double objective_value(const GapRow& row, Objective o) {
   switch (o) {
@@ -23,8 +22,12 @@ double objective_value(const GapRow& row, Objective o) {
   return row.makespan_s;
 }
 
+namespace {
+
+// A plan a limit stopped (status timeout) is still shown, with its gap, when the evaluator found it feasible.
 GapRow row_of(const std::string& method, const SolveResult& r) {
-  const bool solved = r.status == PlanStatus::optimal || r.status == PlanStatus::feasible;
+  const bool solved = r.status == PlanStatus::optimal || r.status == PlanStatus::feasible ||
+                      (r.status == PlanStatus::timeout && r.cost.feasible && r.assignment.routes.size() > 0);
   const double none = std::numeric_limits<double>::quiet_NaN();
   return {method,   solved ? r.cost.makespan_s : none, solved ? r.cost.total_distance_m : none,
           solved ? r.cost.weighted_latency_s : none, r.status, r.reason, none, r.runtime_s};
@@ -76,7 +79,7 @@ GapReport gap_report(const Instance& instance, const TravelMatrices& travel, con
       }
       BranchAndPriceOptions b;
       b.time_limit_s = options.bnp_time_limit_s;
-      const BranchAndPriceResult r = solve_branch_and_price(instance, travel, b);
+      const BranchAndPriceResult r = solve_branch_and_price(instance, travel, b, options.bnp_start);
       report.rows.push_back(row_of("branch-and-price", r.solve));
       if (r.solve.status == PlanStatus::optimal && !report.optimum)
         report.optimum = objective_value(report.rows.back(), options.objective);

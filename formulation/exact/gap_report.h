@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "formulation/assignment.h"
 #include "formulation/exact/lower_bounds.h"
 #include "formulation/objective.h"
 #include "formulation/instance.h"
@@ -23,6 +24,10 @@ struct GapOptions {
   double bnp_time_limit_s = 60.0;  // for branch-and-price
   std::size_t max_exact_tasks = 16;                      // beyond it "exact" is skipped with a note
   double column_generation_time_limit_s = 30.0;          // for the column-generation bound; 0 leaves it out
+  // A plan for branch-and-price to start from (its first incumbent, solve_branch_and_price), or none:
+  // `rescueplan gap` passes the best heuristic plan of the table, so that a search the limit ends still
+  // prunes from the root and its route enumeration has a gap to work with.
+  const Assignment* bnp_start = nullptr;
 
   std::string invalid_reason() const;  // empty when valid
 };
@@ -37,6 +42,9 @@ struct GapRow {
   double gap_pct = 0.0;    // 100 (value - reference) / reference, for the objective; NaN without a solution
   double runtime_s = 0.0;
 };
+
+// The row's value of the objective.
+double objective_value(const GapRow& row, Objective o);
 
 struct GapReport {
   std::string scenario;

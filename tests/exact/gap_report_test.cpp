@@ -1,9 +1,12 @@
 #include "formulation/exact/gap_report.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "brute_force.h"
+#include "formulation/exact/exact_dp.h"
 
 namespace rescueplan::exact {
 namespace {
@@ -60,6 +63,25 @@ TEST(GapReport, BranchAndPriceRowProvesTheOptimum) {
   const GapReport makespan = gap_report(c.instance, c.travel, {Objective::makespan, {"bnp"}});
   ASSERT_EQ(makespan.rows.size(), 1u);
   EXPECT_NE(makespan.rows[0].reason.find("skipped"), std::string::npos);
+}
+
+// The start plan `rescueplan gap` passes (its best heuristic plan) reaches branch-and-price: stopped at once,
+// its row still has that plan, where without one it has none.
+TEST(GapReport, BranchAndPriceStartsFromTheGivenPlan) {
+  const auto c = testing::random_case(18, 9, false);
+  const SolveResult dp = solve_exact_dp(c.instance, c.travel, {Objective::distance});
+  ASSERT_EQ(dp.status, PlanStatus::optimal);
+  GapOptions o{Objective::distance, {"bnp"}};
+  o.bnp_time_limit_s = 1e-6;
+  o.column_generation_time_limit_s = 0.0;
+  const GapReport without = gap_report(c.instance, c.travel, o);
+  ASSERT_EQ(without.rows.size(), 1u);
+  EXPECT_NE(without.rows[0].status, PlanStatus::optimal);
+  EXPECT_TRUE(std::isnan(without.rows[0].total_distance_m)) << without.rows[0].total_distance_m;
+  o.bnp_start = &dp.assignment;
+  const GapReport with = gap_report(c.instance, c.travel, o);
+  ASSERT_EQ(with.rows.size(), 1u);
+  EXPECT_NEAR(with.rows[0].total_distance_m, dp.cost.total_distance_m, 1e-9 * dp.cost.total_distance_m);
 }
 
 TEST(GapReport, RejectsUnknownMethods) {
