@@ -10,7 +10,8 @@
 //                          ones, paper-30 and paper-60 among them), proven optimal or the bound at the limit, against the published optimum;
 //                          then paper-30/60 distance; BNP_ROOT_CUT_ROUNDS, BNP_NODE_CUT_ROUNDS and
 //                          BNP_CUTS_PER_ROUND override the cut settings for experiments, BNP_SUBSET_ROWS the
-//                          most subset-row cuts (0: none), BNP_ENUMERATION=0 turns route enumeration off,
+//                          most subset-row cuts (0: none), BNP_NG the ng-neighbourhoods' size (8),
+//                          BNP_ENUMERATION=0 turns route enumeration off,
 //                          BNP_START=none starts without the memetic's plan (which `solve --allocation bnp`
 //                          starts from: 2,000 offspring or 500 without improvement, at most a tenth of the time)
 //   exact_bench mission    the mission model: 12 tasks, 3 UAV + 2 UGV with 3 sorties each, priorities and
@@ -262,6 +263,7 @@ int branch_and_price_protocol(double seconds, bool cuts, const std::vector<std::
   BranchAndPriceOptions o;
   o.time_limit_s = seconds;
   if (const char* e = std::getenv("BNP_ENUMERATION")) o.route_enumeration = std::atoi(e) != 0;
+  if (const char* e = std::getenv("BNP_NG")) o.ng_size = static_cast<std::size_t>(std::atoi(e));
   o.capacity_cuts = cuts;
   if (const char* rounds = std::getenv("BNP_NODE_CUT_ROUNDS")) o.cut_rounds_node = static_cast<std::size_t>(std::atoi(rounds));
   if (const char* rounds = std::getenv("BNP_ROOT_CUT_ROUNDS")) o.cut_rounds_root = static_cast<std::size_t>(std::atoi(rounds));
