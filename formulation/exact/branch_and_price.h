@@ -40,7 +40,7 @@ struct BranchAndPriceOptions {
   // attempt gives up beyond these many routes or labels; the next is made only where the gap is smaller.
   bool route_enumeration = true;
   std::size_t max_enumerated_routes = 200'000;
-  std::size_t max_enumeration_labels = 3'000'000;
+  std::size_t max_enumeration_labels = 6'000'000;
 
   std::string invalid_reason() const;  // empty when valid
 };

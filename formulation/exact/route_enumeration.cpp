@@ -21,6 +21,8 @@ bool within(double value, double limit) { return value <= limit + 1e-9 * std::ma
 // At most this many payload units in the completion bound's table (the payload over the unit).
 constexpr double max_units = 20'000.0;
 
+// A path of the level being extended (or the next); earlier levels keep only their steps (below), which is
+// all a route's order needs, so memory goes with the labels of two levels.
 struct Path {
   double reduced_cost = 0.0;
   double length_m = 0.0;
@@ -28,9 +30,14 @@ struct Path {
   double time_s = 0.0;   // leaving the current task, its service done
   std::uint64_t visited = 0;  // positions in `eligible`
   CutBits rows;
-  int parent = -1;
+  int step = -1;           // its last step in the trail
   std::uint32_t node = 0;  // position in `eligible`
   bool alive = true;
+};
+
+struct Step {
+  int parent = -1;  // the step before; -1: the base
+  std::uint32_t node = 0;
 };
 
 struct SetAndEnd {
@@ -66,23 +73,19 @@ class Enumeration {
 
   EnumerationResult run() {
     EnumerationResult result;
-    std::vector<int> level;
-    for (std::size_t q = 0; q < m_; ++q) extend(-1, q, level);
-    while (!level.empty()) {
-      std::vector<int> next;
+    for (std::size_t q = 0; q < m_; ++q) extend(nullptr, q);
+    while (!next_.empty() && !cut_) {
+      level_ = std::move(next_);
+      next_.clear();
       by_key_.clear();
-      for (const int id : level) {
-        if (!pool_[id].alive) continue;
-        close(id);
-        for (std::size_t q = 0; q < m_; ++q) extend(id, q, next);
-        if (over_limits()) {
-          result.labels = pool_.size();
-          return result;
-        }
+      for (const Path& l : level_) {
+        if (!l.alive) continue;
+        close(l);
+        for (std::size_t q = 0; q < m_; ++q) extend(&l, q);
+        if (over_limits()) break;
       }
-      level = std::move(next);
     }
-    result.labels = pool_.size();
+    result.labels = trail_.size();
     result.complete = !cut_;
     if (result.complete) result.routes = std::move(routes_);
     return result;
@@ -135,9 +138,8 @@ class Enumeration {
     return bound_[c * m_ + l.node];
   }
 
-  // A route home from path `id` within the threshold: kept when it is the cheapest found for its task set.
-  void close(int id) {
-    const Path& l = pool_[id];
+  // A route home from path l within the threshold: kept when it is the cheapest found for its task set.
+  void close(const Path& l) {
     const std::size_t at = p_.eligible[l.node] + 1;
     const double back = (*p_.matrix)(at, 0);
     if (!std::isfinite(back) || penalty(at, 0) == inf || !within(l.length_m + back, p_.range_m) ||
@@ -149,7 +151,8 @@ class Enumeration {
     auto [it, fresh] = route_of_set_.try_emplace(l.visited, routes_.size());
     if (!fresh && routes_[it->second].cost <= cost) return;
     RouteColumn column;
-    for (int k = id; k >= 0; k = pool_[k].parent) column.tasks.push_back(p_.eligible[pool_[k].node]);
+    for (int k = l.step; k >= 0; k = trail_[static_cast<std::size_t>(k)].parent)
+      column.tasks.push_back(p_.eligible[trail_[static_cast<std::size_t>(k)].node]);
     std::reverse(column.tasks.begin(), column.tasks.end());
     column.cost = cost;
     column.reduced_cost = rc;
@@ -159,13 +162,13 @@ class Enumeration {
       routes_[it->second] = std::move(column);
   }
 
-  // From path `from` (-1: the base) to eligible task q.
-  void extend(int from, std::size_t q, std::vector<int>& next) {
+  // From path `from` (null: the base) to eligible task q, into the next level unless dominated there.
+  void extend(const Path* from, std::size_t q) {
     Path l;
     l.time_s = p_.start_s;
     std::size_t at = 0;
-    if (from >= 0) {
-      l = pool_[from];
+    if (from != nullptr) {
+      l = *from;
       if (l.visited >> q & 1u) return;
       at = p_.eligible[l.node] + 1;
     }
@@ -184,21 +187,22 @@ class Enumeration {
     l.reduced_cost += arc_cost(at, to) + rows_.visit(l.rows, q);
     l.visited |= std::uint64_t{1} << q;
     l.node = static_cast<std::uint32_t>(q);
-    l.parent = from;
     l.alive = true;
     if (l.reduced_cost + completion(l) > limits_.threshold) return;
     std::vector<int>& here = by_key_[SetAndEnd{l.visited, l.node}];
     for (int other : here)
-      if (pool_[other].alive && dominates(pool_[other], l)) return;
+      if (next_[static_cast<std::size_t>(other)].alive && dominates(next_[static_cast<std::size_t>(other)], l)) return;
     std::size_t kept = 0;
     for (int other : here) {
-      if (pool_[other].alive && dominates(l, pool_[other])) pool_[other].alive = false;
-      if (pool_[other].alive) here[kept++] = other;
+      Path& o = next_[static_cast<std::size_t>(other)];
+      if (o.alive && dominates(l, o)) o.alive = false;
+      if (o.alive) here[kept++] = other;
     }
     here.resize(kept);
-    here.push_back(static_cast<int>(pool_.size()));
-    next.push_back(static_cast<int>(pool_.size()));
-    pool_.push_back(l);
+    l.step = static_cast<int>(trail_.size());
+    trail_.push_back({from != nullptr ? from->step : -1, l.node});
+    here.push_back(static_cast<int>(next_.size()));
+    next_.push_back(l);
   }
 
   // Same set and end, so the same load: a is no longer, no later and, with the cuts a may charge once more
@@ -209,7 +213,7 @@ class Enumeration {
   }
 
   bool over_limits() {
-    if (pool_.size() > limits_.max_labels || routes_.size() > limits_.max_routes) cut_ = true;
+    if (trail_.size() > limits_.max_labels || routes_.size() > limits_.max_routes) cut_ = true;
     if (++checks_ % 256 == 0 && std::chrono::steady_clock::now() > limits_.deadline) cut_ = true;
     return cut_;
   }
@@ -223,8 +227,9 @@ class Enumeration {
   std::size_t units_ = 0;
   std::vector<std::size_t> weight_;  // by position in `eligible`: its demand in payload units, rounded down
   std::vector<double> bound_;
-  std::vector<Path> pool_;
-  std::unordered_map<SetAndEnd, std::vector<int>, SetAndEndHash> by_key_;  // the live paths of the level
+  std::vector<Step> trail_;          // every path kept, by step
+  std::vector<Path> level_, next_;   // the level being extended and the next
+  std::unordered_map<SetAndEnd, std::vector<int>, SetAndEndHash> by_key_;  // the next level's paths, by position
   std::vector<RouteColumn> routes_;
   std::unordered_map<std::uint64_t, std::size_t> route_of_set_;
   std::size_t checks_ = 0;
