@@ -19,6 +19,7 @@ add_library(rescueplan_formulation STATIC
   route_clock.cpp
   scenario_generator.cpp
   scenario_io.cpp
+  sortie_cut_search.cpp
   sortie_schedule.cpp
   termination.cpp
   travel_matrices.cpp

@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/distance_matrix.h"
@@ -34,10 +35,21 @@ struct SortieSchedule {
 SortieSchedule schedule_sorties(const Instance& instance, const VehicleType& type, const DistanceMatrix& m,
                                 std::span<const std::size_t> tasks, std::span<const std::size_t> sortie_sizes = {});
 
+// The same into `out`, whose vectors are reused.
+void schedule_sorties(const Instance& instance, const VehicleType& type, const DistanceMatrix& m,
+                      std::span<const std::size_t> tasks, std::span<const std::size_t> sortie_sizes, SortieSchedule& out);
+
 // Whether a schedule keeps the type's range and payload in every sortie, its sortie count, and every deadline;
 // the first broken rule in words, or nothing.
 std::optional<std::string> schedule_violation(const Instance& instance, const VehicleType& type,
                                               const SortieSchedule& s);
+
+// Whether schedule_violation finds nothing, without putting it in words.
+bool keeps_limits(const VehicleType& type, const SortieSchedule& s);
+
+// The key best_sortie_cut ranks routes by, lexicographically (smaller is better): the route's objective,
+// then duration (or distance, under the makespan objective).
+std::pair<double, double> route_rank(const SortieSchedule& s, Objective objective);
 
 // What one route contributes to an objective: duration (makespan), distance, or weighted latency.
 double route_objective(const SortieSchedule& s, Objective objective);

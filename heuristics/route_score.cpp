@@ -14,6 +14,13 @@ bool needs_mission_timing(const Instance& instance, Objective objective) {
 std::vector<std::size_t> greedy_sortie_sizes(const Instance& instance, const VehicleType& type,
                                              const DistanceMatrix& m, std::span<const std::size_t> route) {
   std::vector<std::size_t> sizes;
+  greedy_sortie_sizes(instance, type, m, route, sizes);
+  return sizes;
+}
+
+void greedy_sortie_sizes(const Instance& instance, const VehicleType& type, const DistanceMatrix& m,
+                         std::span<const std::size_t> route, std::vector<std::size_t>& sizes) {
+  sizes.clear();
   double load = 0.0, open = 0.0;
   std::size_t at = 0;
   for (std::size_t t : route) {
@@ -30,7 +37,6 @@ std::vector<std::size_t> greedy_sortie_sizes(const Instance& instance, const Veh
     open += m(at, t + 1);
     at = t + 1;
   }
-  return sizes;
 }
 
 RouteScore score_route(const Instance& instance, const VehicleType& type, const DistanceMatrix& m,

@@ -32,5 +32,8 @@ RouteScore score_route(const Instance& instance, const VehicleType& type, const 
 // payload or its round trip over the range. At least one task per sortie; the count is not limited.
 std::vector<std::size_t> greedy_sortie_sizes(const Instance& instance, const VehicleType& type,
                                              const DistanceMatrix& m, std::span<const std::size_t> route);
+// The same into `sizes`, whose storage is reused.
+void greedy_sortie_sizes(const Instance& instance, const VehicleType& type, const DistanceMatrix& m,
+                         std::span<const std::size_t> route, std::vector<std::size_t>& sizes);
 
 }  // namespace rescueplan::heuristics

@@ -6,11 +6,14 @@
 // penalty weights so that the solver's adaptive weights price them (cost_evaluator.h).
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include "core/distance_matrix.h"
 #include "formulation/instance.h"
 #include "formulation/objective.h"
+#include "formulation/sortie_cut_search.h"
 
 namespace rescueplan::heuristics::memetic {
 
@@ -29,5 +32,33 @@ struct MissionRouteScore {
 // `nodes`: the route's task nodes (matrix indices, task t is node t + 1), in order, without the base.
 MissionRouteScore score_mission_route(const Instance& instance, const VehicleType& type, const DistanceMatrix& m,
                                       std::span<const std::size_t> nodes, Objective objective, double sortie_excess_m);
+
+// score_mission_route, the same numbers bit for bit, for a search that scores many routes: no allocation
+// once warm, and per vehicle type a few best-cut searches (SortieCutSearch) that keep the labels of the
+// last route searched on them; a route goes to the one sharing the most first tasks with it, so that a
+// move's route, which mostly keeps the first tasks of the route it changes, and split's segments, which grow
+// by one task, are searched only past what they share. Not thread-safe: one per search.
+class MissionRouteScorer {
+ public:
+  // matrices[k]: the matrix of vehicle type k. The references are kept.
+  MissionRouteScorer(const Instance& instance, std::vector<const DistanceMatrix*> matrices, Objective objective,
+                     double sortie_excess_m);
+  MissionRouteScore score(std::size_t type, std::span<const std::size_t> nodes);
+
+ private:
+  struct Slot {
+    SortieCutSearch search;
+    std::uint64_t used = 0;  // the clock of its last use
+  };
+  static constexpr std::size_t slots_per_type = 4;
+  const Instance* instance_;
+  std::vector<const DistanceMatrix*> matrices_;
+  Objective objective_;
+  double sortie_excess_m_;
+  std::vector<Slot> slots_;  // type k's at k * slots_per_type
+  std::uint64_t clock_ = 0;
+  std::vector<std::size_t> tasks_, sizes_;
+  SortieSchedule schedule_, sortie_;
+};
 
 }  // namespace rescueplan::heuristics::memetic

@@ -15,6 +15,9 @@ class OrOpt {
              bool reversed) const;
   static bool valid(const SearchSolution& s, std::size_t ru, std::size_t i, std::size_t length, std::size_t rv,
                     std::size_t j);
+
+ private:
+  mutable std::vector<std::size_t> ta_, tb_;  // apply's routes, kept so that their storage is reused
 };
 
 }  // namespace rescueplan::heuristics::memetic

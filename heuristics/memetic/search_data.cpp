@@ -61,24 +61,22 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
     neighbours_[i].reserve(k);
     for (std::size_t q = 0; q < k; ++q) neighbours_[i].push_back(others[q].second);
   }
+
+  if (mission_) {
+    std::vector<const DistanceMatrix*> matrices;
+    for (const VehicleProfile& p : type_profiles_) matrices.push_back(p.matrix);
+    mission_scorer_.emplace(instance, std::move(matrices), *mission_, 2.0 * max_distance_);
+    mission_cache_.emplace();
+  }
 }
 
-std::size_t SearchData::NodesHash::operator()(const std::vector<std::size_t>& key) const {
-  std::size_t h = 1469598103934665603ull;  // FNV-1a over the words
-  for (std::size_t x : key) h = (h ^ x) * 1099511628211ull;
-  return h;
-}
-
-const MissionRouteScore& SearchData::mission_score(std::size_t type, std::span<const std::size_t> nodes) const {
-  constexpr std::size_t memo_limit = 200000;  // routes; a few tens of megabytes
-  memo_key_.assign(1, type);
-  memo_key_.insert(memo_key_.end(), nodes.begin(), nodes.end());
-  if (auto it = mission_memo_.find(memo_key_); it != mission_memo_.end()) return it->second;
-  if (mission_memo_.size() >= memo_limit) mission_memo_.clear();
-  const VehicleType& vt = instance_->vehicle_types()[type];
-  MissionRouteScore score = score_mission_route(*instance_, vt, *type_profiles_[type].matrix, nodes,
-                                                mission_objective(), 2.0 * max_distance_);
-  return mission_memo_.emplace(memo_key_, score).first->second;
+MissionRouteScore SearchData::mission_score(std::size_t type, std::span<const std::size_t> nodes) const {
+  if (!MissionScoreCache::keeps(nodes)) return mission_scorer_->score(type, nodes);
+  const std::uint64_t hash = MissionScoreCache::hash(type, nodes);
+  if (const MissionRouteScore* kept = mission_cache_->find(type, nodes, hash)) return *kept;
+  const MissionRouteScore score = mission_scorer_->score(type, nodes);
+  mission_cache_->insert(type, nodes, hash, score);
+  return score;
 }
 
 }  // namespace rescueplan::heuristics::memetic

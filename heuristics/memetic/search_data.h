@@ -7,13 +7,13 @@
 #include <cstddef>
 #include <optional>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "formulation/instance.h"
 #include "formulation/objective.h"
 #include "formulation/travel_matrices.h"
 #include "heuristics/memetic/mission_route.h"
+#include "heuristics/memetic/mission_score_cache.h"
 
 namespace rescueplan::heuristics::memetic {
 
@@ -37,10 +37,10 @@ class SearchData {
   bool mission() const { return mission_.has_value(); }
   Objective mission_objective() const { return mission_.value_or(Objective::makespan); }
   double max_priority() const { return max_priority_; }
-  // score_mission_route of task nodes on a vehicle type, memoised: the local search tries the same routes
-  // again and again (every move re-tried on routes no move changed), and a best cut costs far more than a
-  // look-up. A pure function of its arguments, so the memo changes no result; cleared when it grows large.
-  const MissionRouteScore& mission_score(std::size_t type, std::span<const std::size_t> nodes) const;
+  // score_mission_route of task nodes on a vehicle type: kept in a MissionScoreCache, else by a
+  // MissionRouteScorer, which extends the labels of routes scored before with the same first tasks
+  // (mission_route.h). A pure function of its arguments: neither changes a result.
+  MissionRouteScore mission_score(std::size_t type, std::span<const std::size_t> nodes) const;
 
   std::size_t num_tasks() const { return demand_.size() - 1; }
   std::size_t num_vehicles() const { return vehicles_.size(); }
@@ -70,11 +70,9 @@ class SearchData {
   double max_demand_ = 0.0, max_distance_ = 0.0, min_speed_ = 1.0, max_priority_ = 1.0;
   const Instance* instance_;
   std::optional<Objective> mission_;
-  struct NodesHash {
-    std::size_t operator()(const std::vector<std::size_t>& key) const;
-  };
-  mutable std::unordered_map<std::vector<std::size_t>, MissionRouteScore, NodesHash> mission_memo_;
-  mutable std::vector<std::size_t> memo_key_;
+  // Under the mission model; one per copy, so one per island.
+  mutable std::optional<MissionRouteScorer> mission_scorer_;
+  mutable std::optional<MissionScoreCache> mission_cache_;
 };
 
 }  // namespace rescueplan::heuristics::memetic

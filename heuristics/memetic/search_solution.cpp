@@ -31,12 +31,13 @@ SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::ve
 
 void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> tasks) {
   SearchRoute& r = routes_[ri];
-  std::vector<std::size_t> nodes;
-  nodes.reserve(tasks.size() + 2);
+  // Built aside (tasks may be a view of r.nodes) in a buffer kept from the last call, then swapped in.
+  std::vector<std::size_t>& nodes = nodes_scratch_;
+  nodes.clear();
   nodes.push_back(0);
   nodes.insert(nodes.end(), tasks.begin(), tasks.end());
   nodes.push_back(0);
-  r.nodes = std::move(nodes);
+  std::swap(r.nodes, nodes);
   const DistanceMatrix& m = r.matrix();
   const std::size_t k = r.nodes.size();
   r.fwd.assign(k, 0.0);
@@ -72,6 +73,11 @@ void SearchSolution::restore_route(std::size_t ri, const SearchRoute& saved) {
 std::vector<std::size_t> SearchSolution::tasks_of(std::size_t r) const {
   const auto& nodes = routes_[r].nodes;
   return {nodes.begin() + 1, nodes.end() - 1};
+}
+
+void SearchSolution::tasks_of(std::size_t r, std::vector<std::size_t>& out) const {
+  const auto& nodes = routes_[r].nodes;
+  out.assign(nodes.begin() + 1, nodes.end() - 1);
 }
 
 SearchSolution::Part SearchSolution::part_of(std::size_t r) const {

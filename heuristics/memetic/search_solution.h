@@ -59,6 +59,7 @@ class SearchSolution {
   // Replaces route r's tasks (nodes, without the base) and refreshes every cache.
   void set_route(std::size_t r, std::span<const std::size_t> tasks);
   std::vector<std::size_t> tasks_of(std::size_t r) const;
+  void tasks_of(std::size_t r, std::vector<std::size_t>& out) const;  // into out, its storage reused
 
   // Under the mission model: the routes' best cuts (durations with turnarounds, distances of all sorties),
   // the excesses of mission_route.h, and the weighted latency (0 otherwise).
@@ -114,6 +115,7 @@ class SearchSolution {
   std::array<Top, 3> top_{};
   double total_distance_ = 0.0, load_excess_ = 0.0, range_excess_ = 0.0, latency_ = 0.0;
   std::uint64_t longest_version_ = 0;
+  std::vector<std::size_t> nodes_scratch_;  // set_route's
 };
 
 }  // namespace rescueplan::heuristics::memetic

@@ -28,7 +28,7 @@ double TransferTask::evaluate(const SearchSolution& s, const CostEvaluator& ce, 
 
 void TransferTask::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv) const {
   if (ru == rv) return;
-  Relocate{}.apply(s, ru, i, rv, best_position(s, ru, i, rv));
+  relocate_.apply(s, ru, i, rv, best_position(s, ru, i, rv));
 }
 
 }  // namespace rescueplan::heuristics::memetic

@@ -3,6 +3,7 @@
 // search uses it to hand tasks between kinds (UGV to UAV and back, wherever rv's neighbours are) and to open
 // an empty vehicle of each type.
 
+#include "heuristics/memetic/relocate.h"
 #include "heuristics/memetic/search_solution.h"
 
 namespace rescueplan::heuristics::memetic {
@@ -14,6 +15,9 @@ class TransferTask {
   void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv) const;
   // The insertion position j (insert after position j of rv) chosen by evaluate.
   static std::size_t best_position(const SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv);
+
+ private:
+  Relocate relocate_;  // its buffers are reused
 };
 
 }  // namespace rescueplan::heuristics::memetic

@@ -18,7 +18,8 @@ double TwoOpt::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::s
 
 void TwoOpt::apply(SearchSolution& s, std::size_t r, std::size_t i, std::size_t j) const {
   if (j <= i) return;
-  std::vector<std::size_t> t = s.tasks_of(r);
+  std::vector<std::size_t>& t = ta_;
+  s.tasks_of(r, t);
   std::reverse(t.begin() + static_cast<std::ptrdiff_t>(i - 1), t.begin() + static_cast<std::ptrdiff_t>(j));
   s.set_route(r, t);
 }

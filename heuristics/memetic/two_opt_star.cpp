@@ -22,11 +22,14 @@ double TwoOptStar::evaluate(const SearchSolution& s, const CostEvaluator& ce, st
 
 void TwoOptStar::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {
   if (ru == rv) return;
-  const std::vector<std::size_t> ta = s.tasks_of(ru), tb = s.tasks_of(rv);
-  std::vector<std::size_t> na(ta.begin(), ta.begin() + static_cast<std::ptrdiff_t>(i));
-  na.insert(na.end(), tb.begin() + static_cast<std::ptrdiff_t>(j), tb.end());
-  std::vector<std::size_t> nb(tb.begin(), tb.begin() + static_cast<std::ptrdiff_t>(j));
-  nb.insert(nb.end(), ta.begin() + static_cast<std::ptrdiff_t>(i), ta.end());
+  // The new routes from the old nodes (tasks at positions 1..size), into kept buffers.
+  const auto& a = s.route(ru).nodes;
+  const auto& b = s.route(rv).nodes;
+  std::vector<std::size_t>&na = ta_, &nb = tb_;
+  na.assign(a.begin() + 1, a.begin() + 1 + static_cast<std::ptrdiff_t>(i));
+  na.insert(na.end(), b.begin() + 1 + static_cast<std::ptrdiff_t>(j), b.end() - 1);
+  nb.assign(b.begin() + 1, b.begin() + 1 + static_cast<std::ptrdiff_t>(j));
+  nb.insert(nb.end(), a.begin() + 1 + static_cast<std::ptrdiff_t>(i), a.end() - 1);
   s.set_route(ru, na);
   s.set_route(rv, nb);
 }

@@ -12,6 +12,9 @@ class TwoOptStar {
   double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
                   std::size_t j) const;
   void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const;
+
+ private:
+  mutable std::vector<std::size_t> ta_, tb_;  // apply's routes, kept so that their storage is reused
 };
 
 }  // namespace rescueplan::heuristics::memetic

@@ -10,6 +10,7 @@ rescueplan_add_test(formulation_tests
   plan_io_test.cpp
   scenario_generator_test.cpp
   scenario_io_test.cpp
+  sortie_cut_search_test.cpp
   sortie_schedule_test.cpp
   LIBS rescueplan::formulation
 )
