@@ -3,7 +3,7 @@
 namespace rescueplan::heuristics::memetic {
 
 MissionScoreCache::MissionScoreCache(unsigned log2_entries)
-    : shift_(64 - log2_entries), entries_(std::size_t{1} << log2_entries) {}
+    : shift_(64 - log2_entries), entries_(std::size_t{2} << log2_entries) {}
 
 bool MissionScoreCache::keeps(std::span<const std::size_t> nodes) {
   if (nodes.empty() || nodes.size() > max_nodes) return false;
@@ -29,14 +29,19 @@ bool MissionScoreCache::same(const Entry& e, std::size_t type, std::span<const s
 }
 
 const MissionRouteScore* MissionScoreCache::find(std::size_t type, std::span<const std::size_t> nodes,
-                                                 std::uint64_t hash) const {
-  const Entry& e = entries_[slot(hash)];
-  return same(e, type, nodes, hash) ? &e.score : nullptr;
+                                                 std::uint64_t hash) {
+  Entry* bucket = &entries_[2 * slot(hash)];
+  if (same(bucket[0], type, nodes, hash)) return &bucket[0].score;
+  if (!same(bucket[1], type, nodes, hash)) return nullptr;
+  std::swap(bucket[0], bucket[1]);  // the most recently used first, so that an insertion replaces the other
+  return &bucket[0].score;
 }
 
 void MissionScoreCache::insert(std::size_t type, std::span<const std::size_t> nodes, std::uint64_t hash,
                                const MissionRouteScore& score) {
-  Entry& e = entries_[slot(hash)];
+  Entry* bucket = &entries_[2 * slot(hash)];
+  bucket[1] = bucket[0];
+  Entry& e = bucket[0];
   e.hash = hash;
   e.type = static_cast<std::uint32_t>(type);
   e.size = static_cast<std::uint32_t>(nodes.size());

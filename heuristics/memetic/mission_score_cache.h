@@ -1,8 +1,8 @@
 #pragma once
 // A fixed-size cache of mission route scores (mission_route.h) by vehicle type and task nodes: the local
 // search scores the same short routes again and again (over four in five of its scores on mission-30 repeat
-// one it made before), and a look-up costs far less than even an extended best cut. Direct-mapped, with the
-// nodes kept in the entry: a collision replaces the older entry, so what it holds changes only how often it
+// one it made before), and a look-up costs far less than even an extended best cut. Two-way, with the
+// nodes kept in the entry: a collision replaces the less recently used entry, so what it holds changes only how often it
 // answers, never what (a score is a pure function of type and nodes). A fixed table, unlike the memo of
 // vectors it replaces, allocates nothing per route and is never cleared all at once.
 
@@ -27,8 +27,16 @@ class MissionScoreCache {
   static std::uint64_t hash(std::size_t type, std::span<const std::size_t> nodes);
 
   // The kept score of (type, nodes) with this hash, or nullptr. Only for routes it keeps.
-  const MissionRouteScore* find(std::size_t type, std::span<const std::size_t> nodes, std::uint64_t hash) const;
+  const MissionRouteScore* find(std::size_t type, std::span<const std::size_t> nodes, std::uint64_t hash);
   void insert(std::size_t type, std::span<const std::size_t> nodes, std::uint64_t hash, const MissionRouteScore& score);
+  // Starts loading the entries find will read: the table is far larger than the caches, and a look-up was
+  // mostly a wait for memory.
+  void prefetch(std::uint64_t hash) const {
+    const char* bucket = reinterpret_cast<const char*>(&entries_[2 * slot(hash)]);
+    __builtin_prefetch(bucket);
+    __builtin_prefetch(bucket + 64);
+    __builtin_prefetch(bucket + 128);
+  }
 
  private:
   struct Entry {

@@ -70,6 +70,10 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
   }
 }
 
+void SearchData::prefetch_mission_score(std::size_t type, std::span<const std::size_t> nodes) const {
+  if (MissionScoreCache::keeps(nodes)) mission_cache_->prefetch(MissionScoreCache::hash(type, nodes));
+}
+
 MissionRouteScore SearchData::mission_score(std::size_t type, std::span<const std::size_t> nodes) const {
   if (!MissionScoreCache::keeps(nodes)) return mission_scorer_->score(type, nodes);
   const std::uint64_t hash = MissionScoreCache::hash(type, nodes);

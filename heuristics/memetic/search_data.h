@@ -41,6 +41,8 @@ class SearchData {
   // MissionRouteScorer, which extends the labels of routes scored before with the same first tasks
   // (mission_route.h). A pure function of its arguments: neither changes a result.
   MissionRouteScore mission_score(std::size_t type, std::span<const std::size_t> nodes) const;
+  // Tells the cache that mission_score(type, nodes) comes soon, so that its memory is read meanwhile.
+  void prefetch_mission_score(std::size_t type, std::span<const std::size_t> nodes) const;
 
   std::size_t num_tasks() const { return demand_.size() - 1; }
   std::size_t num_vehicles() const { return vehicles_.size(); }

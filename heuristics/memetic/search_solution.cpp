@@ -38,8 +38,9 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
   nodes.insert(nodes.end(), tasks.begin(), tasks.end());
   nodes.push_back(0);
   std::swap(r.nodes, nodes);
-  const DistanceMatrix& m = r.matrix();
   const std::size_t k = r.nodes.size();
+  if (data_->mission()) data_->prefetch_mission_score(r.profile->type, std::span(r.nodes).subspan(1, k - 2));
+  const DistanceMatrix& m = r.matrix();
   r.fwd.assign(k, 0.0);
   r.bwd.assign(k, 0.0);
   r.load.assign(k, 0.0);
@@ -91,16 +92,15 @@ SearchSolution::Part SearchSolution::part_of(std::size_t r) const {
           CostEvaluator::duration(s, *route.profile)};
 }
 
-namespace {
-bool same_top(const auto& a, const auto& b) {
-  for (std::size_t k = 0; k < a.size(); ++k)
-    if (a[k].route != b[k].route || a[k].duration != b[k].duration) return false;
-  return true;
-}
-}  // namespace
-
 void SearchSolution::refresh_totals() {
-  const std::array<Top, 3> before = top_;
+  // The longest routes before, field by field: GCC copied the whole array with `rep movs`, whose start-up
+  // was a tenth of a mission move's cost here and in update_totals.
+  std::array<std::size_t, 3> route_before;
+  std::array<double, 3> duration_before;
+  for (std::size_t k = 0; k < top_.size(); ++k) {
+    route_before[k] = top_[k].route;
+    duration_before[k] = top_[k].duration;
+  }
   total_distance_ = load_excess_ = range_excess_ = latency_ = 0.0;
   over_load_ = over_range_ = 0;
   top_ = {};
@@ -117,7 +117,11 @@ void SearchSolution::refresh_totals() {
       if (slot.route == no_route || t.duration > slot.duration) std::swap(slot, t);
   }
   updates_ = 0;
-  if (!same_top(before, top_)) ++longest_version_;
+  for (std::size_t k = 0; k < top_.size(); ++k)
+    if (top_[k].route != route_before[k] || top_[k].duration != duration_before[k]) {
+      ++longest_version_;
+      break;
+    }
 }
 
 void SearchSolution::update_totals(std::size_t r) {
@@ -144,7 +148,10 @@ void SearchSolution::update_totals(std::size_t r) {
   over_range_ += static_cast<int>(now.range_excess > 0.0) - static_cast<int>(old.range_excess > 0.0);
   if (over_load_ == 0) load_excess_ = 0.0;
   if (over_range_ == 0) range_excess_ = 0.0;
-  const std::array<Top, 3> before = top_;
+  // Whether the three longest change (which routes, how long), tracked as they change instead of comparing
+  // a copy (see refresh_totals): a changed duration, a new route among them, or any reordering, which moves
+  // route r, distinct from the others.
+  bool changed = false;
   std::size_t slot = top_.size();
   for (std::size_t k = 0; k < top_.size(); ++k)
     if (top_[k].route == r) slot = k;
@@ -153,15 +160,20 @@ void SearchSolution::update_totals(std::size_t r) {
     return;
   }
   if (slot < top_.size()) {
+    changed = top_[slot].duration != now.duration;
     top_[slot].duration = now.duration;
   } else if (top_.back().route == no_route || now.duration > top_.back().duration) {
     top_.back() = {now.duration, r};
     slot = top_.size() - 1;
+    changed = true;
   } else {
     return;
   }
-  for (std::size_t k = slot; k > 0 && top_[k].duration > top_[k - 1].duration; --k) std::swap(top_[k], top_[k - 1]);
-  if (!same_top(before, top_)) ++longest_version_;
+  for (std::size_t k = slot; k > 0 && top_[k].duration > top_[k - 1].duration; --k) {
+    std::swap(top_[k], top_[k - 1]);
+    changed = true;
+  }
+  if (changed) ++longest_version_;
 }
 
 double SearchSolution::max_duration_except(std::size_t r1, std::size_t r2) const {
