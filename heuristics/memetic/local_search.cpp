@@ -151,16 +151,14 @@ class Search {
       return true;
     }
     const double before = s_.cost(ce_);
-    // Copied into kept routes, whose vectors are reused: a fresh copy per try was a good part of its cost.
-    saved1_ = s_.route(r1);
-    if (r2 != r1) saved2_ = s_.route(r2);
+    s_.begin_trial(r1, r2);  // the routes are moved aside, not copied: a copy was a good part of a try's cost
     apply();
     if (accept(s_.cost(ce_) - before, before)) {
+      s_.end_trial();
       changed_at_[r1] = changed_at_[r2] = ++clock_;
       return true;
     }
-    s_.restore_route(r1, saved1_);
-    if (r2 != r1) s_.restore_route(r2, saved2_);
+    s_.undo_trial();
     return false;
   }
 
@@ -196,7 +194,6 @@ class Search {
   std::vector<std::int64_t> swap_star_at_;                 // per route: clock of its last SWAP* try as route a
   std::vector<std::uint64_t> swap_star_longest_;           // ... and the longest routes' version then
   std::vector<std::size_t> candidates_;                    // try_transfer's routes
-  SearchRoute saved1_, saved2_;                            // attempt's routes before the move
 };
 
 }  // namespace

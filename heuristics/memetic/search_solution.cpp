@@ -31,6 +31,17 @@ SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::ve
 
 void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> tasks) {
   SearchRoute& r = routes_[ri];
+  for (Trial& t : trial_)
+    if (t.route == ri && !t.moved) {
+      // Kept for undo_trial; `tasks` may be a view of the nodes, which stay where they are, untouched.
+      std::swap(r.nodes, t.before.nodes);
+      std::swap(r.fwd, t.before.fwd);
+      std::swap(r.bwd, t.before.bwd);
+      std::swap(r.load, t.before.load);
+      std::swap(r.service, t.before.service);
+      t.before.mission = r.mission;
+      t.moved = true;
+    }
   // Built aside (tasks may be a view of r.nodes) in a buffer kept from the last call, then swapped in.
   std::vector<std::size_t>& nodes = nodes_scratch_;
   nodes.clear();
@@ -61,14 +72,32 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
   update_totals(ri);
 }
 
-void SearchSolution::restore_route(std::size_t ri, const SearchRoute& saved) {
-  SearchRoute& r = routes_[ri];
-  r = saved;
-  for (std::size_t i = 1; i + 1 < r.nodes.size(); ++i) {
-    route_of_[r.nodes[i]] = ri;
-    position_of_[r.nodes[i]] = i;
+void SearchSolution::begin_trial(std::size_t r1, std::size_t r2) {
+  trial_[0].route = r1;
+  trial_[1].route = r2 != r1 ? r2 : no_route;
+  trial_[0].moved = trial_[1].moved = false;
+}
+
+void SearchSolution::undo_trial() {
+  // As a copy of each route taken at begin_trial and put back, in order: its nodes' places, then the totals.
+  for (Trial& t : trial_) {
+    if (t.route == no_route) continue;
+    SearchRoute& r = routes_[t.route];
+    if (t.moved) {
+      std::swap(r.nodes, t.before.nodes);
+      std::swap(r.fwd, t.before.fwd);
+      std::swap(r.bwd, t.before.bwd);
+      std::swap(r.load, t.before.load);
+      std::swap(r.service, t.before.service);
+      r.mission = t.before.mission;
+    }
+    for (std::size_t i = 1; i + 1 < r.nodes.size(); ++i) {
+      route_of_[r.nodes[i]] = t.route;
+      position_of_[r.nodes[i]] = i;
+    }
+    update_totals(t.route);
   }
-  update_totals(ri);
+  end_trial();
 }
 
 std::vector<std::size_t> SearchSolution::tasks_of(std::size_t r) const {

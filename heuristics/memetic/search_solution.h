@@ -72,8 +72,13 @@ class SearchSolution {
   double cost(const CostEvaluator& ce) const {
     return ce.cost(makespan(), total_distance_, ce.penalty(load_excess_, range_excess_), latency_);
   }
-  // Puts back a route copied before a change (with its caches), for moves tried and undone.
-  void restore_route(std::size_t r, const SearchRoute& saved);
+  // A move tried and undone: begin_trial(r1, r2) before changing routes r1 and r2 (may be equal) by
+  // set_route, then undo_trial() to put both back with their caches, as they were, or end_trial() to keep
+  // the change. The first set_route of a route in a trial moves its storage aside instead of overwriting
+  // it, so that neither the trial nor its undoing copies a route.
+  void begin_trial(std::size_t r1, std::size_t r2);
+  void undo_trial();
+  void end_trial() { trial_[0].route = trial_[1].route = no_route; }
   // The longest duration among routes other than r1 and r2 (0 when none).
   double max_duration_except(std::size_t r1, std::size_t r2) const;
   // Counts the changes of the three longest routes (which routes, how long): while it stands still,
@@ -116,6 +121,13 @@ class SearchSolution {
   double total_distance_ = 0.0, load_excess_ = 0.0, range_excess_ = 0.0, latency_ = 0.0;
   std::uint64_t longest_version_ = 0;
   std::vector<std::size_t> nodes_scratch_;  // set_route's
+  // The routes of the trial under way (no_route: none), and their storage before it once moved aside.
+  struct Trial {
+    std::size_t route = no_route;
+    bool moved = false;
+    SearchRoute before;
+  };
+  std::array<Trial, 2> trial_;
 };
 
 }  // namespace rescueplan::heuristics::memetic
