@@ -2,6 +2,7 @@ rescueplan_add_test(memetic_tests
   islands_test.cpp
   local_search_test.cpp
   memetic_test.cpp
+  mission_scoring_test.cpp
   mission_test.cpp
   nearest_neighbour_tour_test.cpp
   or_opt_test.cpp
