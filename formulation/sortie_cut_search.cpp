@@ -18,6 +18,7 @@ void SortieCutSearch::reset(const Instance& instance, const VehicleType& type, c
   max_sorties_ = static_cast<std::size_t>(std::max(type.sorties, 1));
   tasks_.clear();
   sorties_.clear();
+  row_begin_.assign(1, 0);
   for (auto& f : fronts_) f.clear();
   store_.assign(1, Label{});
   store_size_.assign(1, 1);
@@ -32,7 +33,8 @@ void SortieCutSearch::truncate(std::size_t length) {
       for (std::size_t k = 0; k <= max_sorties_; ++k) front(k, served).clear();
     store_.resize(store_size_[length]);
     store_size_.resize(length + 1);
-    sorties_.resize(length * (length + 1) / 2);
+    sorties_.resize(row_begin_[length]);
+    row_begin_.resize(length + 1);
   }
   tasks_.resize(length);
 }
@@ -63,33 +65,27 @@ void SortieCutSearch::push_back(std::size_t task_index) {
   const std::size_t node = task_index + 1;
   if (fronts_.size() < (j + 2) * (max_sorties_ + 1)) fronts_.resize((j + 2) * (max_sorties_ + 1));
 
-  // Row j: every sortie that ends with this task, extended from the one that ended with the task before.
+  // Row j: every sortie that ends with this task, extended from those that ended with the task before.
   // The leg into the task is the same for all of them but the one it starts (from the base), so each
   // quotient is computed once; it is the same quotient best_sortie_cut took per sortie.
-  const std::size_t row = j * (j + 1) / 2, previous_row = j > 0 ? (j - 1) * j / 2 : 0;
   const double back = m(node, 0), back_s = back / type.speed_mps;
   const double leg_on = j > 0 ? m(tasks_[j - 1] + 1, node) : 0.0, leg_on_s = leg_on / type.speed_mps;
   const double leg_out = m(0, node), leg_out_s = leg_out / type.speed_mps;
-  sorties_.resize(row + j + 1);
-  for (std::size_t i = 0; i <= j; ++i) {
-    Sortie& s = sorties_[row + i];
-    if (i < j) {
-      s = sorties_[previous_row + i];
-      if (s.broken) continue;
-    } else {
-      s = Sortie{};
+  const std::size_t previous_begin = j > 0 ? row_begin_[j - 1] : 0, row = row_begin_[j];
+  for (std::size_t q = previous_begin; q <= row; ++q) {
+    Sortie s;
+    const bool first = q == row;  // the sortie that starts here
+    if (first) {
       s.latest_start = std::numeric_limits<double>::infinity();
+      s.start = j;
+    } else {
+      s = sorties_[q];  // by value and by index: the push_back below may move the row before
     }
-    const bool first = i == j;
     s.open_length += first ? leg_out : leg_on;
     s.travel_s += first ? leg_out_s : leg_on_s;
     s.load += task.demand_kg;
     // Beyond the payload, or already beyond the range before the way back: no longer sortie is possible.
-    if (!within_limit(s.load, type.payload_kg) || !within_limit(s.open_length, type.range_m)) {
-      s.broken = true;
-      s.in_range = false;
-      continue;
-    }
+    if (!within_limit(s.load, type.payload_kg) || !within_limit(s.open_length, type.range_m)) continue;
     const double offset = s.travel_s;  // arrival after the sortie's start
     s.weight += task.priority;
     s.relative_latency += task.priority * offset;
@@ -98,16 +94,19 @@ void SortieCutSearch::push_back(std::size_t task_index) {
     s.length = s.open_length + back;
     s.in_range = within_limit(s.length, type.range_m);
     if (s.in_range) s.duration = s.travel_s + back_s;
+    sorties_.push_back(s);
   }
+  const std::size_t row_end = sorties_.size();
+  row_begin_.push_back(row_end);
 
   // The labels serving j + 1 tasks: a last sortie over tasks [i, j] after a label serving i tasks, in the
   // order best_sortie_cut tried them (fewer tasks served before first, each front in its order).
   for (std::size_t k = 0; k < max_sorties_; ++k) {
     std::vector<std::size_t>& target = front(k + 1, j + 1);
-    for (std::size_t i = 0; i <= j; ++i) {
-      const Sortie& s = sorties_[row + i];
+    for (std::size_t q = row; q < row_end; ++q) {
+      const Sortie& s = sorties_[q];
       if (!s.in_range) continue;
-      const std::vector<std::size_t>& from = front(k, i);
+      const std::vector<std::size_t>& from = front(k, s.start);
       // A front is never one being extended here (k + 1 > k), so it may be read in place; the parent label
       // is copied because insert_pareto may grow the store and move it.
       for (std::size_t li : from) {

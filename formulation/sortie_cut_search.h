@@ -39,12 +39,14 @@ class SortieCutSearch {
   bool best(SortieSchedule& out);
 
  private:
-  // The sortie over tasks [i, j] as best_sortie_cut accumulates it, relative to the sortie's start.
+  // The sortie over tasks [start, j] as best_sortie_cut accumulates it, relative to the sortie's start.
+  // Kept only while within payload and within range before the way back: a sortie that breaks either
+  // cannot be extended (best_sortie_cut stopped there too).
   struct Sortie {
     double open_length = 0.0, travel_s = 0.0, load = 0.0, weight = 0.0, relative_latency = 0.0;
     double latest_start = 0.0;
     double length = 0.0, duration = 0.0;  // with the way back
-    bool broken = false;                  // over payload or range before the way back: no longer sortie either
+    std::size_t start = 0;
     bool in_range = false;                // with the way back
   };
   struct Label {
@@ -66,7 +68,9 @@ class SortieCutSearch {
   bool latency_ = false;
   std::size_t max_sorties_ = 0;             // the type's count; 1: no labels (the route is timed as it is)
   std::vector<std::size_t> tasks_;
-  std::vector<Sortie> sorties_;             // row j (tasks [i, j] for i <= j) at j (j + 1) / 2 + i
+  // Row j: the sorties ending with task j that are kept, by start ascending, at [row_begin_[j], row_begin_[j + 1]).
+  std::vector<Sortie> sorties_;
+  std::vector<std::size_t> row_begin_;
   std::vector<std::vector<std::size_t>> fronts_;  // (served, sorties) -> label indices; kept for reuse
   std::vector<Label> store_;
   std::vector<std::size_t> store_size_;     // store_.size() once the labels serving j tasks were made

@@ -4,21 +4,23 @@
 //   memetic_bench paper [seeds] [time_s]   paper-30/60 and a tight 30-task scenario vs EGA (Eq. 5 and makespan) + CMA-ES
 //   memetic_bench cvrp  [seeds] [time_s]   CVRPLIB, total distance, rounded
 //   memetic_bench mtsp  [seeds] [time_s]   mTSPLib min-max, real distances
-//   memetic_bench mission [seeds] [time_s] mission-15/30 (sorties, deadlines), latency and makespan objectives
+//   memetic_bench mission [seeds] [time_s] mission-15/30/60 (sorties, deadlines), latency and makespan objectives
 //   memetic_bench x [seeds] [time_s] [max_n] [min_n] X set (Uchoa et al.), min_n to max_n customers, total distance, rounded,
 //                                          fleet ceil(1.3 x demand / capacity) + 3, gaps to the best known
 //   memetic_bench large [seeds] [time_s] [tasks] a generated scenario (tasks, 0.32 x tasks UAVs, 0.16 x tasks
 //                                          UGVs, 80 obstacles, seed 1), makespan: wall time, offspring, when
 //                                          the first offspring came
 // Seeds are 1..seeds; the Rng of a run is Rng(seed). --no-swap-star anywhere: the memetic without SWAP*;
-// --islands N anywhere: N islands in parallel (docs/heuristics.md, "Islands"); --offspring N: the x set
-// stops after N offspring, not at time_s (a fixed amount of work, to time the search under perf stat).
+// --islands N anywhere: N islands in parallel (docs/heuristics.md, "Islands"); --offspring N: the x set and
+// the mission scenarios stop after N offspring, not at time_s (a fixed amount of work, to time the search
+// under perf stat; mission then also prints the CPU seconds of the process per run).
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -51,7 +53,7 @@ const std::string benchmarks = std::string(std::getenv("RESCUEPLAN_SHARED") ? st
 // and the islands, which --islands N sets.
 bool use_swap_star = true;
 int islands = 1;
-std::int64_t fixed_offspring = 0;  // --offspring N: x stops after N offspring instead of at time_s
+std::int64_t fixed_offspring = 0;  // --offspring N: x and mission stop after N offspring instead of at time_s
 MemeticOptions bench_options() {
   MemeticOptions o;
   o.swap_star = use_swap_star;
@@ -294,20 +296,27 @@ void mission(int seeds, double time_s) {
   std::vector<PaperCase> cases;
   cases.push_back({"mission-15", read_scenario("tests/data/mission/mission-15.json")});
   cases.push_back({"mission-30", read_scenario("data/scenarios/mission-30.json")});
-  std::printf("| Scenario | Objective | Feasible | Latency mean / best / worst (s) | Makespan mean / best / worst (s) | Offspring mean | Time mean (s) |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  cases.push_back({"mission-60", read_scenario("data/scenarios/mission-60.json")});
+  std::printf("| Scenario | Objective | Feasible | Latency mean / best / worst (s) | Makespan mean / best / worst (s) | Offspring mean | Time mean (s) | CPU mean (s) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const PaperCase& c : cases) {
     const TravelMatrices tm = travel_matrices(c.instance, DistanceModel::geodesic);
     for (Objective objective : {Objective::latency, Objective::makespan}) {
       Stats latency, makespan;
-      double offspring = 0.0;
+      double offspring = 0.0, cpu = 0.0;
       for (int seed = 1; seed <= seeds; ++seed) {
         MemeticOptions o = bench_options();
         o.objective = objective;
         o.time_limit_s = time_s;
+        if (fixed_offspring > 0) {  // the same work on any machine: for timing the search itself
+          o.time_limit_s = 0.0;
+          o.max_iterations = fixed_offspring;
+        }
         o.seed = seed;
         Rng rng(static_cast<std::uint64_t>(seed));
+        const std::clock_t cpu_start = std::clock();
         const memetic::MemeticResult m = memetic::run_memetic(c.instance, tm, o, rng);
+        cpu += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC / seeds;
         const SolveResult& r = m.result;
         const bool ok = r.status == PlanStatus::feasible;
         latency.feasible += ok;
@@ -320,9 +329,9 @@ void mission(int seeds, double time_s) {
         latency.time += r.runtime_s / seeds;
         offspring += static_cast<double>(m.iterations) / seeds;
       }
-      std::printf("| %s | %s | %d of %d | %.1f / %.1f / %.1f | %.1f / %.1f / %.1f | %.0f | %.2f |\n", c.label.c_str(),
+      std::printf("| %s | %s | %d of %d | %.1f / %.1f / %.1f | %.1f / %.1f / %.1f | %.0f | %.2f | %.2f |\n", c.label.c_str(),
                   to_string(objective), latency.feasible, seeds, latency.mean, latency.best, latency.worst,
-                  makespan.mean, makespan.best, makespan.worst, offspring, latency.time);
+                  makespan.mean, makespan.best, makespan.worst, offspring, latency.time, cpu);
       std::fflush(stdout);
     }
   }
