@@ -70,16 +70,22 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
   }
 }
 
-void SearchData::prefetch_mission_score(std::size_t type, std::span<const std::size_t> nodes) const {
-  if (MissionScoreCache::keeps(nodes)) mission_cache_->prefetch(MissionScoreCache::hash(type, nodes));
+SearchData::MissionLookup SearchData::prefetch_mission_score(std::size_t type, std::span<const std::size_t> nodes) const {
+  if (!MissionScoreCache::keeps(nodes)) return {};
+  const MissionLookup lookup{true, MissionScoreCache::hash(type, nodes)};
+  mission_cache_->prefetch(lookup.hash);
+  return lookup;
 }
 
 MissionRouteScore SearchData::mission_score(std::size_t type, std::span<const std::size_t> nodes) const {
-  if (!MissionScoreCache::keeps(nodes)) return mission_scorer_->score(type, nodes);
-  const std::uint64_t hash = MissionScoreCache::hash(type, nodes);
-  if (const MissionRouteScore* kept = mission_cache_->find(type, nodes, hash)) return *kept;
+  return mission_score(type, nodes, MissionLookup{MissionScoreCache::keeps(nodes), MissionScoreCache::hash(type, nodes)});
+}
+
+MissionRouteScore SearchData::mission_score(std::size_t type, std::span<const std::size_t> nodes, MissionLookup lookup) const {
+  if (!lookup.kept) return mission_scorer_->score(type, nodes);
+  if (const MissionRouteScore* kept = mission_cache_->find(type, nodes, lookup.hash)) return *kept;
   const MissionRouteScore score = mission_scorer_->score(type, nodes);
-  mission_cache_->insert(type, nodes, hash, score);
+  mission_cache_->insert(type, nodes, lookup.hash, score);
   return score;
 }
 

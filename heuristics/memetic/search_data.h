@@ -5,6 +5,7 @@
 // Nodes are matrix indices: 0 the base, task t is node t + 1.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -41,8 +42,14 @@ class SearchData {
   // MissionRouteScorer, which extends the labels of routes scored before with the same first tasks
   // (mission_route.h). A pure function of its arguments: neither changes a result.
   MissionRouteScore mission_score(std::size_t type, std::span<const std::size_t> nodes) const;
-  // Tells the cache that mission_score(type, nodes) comes soon, so that its memory is read meanwhile.
-  void prefetch_mission_score(std::size_t type, std::span<const std::size_t> nodes) const;
+  // Tells the cache that mission_score(type, nodes) comes soon, so that its memory is read meanwhile; what
+  // it returns (the look-up's hash, or nothing for a route the cache does not keep) is for the call.
+  struct MissionLookup {
+    bool kept = false;
+    std::uint64_t hash = 0;
+  };
+  MissionLookup prefetch_mission_score(std::size_t type, std::span<const std::size_t> nodes) const;
+  MissionRouteScore mission_score(std::size_t type, std::span<const std::size_t> nodes, MissionLookup lookup) const;
 
   std::size_t num_tasks() const { return demand_.size() - 1; }
   std::size_t num_vehicles() const { return vehicles_.size(); }

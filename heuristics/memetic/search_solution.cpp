@@ -50,7 +50,8 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
   nodes.push_back(0);
   std::swap(r.nodes, nodes);
   const std::size_t k = r.nodes.size();
-  if (data_->mission()) data_->prefetch_mission_score(r.profile->type, std::span(r.nodes).subspan(1, k - 2));
+  SearchData::MissionLookup lookup;
+  if (data_->mission()) lookup = data_->prefetch_mission_score(r.profile->type, std::span(r.nodes).subspan(1, k - 2));
   const DistanceMatrix& m = r.matrix();
   r.fwd.assign(k, 0.0);
   r.bwd.assign(k, 0.0);
@@ -67,7 +68,7 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
     position_of_[r.nodes[i]] = i;
   }
   if (data_->mission()) {
-    r.mission = data_->mission_score(r.profile->type, std::span(r.nodes).subspan(1, k - 2));
+    r.mission = data_->mission_score(r.profile->type, std::span(r.nodes).subspan(1, k - 2), lookup);
   }
   update_totals(ri);
 }
