@@ -20,6 +20,7 @@ SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::ve
     r.profile = &data.vehicle(v);
     r.nodes = {0, 0};
     r.fwd = r.bwd = r.load = r.service = {0.0, 0.0};
+    parts_[v] = part_of(v);
   }
   refresh_totals();
   for (std::size_t v = 0; v < routes_.size(); ++v) {
@@ -123,8 +124,8 @@ SearchSolution::Part SearchSolution::part_of(std::size_t r) const {
 }
 
 void SearchSolution::refresh_totals() {
-  // The longest routes before, field by field: GCC copied the whole array with `rep movs`, whose start-up
-  // was a tenth of a mission move's cost here and in update_totals.
+  // The longest routes before, field by field (a copy of the array became `rep movs`, slow to start for
+  // 48 bytes, and this runs on most mission moves).
   std::array<std::size_t, 3> route_before;
   std::array<double, 3> duration_before;
   for (std::size_t k = 0; k < top_.size(); ++k) {
@@ -135,7 +136,7 @@ void SearchSolution::refresh_totals() {
   over_load_ = over_range_ = 0;
   top_ = {};
   for (std::size_t i = 0; i < routes_.size(); ++i) {
-    const Part p = parts_[i] = part_of(i);
+    const Part& p = parts_[i];  // current: every change of a route is followed by update_totals of it
     over_load_ += p.load_excess > 0.0;
     over_range_ += p.range_excess > 0.0;
     total_distance_ += p.distance;
