@@ -88,7 +88,7 @@ Collected collect(const std::vector<std::unique_ptr<Island>>& islands, const Mem
   return out;
 }
 
-// Several islands, each with its own data copy (the mission memo is not shared), generator and population,
+// Several islands, each with its own data copy (the mission scorer and score cache are not shared), generator and population,
 // evolve in parallel for `migration_interval` offspring each; then, in island order, each takes a copy of
 // the best feasible solution of all if it is better than its own. Every decision is made at these
 // synchronisation points, from the offspring counts, so a run not stopped by the clock is the same for a

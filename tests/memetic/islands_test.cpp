@@ -44,7 +44,7 @@ TEST(MemeticIslands, SameSeedAndIslandCountSameResult) {
 }
 
 TEST(MemeticIslands, SameSeedSameResultUnderTheMissionModel) {
-  // Each island keeps its own memo of mission route scores; shared, the threads would race on it.
+  // Each island keeps its own mission scorer and score cache; shared, the threads would race on them.
   int checked = 0;
   for (std::uint64_t seed = 1; seed <= 6 && checked < 3; ++seed) {
     const std::optional<Instance> inst = testing::small_mission(seed, 9);
