@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <optional>
 
 #include "heuristics/memetic/or_opt.h"
 #include "heuristics/memetic/relocate.h"
@@ -152,16 +151,14 @@ class Search {
       return true;
     }
     const double before = s_.cost(ce_);
-    const SearchRoute saved1 = s_.route(r1);
-    std::optional<SearchRoute> saved2;
-    if (r2 != r1) saved2 = s_.route(r2);
+    s_.begin_trial(r1, r2);  // the routes are moved aside, not copied: a copy was a good part of a try's cost
     apply();
     if (accept(s_.cost(ce_) - before, before)) {
+      s_.end_trial();
       changed_at_[r1] = changed_at_[r2] = ++clock_;
       return true;
     }
-    s_.restore_route(r1, saved1);
-    if (saved2) s_.restore_route(r2, *saved2);
+    s_.undo_trial();
     return false;
   }
 

@@ -20,6 +20,7 @@ SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::ve
     r.profile = &data.vehicle(v);
     r.nodes = {0, 0};
     r.fwd = r.bwd = r.load = r.service = {0.0, 0.0};
+    parts_[v] = part_of(v);
   }
   refresh_totals();
   for (std::size_t v = 0; v < routes_.size(); ++v) {
@@ -31,14 +32,28 @@ SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::ve
 
 void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> tasks) {
   SearchRoute& r = routes_[ri];
-  std::vector<std::size_t> nodes;
-  nodes.reserve(tasks.size() + 2);
+  for (Trial& t : trial_)
+    if (t.route == ri && !t.moved) {
+      // Kept for undo_trial; `tasks` may be a view of the nodes, which stay where they are, untouched.
+      std::swap(r.nodes, t.before.nodes);
+      std::swap(r.fwd, t.before.fwd);
+      std::swap(r.bwd, t.before.bwd);
+      std::swap(r.load, t.before.load);
+      std::swap(r.service, t.before.service);
+      t.before.mission = r.mission;
+      t.moved = true;
+    }
+  // Built aside (tasks may be a view of r.nodes) in a buffer kept from the last call, then swapped in.
+  std::vector<std::size_t>& nodes = nodes_scratch_;
+  nodes.clear();
   nodes.push_back(0);
   nodes.insert(nodes.end(), tasks.begin(), tasks.end());
   nodes.push_back(0);
-  r.nodes = std::move(nodes);
-  const DistanceMatrix& m = r.matrix();
+  std::swap(r.nodes, nodes);
   const std::size_t k = r.nodes.size();
+  SearchData::MissionLookup lookup;
+  if (data_->mission()) lookup = data_->prefetch_mission_score(r.profile->type, std::span(r.nodes).subspan(1, k - 2));
+  const DistanceMatrix& m = r.matrix();
   r.fwd.assign(k, 0.0);
   r.bwd.assign(k, 0.0);
   r.load.assign(k, 0.0);
@@ -54,24 +69,47 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
     position_of_[r.nodes[i]] = i;
   }
   if (data_->mission()) {
-    r.mission = data_->mission_score(r.profile->type, std::span(r.nodes).subspan(1, k - 2));
+    r.mission = data_->mission_score(r.profile->type, std::span(r.nodes).subspan(1, k - 2), lookup);
   }
   update_totals(ri);
 }
 
-void SearchSolution::restore_route(std::size_t ri, const SearchRoute& saved) {
-  SearchRoute& r = routes_[ri];
-  r = saved;
-  for (std::size_t i = 1; i + 1 < r.nodes.size(); ++i) {
-    route_of_[r.nodes[i]] = ri;
-    position_of_[r.nodes[i]] = i;
+void SearchSolution::begin_trial(std::size_t r1, std::size_t r2) {
+  trial_[0].route = r1;
+  trial_[1].route = r2 != r1 ? r2 : no_route;
+  trial_[0].moved = trial_[1].moved = false;
+}
+
+void SearchSolution::undo_trial() {
+  // As a copy of each route taken at begin_trial and put back, in order: its nodes' places, then the totals.
+  for (Trial& t : trial_) {
+    if (t.route == no_route) continue;
+    SearchRoute& r = routes_[t.route];
+    if (t.moved) {
+      std::swap(r.nodes, t.before.nodes);
+      std::swap(r.fwd, t.before.fwd);
+      std::swap(r.bwd, t.before.bwd);
+      std::swap(r.load, t.before.load);
+      std::swap(r.service, t.before.service);
+      r.mission = t.before.mission;
+    }
+    for (std::size_t i = 1; i + 1 < r.nodes.size(); ++i) {
+      route_of_[r.nodes[i]] = t.route;
+      position_of_[r.nodes[i]] = i;
+    }
+    update_totals(t.route);
   }
-  update_totals(ri);
+  end_trial();
 }
 
 std::vector<std::size_t> SearchSolution::tasks_of(std::size_t r) const {
   const auto& nodes = routes_[r].nodes;
   return {nodes.begin() + 1, nodes.end() - 1};
+}
+
+void SearchSolution::tasks_of(std::size_t r, std::vector<std::size_t>& out) const {
+  const auto& nodes = routes_[r].nodes;
+  out.assign(nodes.begin() + 1, nodes.end() - 1);
 }
 
 SearchSolution::Part SearchSolution::part_of(std::size_t r) const {
@@ -85,21 +123,20 @@ SearchSolution::Part SearchSolution::part_of(std::size_t r) const {
           CostEvaluator::duration(s, *route.profile)};
 }
 
-namespace {
-bool same_top(const auto& a, const auto& b) {
-  for (std::size_t k = 0; k < a.size(); ++k)
-    if (a[k].route != b[k].route || a[k].duration != b[k].duration) return false;
-  return true;
-}
-}  // namespace
-
 void SearchSolution::refresh_totals() {
-  const std::array<Top, 3> before = top_;
+  // The longest routes before, field by field (a copy of the array became `rep movs`, slow to start for
+  // 48 bytes, and this runs on most mission moves).
+  std::array<std::size_t, 3> route_before;
+  std::array<double, 3> duration_before;
+  for (std::size_t k = 0; k < top_.size(); ++k) {
+    route_before[k] = top_[k].route;
+    duration_before[k] = top_[k].duration;
+  }
   total_distance_ = load_excess_ = range_excess_ = latency_ = 0.0;
   over_load_ = over_range_ = 0;
   top_ = {};
   for (std::size_t i = 0; i < routes_.size(); ++i) {
-    const Part p = parts_[i] = part_of(i);
+    const Part& p = parts_[i];  // current: every change of a route is followed by update_totals of it
     over_load_ += p.load_excess > 0.0;
     over_range_ += p.range_excess > 0.0;
     total_distance_ += p.distance;
@@ -111,7 +148,11 @@ void SearchSolution::refresh_totals() {
       if (slot.route == no_route || t.duration > slot.duration) std::swap(slot, t);
   }
   updates_ = 0;
-  if (!same_top(before, top_)) ++longest_version_;
+  for (std::size_t k = 0; k < top_.size(); ++k)
+    if (top_[k].route != route_before[k] || top_[k].duration != duration_before[k]) {
+      ++longest_version_;
+      break;
+    }
 }
 
 void SearchSolution::update_totals(std::size_t r) {
@@ -138,7 +179,10 @@ void SearchSolution::update_totals(std::size_t r) {
   over_range_ += static_cast<int>(now.range_excess > 0.0) - static_cast<int>(old.range_excess > 0.0);
   if (over_load_ == 0) load_excess_ = 0.0;
   if (over_range_ == 0) range_excess_ = 0.0;
-  const std::array<Top, 3> before = top_;
+  // Whether the three longest change (which routes, how long), tracked as they change instead of comparing
+  // a copy (see refresh_totals): a changed duration, a new route among them, or any reordering, which moves
+  // route r, distinct from the others.
+  bool changed = false;
   std::size_t slot = top_.size();
   for (std::size_t k = 0; k < top_.size(); ++k)
     if (top_[k].route == r) slot = k;
@@ -147,15 +191,20 @@ void SearchSolution::update_totals(std::size_t r) {
     return;
   }
   if (slot < top_.size()) {
+    changed = top_[slot].duration != now.duration;
     top_[slot].duration = now.duration;
   } else if (top_.back().route == no_route || now.duration > top_.back().duration) {
     top_.back() = {now.duration, r};
     slot = top_.size() - 1;
+    changed = true;
   } else {
     return;
   }
-  for (std::size_t k = slot; k > 0 && top_[k].duration > top_[k - 1].duration; --k) std::swap(top_[k], top_[k - 1]);
-  if (!same_top(before, top_)) ++longest_version_;
+  for (std::size_t k = slot; k > 0 && top_[k].duration > top_[k - 1].duration; --k) {
+    std::swap(top_[k], top_[k - 1]);
+    changed = true;
+  }
+  if (changed) ++longest_version_;
 }
 
 double SearchSolution::max_duration_except(std::size_t r1, std::size_t r2) const {
