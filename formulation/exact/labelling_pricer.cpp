@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "formulation/exact/route_leg.h"
 #include "formulation/exact/subset_row_charges.h"
 
 namespace rescueplan::exact::detail {
@@ -16,9 +17,6 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// Limits are checked loosely (1e-9 relative): a route the plan's evaluator accepts must never be cut here,
-// whatever the order of the additions; a looser pricer only prices a larger set, so the bound stays valid.
-bool within(double value, double limit) { return value <= limit + 1e-9 * std::max(1.0, std::abs(limit)); }
 
 struct Label {
   double reduced_cost = 0.0;
@@ -167,9 +165,7 @@ class Labelling {
   }
 
  private:
-  double penalty(std::size_t from, std::size_t to) const {
-    return p_.arc_penalty == nullptr ? 0.0 : (*p_.arc_penalty)[from * (p_.tasks->size() + 1) + to];
-  }
+  double penalty(std::size_t from, std::size_t to) const { return arc_penalty_of(p_, from, to); }
   // Timed as the labels are: from start_s, each later sortie after the way home and the turnaround.
   double schedule_latency(const std::vector<std::size_t>& tasks, const std::vector<bool>& opens) const {
     double time = p_.start_s, latency = 0.0;
@@ -264,16 +260,8 @@ class Labelling {
       l.sortie += 1;
       at = 0;
     }
-    const double leg = (*p_.matrix)(at, to);
-    const double back = (p_.return_lengths != nullptr ? *p_.return_lengths : *p_.matrix)(to, 0);
-    if (!std::isfinite(leg) || !std::isfinite(back) || penalty(at, to) == inf) return;
-    l.load_kg += task.demand_kg;
-    l.length_m += leg;
-    const double arrival = l.time_s + leg / p_.speed_mps;
-    l.time_s = arrival + task.service_time_s;
-    if (!within(l.load_kg, p_.payload_kg) || !within(arrival, task.deadline_s) ||
-        !within(l.length_m + back, p_.range_m) || !within(l.time_s + back / p_.speed_mps, p_.duration_limit_s))
-      return;
+    double arrival = 0.0;
+    if (!take_leg(p_, at, p_.eligible[q], l, arrival)) return;
     l.reduced_cost += arc_cost(at, to);
     if (p_.latency_cost) l.reduced_cost += task.priority * arrival;
     l.reduced_cost += rows_.visit(l.rows, q);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "formulation/exact/route_leg.h"
 #include "formulation/exact/subset_row_charges.h"
 
 namespace rescueplan::exact::detail {
@@ -15,8 +16,6 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// The pricer's tolerance on limits (labelling_pricer.cpp): a route it prices is never cut here.
-bool within(double value, double limit) { return value <= limit + 1e-9 * std::max(1.0, std::abs(limit)); }
 
 // At most this many payload units in the completion bound's table (the payload over the unit).
 constexpr double max_units = 20'000.0;
@@ -92,9 +91,7 @@ class Enumeration {
   }
 
  private:
-  double penalty(std::size_t from, std::size_t to) const {
-    return p_.arc_penalty == nullptr ? 0.0 : (*p_.arc_penalty)[from * size_ + to];
-  }
+  double penalty(std::size_t from, std::size_t to) const { return arc_penalty_of(p_, from, to); }
   double arc_cost(std::size_t from, std::size_t to) const {
     return (*p_.matrix)(from, to) - (to == 0 ? 0.0 : duals_[to - 1]) + penalty(from, to);
   }
@@ -172,18 +169,9 @@ class Enumeration {
       if (l.visited >> q & 1u) return;
       at = p_.eligible[l.node] + 1;
     }
-    const Task& task = (*p_.tasks)[p_.eligible[q]];
     const std::size_t to = p_.eligible[q] + 1;
-    const double leg = (*p_.matrix)(at, to);
-    const double back = (p_.return_lengths != nullptr ? *p_.return_lengths : *p_.matrix)(to, 0);
-    if (!std::isfinite(leg) || !std::isfinite(back) || penalty(at, to) == inf) return;
-    l.load_kg += task.demand_kg;
-    l.length_m += leg;
-    const double arrival = l.time_s + leg / p_.speed_mps;
-    l.time_s = arrival + task.service_time_s;
-    if (!within(l.load_kg, p_.payload_kg) || !within(arrival, task.deadline_s) ||
-        !within(l.length_m + back, p_.range_m) || !within(l.time_s + back / p_.speed_mps, p_.duration_limit_s))
-      return;
+    double arrival = 0.0;
+    if (!take_leg(p_, at, p_.eligible[q], l, arrival)) return;
     l.reduced_cost += arc_cost(at, to) + rows_.visit(l.rows, q);
     l.visited |= std::uint64_t{1} << q;
     l.node = static_cast<std::uint32_t>(q);
