@@ -119,10 +119,10 @@ void Island::educate_random() {
 // then random ones, one after each offspring, so that at 1,000 tasks (half a second per search from a
 // random tour, a third of that from a nearest-neighbour one) the crossover starts within a second instead
 // of after the whole initial population.
-void Island::initialise() {
+void Island::initialise(bool first_regardless) {
   random_left_ = options_.initial_individuals;
   const int batch = std::min(options_.initial_individuals, options_.initial_batch);
-  for (int k = 0; k < batch && !stop(); ++k) {
+  for (int k = 0; k < batch && ((first_regardless && k == 0) || !stop()); ++k) {
     educate(nearest_neighbour_tour(data_, rng_));
     --random_left_;
   }
@@ -133,10 +133,13 @@ std::string Island::evolve(const Termination& termination) {
   termination_ = termination;
   stop_reason_.clear();
   for (;;) {
-    if (stop()) break;
+    // Until a first individual exists the clock does not stop the search, so that a plan comes out of any
+    // limit, however short (a remaining problem solved again late in a replan gets milliseconds).
+    const bool nothing_yet = !best_ && !best_infeasible_;
+    if (stop() && !nothing_yet) break;
     if (!initialised_) {
       initialised_ = true;
-      initialise();
+      initialise(nothing_yet);
     }
     if (population_.size() == 0 || stop()) break;
     const CostEvaluator ce = penalties_.evaluator(options_.objective, options_.tie_weight);

@@ -71,7 +71,7 @@ class Island {
   void educate(const std::vector<std::size_t>& tour);
   void admit(std::unique_ptr<Individual> individual, const CostEvaluator& ce, bool migrant);
   void educate_random();
-  void initialise();
+  void initialise(bool first_regardless);  // true: the first tour is educated whatever the clock says
   bool stop();
 
   const SearchData& data_;

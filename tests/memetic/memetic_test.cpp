@@ -47,6 +47,31 @@ TEST(Memetic, SameSeedSameResult) {
   }
 }
 
+// A limit already passed when the search starts still gives a plan: the first individual is made whatever
+// the clock says. A replan that solves its remaining problem again late gets milliseconds, and the memetic
+// once returned no routes there ("no giant tour could be split"), with one island and with three, under the
+// paper model and the mission model.
+TEST(Memetic, ALimitAlreadyPassedStillGivesAPlan) {
+  const Instance paper = testing::small_instance(11, 15, 3, 2);
+  const std::optional<Instance> mission = testing::small_mission(3, 9);
+  ASSERT_TRUE(mission.has_value());
+  for (const Instance* inst : {&paper, &*mission}) {
+    const TravelMatrices tm = testing::euclidean(*inst);
+    for (int islands : {1, 3}) {
+      MemeticOptions o;
+      o.objective = inst == &paper ? Objective::makespan : Objective::latency;
+      o.time_limit_s = 1e-9;
+      o.islands = islands;
+      Rng rng(5);
+      const MemeticResult r = run_memetic(*inst, tm, o, rng);
+      EXPECT_EQ(r.stop_reason, "time_limit") << inst->name();
+      std::size_t served = 0;
+      for (const auto& route : r.result.assignment.routes) served += route.size();
+      EXPECT_EQ(served, inst->num_tasks()) << inst->name() << " with " << islands << " islands: " << r.result.reason;
+    }
+  }
+}
+
 TEST(Memetic, InvalidOptionsThrow) {
   const Instance inst = testing::small_instance(1, 5, 2, 1);
   const TravelMatrices tm = testing::euclidean(inst);
