@@ -16,7 +16,6 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-
 // At most this many payload units in the completion bound's table (the payload over the unit).
 constexpr double max_units = 20'000.0;
 
@@ -54,7 +53,7 @@ struct SetAndEndHash {
 class Enumeration {
  public:
   Enumeration(const PricingProblem& p, const std::vector<double>& duals, const EnumerationLimits& limits)
-      : p_(p), duals_(duals), limits_(limits), m_(p.eligible.size()), size_(p.tasks->size() + 1),
+      : p_(p), duals_(duals), limits_(limits), m_(p.eligible.size()),
         rows_(p.subset_rows, p.eligible, p.tasks->size()) {
     double least = inf;
     bool integral = true;
@@ -209,7 +208,7 @@ class Enumeration {
   const PricingProblem& p_;
   const std::vector<double>& duals_;
   const EnumerationLimits& limits_;
-  std::size_t m_ = 0, size_ = 0;
+  std::size_t m_ = 0;
   SubsetRowCharges rows_;
   double unit_ = 1.0;
   std::size_t units_ = 0;
