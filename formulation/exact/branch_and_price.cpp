@@ -83,6 +83,38 @@ double fractional_part_distance(double v) {  // distance to the nearest integer
   return std::abs(v - std::round(v));
 }
 
+// A route as the set-partitioning program over chosen routes sees it.
+struct PartitionColumn {
+  std::size_t slot = 0;
+  const std::vector<std::size_t>* tasks = nullptr;  // elementary
+  double cost = 0.0;
+};
+
+// The integer program over `columns` alone: each of the n tasks served once, slot k's routes between lower[k]
+// and upper[k], every column binary. Plans from the restricted master and a node's enumerated routes.
+OsiClpSolverInterface set_partitioning_program(std::size_t n, const std::vector<PartitionColumn>& columns,
+                                               const std::vector<double>& lower, const std::vector<double>& upper) {
+  OsiClpSolverInterface lp;
+  lp.messageHandler()->setLogLevel(0);
+  CoinPackedMatrix matrix(true, 0, 0);  // column-ordered
+  matrix.setDimensions(static_cast<int>(n + lower.size()), 0);
+  std::vector<double> cost, col_lo(columns.size(), 0.0), col_hi(columns.size(), 1.0);
+  for (const PartitionColumn& c : columns) {
+    std::vector<int> rows;
+    for (std::size_t t : *c.tasks) rows.push_back(static_cast<int>(t));
+    rows.push_back(static_cast<int>(n + c.slot));
+    const std::vector<double> ones(rows.size(), 1.0);
+    matrix.appendCol(static_cast<int>(rows.size()), rows.data(), ones.data());
+    cost.push_back(c.cost);
+  }
+  std::vector<double> row_lo(n, 1.0), row_hi(n, 1.0);
+  row_lo.insert(row_lo.end(), lower.begin(), lower.end());
+  row_hi.insert(row_hi.end(), upper.begin(), upper.end());
+  lp.loadProblem(matrix, col_lo.data(), col_hi.data(), cost.data(), row_lo.data(), row_hi.data());
+  for (int j = 0; j < static_cast<int>(columns.size()); ++j) lp.setInteger(j);
+  return lp;
+}
+
 class Search {
  public:
   Search(const Instance& instance, const TravelMatrices& travel, const BranchAndPriceOptions& options,
@@ -519,31 +551,15 @@ bool Search::offer(const std::vector<const Column*>& routes) {
 
 void Search::restricted_master_heuristic() {
   if (o_.primal_heuristic_nodes <= 0 || out_of_time()) return;
-  OsiClpSolverInterface lp;
-  lp.messageHandler()->setLogLevel(0);
   std::vector<const Column*> used;
-  CoinPackedMatrix matrix(true, 0, 0);  // column-ordered
-  matrix.setDimensions(static_cast<int>(n_ + slots_.size()), 0);
-  std::vector<double> cost, col_lo, col_hi;
-  for (const Column& c : columns_) {
-    if (!c.elementary) continue;
-    std::vector<int> rows;
-    for (std::size_t t : c.tasks) rows.push_back(static_cast<int>(t));
-    rows.push_back(static_cast<int>(n_ + c.slot));
-    const std::vector<double> ones(rows.size(), 1.0);
-    matrix.appendCol(static_cast<int>(rows.size()), rows.data(), ones.data());
-    cost.push_back(c.cost);
-    col_lo.push_back(0.0);
-    col_hi.push_back(1.0);
-    used.push_back(&c);
-  }
-  std::vector<double> row_lo(n_, 1.0), row_hi(n_, 1.0);
-  for (const TypeSlot& s : slots_) {
-    row_lo.push_back(0.0);
-    row_hi.push_back(s.max_routes);
-  }
-  lp.loadProblem(matrix, col_lo.data(), col_hi.data(), cost.data(), row_lo.data(), row_hi.data());
-  for (int j = 0; j < static_cast<int>(used.size()); ++j) lp.setInteger(j);
+  std::vector<PartitionColumn> elementary;
+  for (const Column& c : columns_)
+    if (c.elementary) {
+      used.push_back(&c);
+      elementary.push_back({c.slot, &c.tasks, c.cost});
+    }
+  const OsiClpSolverInterface lp =
+      set_partitioning_program(n_, elementary, std::vector<double>(slots_.size(), 0.0), detail::route_limits(slots_));
   CbcLimits limits;
   limits.stop = Termination::deadline(deadline_);
   limits.max_nodes = o_.primal_heuristic_nodes;
@@ -593,32 +609,10 @@ std::optional<Search::Outcome> Search::solve_by_enumeration(const Duals& d) {
   // proof holds whether CBC takes the cutoff as reachable or as to be beaten by its increment): finishing
   // without one proves there is none. The master's cuts are left out: with them CBC's root is higher but
   // its nodes dearer, and E-n30-k3 took longer (docs/BENCHMARKS.md).
-  OsiClpSolverInterface lp;
-  lp.messageHandler()->setLogLevel(0);
-  CoinPackedMatrix matrix(true, 0, 0);  // column-ordered
-  matrix.setDimensions(static_cast<int>(n_ + slots_.size()), 0);
-  std::vector<double> cost, col_lo, col_hi;
-  std::vector<std::pair<std::size_t, std::size_t>> which;  // (slot, route) by column
+  std::vector<PartitionColumn> listed;
   for (std::size_t k = 0; k < slots_.size(); ++k)
-    for (std::size_t r = 0; r < routes[k].size(); ++r) {
-      std::vector<int> rows;
-      std::vector<double> values;
-      for (std::size_t t : routes[k][r].tasks) rows.push_back(static_cast<int>(t));
-      rows.push_back(static_cast<int>(n_ + k));
-      values.assign(rows.size(), 1.0);
-      matrix.appendCol(static_cast<int>(rows.size()), rows.data(), values.data());
-      cost.push_back(routes[k][r].cost);
-      col_lo.push_back(0.0);
-      col_hi.push_back(1.0);
-      which.emplace_back(k, r);
-    }
-  std::vector<double> row_lo(n_, 1.0), row_hi(n_, 1.0);
-  for (std::size_t k = 0; k < slots_.size(); ++k) {
-    row_lo.push_back(lower_routes_[k]);
-    row_hi.push_back(upper_routes_[k]);
-  }
-  lp.loadProblem(matrix, col_lo.data(), col_hi.data(), cost.data(), row_lo.data(), row_hi.data());
-  for (int j = 0; j < static_cast<int>(which.size()); ++j) lp.setInteger(j);
+    for (const RouteColumn& r : routes[k]) listed.push_back({k, &r.tasks, r.cost});
+  const OsiClpSolverInterface lp = set_partitioning_program(n_, listed, lower_routes_, upper_routes_);
   CbcLimits limits;
   limits.stop = Termination::deadline(deadline_);
   limits.cutoff = integral_costs_ ? target + 1.0 : target + 1e-4 * std::max(1.0, std::abs(target));
@@ -629,11 +623,10 @@ std::optional<Search::Outcome> Search::solve_by_enumeration(const Duals& d) {
   if (run.has_solution && run.proven_optimal) {
     // The plan's routes join the master as columns, so that the incumbent is made of columns like any other.
     std::vector<std::pair<std::size_t, std::vector<std::size_t>>> keys;
-    for (std::size_t j = 0; j < which.size(); ++j)
+    for (std::size_t j = 0; j < listed.size(); ++j)
       if (run.solution[j] > 0.5) {
-        const auto [k, r] = which[j];
-        add_column(k, routes[k][r].tasks, routes[k][r].cost);
-        keys.emplace_back(k, routes[k][r].tasks);
+        add_column(listed[j].slot, *listed[j].tasks, listed[j].cost);
+        keys.emplace_back(listed[j].slot, *listed[j].tasks);
       }
     std::vector<const Column*> chosen;
     for (const auto& key : keys) chosen.push_back(&columns_[known_.at(key)]);

@@ -27,7 +27,7 @@ namespace {
 // A plan a limit stopped (status timeout) is still shown, with its gap, when the evaluator found it feasible.
 GapRow row_of(const std::string& method, const SolveResult& r) {
   const bool solved = r.status == PlanStatus::optimal || r.status == PlanStatus::feasible ||
-                      (r.status == PlanStatus::timeout && r.cost.feasible && r.assignment.routes.size() > 0);
+                      (r.status == PlanStatus::timeout && r.cost.feasible);
   const double none = std::numeric_limits<double>::quiet_NaN();
   return {method,   solved ? r.cost.makespan_s : none, solved ? r.cost.total_distance_m : none,
           solved ? r.cost.weighted_latency_s : none, r.status, r.reason, none, r.runtime_s};
