@@ -88,15 +88,9 @@ void run_bnp(const Context& c, MethodRun& run) {
     throw std::invalid_argument("--allocation bnp: " + why);
   const double budget_s = c.budget_s > 0 ? c.budget_s : 60.0;
   const auto began = Clock::now();
-  // A plan to start from, so that a search the limit ends still returns a good one and prunes from the root:
-  // the memetic's, bounded by offspring (so that it repeats) and by a tenth of the budget (a safety on large
-  // instances; a run it stops is not reproducible).
-  heuristics::memetic::MemeticOptions m = c.options.memetic;
-  m.objective = Objective::distance;
+  // A plan to start from, so that a search the limit ends still returns a good one and prunes from the root.
+  heuristics::memetic::MemeticOptions m = heuristics::memetic::start_plan_options(c.options.memetic, budget_s);
   m.seed = recorded_seed(c.options.seed);
-  m.max_iterations = 2000;
-  m.max_iterations_no_improvement = 500;
-  m.time_limit_s = 0.1 * budget_s;
   const SolveResult start = heuristics::memetic::solve_memetic(c.instance, c.travel, m, c.rng);
   exact::BranchAndPriceOptions o;
   o.time_limit_s = std::max(budget_s - std::chrono::duration<double>(Clock::now() - began).count(), 1e-3);

@@ -13,7 +13,7 @@
 //                          most subset-row cuts (0: none), BNP_NG the ng-neighbourhoods' size (8),
 //                          BNP_ENUMERATION=0 turns route enumeration off,
 //                          BNP_START=none starts without the memetic's plan (which `solve --allocation bnp`
-//                          starts from: 2,000 offspring or 500 without improvement, at most a tenth of the time)
+//                          starts from, heuristics::memetic::start_plan_options)
 //   exact_bench mission    the mission model: 12 tasks, 3 UAV + 2 UGV with 3 sorties each, priorities and
 //                          deadlines (mission_like below), proven optimal for each objective, with every bound
 
@@ -243,12 +243,8 @@ BranchAndPriceResult branch_and_price_from_start(const Instance& instance, const
   const char* start = std::getenv("BNP_START");
   if (start != nullptr && std::string(start) == "none") return solve_branch_and_price(instance, travel, o);
   const auto began = std::chrono::steady_clock::now();
-  heuristics::memetic::MemeticOptions m;
-  m.objective = Objective::distance;
+  heuristics::memetic::MemeticOptions m = heuristics::memetic::start_plan_options({}, o.time_limit_s);
   m.seed = 1;
-  m.max_iterations = 2000;
-  m.max_iterations_no_improvement = 500;
-  m.time_limit_s = 0.1 * o.time_limit_s;
   Rng rng(1);
   const SolveResult plan = heuristics::memetic::solve_memetic(instance, travel, m, rng);
   start_cost = plan.cost.total_distance_m;

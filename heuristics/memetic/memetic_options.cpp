@@ -55,4 +55,12 @@ void MemeticOptions::record(MethodRecord& method, const std::string& prefix) con
   set_method(method, prefix + "migration_interval", migration_interval);
 }
 
+MemeticOptions start_plan_options(MemeticOptions base, double budget_s) {
+  base.objective = Objective::distance;
+  base.max_iterations = 2000;
+  base.max_iterations_no_improvement = 500;
+  base.time_limit_s = 0.1 * budget_s;
+  return base;
+}
+
 }  // namespace rescueplan::heuristics::memetic

@@ -63,4 +63,9 @@ struct MemeticOptions {
   void record(MethodRecord& method, const std::string& prefix) const;
 };
 
+// `base` bounded to give an exact search its start plan for total distance (`solve --allocation bnp`,
+// `exact_bench bnp`): 2,000 offspring, or 500 without improvement, so that the run repeats, and at most a
+// tenth of the exact search's budget, a safety on large instances (a run the clock stops does not repeat).
+MemeticOptions start_plan_options(MemeticOptions base, double budget_s);
+
 }  // namespace rescueplan::heuristics::memetic
