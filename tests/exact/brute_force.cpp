@@ -252,4 +252,23 @@ MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices
   return best;
 }
 
+std::vector<detail::SubsetRowDual> random_subset_rows(const std::vector<std::size_t>& eligible, std::size_t n,
+                                                      int count, double scale, std::mt19937_64& gen) {
+  std::vector<detail::SubsetRowDual> rows;
+  for (int k = 0; k < count; ++k) {
+    std::vector<std::size_t> pick = eligible;
+    std::shuffle(pick.begin(), pick.end(), gen);
+    std::array<std::size_t, 3> triple{pick[0], pick[1], pick[2]};
+    std::sort(triple.begin(), triple.end());
+    std::vector<bool> memory;
+    if (k % 2 == 1) {
+      memory.assign(n, false);
+      for (std::size_t t = 0; t < n; ++t) memory[t] = std::bernoulli_distribution(0.4)(gen);
+      for (std::size_t t : triple) memory[t] = true;
+    }
+    rows.push_back({triple, memory, std::uniform_real_distribution<double>(0.05, 0.5)(gen) * scale});
+  }
+  return rows;
+}
+
 }  // namespace rescueplan::exact::testing

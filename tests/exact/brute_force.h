@@ -4,7 +4,10 @@
 
 #include <cstdint>
 #include <optional>
+#include <random>
+#include <vector>
 
+#include "formulation/exact/labelling_pricer.h"
 #include "formulation/objective.h"
 #include "formulation/instance.h"
 #include "formulation/travel_matrices.h"
@@ -49,5 +52,11 @@ struct MissionOptima {
   std::optional<MissionValue> of[3];
 };
 MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices& travel);
+
+// `count` subset-row cuts on random triples of `eligible` (at least three tasks) out of n, every other one
+// with a limited memory (its three tasks and each other task with probability 0.4), the others with none;
+// duals uniform in [0.05, 0.5] x `scale`. For the pricer's and the enumeration's tests against brute force.
+std::vector<detail::SubsetRowDual> random_subset_rows(const std::vector<std::size_t>& eligible, std::size_t n,
+                                                      int count, double scale, std::mt19937_64& gen);
 
 }  // namespace rescueplan::exact::testing

@@ -73,23 +73,10 @@ TEST(LabellingPricer, MatchesEnumerationWithSubsetRowDuals) {
         duals[t] = std::uniform_real_distribution<double>(0.4, 1.1)(gen) * (d(0, t + 1) + d(t + 1, 0));
         scale = std::max(scale, duals[t]);
       }
-      std::vector<SubsetRowDual> rows;
       // Every fifth case holds more cuts than one word of label bits, each cheaper.
       const int cuts = seed % 5 == 0 ? 70 : 4;
       const double share = seed % 5 == 0 ? 0.05 : 1.0;
-      for (int k = 0; k < cuts; ++k) {
-        std::vector<std::size_t> pick = p.eligible;
-        std::shuffle(pick.begin(), pick.end(), gen);
-        std::array<std::size_t, 3> triple{pick[0], pick[1], pick[2]};
-        std::sort(triple.begin(), triple.end());
-        std::vector<bool> memory;
-        if (k % 2 == 1) {
-          memory.assign(n, false);
-          for (std::size_t t = 0; t < n; ++t) memory[t] = std::bernoulli_distribution(0.4)(gen);
-          for (std::size_t t : triple) memory[t] = true;
-        }
-        rows.push_back({triple, memory, std::uniform_real_distribution<double>(0.05, 0.5)(gen) * share * scale});
-      }
+      const std::vector<SubsetRowDual> rows = testing::random_subset_rows(p.eligible, n, cuts, share * scale, gen);
       detail::PricingProblem with_rows = p;
       with_rows.subset_rows = &rows;
       detail::PricingLimits limits;

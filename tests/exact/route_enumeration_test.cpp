@@ -108,21 +108,8 @@ TEST(RouteEnumeration, ListsTheCheapestRouteOfEverySetWithinTheThreshold) {
         else if (u < 0.3) x = -std::uniform_real_distribution<double>(0.0, 0.2)(gen) * scale;
       }
       p.arc_penalty = &penalty;
-      std::vector<SubsetRowDual> rows;
-      if (p.eligible.size() >= 3)
-        for (int k = 0; k < 4; ++k) {
-          std::vector<std::size_t> pick = p.eligible;
-          std::shuffle(pick.begin(), pick.end(), gen);
-          std::array<std::size_t, 3> triple{pick[0], pick[1], pick[2]};
-          std::sort(triple.begin(), triple.end());
-          std::vector<bool> memory;
-          if (k % 2 == 1) {
-            memory.assign(n, false);
-            for (std::size_t t = 0; t < n; ++t) memory[t] = std::bernoulli_distribution(0.4)(gen);
-            for (std::size_t t : triple) memory[t] = true;
-          }
-          rows.push_back({triple, memory, std::uniform_real_distribution<double>(0.05, 0.5)(gen) * scale});
-        }
+      const std::vector<SubsetRowDual> rows =
+          p.eligible.size() >= 3 ? testing::random_subset_rows(p.eligible, n, 4, scale, gen) : std::vector<SubsetRowDual>{};
       p.subset_rows = &rows;
       const double threshold = std::uniform_real_distribution<double>(-0.5, 0.5)(gen) * scale;
       int near = 0;
