@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace rescueplan::exact::detail {
 namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
 
 class Separator {
  public:
@@ -87,6 +90,56 @@ class Separator {
     }
   }
 
+  // Greedy growth only ever adds the most tied task, so it misses the sets whose demand just passes a
+  // multiple of Q, where a rounded cut bites hardest. A tabu search over adding and dropping one task at a
+  // time, led by the violation 2 ceil(d(S) / Q) - x(delta(S)) itself (undirected, x(delta(S)) = sum of the
+  // degrees in S less twice the flow inside), walks through them; every set it passes is checked exactly.
+  void tabu() {
+    std::vector<double> degree(n_, 0.0);
+    for (std::size_t a = 0; a < n_; ++a) {
+      degree[a] = flow_[a + 1] + flow_[(a + 1) * (n_ + 1)];
+      for (std::size_t b = 0; b < n_; ++b) degree[a] += edge(a, b);
+    }
+    const std::size_t iterations = std::min<std::size_t>(3 * n_, 150);
+    const std::size_t tenure = std::max<std::size_t>(2, n_ / 8);
+    for (std::size_t seed = 0; seed < n_; ++seed) {
+      std::vector<bool> in_set(n_, false);
+      std::vector<double> tie(n_, 0.0);  // flow between the task and the set
+      std::vector<std::size_t> free_at(n_, 0);
+      double cut = 0.0, demand = 0.0;
+      std::size_t members = 0;
+      const auto flip = [&](std::size_t v) {
+        const double sign = in_set[v] ? -1.0 : 1.0;
+        cut += sign * (degree[v] - 2.0 * tie[v]);
+        demand += sign * demand_[v];
+        members = in_set[v] ? members - 1 : members + 1;
+        in_set[v] = !in_set[v];
+        for (std::size_t b = 0; b < n_; ++b) tie[b] += sign * edge(v, b);
+      };
+      flip(seed);
+      for (std::size_t it = 1; it <= iterations; ++it) {
+        std::size_t best = n_;
+        double best_violation = -inf;
+        for (std::size_t v = 0; v < n_; ++v) {
+          if (free_at[v] > it) continue;
+          if (in_set[v] ? members == 1 : tie[v] <= 1e-6) continue;  // keep the set non-empty and tied
+          const double sign = in_set[v] ? -1.0 : 1.0;
+          const double after_cut = cut + sign * (degree[v] - 2.0 * tie[v]);
+          const double after_demand = demand + sign * demand_[v];
+          const double violation = 2.0 * std::ceil(after_demand / capacity_ - 1e-9) - after_cut;
+          if (violation > best_violation + 1e-12) {
+            best = v;
+            best_violation = violation;
+          }
+        }
+        if (best == n_) break;
+        flip(best);
+        free_at[best] = it + tenure;
+        if (best_violation > 2.0 * min_violation_) check(in_set);
+      }
+    }
+  }
+
   std::vector<CapacityCut> take(std::size_t max_cuts) {
     std::stable_sort(cuts_.begin(), cuts_.end(),
                      [](const CapacityCut& a, const CapacityCut& b) { return a.violation > b.violation; });
@@ -111,6 +164,7 @@ std::vector<CapacityCut> separate_capacity_cuts(const std::vector<double>& flow,
   Separator s(flow, demand_kg, capacity_kg, min_violation);
   s.components();
   s.greedy();
+  s.tabu();
   return s.take(max_cuts);
 }
 

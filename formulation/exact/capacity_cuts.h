@@ -4,8 +4,9 @@
 // Q of it). In the route master this reads sum_r (arcs of route r entering S) x_r >= ceil(d(S) / Q).
 //
 // The separation is heuristic, as in most branch-and-cut codes for routing (an exact one is NP-hard): the
-// connected components of the fractional solution's support, and sets grown greedily from each task along
-// its heaviest edges. A cut it misses only leaves the bound weaker; every cut it returns is valid.
+// connected components of the fractional solution's support, sets grown greedily from each task along its
+// heaviest edges, and a tabu search over adding and dropping tasks led by the violation. A cut it misses only
+// leaves the bound weaker; every cut it returns is valid.
 
 #include <cstddef>
 #include <vector>

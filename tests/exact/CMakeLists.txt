@@ -2,6 +2,7 @@
 rescueplan_add_test(exact_tests
   brute_force.cpp
   branch_and_price_test.cpp
+  capacity_cuts_test.cpp
   column_generation_test.cpp
   held_karp_test.cpp
   lower_bounds_test.cpp
