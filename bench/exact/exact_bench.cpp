@@ -260,6 +260,8 @@ int branch_and_price_protocol(double seconds, bool cuts, const std::vector<std::
   o.time_limit_s = seconds;
   if (const char* e = std::getenv("BNP_ENUMERATION")) o.route_enumeration = std::atoi(e) != 0;
   if (const char* e = std::getenv("BNP_NG")) o.ng_size = static_cast<std::size_t>(std::atoi(e));
+  if (const char* e = std::getenv("BNP_NG_MAX")) o.ng_max_size = static_cast<std::size_t>(std::atoi(e));
+  if (const char* e = std::getenv("BNP_ENUM_LABELS")) o.max_enumeration_labels = static_cast<std::size_t>(std::atoll(e));
   o.capacity_cuts = cuts;
   if (const char* rounds = std::getenv("BNP_NODE_CUT_ROUNDS")) o.cut_rounds_node = static_cast<std::size_t>(std::atoi(rounds));
   if (const char* rounds = std::getenv("BNP_ROOT_CUT_ROUNDS")) o.cut_rounds_root = static_cast<std::size_t>(std::atoi(rounds));
@@ -283,6 +285,7 @@ int branch_and_price_protocol(double seconds, bool cuts, const std::vector<std::
                k.file, instance.num_tasks(), k.optimum, to_string(r.solve.status), start, r.solve.cost.total_distance_m,
                r.bound, r.root_bound, r.root_bound_without_cuts, r.nodes, r.cuts, r.subset_row_cuts, r.enumerated_nodes,
                r.enumerated_routes, r.solve.runtime_s);
+    if (std::getenv("BNP_SUMMARY")) fmt::print(stderr, "{}: {}\n", k.file, r.summary());
     std::fflush(stdout);
   }
   for (const std::string file : {"paper-30", "paper-60"}) {

@@ -37,6 +37,8 @@ struct Column {
   std::vector<std::size_t> tasks;
   double cost = 0.0;
   bool elementary = true;
+  // Out of the master (upper bound 0) since the neighbourhoods grew: it repeats a task they now remember.
+  bool relaxed_out = false;
   int lp_index = -1;
 };
 
@@ -127,7 +129,13 @@ class Search {
         size_(n_ + 1),
         start_(Clock::now()),
         deadline_(start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s))),
-        slots_(detail::type_slots(instance, travel, options.ng_size, true)) {}
+        slots_(detail::type_slots(instance, travel, options.ng_size, true)) {
+    for (const TypeSlot& slot : slots_) {
+      std::vector<int> place(n_, -1);
+      for (std::size_t i = 0; i < slot.problem.eligible.size(); ++i) place[slot.problem.eligible[i]] = static_cast<int>(i);
+      eligible_place_.push_back(std::move(place));
+    }
+  }
 
   BranchAndPriceResult run();
 
@@ -139,7 +147,13 @@ class Search {
   bool add_column(std::size_t slot, std::vector<std::size_t> tasks, double cost);  // false: already held
   void add_cut(MasterCut cut);
   // Separation at a converged node: capacity cuts first, subset-row cuts when none is violated.
-  bool separate_cuts();
+  bool separate_capacity_cuts();
+  bool separate_subset_row_cuts();
+  bool subset_row_room() const;  // whether another subset-row cut may join
+  bool enumeration_applies() const;
+  // At a converged node: the cycles of the LP's routes join the ng-neighbourhoods (BranchAndPriceOptions::
+  // ng_max_size), the routes these forbid leave the master. False when nothing grew.
+  bool grow_neighbourhoods();
   bool apply(const Node& node);  // false: the node admits no plan
   std::vector<std::vector<double>> pricing_penalties() const;
   Outcome solve_node(Node& node, bool root, std::vector<Node>& children);
@@ -158,15 +172,26 @@ class Search {
     double value = 0.0;
     std::vector<double> slot_least;
   };
+  // The duals of the node's last converged LP without a subset-row cut in force, kept for the enumeration.
+  struct DualsWithoutRows {
+    std::vector<double> tasks;
+    std::vector<std::vector<double>> penalties;
+    double value = -inf;
+    std::vector<double> slot_least;
+  };
   // Nothing when it does not apply or a limit ended it; else the node is closed (pruned, with any better
-  // plan taken) or the clock stopped CBC.
+  // plan taken) or the clock stopped CBC. With the final duals first, then, if they fail, with the node's
+  // duals from before its subset-row cuts: any duals give a valid threshold, and on E-n30-k3 the final ones
+  // leave more than 40 million paths where those from before the cuts leave 1.5 million.
   std::optional<Outcome> solve_by_enumeration(const Duals& d);
+  std::optional<Outcome> enumerate_with(const Duals& d, double& failed_gap);
   void restricted_master_heuristic();
   // False when the evaluator refuses the plan (then it is not the node's proven optimum).
   bool offer(const std::vector<const Column*>& routes);
   Assignment assignment_of(const std::vector<const Column*>& routes) const;
   // The start plan as the first incumbent, its sorties as columns.
   void take_start(const Assignment& start);
+  bool ng_route_allowed(std::size_t slot, const std::vector<std::size_t>& tasks) const;
 
   const Assignment* start_plan_;
   const Instance& instance_;
@@ -175,6 +200,7 @@ class Search {
   std::size_t n_, size_;
   Clock::time_point start_, deadline_;
   std::vector<TypeSlot> slots_;
+  std::vector<std::vector<int>> eligible_place_;  // per slot, by task: its place in `eligible` (-1: none)
   std::unique_ptr<RouteMaster> master_;
   std::vector<Column> columns_;
   std::map<std::pair<std::size_t, std::vector<std::size_t>>, std::size_t> known_;  // (slot, tasks) -> column
@@ -191,6 +217,8 @@ class Search {
   // finite entry of a matrix. A node bound above it proves that the node holds no plan.
   double plan_cost_ceiling_ = inf;
   double failed_gap_ = inf;  // the least gap at which an enumeration gave up
+  double failed_gap_without_rows_ = inf;  // likewise with the duals from before the subset-row cuts
+  DualsWithoutRows without_rows_;
   BranchAndPriceResult result_;
 };
 
@@ -205,7 +233,15 @@ bool Search::prunable(double bound) const {
 
 bool Search::add_column(std::size_t slot, std::vector<std::size_t> tasks, double cost) {
   auto [it, fresh] = known_.try_emplace({slot, tasks}, columns_.size());
-  if (!fresh) return false;
+  if (!fresh) {
+    // The pricer's joins of forward and backward paths may still produce a route that the forward ng rule
+    // of grow_neighbourhoods forbids; whatever it prices is a route of the relaxation, so it comes back.
+    Column& held = columns_[it->second];
+    if (!held.relaxed_out) return false;
+    held.relaxed_out = false;
+    master_->set_column_upper(held.lp_index, COIN_DBL_MAX);
+    return true;
+  }
   Column c;
   c.slot = slot;
   c.cost = cost;
@@ -232,7 +268,7 @@ void Search::add_cut(MasterCut cut) {
   ++result_.cuts;
 }
 
-bool Search::separate_cuts() {
+bool Search::separate_capacity_cuts() {
   if (o_.capacity_cuts) {
     std::vector<double> flow(size_ * size_, 0.0);
     for (const std::vector<double>& of_type : solution_flows().arcs)
@@ -244,9 +280,17 @@ bool Search::separate_cuts() {
     }
     if (!cuts.empty()) return true;
   }
+  return false;
+}
+
+bool Search::subset_row_room() const {
+  return o_.subset_row_cuts && n_ <= 100 && subset_rows_.size() < std::min(o_.max_subset_row_cuts, detail::max_subset_rows);
+}
+
+bool Search::separate_subset_row_cuts() {
   // The pricer holds at most 128 of them (a bit each in its labels), and the separation enumerates n^3 triples.
+  if (!subset_row_room()) return false;
   const std::size_t room = std::min(o_.max_subset_row_cuts, detail::max_subset_rows) - subset_rows_.size();
-  if (!o_.subset_row_cuts || room == 0 || n_ > 100) return false;
   std::vector<detail::WeightedRoute> routes;
   const double* x = master_->primal();
   for (const Column& c : columns_)
@@ -255,6 +299,63 @@ bool Search::separate_cuts() {
       detail::separate_subset_row_cuts(routes, n_, subset_rows_, std::min(room, o_.cuts_per_round));
   for (const detail::SubsetRowCut& c : found) add_cut({std::nullopt, c.tasks, c.memory, -1.0});
   return !found.empty();
+}
+
+bool Search::grow_neighbourhoods() {
+  const std::size_t cap = std::min<std::size_t>(o_.ng_max_size, 32);
+  if (cap <= o_.ng_size) return false;
+  const double* x = master_->primal();
+  std::vector<bool> grown(slots_.size(), false);
+  for (const Column& c : columns_) {
+    if (c.elementary || x[c.lp_index] <= 1e-6) continue;
+    TypeSlot& slot = slots_[c.slot];
+    const std::vector<int>& place = eligible_place_[c.slot];
+    for (std::size_t q = 1; q < c.tasks.size(); ++q) {
+      std::size_t p = q;
+      while (p > 0 && c.tasks[p - 1] != c.tasks[q]) --p;
+      if (p == 0) continue;  // the first visit of c.tasks[q]
+      // The task must stay in memory through every task between its two visits: in all their
+      // neighbourhoods, or the cycle is left alone.
+      const std::size_t repeated = c.tasks[q];
+      bool room = true;
+      for (std::size_t k = p; k < q && room; ++k) {
+        const std::vector<std::size_t>& hood = slot.neighbourhoods[static_cast<std::size_t>(place[c.tasks[k]])];
+        room = hood.size() < cap || std::find(hood.begin(), hood.end(), repeated) != hood.end();
+      }
+      if (!room) continue;
+      for (std::size_t k = p; k < q; ++k) {
+        std::vector<std::size_t>& hood = slot.neighbourhoods[static_cast<std::size_t>(place[c.tasks[k]])];
+        if (std::find(hood.begin(), hood.end(), repeated) != hood.end()) continue;
+        hood.push_back(repeated);
+        ++result_.ng_growths;
+        grown[c.slot] = true;
+      }
+    }
+  }
+  bool any = false;
+  for (Column& c : columns_) {
+    if (!grown[c.slot] || c.elementary || c.relaxed_out) continue;
+    if (ng_route_allowed(c.slot, c.tasks)) continue;
+    c.relaxed_out = true;
+    master_->set_column_upper(c.lp_index, 0.0);
+  }
+  for (bool g : grown) any = any || g;
+  return any;
+}
+
+bool Search::ng_route_allowed(std::size_t slot, const std::vector<std::size_t>& tasks) const {
+  const std::vector<std::vector<std::size_t>>& hoods = slots_[slot].neighbourhoods;
+  const std::vector<int>& place = eligible_place_[slot];
+  std::vector<std::size_t> memory;  // ng-memory after each visit: the task, and what its neighbourhood keeps
+  for (std::size_t t : tasks) {
+    if (std::find(memory.begin(), memory.end(), t) != memory.end()) return false;
+    const std::vector<std::size_t>& hood = hoods[static_cast<std::size_t>(place[t])];
+    std::vector<std::size_t> kept{t};
+    for (std::size_t m : memory)
+      if (std::find(hood.begin(), hood.end(), m) != hood.end()) kept.push_back(m);
+    memory = std::move(kept);
+  }
+  return true;
 }
 
 bool Search::apply(const Node& node) {
@@ -296,7 +397,8 @@ bool Search::apply(const Node& node) {
     // The pricer's own rule: a column keeps its type's limits, so only the forbidden arcs decide.
     detail::PricingProblem p = slots_[c.slot].problem;
     p.arc_penalty = &base_penalty_[c.slot];
-    master_->set_column_upper(c.lp_index, detail::route_cost_if_feasible(p, c.tasks) >= 0.0 ? COIN_DBL_MAX : 0.0);
+    master_->set_column_upper(c.lp_index,
+                              !c.relaxed_out && detail::route_cost_if_feasible(p, c.tasks) >= 0.0 ? COIN_DBL_MAX : 0.0);
   }
   return true;
 }
@@ -337,6 +439,7 @@ Search::Flows Search::solution_flows() const {
 }
 
 Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& children) {
+  without_rows_ = {};
   if (!apply(node)) return Outcome::pruned;
   std::size_t cut_rounds = 0;
   const std::size_t max_cut_rounds =
@@ -411,9 +514,22 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
     if (!complete) return Outcome::stopped;  // a limit cut the exact pricing: the bound so far stands
     if (any && add_found()) continue;
     // Converged: the node's LP optimum over ng-routes with the cuts so far.
-    if (cut_rounds < max_cut_rounds && master_->artificial_use() <= 1e-7 && separate_cuts()) {
-      ++cut_rounds;
-      continue;
+    if (row_duals.empty()) without_rows_ = {duals, penalties, value - 1e-9 * magnitude, slot_least};
+    if (master_->artificial_use() <= 1e-7 && grow_neighbourhoods()) continue;
+    if (cut_rounds < max_cut_rounds && master_->artificial_use() <= 1e-7) {
+      if (separate_capacity_cuts()) {
+        ++cut_rounds;
+        continue;
+      }
+      // The enumeration's best chance may be now, before the first subset-row cut (DualsWithoutRows).
+      if (row_duals.empty() && subset_row_room() && enumeration_applies())
+        if (const std::optional<Outcome> closed = enumerate_with(
+                {&duals, &penalties, &row_duals, value - 1e-9 * magnitude, slot_least}, failed_gap_without_rows_))
+          return *closed;
+      if (separate_subset_row_cuts()) {
+        ++cut_rounds;
+        continue;
+      }
     }
     if (const std::optional<Outcome> closed =
             solve_by_enumeration({&duals, &penalties, &row_duals, value - 1e-9 * magnitude, slot_least}))
@@ -571,16 +687,29 @@ void Search::restricted_master_heuristic() {
   offer(chosen);
 }
 
-std::optional<Search::Outcome> Search::solve_by_enumeration(const Duals& d) {
-  if (!o_.route_enumeration || !std::isfinite(incumbent_) || out_of_time()) return std::nullopt;
+bool Search::enumeration_applies() const {
+  if (!o_.route_enumeration || !std::isfinite(incumbent_) || out_of_time()) return false;
   for (const TypeSlot& s : slots_)
-    if (!detail::enumeration_unsupported(s.problem).empty()) return std::nullopt;
+    if (!detail::enumeration_unsupported(s.problem).empty()) return false;
+  return true;
+}
+
+std::optional<Search::Outcome> Search::solve_by_enumeration(const Duals& d) {
+  if (!enumeration_applies()) return std::nullopt;
+  if (std::optional<Outcome> closed = enumerate_with(d, failed_gap_)) return closed;
+  if (d.rows->empty() || !std::isfinite(without_rows_.value) || out_of_time()) return std::nullopt;
+  const std::vector<detail::SubsetRowDual> none;
+  return enumerate_with({&without_rows_.tasks, &without_rows_.penalties, &none, without_rows_.value, without_rows_.slot_least},
+                        failed_gap_without_rows_);
+}
+
+std::optional<Search::Outcome> Search::enumerate_with(const Duals& d, double& failed_gap) {
   // A cheaper plan costs at most `target`. Its cost is at least the Lagrangian value plus, for each of its
   // routes, that route's reduced cost less its slot's least (the value counts every slot's routes at their
   // least): so none of its routes has a reduced cost above target - value + least.
   const double target = integral_costs_ ? incumbent_ - 1.0 : incumbent_;
   const double gap = target - d.value;
-  if (gap < 0.0 || gap >= 0.8 * failed_gap_) return std::nullopt;
+  if (gap < 0.0 || gap >= 0.8 * failed_gap) return std::nullopt;
   ++result_.enumerations;
   const double slack = 1e-7 * std::max(1.0, std::abs(incumbent_));
   std::vector<std::vector<RouteColumn>> routes(slots_.size());
@@ -596,7 +725,8 @@ std::optional<Search::Outcome> Search::solve_by_enumeration(const Duals& d) {
     limits.deadline = deadline_;
     detail::EnumerationResult r = detail::enumerate_routes(p, *d.tasks, limits);
     if (!r.complete) {
-      failed_gap_ = std::min(failed_gap_, gap);
+      // The clock is no sign that a smaller gap is needed.
+      if (!out_of_time()) failed_gap = std::min(failed_gap, gap);
       return std::nullopt;
     }
     total += r.routes.size();
@@ -641,6 +771,7 @@ BranchAndPriceResult Search::run() {
   set_method(solve.method, "allocation", std::string("bnp"));
   set_method(solve.method, "bnp.time_limit_s", o_.time_limit_s);
   set_method(solve.method, "bnp.ng_size", static_cast<std::int64_t>(o_.ng_size));
+  set_method(solve.method, "bnp.ng_max_size", static_cast<std::int64_t>(o_.ng_max_size));
   set_method(solve.method, "bnp.capacity_cuts", o_.capacity_cuts);
   set_method(solve.method, "bnp.subset_row_cuts", o_.subset_row_cuts);
   solve.assignment.routes.assign(instance_.vehicles().size(), {});
@@ -737,6 +868,7 @@ BranchAndPriceResult Search::run() {
                                result_.bound, std::isfinite(incumbent_) ? "" : ", no plan found");
   }
   set_method(solve.method, "bnp.nodes", static_cast<std::int64_t>(result_.nodes));
+  set_method(solve.method, "bnp.ng_growths", static_cast<std::int64_t>(result_.ng_growths));
   set_method(solve.method, "bnp.route_enumeration", o_.route_enumeration);
   set_method(solve.method, "bnp.enumerated_nodes", static_cast<std::int64_t>(result_.enumerated_nodes));
   if (std::isfinite(result_.bound)) set_method(solve.method, "bnp.bound", result_.bound);
@@ -749,6 +881,7 @@ BranchAndPriceResult Search::run() {
 std::string BranchAndPriceOptions::invalid_reason() const {
   if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
   if (ng_size < 1 || ng_size > 32) return fmt::format("ng_size must be in 1..32, got {}", ng_size);
+  if (ng_max_size < 1 || ng_max_size > 32) return fmt::format("ng_max_size must be in 1..32, got {}", ng_max_size);
   if (cuts_per_round < 1) return "cuts_per_round must be >= 1";
   if (max_subset_row_cuts > detail::max_subset_rows)
     return fmt::format("at most {} subset-row cuts, got {}", detail::max_subset_rows, max_subset_row_cuts);
@@ -758,10 +891,10 @@ std::string BranchAndPriceOptions::invalid_reason() const {
 
 std::string BranchAndPriceResult::summary() const {
   return fmt::format("{}, cost {:.4f}, bound {:.4f} (root {:.4f}, {:.4f} before cuts), {} nodes, {} open, {} cuts "
-                     "({} subset-row), {} routes, {} enumerations ({} nodes closed, up to {} routes), {:.2f} s",
+                     "({} subset-row), {} routes, {} enumerations ({} nodes closed, up to {} routes), {} ng growths, {:.2f} s",
                      to_string(solve.status), solve.cost.total_distance_m, bound, root_bound, root_bound_without_cuts,
                      nodes, open_nodes, cuts, subset_row_cuts, columns, enumerations, enumerated_nodes,
-                     enumerated_routes, solve.runtime_s);
+                     enumerated_routes, ng_growths, solve.runtime_s);
 }
 
 std::string branch_and_price_unsupported(const Instance& instance, Objective objective) {

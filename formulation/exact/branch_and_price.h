@@ -23,6 +23,10 @@ struct BranchAndPriceOptions {
   double time_limit_s = 60.0;  // wall time; the best plan and the bound proven by then are returned
   std::size_t max_nodes = 0;   // 0: no limit
   std::size_t ng_size = 8;     // ng-neighbourhoods of the pricer (1..32)
+  // Dynamic ng-neighbourhoods (Roberti and Mingozzi): at a converged node whose LP uses routes with cycles,
+  // each cycle's task joins the neighbourhoods of the tasks inside the cycle, so that no route repeats it,
+  // and the node is priced again. Neighbourhoods grow to at most this many tasks (ng_size..32; ng_size: off).
+  std::size_t ng_max_size = 12;
   bool capacity_cuts = true;
   // Subset-row cuts on three tasks with limited memory (subset_row_cuts.h), separated when no capacity cut
   // is violated, up to max_subset_row_cuts (at most 128) in all and only up to 100 tasks. They lift the
@@ -62,6 +66,7 @@ struct BranchAndPriceResult {
   std::size_t enumerations = 0;        // attempts
   std::size_t enumerated_nodes = 0;    // nodes solved over their enumerated routes
   std::size_t enumerated_routes = 0;   // the most routes of a complete enumeration
+  std::size_t ng_growths = 0;          // tasks added to ng-neighbourhoods
   bool integral_costs = false;  // every route costs a whole number: bounds were rounded up
 
   std::string summary() const;  // one line

@@ -35,6 +35,16 @@ struct Label {
 };
 
 
+// What a dominance scan or a join reads of a label first, held beside its id in the lists per task so
+// that scanning a list stays within a few cache lines; the pool is read only for the candidates that pass.
+struct LabelKey {
+  double reduced_cost = 0.0;
+  double load_kg = 0.0;
+  std::uint32_t memory = 0;
+  std::uint32_t more = 0;  // Labelling::more_visits
+  int id = -1;
+};
+
 class Labelling {
  public:
   Labelling(const PricingProblem& p, const std::vector<std::vector<std::size_t>>& neighbourhoods,
@@ -69,6 +79,11 @@ class Labelling {
     // exactly when the whole is an ng-route. Memories as sets of tasks need at most 64 eligible tasks.
     bool timed = std::isfinite(p.duration_limit_s);
     for (std::size_t t : p.eligible) timed = timed || std::isfinite((*p.tasks)[t].deadline_s);
+    // A resource that limits nothing is no reason to keep a label: without a range the length only counts
+    // in the reduced cost, and without deadlines, a duration limit or a latency cost nor does the time. On
+    // CVRPLIB instances (no range) comparing lengths kept most labels alive.
+    length_binds_ = std::isfinite(p.range_m);
+    time_binds_ = timed || p.latency_cost;
     both_ = !timed && least_demand > 0.0 && std::isfinite(p.payload_kg) && m_ >= 2 && m_ <= 64 && p.distance_cost;
     half_ = p.payload_kg / 2.0;
     rows_ = SubsetRowCharges(p.subset_rows, p.eligible, p.tasks->size());
@@ -195,8 +210,8 @@ class Labelling {
   // visits but less load still dominates. A subset-row cut where a has made an odd number of visits and b
   // an even one can charge a's extensions once more than b's: a must be cheaper by those duals.
   bool dominates(const Label& a, const Label& b) const {
-    return a.reduced_cost <= b.reduced_cost && a.load_kg <= b.load_kg && a.length_m <= b.length_m &&
-           a.time_s <= b.time_s && a.sortie <= b.sortie && (a.memory & ~b.memory) == 0 &&
+    return a.reduced_cost <= b.reduced_cost && a.load_kg <= b.load_kg && (!length_binds_ || a.length_m <= b.length_m) &&
+           (!time_binds_ || a.time_s <= b.time_s) && a.sortie <= b.sortie && (a.memory & ~b.memory) == 0 &&
            more_visits(a) >= more_visits(b) &&
            (rows_.empty() || a.reduced_cost + rows_.duals(a.rows & ~b.rows) <= b.reduced_cost);
   }
@@ -288,16 +303,36 @@ class Labelling {
 
   // Stores l among the live labels `here` of its task and in the next level, unless one of them dominates
   // it; those it dominates die.
-  void keep_undominated(std::vector<int>& here, const Label& l, std::vector<int>& next) {
-    for (int other : here)
-      if (pool_[other].alive && dominates(pool_[other], l)) return;
+  // One pass over `here`: dominance is transitive, so the labels l dominates before one is found that
+  // dominates l are dominated by that one too, and may die either way.
+  // The keys decide most pairs: a label that passes them is read whole (dominates() repeats them).
+  void keep_undominated(std::vector<LabelKey>& here, const Label& l, std::vector<int>& next) {
+    const auto more = static_cast<std::uint32_t>(more_visits(l));
     std::size_t kept = 0;
-    for (int other : here) {
-      if (pool_[other].alive && dominates(l, pool_[other])) pool_[other].alive = false;
-      if (pool_[other].alive) here[kept++] = other;
+    for (std::size_t k = 0; k < here.size(); ++k) {
+      const LabelKey& key = here[k];
+      if (key.reduced_cost <= l.reduced_cost && key.load_kg <= l.load_kg && (key.memory & ~l.memory) == 0 &&
+          key.more >= more) {
+        const Label& other = pool_[key.id];
+        if (!other.alive) continue;
+        if (dominates(other, l)) {
+          here.erase(here.begin() + static_cast<std::ptrdiff_t>(kept), here.begin() + static_cast<std::ptrdiff_t>(k));
+          return;
+        }
+      }
+      if (l.reduced_cost <= key.reduced_cost && l.load_kg <= key.load_kg && (l.memory & ~key.memory) == 0 &&
+          more >= key.more) {
+        Label& other = pool_[key.id];
+        if (!other.alive) continue;
+        if (dominates(l, other)) {
+          other.alive = false;
+          continue;
+        }
+      }
+      here[kept++] = key;
     }
     here.resize(kept);
-    here.push_back(static_cast<int>(pool_.size()));
+    here.push_back({l.reduced_cost, l.load_kg, l.memory, more, static_cast<int>(pool_.size())});
     next.push_back(static_cast<int>(pool_.size()));
     pool_.push_back(l);
   }
@@ -363,17 +398,27 @@ class Labelling {
       level = std::move(next);
     }
     const double keep_below = std::max(0.0, limits_.column_below);
-    std::vector<std::uint64_t> back_sets(pool_.size(), 0);
+    // Live backward labels only, by reduced cost, so that a join's scan stops at the first too dear to
+    // matter; what the join tests, side by side.
+    struct Backward {
+      double reduced_cost, load_kg, length_m;
+      std::uint64_t set;  // memory_set
+      std::uint32_t visits;
+      int id;
+    };
+    std::vector<std::vector<Backward>> backward(m_);
     for (std::size_t q = 0; q < m_; ++q) {
-      // Live labels only, by reduced cost, so that a join's scan stops at the first too dear to matter.
-      std::vector<int>& here = back_labels_[q];
-      here.erase(std::remove_if(here.begin(), here.end(), [&](int b) { return !pool_[b].alive; }), here.end());
-      std::stable_sort(here.begin(), here.end(), [&](int a, int b) { return pool_[a].reduced_cost < pool_[b].reduced_cost; });
-      for (int b : here) back_sets[static_cast<std::size_t>(b)] = memory_set(pool_[b]);
+      for (const LabelKey& key : back_labels_[q]) {
+        const Label& b = pool_[key.id];
+        if (b.alive) backward[q].push_back({b.reduced_cost, b.load_kg, b.length_m, memory_set(b), b.visits, key.id});
+      }
+      std::stable_sort(backward[q].begin(), backward[q].end(),
+                       [](const Backward& a, const Backward& b) { return a.reduced_cost < b.reduced_cost; });
     }
     for (std::size_t i = 0; i < m_; ++i) {
       const std::size_t at = p_.eligible[i] + 1;
-      for (int f : node_labels_[i]) {
+      for (const LabelKey& key : node_labels_[i]) {
+        const int f = key.id;
         const Label& fl = pool_[f];
         if (!fl.alive) continue;
         const std::uint64_t f_set = memory_set(fl);
@@ -383,13 +428,14 @@ class Labelling {
           const double leg = (*p_.matrix)(at, to);
           if (!std::isfinite(leg) || penalty(at, to) == inf) continue;
           const double arc = arc_cost(at, to);
-          for (int b : back_labels_[q]) {
-            const Label& bl = pool_[b];
-            double rc = fl.reduced_cost + arc + bl.reduced_cost;
+          for (const Backward& bk : backward[q]) {
+            double rc = fl.reduced_cost + arc + bk.reduced_cost;
             if (rc >= keep_below) break;
-            if (!within(fl.load_kg + bl.load_kg, p_.payload_kg) || !within(fl.length_m + leg + bl.length_m, p_.range_m) ||
-                fl.visits + bl.visits > max_visits_ || (f_set & back_sets[static_cast<std::size_t>(b)]) != 0)
+            if (!within(fl.load_kg + bk.load_kg, p_.payload_kg) || !within(fl.length_m + leg + bk.length_m, p_.range_m) ||
+                fl.visits + bk.visits > max_visits_ || (f_set & bk.set) != 0)
               continue;
+            const int b = bk.id;
+            const Label& bl = pool_[b];
             // A subset-row cut with an odd count on both sides has one more pair in the whole route.
             if (!rows_.empty()) {
               rc += rows_.duals(fl.rows & bl.rows);
@@ -432,10 +478,11 @@ class Labelling {
   std::vector<std::vector<int>> place_;
   std::vector<std::vector<double>> completion_;
   std::vector<Label> pool_;
-  std::vector<std::vector<int>> node_labels_;
-  std::vector<std::vector<int>> back_labels_;  // live backward labels per task
+  std::vector<std::vector<LabelKey>> node_labels_;
+  std::vector<std::vector<LabelKey>> back_labels_;  // backward labels per task (the dead ones may linger)
   SubsetRowCharges rows_;
   bool both_ = false;                          // bidirectional (see the constructor)
+  bool length_binds_ = true, time_binds_ = true;  // whether dominance compares them (see the constructor)
   double half_ = 0.0;
   std::size_t checks_ = 0;
 };

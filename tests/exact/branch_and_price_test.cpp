@@ -82,6 +82,42 @@ TEST(BranchAndPrice, ProvesTheDpOptimumOnRandomScenarios) {
   EXPECT_GT(enumerated, 5);
 }
 
+// Neighbourhoods of two let nearly every route cycle; growing them (ng_max_size) must lift the root LP (its
+// ng-routes are a subset of the smaller neighbourhoods'), never above the optimum, and the search must still
+// prove the DP's optimum. Without cuts the root bound is the LP over the grown neighbourhoods.
+TEST(BranchAndPrice, GrownNeighbourhoodsLiftTheRootAndKeepTheOptimum) {
+  int compared = 0, grew = 0, lifted = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const std::size_t tasks = 6 + seed % 5;
+    const auto c = testing::random_case(seed, tasks, seed % 2 == 1);
+    const SolveResult dp = solve_exact_dp(c.instance, c.travel, {Objective::distance});
+    if (dp.status != PlanStatus::optimal) continue;
+    const double optimum = dp.cost.total_distance_m;
+    BranchAndPriceOptions o;
+    o.ng_size = 2;
+    o.capacity_cuts = false;
+    o.subset_row_cuts = false;
+    o.route_enumeration = false;
+    o.time_limit_s = 120.0;
+    o.ng_max_size = 2;
+    const BranchAndPriceResult fixed = solve_branch_and_price(c.instance, c.travel, o);
+    o.ng_max_size = 16;
+    const BranchAndPriceResult grown = solve_branch_and_price(c.instance, c.travel, o);
+    ASSERT_EQ(fixed.solve.status, PlanStatus::optimal) << c.instance.name() << ": " << fixed.summary();
+    ASSERT_EQ(grown.solve.status, PlanStatus::optimal) << c.instance.name() << ": " << grown.summary();
+    EXPECT_NEAR(grown.solve.cost.total_distance_m, optimum, 1e-6 * optimum) << c.instance.name();
+    EXPECT_EQ(fixed.ng_growths, 0u);
+    EXPECT_LE(grown.root_bound, optimum * (1 + 1e-9)) << c.instance.name() << ": " << grown.summary();
+    EXPECT_GE(grown.root_bound, fixed.root_bound - 1e-6 * optimum) << c.instance.name() << ": " << grown.summary();
+    ++compared;
+    grew += grown.ng_growths > 0;
+    lifted += grown.root_bound > fixed.root_bound + 1e-6 * optimum;
+  }
+  EXPECT_GT(compared, 50);
+  EXPECT_GT(grew, 20);
+  EXPECT_GT(lifted, 10);
+}
+
 // Published CVRPLIB optima (the file's fleet, rounded distances): proven, the plan's length is the optimum.
 TEST(BranchAndPrice, ProvesPublishedCvrpOptima) {
   for (const auto& [file, vehicles, optimum] : {std::tuple{"E-n13-k4", 4, 247.0}, std::tuple{"P-n16-k8", 8, 450.0},

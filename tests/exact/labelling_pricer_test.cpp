@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
 
 #include "brute_force.h"
@@ -55,7 +56,7 @@ double enumerated_minimum(const detail::PricingProblem& p, const std::vector<dou
 // the cuts have a limited memory (their three tasks and some others), half none; some cases hold more than
 // 64 cuts.
 TEST(LabellingPricer, MatchesEnumerationWithSubsetRowDuals) {
-  int priced = 0, cuts_mattered = 0;
+  int priced = 0, cuts_mattered = 0, ranges_mattered = 0;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
     const std::size_t n = 4 + seed % 4;
     const auto c = seed % 3 == 2 ? testing::random_mission_case(seed, n, seed % 2 == 0)
@@ -77,23 +78,36 @@ TEST(LabellingPricer, MatchesEnumerationWithSubsetRowDuals) {
       const int cuts = seed % 5 == 0 ? 70 : 4;
       const double share = seed % 5 == 0 ? 0.05 : 1.0;
       const std::vector<SubsetRowDual> rows = testing::random_subset_rows(p.eligible, n, cuts, share * scale, gen);
-      detail::PricingProblem with_rows = p;
-      with_rows.subset_rows = &rows;
-      detail::PricingLimits limits;
-      limits.max_columns = 10'000;
-      const detail::PricingResult r = detail::price_routes(with_rows, slot.neighbourhoods, duals, limits);
-      ASSERT_TRUE(r.complete) << c.instance.name();
-      const double expected = enumerated_minimum(p, duals, rows);
-      EXPECT_NEAR(r.min_reduced_cost, expected, 1e-7 * scale) << c.instance.name();
-      for (const detail::RouteColumn& column : r.columns)
-        EXPECT_NEAR(column.reduced_cost, reduced_cost(column.cost, column.tasks, duals, rows), 1e-7 * scale)
-            << c.instance.name();
-      ++priced;
-      cuts_mattered += std::abs(expected - enumerated_minimum(p, duals, {})) > 1e-6 * scale;
+      // Also without a range, where the dominance leaves the length (and, without deadlines, the time) out,
+      // and with one just above the farthest round trip, where the length decides which labels may go on.
+      double farthest = 0.0;
+      for (std::size_t t : p.eligible) farthest = std::max(farthest, d(0, t + 1) + d(t + 1, 0));
+      for (const int range_case : {0, 1, 2}) {
+        const bool unlimited_range = range_case == 1;
+        detail::PricingProblem with_rows = p;
+        with_rows.subset_rows = &rows;
+        if (unlimited_range) with_rows.range_m = std::numeric_limits<double>::infinity();
+        if (range_case == 2) with_rows.range_m = std::min(p.range_m, 1.3 * farthest);
+        detail::PricingLimits limits;
+        limits.max_columns = 10'000;
+        const detail::PricingResult r = detail::price_routes(with_rows, slot.neighbourhoods, duals, limits);
+        ASSERT_TRUE(r.complete) << c.instance.name();
+        detail::PricingProblem plain = with_rows;
+        plain.subset_rows = nullptr;
+        const double expected = enumerated_minimum(plain, duals, rows);
+        EXPECT_NEAR(r.min_reduced_cost, expected, 1e-7 * scale) << c.instance.name() << (unlimited_range ? ", no range" : "");
+        for (const detail::RouteColumn& column : r.columns)
+          EXPECT_NEAR(column.reduced_cost, reduced_cost(column.cost, column.tasks, duals, rows), 1e-7 * scale)
+              << c.instance.name();
+        ++priced;
+        cuts_mattered += std::abs(expected - enumerated_minimum(plain, duals, {})) > 1e-6 * scale;
+        ranges_mattered += unlimited_range && std::abs(expected - enumerated_minimum(p, duals, rows)) > 1e-6 * scale;
+      }
     }
   }
-  EXPECT_GT(priced, 60);
-  EXPECT_GT(cuts_mattered, 15);
+  EXPECT_GT(priced, 180);
+  EXPECT_GT(cuts_mattered, 45);
+  EXPECT_GE(ranges_mattered, 3);  // where the range binds, the unlimited runs are a different problem
 }
 
 // Three routes at 1/2, each through two of tasks 0, 1, 2, cover each task once and break the subset-row cut
