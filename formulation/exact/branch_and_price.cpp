@@ -310,6 +310,7 @@ bool Search::grow_neighbourhoods() {
     if (c.elementary || x[c.lp_index] <= 1e-6) continue;
     TypeSlot& slot = slots_[c.slot];
     const std::vector<int>& place = eligible_place_[c.slot];
+    if (std::any_of(c.tasks.begin(), c.tasks.end(), [&](std::size_t t) { return place[t] < 0; })) continue;
     for (std::size_t q = 1; q < c.tasks.size(); ++q) {
       std::size_t p = q;
       while (p > 0 && c.tasks[p - 1] != c.tasks[q]) --p;
@@ -349,6 +350,7 @@ bool Search::ng_route_allowed(std::size_t slot, const std::vector<std::size_t>& 
   std::vector<std::size_t> memory;  // ng-memory after each visit: the task, and what its neighbourhood keeps
   for (std::size_t t : tasks) {
     if (std::find(memory.begin(), memory.end(), t) != memory.end()) return false;
+    if (place[t] < 0) return true;  // not a route the pricer made (those keep to the eligible tasks)
     const std::vector<std::size_t>& hood = hoods[static_cast<std::size_t>(place[t])];
     std::vector<std::size_t> kept{t};
     for (std::size_t m : memory)
