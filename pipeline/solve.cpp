@@ -44,12 +44,13 @@ Solved solve(const Instance& instance, const SolveOptions& options, const StageO
   // Each kind's graph and geodesic matrix, built once: the allocation (geodesic model), the certificate
   // (always in the geodesic model) and the legs all read them.
   stages.start();
+  const auto geometry_started = Clock::now();
   const GeometryProfiles profiles = same_map ? GeometryProfiles(instance, *same_map) : GeometryProfiles(instance);
   const TravelMatrices travel = travel_matrices(instance, profiles, options.distances);
   stages.done("geometry", fmt::format("{} distance matrices", geodesic_seen ? "geodesic" : "euclidean"));
 
   const auto allocation_started = Clock::now();
-  budget.share_out(allocation_started);
+  budget.share_out(allocation_started, std::chrono::duration<double>(allocation_started - geometry_started).count());
   Rng rng(options.seed);
   MethodRun run = allocate_within(instance, travel, options, rng, budget.seconds_for(Stage::allocation));
   stages.done("allocation", fmt::format("{}: {}", name_of(options.allocation), heuristics::brief_report(run.result)));

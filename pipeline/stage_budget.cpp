@@ -27,11 +27,28 @@ StageBudget::StageBudget(const SolveOptions& options, Clock::time_point started)
     deadline_ = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s));
 }
 
-void StageBudget::share_out(Clock::time_point now) {
+// The floors, as multiples of the geometry's time: the geodesic legs are searched on the graphs the geometry
+// built its matrices from, and took 0.26-0.56 of its time at 1,000 tasks (docs/BENCHMARKS.md, "Scale");
+// validation and writing without smoothing about a fifth (a smoothed plan has more waypoints).
+double stage_reserve_floor(Stage stage, const SolveOptions& options) {
+  const bool smoothing = options.smoothing == Smoothing::ceres;
+  switch (stage) {
+    case Stage::paths: return options.paths == LegKind::rrt ? 0.0 : 0.6;  // RRT* keeps to an iteration budget
+    case Stage::finish: return smoothing ? 0.5 : 0.25;
+    default: return 0.0;
+  }
+}
+
+void StageBudget::share_out(Clock::time_point now, double geometry_s) {
   if (!deadline_) return;
   const auto left = std::max(*deadline_ - now, Clock::duration::zero());
-  for (std::size_t s = 0; s < reserve_.size(); ++s)
-    reserve_[s] = std::chrono::duration_cast<Clock::duration>(left * stage_reserve_share(static_cast<Stage>(s), options_));
+  for (std::size_t s = 0; s < reserve_.size(); ++s) {
+    const auto stage = static_cast<Stage>(s);
+    const auto share = std::chrono::duration_cast<Clock::duration>(left * stage_reserve_share(stage, options_));
+    const auto floor = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(std::max(geometry_s, 0.0) * stage_reserve_floor(stage, options_)));
+    reserve_[s] = std::min(std::max(share, floor), left);
+  }
 }
 
 std::optional<Clock::time_point> StageBudget::end_of(Stage stage) const {

@@ -23,14 +23,18 @@ enum class Stage { allocation, sequencing, certificate, paths, smoothing, finish
 // The share of the time left after the geometry kept for `stage` in a run with `options` (0 for a stage
 // that does not run); the allocation's is what the others leave.
 double stage_reserve_share(Stage stage, const SolveOptions& options);
+// The least reserve of `stage`, as a multiple of the geometry's time (0: none).
+double stage_reserve_floor(Stage stage, const SolveOptions& options);
 
 class StageBudget {
  public:
   StageBudget(const SolveOptions& options, Clock::time_point started);
 
   bool limited() const { return deadline_.has_value(); }
-  // Sets the reserves from the time left now.
-  void share_out(Clock::time_point now = Clock::now());
+  // Sets the reserves from the time left now. `geometry_s`, the time the geometry took, sets floors for the
+  // stages no clock cuts (geodesic paths, validation and writing), whose cost grows with the map and the
+  // plan and not with the limit: with a share alone, a 3 s limit at 1,000 tasks ended at 3.47 s.
+  void share_out(Clock::time_point now = Clock::now(), double geometry_s = 0.0);
   // When `stage` must end (std::nullopt without a limit).
   std::optional<Clock::time_point> end_of(Stage stage) const;
   // What is left for `stage` from now, at least 1 ms so that a method with nothing left stops at its first

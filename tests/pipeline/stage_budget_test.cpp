@@ -71,6 +71,33 @@ TEST(StageBudget, StagesThatDoNotRunReserveNothing) {
   EXPECT_EQ(*b.end_of(Stage::sequencing), *b.end_of(Stage::allocation));
 }
 
+// The stages no clock cuts keep at least their floor, a multiple of the geometry's time, whatever the
+// limit's share would give them; the allocation gives up the difference.
+TEST(StageBudget, PathsAndFinishKeepAFloorFromTheGeometrysTime) {
+  SolveOptions options;
+  options.time_limit_s = 10.0;
+  options.allocation = Allocation::memetic;
+  options.smoothing = Smoothing::none;
+  const Clock::time_point started = Clock::now();
+  StageBudget shares(options, started), floors(options, started);
+  shares.share_out(started);
+  floors.share_out(started, 2.0);
+  const auto reserve = [](const StageBudget& b, Stage before, Stage stage) {
+    return seconds_between(*b.end_of(before), *b.end_of(stage));
+  };
+  EXPECT_NEAR(reserve(shares, Stage::certificate, Stage::paths), 0.04 * 10.0, 1e-6);
+  EXPECT_NEAR(reserve(floors, Stage::certificate, Stage::paths), 0.6 * 2.0, 1e-6);
+  EXPECT_NEAR(reserve(shares, Stage::smoothing, Stage::finish), 0.04 * 10.0, 1e-6);
+  EXPECT_NEAR(reserve(floors, Stage::smoothing, Stage::finish), 0.25 * 2.0, 1e-6);
+  EXPECT_NEAR(shares.seconds_for(Stage::allocation, started) - floors.seconds_for(Stage::allocation, started),
+              (1.2 - 0.4) + (0.5 - 0.4), 1e-6);
+  // RRT* paths keep to their iteration budget, so only their share.
+  options.paths = LegKind::rrt;
+  StageBudget rrt(options, started);
+  rrt.share_out(started, 2.0);
+  EXPECT_NEAR(reserve(rrt, Stage::certificate, Stage::paths), 0.15 * 10.0, 1e-6);
+}
+
 // Nothing left: still a positive budget, so that no method reads 0 as "no limit".
 TEST(StageBudget, APassedDeadlineStillGivesAPositiveBudget) {
   SolveOptions options;
