@@ -8,18 +8,23 @@
 //   memetic_bench x [seeds] [time_s] [max_n] [min_n] X set (Uchoa et al.), min_n to max_n customers, total distance, rounded,
 //                                          fleet ceil(1.3 x demand / capacity) + 3, gaps to the best known
 //   memetic_bench large [seeds] [time_s] [tasks] a generated scenario (tasks, 0.32 x tasks UAVs, 0.16 x tasks
-//                                          UGVs, 80 obstacles, seed 1), makespan: wall time, offspring, when
+//                                          UGVs, 80 obstacles, seed 1), makespan (--distance: total distance): wall time, offspring, when
 //                                          the first offspring came
 // Seeds are 1..seeds; the Rng of a run is Rng(seed). --no-swap-star anywhere: the memetic without SWAP*;
 // --islands N anywhere: N islands in parallel (docs/heuristics.md, "Islands"); --offspring N: the x set and
 // the mission scenarios stop after N offspring, not at time_s (a fixed amount of work, to time the search
-// under perf stat; mission then also prints the CPU seconds of the process per run).
+// under perf stat; mission then also prints the CPU seconds of the process per run; large then runs that
+// many offspring too); --fingerprint: x, mission and large also print, per run, to stderr, the offspring, the
+// result's exact costs and a hash of its routes and of its best-so-far curve (without the times), so that
+// a change meant to keep the search's trajectory can be checked with cmp on a fixed amount of work;
+// --distance: large minimises total distance (a mixed fleet under that objective), not the makespan.
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <map>
@@ -53,12 +58,48 @@ const std::string benchmarks = std::string(std::getenv("RESCUEPLAN_SHARED") ? st
 // and the islands, which --islands N sets.
 bool use_swap_star = true;
 int islands = 1;
-std::int64_t fixed_offspring = 0;  // --offspring N: x and mission stop after N offspring instead of at time_s
+std::int64_t fixed_offspring = 0;  // --offspring N: x, mission and large stop after N offspring instead of at time_s
+bool fingerprint = false;          // --fingerprint: print each run's fingerprint (below) to stderr
+Objective large_objective = Objective::makespan;  // --distance: large minimises total distance instead
 MemeticOptions bench_options() {
   MemeticOptions o;
   o.swap_star = use_swap_star;
   o.islands = islands;
   return o;
+}
+
+// FNV-1a over 64-bit words.
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void add(std::uint64_t x) {
+    for (int k = 0; k < 8; ++k) h = (h ^ ((x >> (8 * k)) & 0xff)) * 1099511628211ull;
+  }
+  void add(double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    add(bits);
+  }
+};
+
+// One line per run: what a change that keeps the trajectory must leave bit for bit alike (the curve's
+// times excepted: they are the clock's).
+void print_fingerprint(const std::string& label, int seed, const memetic::MemeticResult& m) {
+  if (!fingerprint) return;
+  Fnv routes, curve;
+  for (const auto& route : m.result.assignment.routes) {
+    routes.add(static_cast<std::uint64_t>(route.size()));
+    for (std::size_t t : route) routes.add(static_cast<std::uint64_t>(t));
+  }
+  for (const memetic::CurvePoint& p : m.curve) {
+    curve.add(static_cast<std::uint64_t>(p.iteration));
+    curve.add(p.makespan_s);
+    curve.add(p.total_distance_m);
+    curve.add(p.weighted_latency_s);
+  }
+  std::fprintf(stderr, "fp %s seed=%d offspring=%lld restarts=%d distance=%.17g makespan=%.17g latency=%.17g routes=%016llx curve=%016llx(%zu)\n",
+               label.c_str(), seed, static_cast<long long>(m.iterations), m.restarts, m.result.cost.total_distance_m,
+               m.result.cost.makespan_s, m.result.cost.weighted_latency_s, static_cast<unsigned long long>(routes.h),
+               static_cast<unsigned long long>(curve.h), m.curve.size());
 }
 
 // A gap of -1e-13 % is rounding in the sums, not a run below the optimum; print it as 0.
@@ -316,6 +357,7 @@ void mission(int seeds, double time_s) {
         Rng rng(static_cast<std::uint64_t>(seed));
         const std::clock_t cpu_start = std::clock();
         const memetic::MemeticResult m = memetic::run_memetic(c.instance, tm, o, rng);
+        print_fingerprint(c.label + "/" + to_string(objective), seed, m);
         cpu += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC / seeds;
         const SolveResult& r = m.result;
         const bool ok = r.status == PlanStatus::feasible;
@@ -367,6 +409,7 @@ void x_set(int seeds, double time_s, int max_n, int min_n) {
       o.seed = seed;
       Rng rng(static_cast<std::uint64_t>(seed));
       const memetic::MemeticResult m = memetic::run_memetic(inst, tm, o, rng);
+      print_fingerprint(name, seed, m);
       const double v = m.result.cost.total_distance_m;
       s.mean += v / seeds;
       s.best = std::min(s.best, v);
@@ -399,11 +442,17 @@ void large(int seeds, double time_s, int tasks) {
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (int seed = 1; seed <= seeds; ++seed) {
     MemeticOptions o = bench_options();
+    o.objective = large_objective;
     o.time_limit_s = time_s;
+    if (fixed_offspring > 0) {
+      o.time_limit_s = 0.0;
+      o.max_iterations = fixed_offspring;
+    }
     o.seed = seed;
     Rng rng(static_cast<std::uint64_t>(seed));
     const auto start = std::chrono::steady_clock::now();
     const memetic::MemeticResult m = memetic::run_memetic(inst, tm, o, rng);
+    print_fingerprint("large-" + std::to_string(tasks), seed, m);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double first = m.first_offspring_s;
     std::printf("| %d | %.1f | %.2f | %lld | %.2f | %.1f | %.0f | %s |\n", seed, time_s, wall, static_cast<long long>(m.iterations),
@@ -418,6 +467,8 @@ int main(int argc, char** argv) {
     if (std::string(argv[k]) == "--no-swap-star") use_swap_star = false;
     else if (std::string(argv[k]) == "--islands" && k + 1 < argc) islands = std::stoi(argv[++k]);
     else if (std::string(argv[k]) == "--offspring" && k + 1 < argc) fixed_offspring = std::stoll(argv[++k]);
+    else if (std::string(argv[k]) == "--fingerprint") fingerprint = true;
+    else if (std::string(argv[k]) == "--distance") large_objective = Objective::distance;
     else args.push_back(argv[k]);
   }
   argc = static_cast<int>(args.size());
@@ -433,7 +484,7 @@ int main(int argc, char** argv) {
   else if (mode == "x") x_set(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1001, argc > 5 ? std::stoi(argv[5]) : 0);
   else if (mode == "large") large(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1000);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--islands N] [--offspring N]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--islands N] [--offspring N] [--fingerprint] [--distance]\n");
     return 2;
   }
   return 0;
