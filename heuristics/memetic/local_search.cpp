@@ -23,7 +23,7 @@ class Search {
          const Progress& progress)
       : s_(s), ce_(ce), o_(o), stop_(stop), progress_(progress), changed_at_(s.num_routes(), 0),
         resequenced_at_(s.num_routes(), -1), swap_star_at_(s.num_routes(), -1),
-        swap_star_longest_(s.num_routes(), 0) {}
+        swap_star_longest_(s.num_routes(), 0), threshold_(threshold(s.cost(ce))) {}
 
   // Moves applied so far (a clock), and whether routes r1 and r2 are unchanged since clock value t.
   std::int64_t clock() const { return clock_; }
@@ -40,33 +40,33 @@ class Search {
   // One improving move involving task u and its neighbour v, applied; false when none.
   bool try_pair(std::size_t u, std::size_t v) {
     std::size_t ru = s_.route_of(u), i = s_.position_of(u), rv = s_.route_of(v), j = s_.position_of(v);
-    if (attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j); },
+    if (attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j, threshold_); },
                 [&] { relocate_.apply(s_, ru, i, rv, j); }))
       return true;
-    if (attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j - 1); },
+    if (attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j - 1, threshold_); },
                 [&] { relocate_.apply(s_, ru, i, rv, j - 1); }))
       return true;
-    if (attempt(ru, rv, [&] { return swap_.evaluate(s_, ce_, ru, i, rv, j); }, [&] { swap_.apply(s_, ru, i, rv, j); }))
+    if (attempt(ru, rv, [&] { return swap_.evaluate(s_, ce_, ru, i, rv, j, threshold_); }, [&] { swap_.apply(s_, ru, i, rv, j); }))
       return true;
     for (std::size_t len : {std::size_t{2}, std::size_t{3}})
       for (bool rev : {false, true})
         if (OrOpt::valid(s_, ru, i, len, rv, j) &&
-            attempt(ru, rv, [&] { return oropt_.evaluate(s_, ce_, ru, i, len, rv, j, rev); },
+            attempt(ru, rv, [&] { return oropt_.evaluate(s_, ce_, ru, i, len, rv, j, rev, threshold_); },
                     [&] { oropt_.apply(s_, ru, i, len, rv, j, rev); }))
           return true;
     if (ru == rv) {
-      if (i < j && attempt(ru, ru, [&] { return two_opt_.evaluate(s_, ce_, ru, i + 1, j); },
+      if (i < j && attempt(ru, ru, [&] { return two_opt_.evaluate(s_, ce_, ru, i + 1, j, threshold_); },
                            [&] { two_opt_.apply(s_, ru, i + 1, j); }))
         return true;
-      if (j < i && attempt(ru, ru, [&] { return two_opt_.evaluate(s_, ce_, ru, j + 1, i); },
+      if (j < i && attempt(ru, ru, [&] { return two_opt_.evaluate(s_, ce_, ru, j + 1, i, threshold_); },
                            [&] { two_opt_.apply(s_, ru, j + 1, i); }))
         return true;
     } else {
       // u followed by v's successor; v followed by u's successor (or u's predecessor followed by v).
-      if (attempt(ru, rv, [&] { return two_opt_star_.evaluate(s_, ce_, ru, i, rv, j); },
+      if (attempt(ru, rv, [&] { return two_opt_star_.evaluate(s_, ce_, ru, i, rv, j, threshold_); },
                   [&] { two_opt_star_.apply(s_, ru, i, rv, j); }))
         return true;
-      if (attempt(ru, rv, [&] { return two_opt_star_.evaluate(s_, ce_, ru, i - 1, rv, j - 1); },
+      if (attempt(ru, rv, [&] { return two_opt_star_.evaluate(s_, ce_, ru, i - 1, rv, j - 1, threshold_); },
                   [&] { two_opt_star_.apply(s_, ru, i - 1, rv, j - 1); }))
         return true;
     }
@@ -94,7 +94,7 @@ class Search {
     candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
     for (std::size_t r : candidates_) {
       if (r == ru) continue;
-      if (attempt(ru, r, [&] { return transfer_.evaluate(s_, ce_, ru, i, r); }, [&] { transfer_.apply(s_, ru, i, r); }))
+      if (attempt(ru, r, [&] { return transfer_.evaluate(s_, ce_, ru, i, r, threshold_); }, [&] { transfer_.apply(s_, ru, i, r); }))
         return true;
     }
     return false;
@@ -145,9 +145,12 @@ class Search {
   template <class Evaluate, class Apply>
   bool attempt(std::size_t r1, std::size_t r2, Evaluate evaluate, Apply apply) {
     if (!s_.data().mission()) {
-      if (!accept(evaluate())) return false;
+      ++stats.evaluations;
+      if (!(evaluate() < threshold_)) return false;
+      ++stats.moves;
       apply();
       changed_at_[r1] = changed_at_[r2] = ++clock_;
+      threshold_ = threshold(s_.cost(ce_));
       return true;
     }
     const double before = s_.cost(ce_);
@@ -156,21 +159,25 @@ class Search {
     if (accept(s_.cost(ce_) - before, before)) {
       s_.end_trial();
       changed_at_[r1] = changed_at_[r2] = ++clock_;
+      threshold_ = threshold(s_.cost(ce_));
       return true;
     }
     s_.undo_trial();
     return false;
   }
 
-  bool accept(double delta) { return accept(delta, s_.cost(ce_)); }
   bool accept(double delta, double cost) {
     ++stats.evaluations;
-    const double scale = std::abs(cost);  // +infinity while a route has an unreachable leg
-    if (delta < -improvement_tolerance * (std::isfinite(scale) ? std::max(1.0, scale) : 1.0)) {
+    if (delta < threshold(cost)) {
       ++stats.moves;
       return true;
     }
     return false;
+  }
+  // What a move's change must be below to be applied, at this cost.
+  static double threshold(double cost) {
+    const double scale = std::abs(cost);  // +infinity while a route has an unreachable leg
+    return -improvement_tolerance * (std::isfinite(scale) ? std::max(1.0, scale) : 1.0);
   }
 
   LocalSearchStats stats;
@@ -194,6 +201,11 @@ class Search {
   std::vector<std::int64_t> swap_star_at_;                 // per route: clock of its last SWAP* try as route a
   std::vector<std::uint64_t> swap_star_longest_;           // ... and the longest routes' version then
   std::vector<std::size_t> candidates_;                    // try_transfer's routes
+  // threshold(s_.cost(ce_)), kept as moves are applied (nothing else changes the cost here), so that a
+  // move's evaluation need not sum the cost again, and passed to the evaluations as their limit: in the paper
+  // model a move is applied only when its change is below it, and a change surely not below it need not be
+  // computed exactly (SearchSolution::delta with a limit).
+  double threshold_;
 };
 
 }  // namespace

@@ -14,7 +14,7 @@ bool OrOpt::valid(const SearchSolution& s, std::size_t ru, std::size_t i, std::s
 }
 
 double OrOpt::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
-                       std::size_t length, std::size_t rv, std::size_t j, bool reversed) const {
+                       std::size_t length, std::size_t rv, std::size_t j, bool reversed, double limit) const {
   if (!valid(s, ru, i, length, rv, j)) return 0.0;
   const SearchRoute& a = s.route(ru);
   const auto& n = a.nodes;
@@ -29,7 +29,7 @@ double OrOpt::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::si
   RouteStats sa = a.stats();
   if (ru == rv) {
     sa.length_m += removed + inserted;
-    return s.delta(ce, ru, sa);
+    return s.delta(ce, limit, ru, sa);
   }
   RouteStats sb = b.stats();
   const double load = a.segment_load(i, e), service = a.segment_service(i, e);
@@ -39,7 +39,7 @@ double OrOpt::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::si
   sb.length_m += inserted;
   sb.load_kg += load;
   sb.service_s += service;
-  return s.delta(ce, ru, sa, rv, sb);
+  return s.delta(ce, limit, ru, sa, rv, sb);
 }
 
 void OrOpt::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t length, std::size_t rv,

@@ -8,9 +8,10 @@ namespace rescueplan::heuristics::memetic {
 
 class OrOpt {
  public:
-  // 0 for an identity or invalid move (segment past the route's end, j inside the segment).
+  // 0 for an identity or invalid move (segment past the route's end, j inside the segment). When the change
+  // is not below `limit`, any value not below it may be returned instead.
   double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t length,
-                  std::size_t rv, std::size_t j, bool reversed) const;
+                  std::size_t rv, std::size_t j, bool reversed, double limit = no_limit) const;
   void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t length, std::size_t rv, std::size_t j,
              bool reversed) const;
   static bool valid(const SearchSolution& s, std::size_t ru, std::size_t i, std::size_t length, std::size_t rv,

@@ -3,7 +3,7 @@
 namespace rescueplan::heuristics::memetic {
 
 double Relocate::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
-                          std::size_t rv, std::size_t j) const {
+                          std::size_t rv, std::size_t j, double limit) const {
   const SearchRoute& a = s.route(ru);
   const auto& n = a.nodes;
   const DistanceMatrix& ma = a.matrix();
@@ -13,7 +13,7 @@ double Relocate::evaluate(const SearchSolution& s, const CostEvaluator& ce, std:
   if (ru == rv) {
     if (j == i || j + 1 == i) return 0.0;
     sa.length_m += removed + ma(n[j], u) + ma(u, n[j + 1]) - ma(n[j], n[j + 1]);
-    return s.delta(ce, ru, sa);
+    return s.delta(ce, limit, ru, sa);
   }
   const SearchRoute& b = s.route(rv);
   const DistanceMatrix& mb = b.matrix();
@@ -25,7 +25,7 @@ double Relocate::evaluate(const SearchSolution& s, const CostEvaluator& ce, std:
   sb.length_m += mb(nb[j], u) + mb(u, nb[j + 1]) - mb(nb[j], nb[j + 1]);
   sb.load_kg += s.data().demand(u);
   sb.service_s += s.data().service(u);
-  return s.delta(ce, ru, sa, rv, sb);
+  return s.delta(ce, limit, ru, sa, rv, sb);
 }
 
 void Relocate::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {

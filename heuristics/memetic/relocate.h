@@ -8,9 +8,10 @@ namespace rescueplan::heuristics::memetic {
 
 class Relocate {
  public:
-  // Change of cost; 0 for the identity move (j == i or j == i - 1 in the same route).
+  // Change of cost; 0 for the identity move (j == i or j == i - 1 in the same route). When the change is not
+  // below `limit`, any value not below it may be returned instead (SearchSolution::delta with a limit).
   double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
-                  std::size_t j) const;
+                  std::size_t j, double limit = no_limit) const;
   void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const;
 
  private:

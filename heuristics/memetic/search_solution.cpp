@@ -216,19 +216,21 @@ double SearchSolution::max_duration_except(std::size_t r1, std::size_t r2) const
 double SearchSolution::delta(const CostEvaluator& ce, std::size_t r1, const RouteStats& s1, std::size_t r2,
                              const RouteStats& s2) const {
   if (!std::isfinite(s1.length_m) || !std::isfinite(s2.length_m)) return std::numeric_limits<double>::infinity();
+  // The routes' current length and excesses are their parts (the same functions of the same stats in the
+  // paper model, where delta is used), read rather than computed again.
   const SearchRoute& a = routes_[r1];
-  const RouteStats o1 = a.stats();
+  const Part& o1 = parts_[r1];
   double new_makespan = std::max(max_duration_except(r1, r2), CostEvaluator::duration(s1, *a.profile));
-  double distance_change = s1.length_m - o1.length_m;
-  double load_change = CostEvaluator::load_excess(s1, *a.profile) - CostEvaluator::load_excess(o1, *a.profile);
-  double range_change = CostEvaluator::range_excess(s1, *a.profile) - CostEvaluator::range_excess(o1, *a.profile);
+  double distance_change = s1.length_m - o1.distance;
+  double load_change = CostEvaluator::load_excess(s1, *a.profile) - o1.load_excess;
+  double range_change = CostEvaluator::range_excess(s1, *a.profile) - o1.range_excess;
   if (r2 != no_route) {
     const SearchRoute& b = routes_[r2];
-    const RouteStats o2 = b.stats();
+    const Part& o2 = parts_[r2];
     new_makespan = std::max(new_makespan, CostEvaluator::duration(s2, *b.profile));
-    distance_change += s2.length_m - o2.length_m;
-    load_change += CostEvaluator::load_excess(s2, *b.profile) - CostEvaluator::load_excess(o2, *b.profile);
-    range_change += CostEvaluator::range_excess(s2, *b.profile) - CostEvaluator::range_excess(o2, *b.profile);
+    distance_change += s2.length_m - o2.distance;
+    load_change += CostEvaluator::load_excess(s2, *b.profile) - o2.load_excess;
+    range_change += CostEvaluator::range_excess(s2, *b.profile) - o2.range_excess;
   }
   const double penalty_change = ce.load_weight() * load_change + ce.range_weight() * range_change;
   return ce.cost_change(new_makespan - makespan(), distance_change, penalty_change);

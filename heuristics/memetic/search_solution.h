@@ -21,6 +21,8 @@
 namespace rescueplan::heuristics::memetic {
 
 inline constexpr std::size_t no_route = std::numeric_limits<std::size_t>::max();
+// The `limit` of an evaluation that must return the exact change.
+inline constexpr double no_limit = std::numeric_limits<double>::infinity();
 
 struct SearchRoute {
   std::size_t vehicle = 0;
@@ -86,9 +88,38 @@ class SearchSolution {
   std::uint64_t longest_version() const { return longest_version_; }
 
   // Change of cost when route r1 takes stats s1 and route r2 (no_route: none; r2 != r1) takes s2.
-  // +infinity when a new route is unreachable.
+  // +infinity when a new route is unreachable. The paper model's (under the mission model the local search
+  // re-scores the changed routes instead).
   double delta(const CostEvaluator& ce, std::size_t r1, const RouteStats& s1, std::size_t r2 = no_route,
                const RouteStats& s2 = {}) const;
+  // delta(ce, r1, s1, r2, s2) when that may be below `limit`; otherwise possibly a lower bound of it that is
+  // above `limit` instead. A search that only asks "is the change below my threshold?" therefore decides
+  // every move as with delta(), and most moves are settled by the bound, which needs no division, no limit
+  // test and no makespan update (the bulk of a move's cost here; docs/heuristics.md, "Memetic").
+  double delta(const CostEvaluator& ce, double limit, std::size_t r1, const RouteStats& s1,
+               std::size_t r2 = no_route, const RouteStats& s2 = {}) const {
+    if (ce.objective() == Objective::distance) {
+      // cost = distance + tie x makespan + penalties: no new route pays less than no penalty, and no
+      // makespan is below zero, so the change is at least the change of length less the penalties the two
+      // routes pay now and the tie-break's whole makespan.
+      const Part& p1 = parts_[r1];
+      double change = s1.length_m - p1.distance;
+      double scale = s1.length_m + p1.distance;
+      double paid = ce.penalty(p1.load_excess, p1.range_excess);
+      if (r2 != no_route) {
+        const Part& p2 = parts_[r2];
+        change += s2.length_m - p2.distance;
+        scale += s2.length_m + p2.distance;
+        paid += ce.penalty(p2.load_excess, p2.range_excess);
+      }
+      const double tie = ce.tie_weight() * makespan();
+      const double bound = change - tie - paid;
+      // The margin (4,500 ulps of every magnitude in either sum) covers the rounding of both, so the bound
+      // is returned only when delta() is not below `limit` either. An infinite or NaN term never passes.
+      if (bound > limit + 1e-12 * (scale + tie + paid)) return bound;
+    }
+    return delta(ce, r1, s1, r2, s2);
+  }
 
   // 0-based task indices per vehicle: the heuristics' Routes.
   Routes to_routes() const;

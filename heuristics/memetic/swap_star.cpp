@@ -135,7 +135,9 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
     RouteStats sa = sa0, sb = sb0;
     if (i != 0) shift(a.nodes[i], rem_a_[i], into_b.cost, sa, sb);
     if (j != 0) shift(b.nodes[j], rem_b_[j], into_a.cost, sb, sa);
-    const double delta = s.delta(ce, ra, sa, rb, sb);
+    // With the best so far as the limit: a pair that cannot beat it may be settled by a bound (which is then
+    // not below it either, so it is not taken; SearchSolution::delta).
+    const double delta = s.delta(ce, out.delta, ra, sa, rb, sb);
     // Fixed order and strict comparison: the first of equal moves wins, on any machine.
     if (delta < out.delta) {
       out.delta = delta;
@@ -153,24 +155,26 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
   rem_b_.assign(nb + 1, 0.0);
   for (std::size_t i = 1; i <= na; ++i) rem_a_[i] = removal(a, i);
   for (std::size_t j = 1; j <= nb; ++j) rem_b_[j] = removal(b, j);
-  auto bound = [&](std::size_t i, std::size_t j) {
+  // `limit`: only whether the bound is below it matters (SearchSolution::delta with a limit).
+  auto bound = [&](std::size_t i, std::size_t j, double limit) {
     const std::size_t u = a.nodes[i], v = b.nodes[j];
     const double dl = d.demand(v) - d.demand(u), ds = d.service(v) - d.service(u);
     const RouteStats sa{sa0.length_m + rem_a_[i], sa0.load_kg + dl, sa0.service_s + ds};
     const RouteStats sb{sb0.length_m + rem_b_[j], sb0.load_kg - dl, sb0.service_s - ds};
-    return s.delta(ce, ra, sa, rb, sb);
+    return s.delta(ce, limit, ra, sa, rb, sb);
   };
   // The same bound for a task that moves alone (i = 0 or j = 0: none leaves that route).
-  auto one_sided_bound = [&](std::size_t i, std::size_t j) {
+  auto one_sided_bound = [&](std::size_t i, std::size_t j, double limit) {
     const std::size_t x = i != 0 ? a.nodes[i] : b.nodes[j];
     const double dl = i != 0 ? -d.demand(x) : d.demand(x), ds = i != 0 ? -d.service(x) : d.service(x);
     const RouteStats sa{sa0.length_m + (i != 0 ? rem_a_[i] : 0.0), sa0.load_kg + dl, sa0.service_s + ds};
     const RouteStats sb{sb0.length_m + (j != 0 ? rem_b_[j] : 0.0), sb0.load_kg - dl, sb0.service_s - ds};
-    return s.delta(ce, ra, sa, rb, sb);
+    return s.delta(ce, limit, ra, sa, rb, sb);
   };
   for (std::size_t i = 1; i <= na; ++i) {
     for (std::size_t j = 1; j <= nb; ++j) {
-      if (!(bound(i, j) < std::min(out.delta, 0.0))) continue;
+      const double limit = std::min(out.delta, 0.0);
+      if (!(bound(i, j, limit) < limit)) continue;
       const Cheapest into_b = cheapest_without(b, into_b_of(i), a.nodes[i], j);
       const Cheapest into_a = cheapest_without(a, into_a_of(j), b.nodes[j], i);
       if (into_b.after == no_position || into_a.after == no_position) continue;
@@ -178,12 +182,14 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
     }
   }
   for (std::size_t i = 1; i <= na; ++i) {
-    if (!(one_sided_bound(i, 0) < std::min(out.delta, 0.0))) continue;
+    const double limit = std::min(out.delta, 0.0);
+    if (!(one_sided_bound(i, 0, limit) < limit)) continue;
     const ThreeBest& best = into_b_of(i);
     if (best.after[0] != no_position) consider(i, 0, {best.cost[0], best.after[0]}, {});
   }
   for (std::size_t j = 1; j <= nb; ++j) {
-    if (!(one_sided_bound(0, j) < std::min(out.delta, 0.0))) continue;
+    const double limit = std::min(out.delta, 0.0);
+    if (!(one_sided_bound(0, j, limit) < limit)) continue;
     const ThreeBest& best = into_a_of(j);
     if (best.after[0] != no_position) consider(0, j, {}, {best.cost[0], best.after[0]});
   }

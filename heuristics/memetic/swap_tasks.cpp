@@ -5,7 +5,7 @@
 namespace rescueplan::heuristics::memetic {
 
 double SwapTasks::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
-                           std::size_t rv, std::size_t j) const {
+                           std::size_t rv, std::size_t j, double limit) const {
   if (ru == rv) {
     if (i == j) return 0.0;
     const SearchRoute& a = s.route(ru);
@@ -20,7 +20,7 @@ double SwapTasks::evaluate(const SearchSolution& s, const CostEvaluator& ce, std
       sa.length_m += m(n[p - 1], y) + m(y, n[p + 1]) + m(n[q - 1], x) + m(x, n[q + 1]) - m(n[p - 1], x) -
                      m(x, n[p + 1]) - m(n[q - 1], y) - m(y, n[q + 1]);
     }
-    return s.delta(ce, ru, sa);
+    return s.delta(ce, limit, ru, sa);
   }
   const SearchRoute& a = s.route(ru);
   const SearchRoute& b = s.route(rv);
@@ -38,7 +38,7 @@ double SwapTasks::evaluate(const SearchSolution& s, const CostEvaluator& ce, std
   sa.service_s += ds;
   sb.load_kg -= dl;
   sb.service_s -= ds;
-  return s.delta(ce, ru, sa, rv, sb);
+  return s.delta(ce, limit, ru, sa, rv, sb);
 }
 
 void SwapTasks::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {

@@ -8,8 +8,9 @@ namespace rescueplan::heuristics::memetic {
 
 class SwapTasks {
  public:
+  // Change of cost; when it is not below `limit`, any value not below it may be returned instead.
   double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
-                  std::size_t j) const;
+                  std::size_t j, double limit = no_limit) const;
   void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const;
 
  private:

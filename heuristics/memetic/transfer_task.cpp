@@ -21,9 +21,9 @@ std::size_t TransferTask::best_position(const SearchSolution& s, std::size_t ru,
 }
 
 double TransferTask::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
-                              std::size_t rv) const {
+                              std::size_t rv, double limit) const {
   if (ru == rv) return 0.0;
-  return Relocate{}.evaluate(s, ce, ru, i, rv, best_position(s, ru, i, rv));
+  return Relocate{}.evaluate(s, ce, ru, i, rv, best_position(s, ru, i, rv), limit);
 }
 
 void TransferTask::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv) const {

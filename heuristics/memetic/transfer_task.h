@@ -10,8 +10,10 @@ namespace rescueplan::heuristics::memetic {
 
 class TransferTask {
  public:
-  // Change of cost of the best insertion (ties: the first position); 0 when ru == rv.
-  double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv) const;
+  // Change of cost of the best insertion (ties: the first position); 0 when ru == rv. When the change is not
+  // below `limit`, any value not below it may be returned instead.
+  double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
+                  double limit = no_limit) const;
   void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv) const;
   // The insertion position j (insert after position j of rv) chosen by evaluate.
   static std::size_t best_position(const SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv);

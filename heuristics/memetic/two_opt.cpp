@@ -5,7 +5,7 @@
 namespace rescueplan::heuristics::memetic {
 
 double TwoOpt::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t r, std::size_t i,
-                        std::size_t j) const {
+                        std::size_t j, double limit) const {
   if (j <= i) return 0.0;
   const SearchRoute& a = s.route(r);
   const auto& n = a.nodes;
@@ -13,7 +13,7 @@ double TwoOpt::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::s
   RouteStats sa = a.stats();
   sa.length_m += m(n[i - 1], n[j]) + a.segment_length(i, j, m, true) + m(n[i], n[j + 1]) - m(n[i - 1], n[i]) -
                  a.segment_length(i, j, m, false) - m(n[j], n[j + 1]);
-  return s.delta(ce, r, sa);
+  return s.delta(ce, limit, r, sa);
 }
 
 void TwoOpt::apply(SearchSolution& s, std::size_t r, std::size_t i, std::size_t j) const {

@@ -7,7 +7,9 @@ namespace rescueplan::heuristics::memetic {
 
 class TwoOpt {
  public:
-  double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t r, std::size_t i, std::size_t j) const;
+  // Change of cost; when it is not below `limit`, any value not below it may be returned instead.
+  double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t r, std::size_t i, std::size_t j,
+                  double limit = no_limit) const;
   void apply(SearchSolution& s, std::size_t r, std::size_t i, std::size_t j) const;
 
  private:

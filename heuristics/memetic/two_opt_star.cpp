@@ -3,7 +3,7 @@
 namespace rescueplan::heuristics::memetic {
 
 double TwoOptStar::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
-                            std::size_t rv, std::size_t j) const {
+                            std::size_t rv, std::size_t j, double limit) const {
   if (ru == rv) return 0.0;
   const SearchRoute& a = s.route(ru);
   const SearchRoute& b = s.route(rv);
@@ -17,7 +17,7 @@ double TwoOptStar::evaluate(const SearchSolution& s, const CostEvaluator& ce, st
   sb.load_kg = b.load[j] + a.segment_load(i + 1, la);
   sa.service_s = a.service[i] + b.segment_service(j + 1, lb);
   sb.service_s = b.service[j] + a.segment_service(i + 1, la);
-  return s.delta(ce, ru, sa, rv, sb);
+  return s.delta(ce, limit, ru, sa, rv, sb);
 }
 
 void TwoOptStar::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {
