@@ -20,11 +20,12 @@ double OrOpt::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::si
   const auto& n = a.nodes;
   const DistanceMatrix& ma = a.matrix();
   const std::size_t e = i + length - 1;  // last position of the segment
-  const double removed = ma(n[i - 1], n[e + 1]) - ma(n[i - 1], n[i]) - ma(n[e], n[e + 1]) - a.segment_length(i, e, ma, false);
+  // The routes' own edges from SearchRoute::edge, the same numbers as from the matrix.
+  const double removed = ma(n[i - 1], n[e + 1]) - a.edge[i - 1] - a.edge[e] - a.segment_length(i, e, ma, false);
   const SearchRoute& b = s.route(rv);
   const DistanceMatrix& mb = b.matrix();
   const std::size_t first = reversed ? n[e] : n[i], last = reversed ? n[i] : n[e];
-  const double inserted = mb(b.nodes[j], first) + mb(last, b.nodes[j + 1]) - mb(b.nodes[j], b.nodes[j + 1]) +
+  const double inserted = mb(b.nodes[j], first) + mb(last, b.nodes[j + 1]) - b.edge[j] +
                           a.segment_length(i, e, mb, reversed);
   RouteStats sa = a.stats();
   if (ru == rv) {

@@ -8,11 +8,12 @@ double Relocate::evaluate(const SearchSolution& s, const CostEvaluator& ce, std:
   const auto& n = a.nodes;
   const DistanceMatrix& ma = a.matrix();
   const std::size_t u = n[i];
-  const double removed = ma(n[i - 1], n[i + 1]) - ma(n[i - 1], u) - ma(u, n[i + 1]);
+  const auto& e = a.edge;  // the route's own edges (SearchRoute::edge), read where the matrix would be
+  const double removed = ma(n[i - 1], n[i + 1]) - e[i - 1] - e[i];
   RouteStats sa = a.stats();
   if (ru == rv) {
     if (j == i || j + 1 == i) return 0.0;
-    sa.length_m += removed + ma(n[j], u) + ma(u, n[j + 1]) - ma(n[j], n[j + 1]);
+    sa.length_m += removed + ma(n[j], u) + ma(u, n[j + 1]) - e[j];
     return s.delta(ce, limit, ru, sa);
   }
   const SearchRoute& b = s.route(rv);
@@ -22,7 +23,7 @@ double Relocate::evaluate(const SearchSolution& s, const CostEvaluator& ce, std:
   sa.length_m += removed;
   sa.load_kg -= s.data().demand(u);
   sa.service_s -= s.data().service(u);
-  sb.length_m += mb(nb[j], u) + mb(u, nb[j + 1]) - mb(nb[j], nb[j + 1]);
+  sb.length_m += mb(nb[j], u) + mb(u, nb[j + 1]) - b.edge[j];
   sb.load_kg += s.data().demand(u);
   sb.service_s += s.data().service(u);
   return s.delta(ce, limit, ru, sa, rv, sb);

@@ -1,6 +1,7 @@
 #include "heuristics/memetic/search_data.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -19,10 +20,19 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
     max_demand_ = std::max(max_demand_, demand_[t + 1]);
     max_priority_ = t == 0 ? instance.tasks()[t].priority : std::max(max_priority_, instance.tasks()[t].priority);
   }
+  const auto is_symmetric = [](const DistanceMatrix& m) {
+    for (std::size_t i = 0; i < m.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (std::bit_cast<std::uint64_t>(m(i, j)) != std::bit_cast<std::uint64_t>(m(j, i))) return false;
+    return true;
+  };
+  const bool air_symmetric = is_symmetric(travel.air);
+  const bool ground_symmetric = &travel.ground == &travel.air ? air_symmetric : is_symmetric(travel.ground);
   const auto& types = instance.vehicle_types();
   min_speed_ = types.empty() ? 1.0 : types.front().speed_mps;
   for (std::size_t k = 0; k < types.size(); ++k) {
     VehicleProfile p{&travel.of(types[k].kind), k, types[k].speed_mps, types[k].range_m, types[k].payload_kg};
+    p.symmetric = p.matrix == &travel.air ? air_symmetric : ground_symmetric;
     type_profiles_.push_back(p);
     type_counts_.push_back(types[k].count);
     min_speed_ = std::min(min_speed_, types[k].speed_mps);

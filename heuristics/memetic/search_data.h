@@ -24,6 +24,9 @@ struct VehicleProfile {
   double speed_mps = 1.0;
   double range_m = 0.0;
   double payload_kg = 0.0;
+  // matrix(i, j) == matrix(j, i) bit for bit for every pair: a task's insertion costs into a route can then be
+  // read along the task's own row (SWAP*), the same numbers from one stretch of memory.
+  bool symmetric = false;
 };
 
 class SearchData {

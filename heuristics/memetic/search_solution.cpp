@@ -4,13 +4,6 @@
 
 namespace rescueplan::heuristics::memetic {
 
-double SearchRoute::segment_length(std::size_t a, std::size_t b, const DistanceMatrix& m, bool reversed) const {
-  if (&m == profile->matrix) return reversed ? bwd[b] - bwd[a] : fwd[b] - fwd[a];
-  double total = 0.0;
-  for (std::size_t k = a; k < b; ++k) total += reversed ? m(nodes[k + 1], nodes[k]) : m(nodes[k], nodes[k + 1]);
-  return total;
-}
-
 SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::vector<std::size_t>>& routes)
     : data_(&data), routes_(data.num_vehicles()), route_of_(data.num_tasks() + 1, no_route),
       position_of_(data.num_tasks() + 1, 0), parts_(data.num_vehicles()) {
@@ -20,6 +13,7 @@ SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::ve
     r.profile = &data.vehicle(v);
     r.nodes = {0, 0};
     r.fwd = r.bwd = r.load = r.service = {0.0, 0.0};
+    r.edge = {(*r.profile->matrix)(0, 0)};
     parts_[v] = part_of(v);
   }
   refresh_totals();
@@ -38,6 +32,7 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
       std::swap(r.nodes, t.before.nodes);
       std::swap(r.fwd, t.before.fwd);
       std::swap(r.bwd, t.before.bwd);
+      std::swap(r.edge, t.before.edge);
       std::swap(r.load, t.before.load);
       std::swap(r.service, t.before.service);
       t.before.mission = r.mission;
@@ -56,10 +51,12 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
   const DistanceMatrix& m = r.matrix();
   r.fwd.assign(k, 0.0);
   r.bwd.assign(k, 0.0);
+  r.edge.resize(k - 1);
   r.load.assign(k, 0.0);
   r.service.assign(k, 0.0);
   for (std::size_t i = 1; i < k; ++i) {
-    r.fwd[i] = r.fwd[i - 1] + m(r.nodes[i - 1], r.nodes[i]);
+    r.edge[i - 1] = m(r.nodes[i - 1], r.nodes[i]);
+    r.fwd[i] = r.fwd[i - 1] + r.edge[i - 1];
     r.bwd[i] = r.bwd[i - 1] + m(r.nodes[i], r.nodes[i - 1]);
     r.load[i] = r.load[i - 1] + data_->demand(r.nodes[i]);
     r.service[i] = r.service[i - 1] + data_->service(r.nodes[i]);
@@ -89,6 +86,7 @@ void SearchSolution::undo_trial() {
       std::swap(r.nodes, t.before.nodes);
       std::swap(r.fwd, t.before.fwd);
       std::swap(r.bwd, t.before.bwd);
+      std::swap(r.edge, t.before.edge);
       std::swap(r.load, t.before.load);
       std::swap(r.service, t.before.service);
       r.mission = t.before.mission;

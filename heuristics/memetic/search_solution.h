@@ -30,6 +30,9 @@ struct SearchRoute {
   std::vector<std::size_t> nodes;  // 0, task nodes..., 0
   std::vector<double> fwd;         // fwd[k]: length of nodes[0] -> ... -> nodes[k]
   std::vector<double> bwd;         // bwd[k]: length of nodes[k] -> ... -> nodes[0] (the reverse direction)
+  // edge[k]: matrix()(nodes[k], nodes[k + 1]), the very number the moves would read from the matrix: a read
+  // from this short array, not a cache miss into an n x n matrix (the most of a move's time at 1,000 tasks).
+  std::vector<double> edge;
   std::vector<double> load;        // load[k]: demand of nodes[0..k]
   std::vector<double> service;     // service[k]: service time of nodes[0..k]
   MissionRouteScore mission;       // under the mission model only (SearchData::mission)
@@ -41,7 +44,13 @@ struct SearchRoute {
   double duration() const { return CostEvaluator::duration(stats(), *profile); }
 
   // Length of the edges inside nodes[a..b] (a <= b), traversed forward or reversed, by matrix m.
-  double segment_length(std::size_t a, std::size_t b, const DistanceMatrix& m, bool reversed) const;
+  // Inline: every Or-opt and 2-opt evaluation asks it twice.
+  double segment_length(std::size_t a, std::size_t b, const DistanceMatrix& m, bool reversed) const {
+    if (&m == profile->matrix) return reversed ? bwd[b] - bwd[a] : fwd[b] - fwd[a];
+    double total = 0.0;
+    for (std::size_t k = a; k < b; ++k) total += reversed ? m(nodes[k + 1], nodes[k]) : m(nodes[k], nodes[k + 1]);
+    return total;
+  }
   double segment_load(std::size_t a, std::size_t b) const { return load[b] - (a > 0 ? load[a - 1] : 0.0); }
   double segment_service(std::size_t a, std::size_t b) const { return service[b] - (a > 0 ? service[a - 1] : 0.0); }
 };

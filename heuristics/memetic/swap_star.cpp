@@ -6,18 +6,12 @@ namespace rescueplan::heuristics::memetic {
 
 namespace {
 
-// Length change of removing the task at position i of r.
+// Length change of removing the task at position i of r (its edges from SearchRoute::edge, the matrix's
+// numbers).
 double removal(const SearchRoute& r, std::size_t i) {
   const auto& n = r.nodes;
   const DistanceMatrix& m = r.matrix();
-  return m(n[i - 1], n[i + 1]) - m(n[i - 1], n[i]) - m(n[i], n[i + 1]);
-}
-
-// Length change of putting x after position p of r (between nodes p and p + 1).
-double insertion(const SearchRoute& r, std::size_t p, std::size_t x) {
-  const auto& n = r.nodes;
-  const DistanceMatrix& m = r.matrix();
-  return m(n[p], x) + m(x, n[p + 1]) - m(n[p], n[p + 1]);
+  return m(n[i - 1], n[i + 1]) - r.edge[i - 1] - r.edge[i];
 }
 
 // A position to put a task after, and the change of length.
@@ -55,8 +49,23 @@ const SwapStar::ThreeBest& SwapStar::insertions(const SearchSolution& s, RouteCa
                                                 std::size_t node) {
   auto [it, added] = c.insertions.try_emplace(node);
   if (added) {
+    // Putting `node` after position p costs m(n[p], node) + m(node, n[p + 1]) - edge[p]. On a symmetric
+    // matrix the first term is m(node, n[p]), so both come from node's row and each position reads one new
+    // number of it; the sums are the same bit for bit.
     const SearchRoute& route = s.route(r);
-    for (std::size_t p = 0; p + 1 < route.nodes.size(); ++p) it->second.add(insertion(route, p, node), p);
+    const auto& n = route.nodes;
+    const DistanceMatrix& m = route.matrix();
+    if (route.profile->symmetric) {
+      const double* row = m.values().data() + node * m.size();
+      double to_here = row[n[0]];
+      for (std::size_t p = 0; p + 1 < n.size(); ++p) {
+        const double to_next = row[n[p + 1]];
+        it->second.add(to_here + to_next - route.edge[p], p);
+        to_here = to_next;
+      }
+    } else {
+      for (std::size_t p = 0; p + 1 < n.size(); ++p) it->second.add(m(n[p], node) + m(node, n[p + 1]) - route.edge[p], p);
+    }
   }
   return it->second;
 }

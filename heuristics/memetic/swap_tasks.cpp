@@ -11,14 +11,15 @@ double SwapTasks::evaluate(const SearchSolution& s, const CostEvaluator& ce, std
     const SearchRoute& a = s.route(ru);
     const auto& n = a.nodes;
     const DistanceMatrix& m = a.matrix();
+    const auto& e = a.edge;  // the route's own edges (SearchRoute::edge), the same numbers as from m
     const std::size_t p = std::min(i, j), q = std::max(i, j);
     const std::size_t x = n[p], y = n[q];
     RouteStats sa = a.stats();
     if (q == p + 1) {
-      sa.length_m += m(n[p - 1], y) + m(y, x) + m(x, n[q + 1]) - m(n[p - 1], x) - m(x, y) - m(y, n[q + 1]);
+      sa.length_m += m(n[p - 1], y) + m(y, x) + m(x, n[q + 1]) - e[p - 1] - e[p] - e[q];
     } else {
-      sa.length_m += m(n[p - 1], y) + m(y, n[p + 1]) + m(n[q - 1], x) + m(x, n[q + 1]) - m(n[p - 1], x) -
-                     m(x, n[p + 1]) - m(n[q - 1], y) - m(y, n[q + 1]);
+      sa.length_m += m(n[p - 1], y) + m(y, n[p + 1]) + m(n[q - 1], x) + m(x, n[q + 1]) - e[p - 1] - e[p] -
+                     e[q - 1] - e[q];
     }
     return s.delta(ce, limit, ru, sa);
   }
@@ -30,8 +31,8 @@ double SwapTasks::evaluate(const SearchSolution& s, const CostEvaluator& ce, std
   const DistanceMatrix& mb = b.matrix();
   const std::size_t x = na[i], y = nb[j];
   RouteStats sa = a.stats(), sb = b.stats();
-  sa.length_m += ma(na[i - 1], y) + ma(y, na[i + 1]) - ma(na[i - 1], x) - ma(x, na[i + 1]);
-  sb.length_m += mb(nb[j - 1], x) + mb(x, nb[j + 1]) - mb(nb[j - 1], y) - mb(y, nb[j + 1]);
+  sa.length_m += ma(na[i - 1], y) + ma(y, na[i + 1]) - a.edge[i - 1] - a.edge[i];
+  sb.length_m += mb(nb[j - 1], x) + mb(x, nb[j + 1]) - b.edge[j - 1] - b.edge[j];
   const double dl = s.data().demand(y) - s.data().demand(x);
   const double ds = s.data().service(y) - s.data().service(x);
   sa.load_kg += dl;

@@ -9,9 +9,9 @@ std::size_t TransferTask::best_position(const SearchSolution& s, std::size_t ru,
   const SearchRoute& b = s.route(rv);
   const DistanceMatrix& m = b.matrix();
   std::size_t best = 0;
-  double best_added = m(b.nodes[0], u) + m(u, b.nodes[1]) - m(b.nodes[0], b.nodes[1]);
+  double best_added = m(b.nodes[0], u) + m(u, b.nodes[1]) - b.edge[0];
   for (std::size_t j = 1; j + 1 < b.nodes.size(); ++j) {
-    const double added = m(b.nodes[j], u) + m(u, b.nodes[j + 1]) - m(b.nodes[j], b.nodes[j + 1]);
+    const double added = m(b.nodes[j], u) + m(u, b.nodes[j + 1]) - b.edge[j];
     if (added < best_added) {
       best_added = added;
       best = j;
