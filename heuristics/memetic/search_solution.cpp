@@ -213,25 +213,40 @@ double SearchSolution::max_duration_except(std::size_t r1, std::size_t r2) const
 
 double SearchSolution::delta(const CostEvaluator& ce, std::size_t r1, const RouteStats& s1, std::size_t r2,
                              const RouteStats& s2) const {
-  if (!std::isfinite(s1.length_m) || !std::isfinite(s2.length_m)) return std::numeric_limits<double>::infinity();
-  // The routes' current length and excesses are their parts (the same functions of the same stats in the
-  // paper model, where delta is used), read rather than computed again.
-  const SearchRoute& a = routes_[r1];
-  const Part& o1 = parts_[r1];
-  double new_makespan = std::max(max_duration_except(r1, r2), CostEvaluator::duration(s1, *a.profile));
-  double distance_change = s1.length_m - o1.distance;
-  double load_change = CostEvaluator::load_excess(s1, *a.profile) - o1.load_excess;
-  double range_change = CostEvaluator::range_excess(s1, *a.profile) - o1.range_excess;
-  if (r2 != no_route) {
-    const SearchRoute& b = routes_[r2];
-    const Part& o2 = parts_[r2];
-    new_makespan = std::max(new_makespan, CostEvaluator::duration(s2, *b.profile));
-    distance_change += s2.length_m - o2.distance;
-    load_change += CostEvaluator::load_excess(s2, *b.profile) - o2.load_excess;
-    range_change += CostEvaluator::range_excess(s2, *b.profile) - o2.range_excess;
+  return PairDelta(*this, ce, r1, r2).exact(s1, s2);
+}
+
+// The routes' current length and excesses are their parts (the same functions of the same stats in the
+// paper model, where delta is used), read rather than computed again.
+SearchSolution::PairDelta::PairDelta(const SearchSolution& s, const CostEvaluator& ce, std::size_t r1, std::size_t r2)
+    : ce_(&ce), p1_(s.routes_[r1].profile), p2_(r2 != no_route ? s.routes_[r2].profile : nullptr),
+      o1_distance_(s.parts_[r1].distance), o1_load_(s.parts_[r1].load_excess), o1_range_(s.parts_[r1].range_excess),
+      others_(s.max_duration_except(r1, r2)), makespan_(s.makespan()), tie_(ce.tie_weight() * s.makespan()),
+      paid_(ce.penalty(s.parts_[r1].load_excess, s.parts_[r1].range_excess)),
+      distance_objective_(ce.objective() == Objective::distance) {
+  if (p2_) {
+    const Part& o2 = s.parts_[r2];
+    o2_distance_ = o2.distance;
+    o2_load_ = o2.load_excess;
+    o2_range_ = o2.range_excess;
+    paid_ += ce.penalty(o2.load_excess, o2.range_excess);
   }
-  const double penalty_change = ce.load_weight() * load_change + ce.range_weight() * range_change;
-  return ce.cost_change(new_makespan - makespan(), distance_change, penalty_change);
+}
+
+double SearchSolution::PairDelta::exact(const RouteStats& s1, const RouteStats& s2) const {
+  if (!std::isfinite(s1.length_m) || !std::isfinite(s2.length_m)) return std::numeric_limits<double>::infinity();
+  double new_makespan = std::max(others_, CostEvaluator::duration(s1, *p1_));
+  double distance_change = s1.length_m - o1_distance_;
+  double load_change = CostEvaluator::load_excess(s1, *p1_) - o1_load_;
+  double range_change = CostEvaluator::range_excess(s1, *p1_) - o1_range_;
+  if (p2_) {
+    new_makespan = std::max(new_makespan, CostEvaluator::duration(s2, *p2_));
+    distance_change += s2.length_m - o2_distance_;
+    load_change += CostEvaluator::load_excess(s2, *p2_) - o2_load_;
+    range_change += CostEvaluator::range_excess(s2, *p2_) - o2_range_;
+  }
+  const double penalty_change = ce_->load_weight() * load_change + ce_->range_weight() * range_change;
+  return ce_->cost_change(new_makespan - makespan_, distance_change, penalty_change);
 }
 
 Routes SearchSolution::to_routes() const {

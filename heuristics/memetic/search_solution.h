@@ -108,9 +108,6 @@ class SearchSolution {
   double delta(const CostEvaluator& ce, double limit, std::size_t r1, const RouteStats& s1,
                std::size_t r2 = no_route, const RouteStats& s2 = {}) const {
     if (ce.objective() == Objective::distance) {
-      // cost = distance + tie x makespan + penalties: no new route pays less than no penalty, and no
-      // makespan is below zero, so the change is at least the change of length less the penalties the two
-      // routes pay now and the tie-break's whole makespan.
       const Part& p1 = parts_[r1];
       double change = s1.length_m - p1.distance;
       double scale = s1.length_m + p1.distance;
@@ -122,14 +119,53 @@ class SearchSolution {
         paid += ce.penalty(p2.load_excess, p2.range_excess);
       }
       const double tie = ce.tie_weight() * makespan();
-      const double bound = change - tie - paid;
-      // The margin (4,500 ulps of every magnitude in either sum) covers the rounding of both, so the bound
-      // is returned only when delta() is not below `limit` either. An infinite or NaN term never passes.
-      if (bound > limit + 1e-12 * (scale + tie + paid)) return bound;
+      if (const double bound = change - tie - paid; surely_not_below(bound, limit, scale + tie + paid)) return bound;
     }
     return delta(ce, r1, s1, r2, s2);
   }
 
+  // delta() for many moves on the same two routes (r2 may be no_route), with what does not depend on the
+  // move read once: SWAP* prices every exchange between two routes, thousands per pair at 1,000 tasks.
+  // The same arithmetic as delta(), which is computed by it, so the same numbers bit for bit.
+  class PairDelta {
+   public:
+    PairDelta(const SearchSolution& s, const CostEvaluator& ce, std::size_t r1, std::size_t r2);
+    // delta(ce, r1, s1, r2, s2).
+    double exact(const RouteStats& s1, const RouteStats& s2) const;
+    // delta(ce, limit, r1, s1, r2, s2): exact(), or a bound above `limit` when it is surely not below it.
+    double operator()(double limit, const RouteStats& s1, const RouteStats& s2) const {
+      if (distance_objective_) {
+        double change = s1.length_m - o1_distance_;
+        double scale = s1.length_m + o1_distance_;
+        if (p2_) {
+          change += s2.length_m - o2_distance_;
+          scale += s2.length_m + o2_distance_;
+        }
+        if (const double bound = change - tie_ - paid_; surely_not_below(bound, limit, scale + tie_ + paid_)) return bound;
+      }
+      return exact(s1, s2);
+    }
+
+   private:
+    const CostEvaluator* ce_;
+    const VehicleProfile* p1_;
+    const VehicleProfile* p2_;  // nullptr: no second route
+    double o1_distance_, o1_load_, o1_range_, o2_distance_ = 0.0, o2_load_ = 0.0, o2_range_ = 0.0;
+    double others_, makespan_, tie_, paid_;
+    bool distance_objective_;
+  };
+
+ private:
+  // Under the distance objective, cost = distance + tie x makespan + penalties: no new route pays less than
+  // no penalty, and no makespan is below zero, so a move's change is at least its change of length less the
+  // penalties its routes pay now and the tie-break's whole makespan: `bound`. It settles the move when above
+  // `limit` by a margin (4,500 ulps of `magnitude`, the sum of every magnitude in either sum) that covers the
+  // rounding of both, so that delta() is not below `limit` either. An infinite or NaN term never passes.
+  static bool surely_not_below(double bound, double limit, double magnitude) {
+    return bound > limit + 1e-12 * magnitude;
+  }
+
+ public:
   // 0-based task indices per vehicle: the heuristics' Routes.
   Routes to_routes() const;
   // Task nodes in route order, routes in vehicle order: the giant tour.

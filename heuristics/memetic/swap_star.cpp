@@ -130,6 +130,7 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
   out.route_a = ra;
   out.route_b = rb;
   const RouteStats sa0 = a.stats(), sb0 = b.stats();
+  const SearchSolution::PairDelta delta_of(s, ce, ra, rb);  // s.delta(ce, limit, ra, ., rb, .), bit for bit
   // Task x leaves `from` (its length changes by `removed`) and enters `to` at `inserted` more length.
   auto shift = [&](std::size_t x, double removed, double inserted, RouteStats& from, RouteStats& to) {
     from.length_m += removed;
@@ -146,7 +147,7 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
     if (j != 0) shift(b.nodes[j], rem_b_[j], into_a.cost, sb, sa);
     // With the best so far as the limit: a pair that cannot beat it may be settled by a bound (which is then
     // not below it either, so it is not taken; SearchSolution::delta).
-    const double delta = s.delta(ce, out.delta, ra, sa, rb, sb);
+    const double delta = delta_of(out.delta, sa, sb);
     // Fixed order and strict comparison: the first of equal moves wins, on any machine.
     if (delta < out.delta) {
       out.delta = delta;
@@ -170,7 +171,7 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
     const double dl = d.demand(v) - d.demand(u), ds = d.service(v) - d.service(u);
     const RouteStats sa{sa0.length_m + rem_a_[i], sa0.load_kg + dl, sa0.service_s + ds};
     const RouteStats sb{sb0.length_m + rem_b_[j], sb0.load_kg - dl, sb0.service_s - ds};
-    return s.delta(ce, limit, ra, sa, rb, sb);
+    return delta_of(limit, sa, sb);
   };
   // The same bound for a task that moves alone (i = 0 or j = 0: none leaves that route).
   auto one_sided_bound = [&](std::size_t i, std::size_t j, double limit) {
@@ -178,7 +179,7 @@ SwapStarMove SwapStar::best(const SearchSolution& s, const CostEvaluator& ce, st
     const double dl = i != 0 ? -d.demand(x) : d.demand(x), ds = i != 0 ? -d.service(x) : d.service(x);
     const RouteStats sa{sa0.length_m + (i != 0 ? rem_a_[i] : 0.0), sa0.load_kg + dl, sa0.service_s + ds};
     const RouteStats sb{sb0.length_m + (j != 0 ? rem_b_[j] : 0.0), sb0.load_kg - dl, sb0.service_s - ds};
-    return s.delta(ce, limit, ra, sa, rb, sb);
+    return delta_of(limit, sa, sb);
   };
   for (std::size_t i = 1; i <= na; ++i) {
     for (std::size_t j = 1; j <= nb; ++j) {
