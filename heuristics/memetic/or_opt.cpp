@@ -33,14 +33,16 @@ double OrOpt::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::si
     return s.delta(ce, limit, ru, sa);
   }
   RouteStats sb = b.stats();
-  const double load = a.segment_load(i, e), service = a.segment_service(i, e);
   sa.length_m += removed;
+  sb.length_m += inserted;
+  // Most moves are settled by their lengths alone, before the loads are summed.
+  if (const double bound = s.settling_bound(ce, limit, ru, sa.length_m, rv, sb.length_m); !std::isnan(bound)) return bound;
+  const double load = a.segment_load(i, e), service = a.segment_service(i, e);
   sa.load_kg -= load;
   sa.service_s -= service;
-  sb.length_m += inserted;
   sb.load_kg += load;
   sb.service_s += service;
-  return s.delta(ce, limit, ru, sa, rv, sb);
+  return s.delta(ce, ru, sa, rv, sb);  // the bound above did not settle it
 }
 
 void OrOpt::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t length, std::size_t rv,

@@ -21,12 +21,14 @@ double Relocate::evaluate(const SearchSolution& s, const CostEvaluator& ce, std:
   const auto& nb = b.nodes;
   RouteStats sb = b.stats();
   sa.length_m += removed;
+  sb.length_m += mb(nb[j], u) + mb(u, nb[j + 1]) - b.edge[j];
+  // Most moves are settled by their lengths alone, before the loads are summed.
+  if (const double bound = s.settling_bound(ce, limit, ru, sa.length_m, rv, sb.length_m); !std::isnan(bound)) return bound;
   sa.load_kg -= s.data().demand(u);
   sa.service_s -= s.data().service(u);
-  sb.length_m += mb(nb[j], u) + mb(u, nb[j + 1]) - b.edge[j];
   sb.load_kg += s.data().demand(u);
   sb.service_s += s.data().service(u);
-  return s.delta(ce, limit, ru, sa, rv, sb);
+  return s.delta(ce, ru, sa, rv, sb);  // the bound above did not settle it
 }
 
 void Relocate::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {

@@ -7,6 +7,7 @@
 // re-scores the changed routes instead). Converted to Routes (0-based task indices) at the end.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -107,21 +108,28 @@ class SearchSolution {
   // test and no makespan update (the bulk of a move's cost here; docs/heuristics.md, "Memetic").
   double delta(const CostEvaluator& ce, double limit, std::size_t r1, const RouteStats& s1,
                std::size_t r2 = no_route, const RouteStats& s2 = {}) const {
-    if (ce.objective() == Objective::distance) {
-      const Part& p1 = parts_[r1];
-      double change = s1.length_m - p1.distance;
-      double scale = s1.length_m + p1.distance;
-      double paid = ce.penalty(p1.load_excess, p1.range_excess);
-      if (r2 != no_route) {
-        const Part& p2 = parts_[r2];
-        change += s2.length_m - p2.distance;
-        scale += s2.length_m + p2.distance;
-        paid += ce.penalty(p2.load_excess, p2.range_excess);
-      }
-      const double tie = ce.tie_weight() * makespan();
-      if (const double bound = change - tie - paid; surely_not_below(bound, limit, scale + tie + paid)) return bound;
-    }
+    if (const double bound = settling_bound(ce, limit, r1, s1.length_m, r2, s2.length_m); !std::isnan(bound)) return bound;
     return delta(ce, r1, s1, r2, s2);
+  }
+  // The bound of delta(ce, limit, ...) from the routes' new lengths alone, when it settles the move (it is
+  // then above `limit`, and so is delta()); NaN when it does not, or under another objective than distance.
+  // An operator asks it before it sums loads and service for the exact change: most moves end here.
+  double settling_bound(const CostEvaluator& ce, double limit, std::size_t r1, double length1,
+                        std::size_t r2 = no_route, double length2 = 0.0) const {
+    if (ce.objective() != Objective::distance) return std::numeric_limits<double>::quiet_NaN();
+    const Part& p1 = parts_[r1];
+    double change = length1 - p1.distance;
+    double scale = length1 + p1.distance;
+    double paid = ce.penalty(p1.load_excess, p1.range_excess);
+    if (r2 != no_route) {
+      const Part& p2 = parts_[r2];
+      change += length2 - p2.distance;
+      scale += length2 + p2.distance;
+      paid += ce.penalty(p2.load_excess, p2.range_excess);
+    }
+    const double tie = ce.tie_weight() * makespan();
+    const double bound = change - tie - paid;
+    return surely_not_below(bound, limit, scale + tie + paid) ? bound : std::numeric_limits<double>::quiet_NaN();
   }
 
   // delta() for many moves on the same two routes (r2 may be no_route), with what does not depend on the

@@ -33,13 +33,15 @@ double SwapTasks::evaluate(const SearchSolution& s, const CostEvaluator& ce, std
   RouteStats sa = a.stats(), sb = b.stats();
   sa.length_m += ma(na[i - 1], y) + ma(y, na[i + 1]) - a.edge[i - 1] - a.edge[i];
   sb.length_m += mb(nb[j - 1], x) + mb(x, nb[j + 1]) - b.edge[j - 1] - b.edge[j];
+  // Most moves are settled by their lengths alone, before the loads are summed.
+  if (const double bound = s.settling_bound(ce, limit, ru, sa.length_m, rv, sb.length_m); !std::isnan(bound)) return bound;
   const double dl = s.data().demand(y) - s.data().demand(x);
   const double ds = s.data().service(y) - s.data().service(x);
   sa.load_kg += dl;
   sa.service_s += ds;
   sb.load_kg -= dl;
   sb.service_s -= ds;
-  return s.delta(ce, limit, ru, sa, rv, sb);
+  return s.delta(ce, ru, sa, rv, sb);  // the bound above did not settle it
 }
 
 void SwapTasks::apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {
