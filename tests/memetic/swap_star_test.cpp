@@ -72,12 +72,21 @@ double brute_force_best(const SearchSolution& s, const CostEvaluator& ce, std::s
 // Random solutions of small heterogeneous instances (UAVs and UGVs: two matrices, speeds, payloads and
 // ranges), both objectives: when some exchange gains, the move found from the three cheapest insertions is
 // the best of all exchanges, its estimate is its exact change, and applying it changes the cost by that much.
+// Also on asymmetric matrices (d(i, j) + p(j) - p(i) for a small potential p: still a metric, so the
+// removal filter holds), where the insertions are not read along the task's row.
 TEST(SwapStar, FindsTheBestExchangeOfBruteForce) {
   int compared = 0, improving = 0;
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const Instance inst = testing::small_instance(seed, 14, 3, 2);
-    const TravelMatrices tm = testing::euclidean(inst);
+    TravelMatrices tm = testing::euclidean(inst);
+    const bool asymmetric = seed > 4;
+    if (asymmetric)
+      for (DistanceMatrix* m : {&tm.air, &tm.ground})
+        for (std::size_t i = 0; i < m->size(); ++i)
+          for (std::size_t j = 0; j < m->size(); ++j)
+            if (i != j) (*m)(i, j) += 1e-3 * static_cast<double>(j % 7) - 1e-3 * static_cast<double>(i % 7);
     const SearchData data(inst, tm, 6);
+    for (std::size_t v = 0; v < data.num_vehicles(); ++v) ASSERT_EQ(data.vehicle(v).symmetric, !asymmetric);
     Rng rng(seed);
     for (Objective objective : {Objective::makespan, Objective::distance}) {
       const CostEvaluator ce = testing::evaluator(objective);
