@@ -31,8 +31,8 @@ struct SearchRoute {
   std::vector<std::size_t> nodes;  // 0, task nodes..., 0
   std::vector<double> fwd;         // fwd[k]: length of nodes[0] -> ... -> nodes[k]
   std::vector<double> bwd;         // bwd[k]: length of nodes[k] -> ... -> nodes[0] (the reverse direction)
-  // edge[k]: matrix()(nodes[k], nodes[k + 1]), the very number the moves would read from the matrix: a read
-  // from this short array, not a cache miss into an n x n matrix (the most of a move's time at 1,000 tasks).
+  // edge[k]: matrix()(nodes[k], nodes[k + 1]), the very number the moves would read from the matrix, read
+  // from this short array instead of from the n x n matrix (8 MB at 1,000 tasks, far beyond the caches).
   std::vector<double> edge;
   std::vector<double> load;        // load[k]: demand of nodes[0..k]
   std::vector<double> service;     // service[k]: service time of nodes[0..k]
