@@ -48,12 +48,13 @@ class Search {
       return true;
     if (attempt(ru, rv, [&] { return swap_.evaluate(s_, ce_, ru, i, rv, j, threshold_); }, [&] { swap_.apply(s_, ru, i, rv, j); }))
       return true;
-    for (std::size_t len : {std::size_t{2}, std::size_t{3}})
+    for (std::size_t len : {std::size_t{2}, std::size_t{3}}) {
+      if (!OrOpt::valid(s_, ru, i, len, rv, j)) continue;  // once for both directions
       for (bool rev : {false, true})
-        if (OrOpt::valid(s_, ru, i, len, rv, j) &&
-            attempt(ru, rv, [&] { return oropt_.evaluate(s_, ce_, ru, i, len, rv, j, rev, threshold_); },
+        if (attempt(ru, rv, [&] { return oropt_.evaluate(s_, ce_, ru, i, len, rv, j, rev, threshold_); },
                     [&] { oropt_.apply(s_, ru, i, len, rv, j, rev); }))
           return true;
+    }
     if (ru == rv) {
       if (i < j && attempt(ru, ru, [&] { return two_opt_.evaluate(s_, ce_, ru, i + 1, j, threshold_); },
                            [&] { two_opt_.apply(s_, ru, i + 1, j); }))
