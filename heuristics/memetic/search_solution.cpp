@@ -4,13 +4,6 @@
 
 namespace rescueplan::heuristics::memetic {
 
-double SearchRoute::segment_length(std::size_t a, std::size_t b, const DistanceMatrix& m, bool reversed) const {
-  if (&m == profile->matrix) return reversed ? bwd[b] - bwd[a] : fwd[b] - fwd[a];
-  double total = 0.0;
-  for (std::size_t k = a; k < b; ++k) total += reversed ? m(nodes[k + 1], nodes[k]) : m(nodes[k], nodes[k + 1]);
-  return total;
-}
-
 SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::vector<std::size_t>>& routes)
     : data_(&data), routes_(data.num_vehicles()), route_of_(data.num_tasks() + 1, no_route),
       position_of_(data.num_tasks() + 1, 0), parts_(data.num_vehicles()) {
@@ -20,6 +13,7 @@ SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::ve
     r.profile = &data.vehicle(v);
     r.nodes = {0, 0};
     r.fwd = r.bwd = r.load = r.service = {0.0, 0.0};
+    r.edge = {(*r.profile->matrix)(0, 0)};
     parts_[v] = part_of(v);
   }
   refresh_totals();
@@ -38,6 +32,7 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
       std::swap(r.nodes, t.before.nodes);
       std::swap(r.fwd, t.before.fwd);
       std::swap(r.bwd, t.before.bwd);
+      std::swap(r.edge, t.before.edge);
       std::swap(r.load, t.before.load);
       std::swap(r.service, t.before.service);
       t.before.mission = r.mission;
@@ -56,10 +51,12 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
   const DistanceMatrix& m = r.matrix();
   r.fwd.assign(k, 0.0);
   r.bwd.assign(k, 0.0);
+  r.edge.resize(k - 1);
   r.load.assign(k, 0.0);
   r.service.assign(k, 0.0);
   for (std::size_t i = 1; i < k; ++i) {
-    r.fwd[i] = r.fwd[i - 1] + m(r.nodes[i - 1], r.nodes[i]);
+    r.edge[i - 1] = m(r.nodes[i - 1], r.nodes[i]);
+    r.fwd[i] = r.fwd[i - 1] + r.edge[i - 1];
     r.bwd[i] = r.bwd[i - 1] + m(r.nodes[i], r.nodes[i - 1]);
     r.load[i] = r.load[i - 1] + data_->demand(r.nodes[i]);
     r.service[i] = r.service[i - 1] + data_->service(r.nodes[i]);
@@ -89,6 +86,7 @@ void SearchSolution::undo_trial() {
       std::swap(r.nodes, t.before.nodes);
       std::swap(r.fwd, t.before.fwd);
       std::swap(r.bwd, t.before.bwd);
+      std::swap(r.edge, t.before.edge);
       std::swap(r.load, t.before.load);
       std::swap(r.service, t.before.service);
       r.mission = t.before.mission;
@@ -215,23 +213,40 @@ double SearchSolution::max_duration_except(std::size_t r1, std::size_t r2) const
 
 double SearchSolution::delta(const CostEvaluator& ce, std::size_t r1, const RouteStats& s1, std::size_t r2,
                              const RouteStats& s2) const {
-  if (!std::isfinite(s1.length_m) || !std::isfinite(s2.length_m)) return std::numeric_limits<double>::infinity();
-  const SearchRoute& a = routes_[r1];
-  const RouteStats o1 = a.stats();
-  double new_makespan = std::max(max_duration_except(r1, r2), CostEvaluator::duration(s1, *a.profile));
-  double distance_change = s1.length_m - o1.length_m;
-  double load_change = CostEvaluator::load_excess(s1, *a.profile) - CostEvaluator::load_excess(o1, *a.profile);
-  double range_change = CostEvaluator::range_excess(s1, *a.profile) - CostEvaluator::range_excess(o1, *a.profile);
-  if (r2 != no_route) {
-    const SearchRoute& b = routes_[r2];
-    const RouteStats o2 = b.stats();
-    new_makespan = std::max(new_makespan, CostEvaluator::duration(s2, *b.profile));
-    distance_change += s2.length_m - o2.length_m;
-    load_change += CostEvaluator::load_excess(s2, *b.profile) - CostEvaluator::load_excess(o2, *b.profile);
-    range_change += CostEvaluator::range_excess(s2, *b.profile) - CostEvaluator::range_excess(o2, *b.profile);
+  return PairDelta(*this, ce, r1, r2).exact(s1, s2);
+}
+
+// The routes' current length and excesses are their parts (the same functions of the same stats in the
+// paper model, where delta is used), read rather than computed again.
+SearchSolution::PairDelta::PairDelta(const SearchSolution& s, const CostEvaluator& ce, std::size_t r1, std::size_t r2)
+    : ce_(&ce), p1_(s.routes_[r1].profile), p2_(r2 != no_route ? s.routes_[r2].profile : nullptr),
+      o1_distance_(s.parts_[r1].distance), o1_load_(s.parts_[r1].load_excess), o1_range_(s.parts_[r1].range_excess),
+      others_(s.max_duration_except(r1, r2)), makespan_(s.makespan()), tie_(ce.tie_weight() * s.makespan()),
+      paid_(ce.penalty(s.parts_[r1].load_excess, s.parts_[r1].range_excess)),
+      distance_objective_(ce.objective() == Objective::distance) {
+  if (p2_) {
+    const Part& o2 = s.parts_[r2];
+    o2_distance_ = o2.distance;
+    o2_load_ = o2.load_excess;
+    o2_range_ = o2.range_excess;
+    paid_ += ce.penalty(o2.load_excess, o2.range_excess);
   }
-  const double penalty_change = ce.load_weight() * load_change + ce.range_weight() * range_change;
-  return ce.cost_change(new_makespan - makespan(), distance_change, penalty_change);
+}
+
+double SearchSolution::PairDelta::exact(const RouteStats& s1, const RouteStats& s2) const {
+  if (!std::isfinite(s1.length_m) || !std::isfinite(s2.length_m)) return std::numeric_limits<double>::infinity();
+  double new_makespan = std::max(others_, CostEvaluator::duration(s1, *p1_));
+  double distance_change = s1.length_m - o1_distance_;
+  double load_change = CostEvaluator::load_excess(s1, *p1_) - o1_load_;
+  double range_change = CostEvaluator::range_excess(s1, *p1_) - o1_range_;
+  if (p2_) {
+    new_makespan = std::max(new_makespan, CostEvaluator::duration(s2, *p2_));
+    distance_change += s2.length_m - o2_distance_;
+    load_change += CostEvaluator::load_excess(s2, *p2_) - o2_load_;
+    range_change += CostEvaluator::range_excess(s2, *p2_) - o2_range_;
+  }
+  const double penalty_change = ce_->load_weight() * load_change + ce_->range_weight() * range_change;
+  return ce_->cost_change(new_makespan - makespan_, distance_change, penalty_change);
 }
 
 Routes SearchSolution::to_routes() const {

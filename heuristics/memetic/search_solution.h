@@ -7,6 +7,7 @@
 // re-scores the changed routes instead). Converted to Routes (0-based task indices) at the end.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -21,6 +22,8 @@
 namespace rescueplan::heuristics::memetic {
 
 inline constexpr std::size_t no_route = std::numeric_limits<std::size_t>::max();
+// The `limit` of an evaluation that must return the exact change.
+inline constexpr double no_limit = std::numeric_limits<double>::infinity();
 
 struct SearchRoute {
   std::size_t vehicle = 0;
@@ -28,6 +31,9 @@ struct SearchRoute {
   std::vector<std::size_t> nodes;  // 0, task nodes..., 0
   std::vector<double> fwd;         // fwd[k]: length of nodes[0] -> ... -> nodes[k]
   std::vector<double> bwd;         // bwd[k]: length of nodes[k] -> ... -> nodes[0] (the reverse direction)
+  // edge[k]: matrix()(nodes[k], nodes[k + 1]), the very number the moves would read from the matrix, read
+  // from this short array instead of from the n x n matrix (8 MB at 1,000 tasks, far beyond the caches).
+  std::vector<double> edge;
   std::vector<double> load;        // load[k]: demand of nodes[0..k]
   std::vector<double> service;     // service[k]: service time of nodes[0..k]
   MissionRouteScore mission;       // under the mission model only (SearchData::mission)
@@ -39,7 +45,13 @@ struct SearchRoute {
   double duration() const { return CostEvaluator::duration(stats(), *profile); }
 
   // Length of the edges inside nodes[a..b] (a <= b), traversed forward or reversed, by matrix m.
-  double segment_length(std::size_t a, std::size_t b, const DistanceMatrix& m, bool reversed) const;
+  // Inline: every Or-opt and 2-opt evaluation asks it twice.
+  double segment_length(std::size_t a, std::size_t b, const DistanceMatrix& m, bool reversed) const {
+    if (&m == profile->matrix) return reversed ? bwd[b] - bwd[a] : fwd[b] - fwd[a];
+    double total = 0.0;
+    for (std::size_t k = a; k < b; ++k) total += reversed ? m(nodes[k + 1], nodes[k]) : m(nodes[k], nodes[k + 1]);
+    return total;
+  }
   double segment_load(std::size_t a, std::size_t b) const { return load[b] - (a > 0 ? load[a - 1] : 0.0); }
   double segment_service(std::size_t a, std::size_t b) const { return service[b] - (a > 0 ? service[a - 1] : 0.0); }
 };
@@ -86,10 +98,82 @@ class SearchSolution {
   std::uint64_t longest_version() const { return longest_version_; }
 
   // Change of cost when route r1 takes stats s1 and route r2 (no_route: none; r2 != r1) takes s2.
-  // +infinity when a new route is unreachable.
+  // +infinity when a new route is unreachable. The paper model's (under the mission model the local search
+  // re-scores the changed routes instead).
   double delta(const CostEvaluator& ce, std::size_t r1, const RouteStats& s1, std::size_t r2 = no_route,
                const RouteStats& s2 = {}) const;
+  // delta(ce, r1, s1, r2, s2) when that may be below `limit`; otherwise possibly a lower bound of it that is
+  // above `limit` instead. A search that only asks "is the change below my threshold?" therefore decides
+  // every move as with delta(), and most moves are settled by the bound, which needs no division, no limit
+  // test and no makespan update (the bulk of a move's cost here; docs/heuristics.md, "Memetic").
+  double delta(const CostEvaluator& ce, double limit, std::size_t r1, const RouteStats& s1,
+               std::size_t r2 = no_route, const RouteStats& s2 = {}) const {
+    if (const double bound = settling_bound(ce, limit, r1, s1.length_m, r2, s2.length_m); !std::isnan(bound)) return bound;
+    return delta(ce, r1, s1, r2, s2);
+  }
+  // The bound of delta(ce, limit, ...) from the routes' new lengths alone, when it settles the move (it is
+  // then above `limit`, and so is delta()); NaN when it does not, or under another objective than distance.
+  // An operator asks it before it sums loads and service for the exact change: most moves end here.
+  double settling_bound(const CostEvaluator& ce, double limit, std::size_t r1, double length1,
+                        std::size_t r2 = no_route, double length2 = 0.0) const {
+    if (ce.objective() != Objective::distance) return std::numeric_limits<double>::quiet_NaN();
+    const Part& p1 = parts_[r1];
+    double change = length1 - p1.distance;
+    double scale = length1 + p1.distance;
+    double paid = ce.penalty(p1.load_excess, p1.range_excess);
+    if (r2 != no_route) {
+      const Part& p2 = parts_[r2];
+      change += length2 - p2.distance;
+      scale += length2 + p2.distance;
+      paid += ce.penalty(p2.load_excess, p2.range_excess);
+    }
+    const double tie = ce.tie_weight() * makespan();
+    const double bound = change - tie - paid;
+    return surely_not_below(bound, limit, scale + tie + paid) ? bound : std::numeric_limits<double>::quiet_NaN();
+  }
 
+  // delta() for many moves on the same two routes (r2 may be no_route), with what does not depend on the
+  // move read once: SWAP* prices every exchange between two routes, thousands per pair at 1,000 tasks.
+  // The same arithmetic as delta(), which is computed by it, so the same numbers bit for bit.
+  class PairDelta {
+   public:
+    PairDelta(const SearchSolution& s, const CostEvaluator& ce, std::size_t r1, std::size_t r2);
+    // delta(ce, r1, s1, r2, s2).
+    double exact(const RouteStats& s1, const RouteStats& s2) const;
+    // delta(ce, limit, r1, s1, r2, s2): exact(), or a bound above `limit` when it is surely not below it.
+    double operator()(double limit, const RouteStats& s1, const RouteStats& s2) const {
+      if (distance_objective_) {
+        double change = s1.length_m - o1_distance_;
+        double scale = s1.length_m + o1_distance_;
+        if (p2_) {
+          change += s2.length_m - o2_distance_;
+          scale += s2.length_m + o2_distance_;
+        }
+        if (const double bound = change - tie_ - paid_; surely_not_below(bound, limit, scale + tie_ + paid_)) return bound;
+      }
+      return exact(s1, s2);
+    }
+
+   private:
+    const CostEvaluator* ce_;
+    const VehicleProfile* p1_;
+    const VehicleProfile* p2_;  // nullptr: no second route
+    double o1_distance_, o1_load_, o1_range_, o2_distance_ = 0.0, o2_load_ = 0.0, o2_range_ = 0.0;
+    double others_, makespan_, tie_, paid_;
+    bool distance_objective_;
+  };
+
+ private:
+  // Under the distance objective, cost = distance + tie x makespan + penalties: no new route pays less than
+  // no penalty, and no makespan is below zero, so a move's change is at least its change of length less the
+  // penalties its routes pay now and the tie-break's whole makespan: `bound`. It settles the move when above
+  // `limit` by a margin (4,500 ulps of `magnitude`, the sum of every magnitude in either sum) that covers the
+  // rounding of both, so that delta() is not below `limit` either. An infinite or NaN term never passes.
+  static bool surely_not_below(double bound, double limit, double magnitude) {
+    return bound > limit + 1e-12 * magnitude;
+  }
+
+ public:
   // 0-based task indices per vehicle: the heuristics' Routes.
   Routes to_routes() const;
   // Task nodes in route order, routes in vehicle order: the giant tour.
