@@ -82,7 +82,7 @@ void run_milp(const Context& c, MethodRun& run) {
 }
 
 // Branch-and-price minimises total distance; for another objective, or deadlines it cannot time, it refuses
-// (std::invalid_argument) as the MILP does. Without a time limit it gets 60 s.
+// (std::invalid_argument) as the MILP does. Without a time limit it gets 60 s after its start plan.
 void run_bnp(const Context& c, MethodRun& run) {
   if (const std::string why = exact::branch_and_price_unsupported(c.instance, c.options.objective); !why.empty())
     throw std::invalid_argument("--allocation bnp: " + why);
@@ -93,7 +93,10 @@ void run_bnp(const Context& c, MethodRun& run) {
   m.seed = recorded_seed(c.options.seed);
   const SolveResult start = heuristics::memetic::solve_memetic(c.instance, c.travel, m, c.rng);
   exact::BranchAndPriceOptions o;
-  o.time_limit_s = std::max(budget_s - std::chrono::duration<double>(Clock::now() - began).count(), 1e-3);
+  // Without a limit, 60 s of its own: the plan records the limit, and a search that ends before it must write
+  // the same bytes on every run (the rest of a budget after the start would differ by microseconds).
+  o.time_limit_s = c.budget_s > 0 ? std::max(budget_s - std::chrono::duration<double>(Clock::now() - began).count(), 1e-3)
+                                  : 60.0;
   exact::BranchAndPriceResult b = exact::solve_branch_and_price(c.instance, c.travel, o, &start.assignment);
   set_method(b.solve.method, "bnp.start", std::string("memetic"));
   set_method(b.solve.method, "bnp.start_distance_m", start.cost.total_distance_m);

@@ -84,7 +84,9 @@ INSTANTIATE_TEST_SUITE_P(
 TEST_F(SolveCommand, SameSeedGivesTheSameBytes) {
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{}, {"--paths", "rrt", "--rrt-iterations", "500"}, {"--allocation", "memetic"},
-        {"--allocation", "memetic", "--memetic-islands", "2", "--memetic-migration", "50"}}) {
+        {"--allocation", "memetic", "--memetic-islands", "2", "--memetic-migration", "50"},
+        // Its own 60 s limit, recorded in the plan, must not be what the start plan left of it.
+        {"--allocation", "bnp", "--objective", "distance", "--smooth", "none"}}) {
     std::vector<std::string> a{"solve", kPaper15, "--out", (dir / "a.json").string()};
     std::vector<std::string> b{"solve", kPaper15, "--out", (dir / "b.json").string()};
     a.insert(a.end(), extra.begin(), extra.end());
