@@ -16,6 +16,7 @@ add_library(rescueplan_exact STATIC
   capacity_cuts.cpp
   subset_row_cuts.cpp
   column_generation.cpp
+  ng_growth.cpp
   pricing_slots.cpp
   route_master.cpp
   labelling_pricer.cpp

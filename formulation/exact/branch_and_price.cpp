@@ -15,6 +15,7 @@
 
 #include "formulation/exact/capacity_cuts.h"
 #include "formulation/exact/labelling_pricer.h"
+#include "formulation/exact/ng_growth.h"
 #include "formulation/exact/milp_cbc.h"
 #include "formulation/exact/pricing_slots.h"
 #include "formulation/exact/route_enumeration.h"
@@ -130,11 +131,7 @@ class Search {
         start_(Clock::now()),
         deadline_(start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit_s))),
         slots_(detail::type_slots(instance, travel, options.ng_size, true)) {
-    for (const TypeSlot& slot : slots_) {
-      std::vector<int> place(n_, -1);
-      for (std::size_t i = 0; i < slot.problem.eligible.size(); ++i) place[slot.problem.eligible[i]] = static_cast<int>(i);
-      eligible_place_.push_back(std::move(place));
-    }
+    for (const TypeSlot& slot : slots_) eligible_place_.push_back(detail::eligible_places(slot.problem.eligible, n_));
   }
 
   BranchAndPriceResult run();
@@ -191,7 +188,6 @@ class Search {
   Assignment assignment_of(const std::vector<const Column*>& routes) const;
   // The start plan as the first incumbent, its sorties as columns.
   void take_start(const Assignment& start);
-  bool ng_route_allowed(std::size_t slot, const std::vector<std::size_t>& tasks) const;
 
   const Assignment* start_plan_;
   const Instance& instance_;
@@ -308,56 +304,17 @@ bool Search::grow_neighbourhoods() {
   std::vector<bool> grown(slots_.size(), false);
   for (const Column& c : columns_) {
     if (c.elementary || x[c.lp_index] <= 1e-6) continue;
-    TypeSlot& slot = slots_[c.slot];
-    const std::vector<int>& place = eligible_place_[c.slot];
-    if (std::any_of(c.tasks.begin(), c.tasks.end(), [&](std::size_t t) { return place[t] < 0; })) continue;
-    for (std::size_t q = 1; q < c.tasks.size(); ++q) {
-      std::size_t p = q;
-      while (p > 0 && c.tasks[p - 1] != c.tasks[q]) --p;
-      if (p == 0) continue;  // the first visit of c.tasks[q]
-      // The task must stay in memory through every task between its two visits: in all their
-      // neighbourhoods, or the cycle is left alone.
-      const std::size_t repeated = c.tasks[q];
-      bool room = true;
-      for (std::size_t k = p; k < q && room; ++k) {
-        const std::vector<std::size_t>& hood = slot.neighbourhoods[static_cast<std::size_t>(place[c.tasks[k]])];
-        room = hood.size() < cap || std::find(hood.begin(), hood.end(), repeated) != hood.end();
-      }
-      if (!room) continue;
-      for (std::size_t k = p; k < q; ++k) {
-        std::vector<std::size_t>& hood = slot.neighbourhoods[static_cast<std::size_t>(place[c.tasks[k]])];
-        if (std::find(hood.begin(), hood.end(), repeated) != hood.end()) continue;
-        hood.push_back(repeated);
-        ++result_.ng_growths;
-        grown[c.slot] = true;
-      }
-    }
+    const std::size_t added = detail::forbid_cycles(slots_[c.slot].neighbourhoods, eligible_place_[c.slot], c.tasks, cap);
+    result_.ng_growths += added;
+    grown[c.slot] = grown[c.slot] || added > 0;
   }
-  bool any = false;
   for (Column& c : columns_) {
     if (!grown[c.slot] || c.elementary || c.relaxed_out) continue;
-    if (ng_route_allowed(c.slot, c.tasks)) continue;
+    if (detail::ng_route_allowed(slots_[c.slot].neighbourhoods, eligible_place_[c.slot], c.tasks)) continue;
     c.relaxed_out = true;
     master_->set_column_upper(c.lp_index, 0.0);
   }
-  for (bool g : grown) any = any || g;
-  return any;
-}
-
-bool Search::ng_route_allowed(std::size_t slot, const std::vector<std::size_t>& tasks) const {
-  const std::vector<std::vector<std::size_t>>& hoods = slots_[slot].neighbourhoods;
-  const std::vector<int>& place = eligible_place_[slot];
-  std::vector<std::size_t> memory;  // ng-memory after each visit: the task, and what its neighbourhood keeps
-  for (std::size_t t : tasks) {
-    if (std::find(memory.begin(), memory.end(), t) != memory.end()) return false;
-    if (place[t] < 0) return true;  // not a route the pricer made (those keep to the eligible tasks)
-    const std::vector<std::size_t>& hood = hoods[static_cast<std::size_t>(place[t])];
-    std::vector<std::size_t> kept{t};
-    for (std::size_t m : memory)
-      if (std::find(hood.begin(), hood.end(), m) != hood.end()) kept.push_back(m);
-    memory = std::move(kept);
-  }
-  return true;
+  return std::find(grown.begin(), grown.end(), true) != grown.end();
 }
 
 bool Search::apply(const Node& node) {

@@ -9,6 +9,7 @@
 
 #include "formulation/exact/bound_types.h"
 #include "formulation/exact/labelling_pricer.h"
+#include "formulation/exact/ng_growth.h"
 #include "formulation/exact/pricing_slots.h"
 #include "formulation/exact/route_master.h"
 #include "formulation/exact/route_table.h"
@@ -32,7 +33,7 @@ struct Run {
   bool certified_infeasible = false;  // the feasibility master: a Lagrangian value > 0
   bool lp_feasible = false;           // the feasibility master: artificial columns all at 0
   double lp_value = std::numeric_limits<double>::quiet_NaN();
-  std::size_t iterations = 0, exact_rounds = 0, columns = 0;
+  std::size_t iterations = 0, exact_rounds = 0, columns = 0, ng_growths = 0;
 };
 
 // Column generation on the master whose routes are those of `slots` (their limits), from the columns of
@@ -45,15 +46,55 @@ Run generate(const std::vector<TypeSlot>& slots, std::size_t n, bool feasibility
              std::vector<std::vector<RouteColumn>>& pool, const ColumnGenerationOptions& o, Clock::time_point deadline) {
   Run run;
   RouteMaster master(n, route_limits(slots), artificial_cost);
+  // This run's neighbourhoods, grown where its LP cycles, and the master's columns with their routes.
+  std::vector<detail::Neighbourhoods> hoods;
+  std::vector<std::vector<int>> places;
+  struct Held {
+    std::size_t slot;
+    int lp_index;
+    std::vector<std::size_t> tasks;
+  };
+  std::vector<Held> held;
+  const auto add = [&](std::size_t k, const RouteColumn& c) {
+    const int index = master.add(k, c);
+    for (std::size_t a = 1; a < c.tasks.size(); ++a)
+      if (std::find(c.tasks.begin(), c.tasks.begin() + static_cast<std::ptrdiff_t>(a), c.tasks[a]) != c.tasks.begin() + static_cast<std::ptrdiff_t>(a)) {
+        held.push_back({k, index, c.tasks});  // only routes that repeat a task can leave the master
+        break;
+      }
+  };
   for (std::size_t k = 0; k < slots.size(); ++k) {
+    hoods.push_back(slots[k].neighbourhoods);
+    places.push_back(detail::eligible_places(slots[k].problem.eligible, n));
     if (pool[k].empty())
       for (std::size_t t : slots[k].problem.eligible) pool[k].push_back({{t}, 0.0, 0.0});
     // The pool keeps routes that break this run's limits: a later, looser run may use them.
     for (RouteColumn c : pool[k]) {
       c.cost = detail::route_cost_if_feasible(slots[k].problem, c.tasks);
-      if (c.cost >= 0.0) master.add(k, c);
+      if (c.cost >= 0.0) add(k, c);
     }
   }
+  // At convergence: the cycles of the LP's routes join the neighbourhoods, the routes they now forbid leave
+  // the master (a route the pricer still returns comes back as a new column). False when nothing grew.
+  const std::size_t cap = std::min<std::size_t>(o.ng_max_size, 32);
+  // Single-sortie routes only: a schedule's list of tasks does not show where it passes the base.
+  bool single_sorties = true;
+  for (const TypeSlot& slot : slots) single_sorties = single_sorties && slot.problem.sorties <= 1;
+  const auto grow = [&] {
+    if (cap <= o.ng_size || !single_sorties) return false;
+    const double* x = master.primal();
+    std::vector<bool> grown(slots.size(), false);
+    for (const Held& h : held) {
+      if (x[h.lp_index] <= 1e-6) continue;
+      const std::size_t added = detail::forbid_cycles(hoods[h.slot], places[h.slot], h.tasks, cap);
+      run.ng_growths += added;
+      grown[h.slot] = grown[h.slot] || added > 0;
+    }
+    for (const Held& h : held)
+      if (grown[h.slot] && !detail::ng_route_allowed(hoods[h.slot], places[h.slot], h.tasks))
+        master.set_column_upper(h.lp_index, 0.0);
+    return std::find(grown.begin(), grown.end(), true) != grown.end();
+  };
   while (Clock::now() < deadline) {
     if (!master.solve()) break;  // no duals this round: the bound so far stands
     ++run.iterations;
@@ -79,7 +120,7 @@ Run generate(const std::vector<TypeSlot>& slots, std::size_t n, bool feasibility
       limits.exact = false;
       for (std::size_t k = 0; k < slots.size(); ++k) {
         set_threshold(k);
-        found[k] = detail::price_routes(slots[k].problem, slots[k].neighbourhoods, duals, limits).columns;
+        found[k] = detail::price_routes(slots[k].problem, hoods[k], duals, limits).columns;
         any = any || !found[k].empty();
       }
     }
@@ -95,7 +136,7 @@ Run generate(const std::vector<TypeSlot>& slots, std::size_t n, bool feasibility
       bool complete = true;
       for (std::size_t k = 0; k < slots.size(); ++k) {
         set_threshold(k);
-        detail::PricingResult r = detail::price_routes(slots[k].problem, slots[k].neighbourhoods, duals, limits);
+        detail::PricingResult r = detail::price_routes(slots[k].problem, hoods[k], duals, limits);
         complete = complete && r.complete;
         value += slots[k].max_routes * r.min_reduced_cost;
         magnitude += slots[k].max_routes * std::abs(r.min_reduced_cost);
@@ -109,13 +150,14 @@ Run generate(const std::vector<TypeSlot>& slots, std::size_t n, bool feasibility
         break;
       }
       if (!any) {
+        if (complete && !feasibility && grow()) continue;
         run.converged = complete;
         break;
       }
     }
     for (std::size_t k = 0; k < slots.size(); ++k)
       for (RouteColumn& c : found[k]) {
-        master.add(k, c);
+        add(k, c);
         ++run.columns;
         pool[k].push_back(std::move(c));
       }
@@ -132,15 +174,17 @@ double seconds_since(Clock::time_point start) {
 std::string ColumnGenerationOptions::invalid_reason() const {
   if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
   if (ng_size < 1 || ng_size > 32) return fmt::format("ng_size must be in 1..32, got {}", ng_size);
+  if (ng_max_size < 1 || ng_max_size > 32) return fmt::format("ng_max_size must be in 1..32, got {}", ng_max_size);
   if (heuristic_labels_per_task < 1) return "heuristic_labels_per_task must be >= 1";
   if (max_columns_per_type < 1) return "max_columns_per_type must be >= 1";
   return {};
 }
 
 std::string ColumnGenerationResult::summary() const {
-  return fmt::format("bound {:.4f}, LP {:.4f}, {}, {} master solves, {} exact rounds, {} routes{}, {:.2f} s", bound,
+  return fmt::format("bound {:.4f}, LP {:.4f}, {}, {} master solves, {} exact rounds, {} routes{}{}, {:.2f} s", bound,
                      lp_value, converged ? "converged" : "not converged", iterations, exact_rounds, columns,
-                     lp_checks > 0 ? fmt::format(", {} duration limits", lp_checks) : std::string(), runtime_s);
+                     lp_checks > 0 ? fmt::format(", {} duration limits", lp_checks) : std::string(),
+                     ng_growths > 0 ? fmt::format(", {} ng growths", ng_growths) : std::string(), runtime_s);
 }
 
 namespace {
@@ -198,6 +242,7 @@ ColumnGenerationResult cost_bound(const Instance& instance, const TravelMatrices
   result.iterations = run.iterations;
   result.exact_rounds = run.exact_rounds;
   result.columns = run.columns;
+  result.ng_growths = run.ng_growths;
   result.runtime_s = seconds_since(start);
   return result;
 }

@@ -16,6 +16,9 @@ namespace rescueplan::exact {
 struct ColumnGenerationOptions {
   double time_limit_s = 10.0;  // wall time of the whole bound; the best bound proven by then is returned
   std::size_t ng_size = 8;     // ng-neighbourhoods: each task and its ng_size - 1 nearest (1..32)
+  // Where the converged LP uses routes with cycles, the neighbourhoods grow to forbid them, up to this many
+  // tasks (ng_size..32; ng_size: off), and the master is priced again (ng_growth.h).
+  std::size_t ng_max_size = 12;
   bool heuristic_pricing = true;  // price with few labels first, exactly only when that finds nothing
   std::size_t heuristic_labels_per_task = 4;
   std::size_t max_columns_per_type = 30;  // routes added per type and round
@@ -33,6 +36,7 @@ struct ColumnGenerationResult {
   std::size_t iterations = 0;     // master solves
   std::size_t exact_rounds = 0;   // rounds priced exactly (each gives a bound)
   std::size_t columns = 0;        // routes generated
+  std::size_t ng_growths = 0;     // tasks added to ng-neighbourhoods
   std::size_t lp_checks = 0;      // makespan: duration limits tried by the bisection
   double runtime_s = 0.0;
 

@@ -131,6 +131,29 @@ TEST(ColumnGeneration, NgRelaxationAndHeuristicPricingKeepTheBoundOrdered) {
   }
 }
 
+// Neighbourhoods grown where the LP cycles (from ng-2) lift the bound over ng-2's, never above the elementary
+// routes' bound (the grown neighbourhoods still relax them), and lift it on many seeds; with the cap at the
+// starting size nothing grows.
+TEST(ColumnGeneration, GrownNeighbourhoodsLiftTheBoundTowardTheElementaryOne) {
+  int lifted = 0;
+  for (std::uint64_t seed = 800; seed < 840; ++seed) {
+    const auto c = testing::random_case(seed, 8, seed % 2 == 0);
+    ColumnGenerationOptions fixed = elementary(), grown = elementary();
+    fixed.ng_size = grown.ng_size = 2;
+    fixed.ng_max_size = 2;
+    grown.ng_max_size = 16;
+    const double full = column_generation_distance_bound(c.instance, c.travel, elementary()).bound;
+    const ColumnGenerationResult a = column_generation_distance_bound(c.instance, c.travel, fixed);
+    const ColumnGenerationResult b = column_generation_distance_bound(c.instance, c.travel, grown);
+    ASSERT_TRUE(a.converged && b.converged) << seed;
+    EXPECT_EQ(a.ng_growths, 0u);
+    EXPECT_GE(b.bound, a.bound - 1e-6 * std::abs(full)) << seed << ": " << b.summary();
+    EXPECT_LE(b.bound, full * (1 + 1e-6)) << seed << ": " << b.summary();
+    lifted += b.bound > a.bound + 1e-6 * std::abs(full);
+  }
+  EXPECT_GT(lifted, 10);
+}
+
 // Exact pricing cut by its label limit in every round still bounds the least reduced cost (the open labels'
 // completion bounds): the value is finite, never above the converged bound, nor above the DP optimum.
 // (Those completion bounds ignore every resource, so such a value is weak: validity is what is checked.)
