@@ -16,7 +16,6 @@ add_library(rescueplan_heuristics STATIC
   memetic/memetic_options.cpp
   memetic/mission_route.cpp
   memetic/mission_score_cache.cpp
-  memetic/resequence_cache.cpp
   memetic/nearest_neighbour_tour.cpp
   memetic/or_opt.cpp
   memetic/population.cpp

@@ -5,27 +5,14 @@
 
 namespace rescueplan::heuristics::memetic {
 
-std::vector<std::size_t> ResequenceRoute::held_karp_order(const DistanceMatrix& m, std::span<const std::size_t> nodes) {
+std::vector<std::size_t> ResequenceRoute::optimal_order(const SearchSolution& s, std::size_t r) {
+  const std::vector<std::size_t> nodes = s.tasks_of(r);
   std::vector<std::size_t> tasks(nodes.size());  // exact::held_karp speaks 0-based task indices
   for (std::size_t k = 0; k < nodes.size(); ++k) tasks[k] = nodes[k] - 1;
-  const exact::Tour tour = exact::held_karp(m, tasks);
-  if (tour.order.size() != nodes.size()) return {nodes.begin(), nodes.end()};  // no finite tour: keep the order
+  const exact::Tour tour = exact::held_karp(s.route(r).matrix(), tasks);
+  if (tour.order.size() != nodes.size()) return nodes;  // no finite tour: keep the order
   std::vector<std::size_t> order;
   for (std::size_t t : tour.order) order.push_back(t + 1);
-  return order;
-}
-
-std::vector<std::size_t> ResequenceRoute::optimal_order(const SearchSolution& s, std::size_t r) {
-  const SearchRoute& route = s.route(r);
-  const std::span<const std::size_t> nodes(route.nodes.data() + 1, route.size());
-  if (!ResequenceCache::keeps(nodes)) return held_karp_order(route.matrix(), nodes);
-  ResequenceCache& cache = s.data().resequence_cache();
-  const std::size_t type = route.profile->type;  // the type fixes the matrix
-  const std::uint64_t hash = ResequenceCache::hash(type, nodes);
-  std::vector<std::size_t> order;
-  if (cache.find(type, nodes, hash, order)) return order;
-  order = held_karp_order(route.matrix(), nodes);
-  cache.insert(type, nodes, hash, order);
   return order;
 }
 

@@ -15,7 +15,6 @@
 #include "formulation/travel_matrices.h"
 #include "heuristics/memetic/mission_route.h"
 #include "heuristics/memetic/mission_score_cache.h"
-#include "heuristics/memetic/resequence_cache.h"
 
 namespace rescueplan::heuristics::memetic {
 
@@ -55,10 +54,6 @@ class SearchData {
   MissionLookup prefetch_mission_score(std::size_t type, std::span<const std::size_t> nodes) const;
   MissionRouteScore mission_score(std::size_t type, std::span<const std::size_t> nodes, MissionLookup lookup) const;
 
-  // ResequenceRoute's memo of Held-Karp orders: a pure function's, so it changes no result; mutable for that
-  // reason, one per copy, so one per island (not thread-safe).
-  ResequenceCache& resequence_cache() const { return resequence_cache_; }
-
   std::size_t num_tasks() const { return demand_.size() - 1; }
   std::size_t num_vehicles() const { return vehicles_.size(); }
   std::size_t num_types() const { return type_counts_.size(); }
@@ -90,7 +85,6 @@ class SearchData {
   // Under the mission model; one per copy, so one per island.
   mutable std::optional<MissionRouteScorer> mission_scorer_;
   mutable std::optional<MissionScoreCache> mission_cache_;
-  mutable ResequenceCache resequence_cache_;
 };
 
 }  // namespace rescueplan::heuristics::memetic

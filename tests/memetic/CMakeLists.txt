@@ -8,7 +8,6 @@ rescueplan_add_test(memetic_tests
   nearest_neighbour_tour_test.cpp
   or_opt_test.cpp
   relocate_test.cpp
-  resequence_cache_test.cpp
   resequence_route_test.cpp
   split_test.cpp
   swap_star_test.cpp
