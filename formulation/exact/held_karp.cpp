@@ -1,5 +1,6 @@
 #include "formulation/exact/held_karp.h"
 
+#include <bit>
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -63,25 +64,76 @@ std::vector<std::size_t> SubsetTours::order(TaskMask s) const {
   return {tour.rbegin(), tour.rend()};
 }
 
+// One tour by pulling: each state path(t, k) takes its minimum over the tasks j of t - k, walking only the set
+// bits, and no per-subset tour is kept. SubsetTours pushes path(s, j) + m(j, k) into path(s + k, k) for s in
+// increasing order and j increasing in s, keeping the first strict minimum; every candidate of path(t, k)
+// comes from the one s = t - k, so pulling over j increasing in s compares the same sums in the same order
+// and gives the same tour, ties included (tests/exact/held_karp_test.cpp). About four times faster on the
+// memetic's short routes, which it resequences at the end of every local search.
 Tour held_karp(const DistanceMatrix& m, std::span<const std::size_t> tasks) {
-  const std::size_t k = tasks.size();
-  if (k > held_karp_max_tasks)
+  const std::size_t n = tasks.size();
+  if (n > held_karp_max_tasks)
     throw std::invalid_argument(
-        fmt::format("Held-Karp: {} tasks exceed the limit of {}", k, held_karp_max_tasks));
+        fmt::format("Held-Karp: {} tasks exceed the limit of {}", n, held_karp_max_tasks));
   std::vector<bool> seen(m.size(), false);
   for (std::size_t t : tasks) {
     if (t + 1 >= m.size()) throw std::invalid_argument(fmt::format("Held-Karp: task index {} out of range", t));
     if (seen[t + 1]) throw std::invalid_argument(fmt::format("Held-Karp: task index {} repeated", t));
     seen[t + 1] = true;
   }
-  DistanceMatrix sub(k + 1);
-  for (std::size_t i = 0; i <= k; ++i)
-    for (std::size_t j = 0; j <= k; ++j) sub(i, j) = m(i == 0 ? 0 : tasks[i - 1] + 1, j == 0 ? 0 : tasks[j - 1] + 1);
-  const SubsetTours tours(sub, k);
-  const TaskMask all = static_cast<TaskMask>((std::size_t{1} << k) - 1);
   Tour result;
-  result.length_m = tours.length(all);
-  for (std::size_t local : tours.order(all)) result.order.push_back(tasks[local]);
+  if (n == 0) {
+    result.length_m = 0.0;
+    return result;
+  }
+  const std::size_t size = n + 1;  // local 0 the base, k + 1 task k
+  std::vector<double> d(size * size);
+  for (std::size_t i = 0; i < size; ++i)
+    for (std::size_t j = 0; j < size; ++j) d[i * size + j] = m(i == 0 ? 0 : tasks[i - 1] + 1, j == 0 ? 0 : tasks[j - 1] + 1);
+  const std::size_t full = std::size_t{1} << n;
+  std::vector<double> path(full * n, inf);
+  std::vector<std::uint8_t> parent(full * n, none);
+  for (std::size_t j = 0; j < n; ++j) path[(std::size_t{1} << j) * n + j] = d[j + 1];
+  for (std::size_t t = 1; t < full; ++t) {
+    if (std::has_single_bit(t)) continue;
+    for (std::size_t kb = t; kb != 0; kb &= kb - 1) {
+      const auto k = static_cast<std::size_t>(std::countr_zero(kb));
+      const std::size_t s = t & ~(std::size_t{1} << k);
+      const double* row = &path[s * n];
+      double best = inf;
+      std::uint8_t from = none;
+      for (std::size_t jb = s; jb != 0; jb &= jb - 1) {
+        const auto j = static_cast<std::size_t>(std::countr_zero(jb));
+        if (row[j] == inf) continue;
+        const double cand = row[j] + d[(j + 1) * size + k + 1];
+        if (cand < best) {
+          best = cand;
+          from = static_cast<std::uint8_t>(j);
+        }
+      }
+      path[t * n + k] = best;
+      parent[t * n + k] = from;
+    }
+  }
+  const std::size_t all = full - 1;
+  std::size_t last = n;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (path[all * n + j] == inf) continue;
+    const double back = path[all * n + j] + d[(j + 1) * size];
+    if (back < result.length_m) {
+      result.length_m = back;
+      last = j;
+    }
+  }
+  if (last == n) return result;  // no finite tour
+  result.order.resize(n);
+  std::size_t mask = all, j = last;
+  for (std::size_t pos = n; pos-- > 0;) {
+    result.order[pos] = tasks[j];
+    const std::uint8_t before = parent[mask * n + j];
+    mask &= ~(std::size_t{1} << j);
+    j = before;
+  }
   return result;
 }
 

@@ -1,8 +1,6 @@
 #pragma once
 // Resequence: route r is visited in the Held-Karp optimal order of its own tasks (same tasks, same load and
-// service, length never longer): exact::held_karp's order (formulation/exact/held_karp.h), up to 12 tasks by
-// an equivalent DP of its own that walks only the set bits (resequence_route.cpp says why the order is the
-// same one, ties included).
+// service, length never longer): exact::held_karp's order (formulation/exact/held_karp.h).
 
 #include <span>
 

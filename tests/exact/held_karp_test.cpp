@@ -1,6 +1,8 @@
 #include "formulation/exact/held_karp.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <gtest/gtest.h>
 #include <numeric>
 
@@ -93,6 +95,66 @@ TEST(HeldKarp, OrderOfASubsetIsAnOptimalPermutationOfIt) {
     EXPECT_NEAR(route_length(m, tour.order), brute_force_length(m, tasks), 1e-9) << "trial " << trial;
     EXPECT_NEAR(tour.length_m, route_length(m, tour.order), 1e-9) << "trial " << trial;
   }
+}
+
+// Small integer coordinates with Manhattan distances (many tours of equal length, so the tie-break shows),
+// asymmetric now and then, some pairs unreachable.
+DistanceMatrix tie_heavy(Rng& rng, std::size_t nodes, double unreachable_share) {
+  std::vector<int> x(nodes), y(nodes);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    x[i] = static_cast<int>(rng.below(4));
+    y[i] = static_cast<int>(rng.below(4));
+  }
+  DistanceMatrix m(nodes);
+  for (std::size_t i = 0; i < nodes; ++i)
+    for (std::size_t j = 0; j < nodes; ++j) {
+      if (i == j) continue;
+      m(i, j) = std::abs(x[i] - x[j]) + std::abs(y[i] - y[j]) + (rng.bernoulli(0.1) ? 1 : 0);
+      if (rng.bernoulli(unreachable_share)) m(i, j) = DistanceMatrix::unreachable;
+    }
+  return m;
+}
+
+// The single tour (held_karp pulls over the set bits) is SubsetTours' tour of the whole set (which pushes),
+// the same order among tours of equal length, in every input order: the memetic's search depends on it.
+TEST(HeldKarp, SingleTourIsTheSubsetTablesTourTiesIncluded) {
+  Rng rng(3);
+  int differ_by_input_order = 0, no_tour = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const DistanceMatrix m = tie_heavy(rng, 16, trial % 3 == 0 ? 0.3 : 0.0);
+    std::vector<std::size_t> all;
+    for (std::size_t t = 0; t < 15; ++t) all.push_back(t);
+    rng.shuffle(all);
+    const std::size_t k = 1 + static_cast<std::size_t>(rng.below(std::uint64_t{13}));
+    std::vector<std::size_t> tasks(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k));
+    std::vector<std::size_t> first_order;
+    for (int round = 0; round < 2; ++round) {
+      DistanceMatrix sub(k + 1);
+      for (std::size_t i = 0; i <= k; ++i)
+        for (std::size_t j = 0; j <= k; ++j) sub(i, j) = m(i == 0 ? 0 : tasks[i - 1] + 1, j == 0 ? 0 : tasks[j - 1] + 1);
+      const SubsetTours tours(sub, k);
+      const TaskMask whole = static_cast<TaskMask>((std::size_t{1} << k) - 1);
+      std::vector<std::size_t> expected;
+      for (std::size_t local : tours.order(whole)) expected.push_back(tasks[local]);
+      const Tour tour = held_karp(m, tasks);
+      ASSERT_EQ(tour.order, expected) << "trial " << trial;
+      if (std::isfinite(tours.length(whole))) {
+        ASSERT_EQ(tour.length_m, tours.length(whole)) << "trial " << trial;
+      } else {
+        ASSERT_FALSE(std::isfinite(tour.length_m)) << "trial " << trial;
+      }
+      if (round == 0) {
+        first_order = tour.order;
+        no_tour += tour.order.empty();
+      } else {
+        differ_by_input_order += tour.order != first_order;
+      }
+      rng.shuffle(tasks);
+    }
+  }
+  // The trials reached the cases that matter: ties broken by the input order, and no finite tour.
+  EXPECT_GT(differ_by_input_order, 20);
+  EXPECT_GT(no_tour, 5);
 }
 
 TEST(HeldKarp, RefusesRepeatedOrOutOfRangeTasksAndTooManyTasks) {

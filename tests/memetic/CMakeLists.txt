@@ -1,6 +1,5 @@
 rescueplan_add_test(memetic_tests
   bounded_delta_test.cpp
-  held_karp_order_test.cpp
   islands_test.cpp
   local_search_test.cpp
   memetic_test.cpp
