@@ -1,8 +1,23 @@
 #include "heuristics/memetic/search_solution.h"
 
 #include <cmath>
+#include <utility>
 
 namespace rescueplan::heuristics::memetic {
+namespace {
+
+// A route's arrays by position, exchanged whole: a trial moves them aside and back this way, so that each
+// array a route keeps is named once.
+void swap_positions(SearchRoute& a, SearchRoute& b) {
+  std::swap(a.nodes, b.nodes);
+  std::swap(a.fwd, b.fwd);
+  std::swap(a.bwd, b.bwd);
+  std::swap(a.edge, b.edge);
+  std::swap(a.load, b.load);
+  std::swap(a.service, b.service);
+}
+
+}  // namespace
 
 SearchSolution::SearchSolution(const SearchData& data, const std::vector<std::vector<std::size_t>>& routes)
     : data_(&data), routes_(data.num_vehicles()), route_of_(data.num_tasks() + 1, no_route),
@@ -29,12 +44,7 @@ void SearchSolution::set_route(std::size_t ri, std::span<const std::size_t> task
   for (Trial& t : trial_)
     if (t.route == ri && !t.moved) {
       // Kept for undo_trial; `tasks` may be a view of the nodes, which stay where they are, untouched.
-      std::swap(r.nodes, t.before.nodes);
-      std::swap(r.fwd, t.before.fwd);
-      std::swap(r.bwd, t.before.bwd);
-      std::swap(r.edge, t.before.edge);
-      std::swap(r.load, t.before.load);
-      std::swap(r.service, t.before.service);
+      swap_positions(r, t.before);
       t.before.mission = r.mission;
       t.moved = true;
     }
@@ -83,12 +93,7 @@ void SearchSolution::undo_trial() {
     if (t.route == no_route) continue;
     SearchRoute& r = routes_[t.route];
     if (t.moved) {
-      std::swap(r.nodes, t.before.nodes);
-      std::swap(r.fwd, t.before.fwd);
-      std::swap(r.bwd, t.before.bwd);
-      std::swap(r.edge, t.before.edge);
-      std::swap(r.load, t.before.load);
-      std::swap(r.service, t.before.service);
+      swap_positions(r, t.before);
       r.mission = t.before.mission;
     }
     for (std::size_t i = 1; i + 1 < r.nodes.size(); ++i) {
