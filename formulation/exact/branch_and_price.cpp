@@ -76,12 +76,6 @@ struct LaterOrWeaker {
   bool operator()(const Node& a, const Node& b) const { return a.bound > b.bound || (a.bound == b.bound && a.id > b.id); }
 };
 
-bool elementary(const std::vector<std::size_t>& tasks) {
-  std::vector<std::size_t> sorted = tasks;
-  std::sort(sorted.begin(), sorted.end());
-  return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
-}
-
 double fractional_part_distance(double v) {  // distance to the nearest integer
   return std::abs(v - std::round(v));
 }
@@ -146,7 +140,7 @@ class Search {
   // Separation at a converged node: capacity cuts first, subset-row cuts when none is violated.
   bool separate_capacity_cuts();
   bool separate_subset_row_cuts();
-  bool subset_row_room() const;  // whether another subset-row cut may join
+  std::size_t subset_row_room() const;  // how many more subset-row cuts may join
   bool enumeration_applies() const;
   // At a converged node: the cycles of the LP's routes join the ng-neighbourhoods (BranchAndPriceOptions::
   // ng_max_size), the routes these forbid leave the master. False when nothing grew.
@@ -241,7 +235,7 @@ bool Search::add_column(std::size_t slot, std::vector<std::size_t> tasks, double
   Column c;
   c.slot = slot;
   c.cost = cost;
-  c.elementary = elementary(tasks);
+  c.elementary = detail::elementary(tasks);
   c.tasks = std::move(tasks);
   std::vector<std::pair<int, double>> cut_entries;
   for (std::size_t k = 0; k < cuts_.size(); ++k)
@@ -279,14 +273,16 @@ bool Search::separate_capacity_cuts() {
   return false;
 }
 
-bool Search::subset_row_room() const {
-  return o_.subset_row_cuts && n_ <= 100 && subset_rows_.size() < std::min(o_.max_subset_row_cuts, detail::max_subset_rows);
+std::size_t Search::subset_row_room() const {
+  // The pricer holds at most 128 of them (a bit each in its labels), and the separation enumerates n^3 triples.
+  if (!o_.subset_row_cuts || n_ > 100) return 0;
+  const std::size_t most = std::min(o_.max_subset_row_cuts, detail::max_subset_rows);
+  return most - std::min(most, subset_rows_.size());
 }
 
 bool Search::separate_subset_row_cuts() {
-  // The pricer holds at most 128 of them (a bit each in its labels), and the separation enumerates n^3 triples.
-  if (!subset_row_room()) return false;
-  const std::size_t room = std::min(o_.max_subset_row_cuts, detail::max_subset_rows) - subset_rows_.size();
+  const std::size_t room = subset_row_room();
+  if (room == 0) return false;
   std::vector<detail::WeightedRoute> routes;
   const double* x = master_->primal();
   for (const Column& c : columns_)
@@ -473,7 +469,8 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
     if (!complete) return Outcome::stopped;  // a limit cut the exact pricing: the bound so far stands
     if (any && add_found()) continue;
     // Converged: the node's LP optimum over ng-routes with the cuts so far.
-    if (row_duals.empty()) without_rows_ = {duals, penalties, value - 1e-9 * magnitude, slot_least};
+    if (o_.route_enumeration && row_duals.empty())
+      without_rows_ = {duals, penalties, value - 1e-9 * magnitude, slot_least};
     if (master_->artificial_use() <= 1e-7 && grow_neighbourhoods()) continue;
     if (cut_rounds < max_cut_rounds && master_->artificial_use() <= 1e-7) {
       if (separate_capacity_cuts()) {
@@ -481,7 +478,7 @@ Search::Outcome Search::solve_node(Node& node, bool root, std::vector<Node>& chi
         continue;
       }
       // The enumeration's best chance may be now, before the first subset-row cut (DualsWithoutRows).
-      if (row_duals.empty() && subset_row_room() && enumeration_applies())
+      if (row_duals.empty() && subset_row_room() > 0 && enumeration_applies())
         if (const std::optional<Outcome> closed = enumerate_with(
                 {&duals, &penalties, &row_duals, value - 1e-9 * magnitude, slot_least}, failed_gap_without_rows_))
           return *closed;

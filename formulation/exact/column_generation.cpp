@@ -57,11 +57,7 @@ Run generate(const std::vector<TypeSlot>& slots, std::size_t n, bool feasibility
   std::vector<Held> held;
   const auto add = [&](std::size_t k, const RouteColumn& c) {
     const int index = master.add(k, c);
-    for (std::size_t a = 1; a < c.tasks.size(); ++a)
-      if (std::find(c.tasks.begin(), c.tasks.begin() + static_cast<std::ptrdiff_t>(a), c.tasks[a]) != c.tasks.begin() + static_cast<std::ptrdiff_t>(a)) {
-        held.push_back({k, index, c.tasks});  // only routes that repeat a task can leave the master
-        break;
-      }
+    if (!detail::elementary(c.tasks)) held.push_back({k, index, c.tasks});  // only these can leave the master
   };
   for (std::size_t k = 0; k < slots.size(); ++k) {
     hoods.push_back(slots[k].neighbourhoods);

@@ -11,6 +11,12 @@ bool holds(const std::vector<std::size_t>& hood, std::size_t task) {
 
 }  // namespace
 
+bool elementary(const std::vector<std::size_t>& route) {
+  std::vector<std::size_t> sorted = route;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
 std::vector<int> eligible_places(const std::vector<std::size_t>& eligible, std::size_t n) {
   std::vector<int> place(n, -1);
   for (std::size_t i = 0; i < eligible.size(); ++i) place[eligible[i]] = static_cast<int>(i);

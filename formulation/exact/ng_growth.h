@@ -14,6 +14,9 @@ namespace rescueplan::exact::detail {
 // position's own task first.
 using Neighbourhoods = std::vector<std::vector<std::size_t>>;
 
+// Whether the route visits each of its tasks once (an ng-route may repeat one).
+bool elementary(const std::vector<std::size_t>& route);
+
 // By task (of n), its position in `eligible`, or -1.
 std::vector<int> eligible_places(const std::vector<std::size_t>& eligible, std::size_t n);
 
