@@ -219,8 +219,10 @@ LowerBoundReport lower_bounds(const Instance& instance, const TravelMatrices& tr
       walk_types.push_back({&closed[slot], type.payload_kg, type.range_m, type.count * type.sorties});
     }
     const double floor = std::max(report.bounds[0].value, report.bounds[1].value);
-    add(detail::walk_lagrangian_bound(walk_types, tasks, std::isfinite(floor) ? floor : 0.0, options.upper_bound),
-        "walk relaxation (Lagrangian)");
+    const double walk =
+        detail::walk_lagrangian_bound(walk_types, tasks, std::isfinite(floor) ? floor : 0.0, options.upper_bound, options.deadline);
+    if (past(options.deadline)) report.stopped_by_deadline = true;  // its value so far is still valid
+    if (std::isfinite(walk)) add(walk, "walk relaxation (Lagrangian)");  // -inf: stopped before its first value
   }
 
   // The set-partitioning LP is a makespan or distance bound: latency has none.

@@ -179,7 +179,7 @@ Walk cheapest_walk(const Pricing& p, const std::vector<double>& y, std::size_t n
 }  // namespace
 
 double walk_lagrangian_bound(const std::vector<WalkType>& types, const std::vector<Task>& tasks, double floor,
-                             double upper_bound) {
+                             double upper_bound, const std::optional<std::chrono::steady_clock::time_point>& deadline) {
   const std::size_t n = tasks.size();
   if (n == 0) return 0.0;
   std::vector<Pricing> pricing;
@@ -201,6 +201,7 @@ double walk_lagrangian_bound(const std::vector<WalkType>& types, const std::vect
   double best = -inf, lambda = 1.0;
   int stalled = 0;
   for (std::size_t it = 0; it < iterations; ++it) {
+    if (deadline && std::chrono::steady_clock::now() >= *deadline) break;
     double value = 0.0, magnitude = 0.0;
     for (double v : y) value += v, magnitude += std::abs(v);
     std::vector<double> g(n, 1.0);

@@ -5,11 +5,14 @@
 #include "brute_force.h"
 #include "formulation/benchmark_io.h"
 #include "formulation/exact/exact_dp.h"
+#include "formulation/exact/walk_bound.h"
 #include "formulation/load_instance.h"
 #include "formulation/scenario_generator.h"
 
 namespace rescueplan::exact {
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const LowerBound& named(const LowerBoundReport& r, const std::string& prefix) {
   for (const LowerBound& b : r.bounds)
@@ -218,6 +221,25 @@ TEST(LowerBounds, StayValidWhenAVehicleFliesSeveralSorties) {
   // The sortie workload sees both sorties: entries of 30 and 60 s, two legs home of at least 30 s and the
   // 100 s turnaround, 250 s (the optimum flies 280 s).
   EXPECT_NEAR(named(lower_bounds(instance, travel, {Objective::makespan}), "sortie workload").value, 250.0, 1e-6);
+}
+
+// The walk relaxation stops at its deadline with the best value so far, valid as every value of the ascent
+// is: never above the value without a deadline, and none (-infinity) when the deadline has already passed.
+TEST(LowerBounds, WalkRelaxationStopsAtItsDeadlineWithAValidValue) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const auto c = testing::random_case(seed, 9, false);
+    std::vector<detail::WalkType> types;
+    for (const VehicleType& t : c.instance.vehicle_types())
+      types.push_back({t.kind == VehicleKind::air ? &c.travel.air : &c.travel.ground, t.payload_kg, t.range_m,
+                       t.count * t.sorties});
+    const double full = detail::walk_lagrangian_bound(types, c.instance.tasks(), 0.0, kInf);
+    const double none = detail::walk_lagrangian_bound(types, c.instance.tasks(), 0.0, kInf,
+                                                      std::chrono::steady_clock::now());
+    EXPECT_EQ(none, -kInf) << seed;
+    const double soon = detail::walk_lagrangian_bound(types, c.instance.tasks(), 0.0, kInf,
+                                                      std::chrono::steady_clock::now() + std::chrono::milliseconds(1));
+    EXPECT_LE(soon, full) << seed;
+  }
 }
 
 }  // namespace
