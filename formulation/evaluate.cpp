@@ -162,6 +162,10 @@ RouteMetrics evaluate_route(const Instance& instance, const Route& route) {
         arrival = time_at((*places)[i]);
       } else {
         arrival = stop_arc[i] / type.speed_mps + service_s + clock_extra_s;
+        if (arrival < task.release_s) {  // early: it waits there until the task is released
+          clock_extra_s += task.release_s - arrival;
+          arrival = task.release_s;
+        }
       }
       m.arrivals_s.push_back(arrival);
       m.weighted_latency_s += task.priority * arrival;

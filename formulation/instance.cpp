@@ -140,6 +140,12 @@ Instance::Instance(Data data) : data_(std::move(data)) {
       require_positive(t.deadline_s, at("tasks", k, "deadline"));
       require_at_most(t.deadline_s, max_time_s, "s", at("tasks", k, "deadline"));
     }
+    require_finite(t.release_s, at("tasks", k, "release"));
+    require_non_negative(t.release_s, at("tasks", k, "release"));
+    require_at_most(t.release_s, max_time_s, "s", at("tasks", k, "release"));
+    if (t.has_deadline() && t.release_s > t.deadline_s)
+      throw InvalidInstance(at("tasks", k, "release"),
+                            fmt::format("{:g} s is after the task's deadline, {:g} s", t.release_s, t.deadline_s));
     bool carried = false;
     for (const VehicleType& v : d.vehicle_types) carried = carried || (v.count > 0 && t.demand_kg <= v.payload_kg);
     if (!carried)
@@ -170,6 +176,7 @@ Instance::Instance(Data data) : data_(std::move(data)) {
       std::any_of(d.vehicle_types.begin(), d.vehicle_types.end(), [](const VehicleType& v) { return v.sorties > 1; });
   has_ready_times_ =
       std::any_of(d.vehicle_types.begin(), d.vehicle_types.end(), [](const VehicleType& v) { return v.ready_s > 0.0; });
+  has_release_times_ = std::any_of(d.tasks.begin(), d.tasks.end(), [](const Task& t) { return t.has_release(); });
 }
 
 std::optional<std::size_t> Instance::task_index(const std::string& id) const {

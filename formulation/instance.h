@@ -63,8 +63,12 @@ struct Task {
   double service_time_s = 0.0;
   double priority = 1.0;            // triage weight in the latency objective (e.g. 9 critical, 3, 1 minor)
   double deadline_s = no_deadline;  // latest arrival; a hard constraint under every objective
+  // Earliest arrival: when the casualty becomes known (a call, a find). A vehicle there sooner waits, and its
+  // arrival, the start of service, is the release.
+  double release_s = 0.0;
 
   bool has_deadline() const { return deadline_s != no_deadline; }
+  bool has_release() const { return release_s > 0.0; }
 };
 
 struct VehicleType {
@@ -155,9 +159,14 @@ class Instance {
   bool has_multiple_sorties() const { return has_multiple_sorties_; }
   // Whether some type is ready only after time 0 (VehicleType::ready_s).
   bool has_ready_times() const { return has_ready_times_; }
-  // Whether routes must be timed by the mission model (sortie_schedule.h): deadlines, several sorties or
-  // vehicles ready after time 0. The paper model's shortcuts (a route is its length) do not hold then.
-  bool has_mission_timing() const { return has_deadlines_ || has_multiple_sorties_ || has_ready_times_; }
+  // Whether some task may be reached only after time 0 (Task::release_s).
+  bool has_release_times() const { return has_release_times_; }
+  // Whether routes must be timed by the mission model (sortie_schedule.h): deadlines, several sorties,
+  // vehicles ready after time 0 or tasks released after it. The paper model's shortcuts (a route is its
+  // length) do not hold then.
+  bool has_mission_timing() const {
+    return has_deadlines_ || has_multiple_sorties_ || has_ready_times_ || has_release_times_;
+  }
 
   std::size_t num_tasks() const { return data_.tasks.size(); }
   // The point of location index i: 0 the base, 1..n the tasks.
@@ -178,6 +187,7 @@ class Instance {
   bool has_deadlines_ = false;
   bool has_multiple_sorties_ = false;
   bool has_ready_times_ = false;
+  bool has_release_times_ = false;
 };
 
 const char* to_string(Blocks blocks);

@@ -7,7 +7,7 @@ const KnownFields& scenario_fields() {
       {"", {"name", "origin", "bounds", "base", "safety_distance", "obstacles", "tasks", "vehicle_types"}},
       {"origin", {"lat", "lon"}},
       {"obstacles[]", {"center", "radius", "blocks"}},
-      {"tasks[]", {"id", "position", "demand", "service_time", "priority", "deadline"}},
+      {"tasks[]", {"id", "position", "demand", "service_time", "priority", "deadline", "release"}},
       {"vehicle_types[]",
        {"name", "kind", "count", "speed", "range", "payload", "energy_per_meter", "min_turn_radius", "sorties",
         "turnaround"}},

@@ -22,7 +22,7 @@ const std::pair<EventType, const char*> event_names[] = {{EventType::new_task, "
 const KnownFields& event_fields() {
   static const KnownFields fields{{
       {"[]", {"time", "type", "task", "obstacle", "vehicle", "factor"}},
-      {"[].task", {"id", "position", "demand", "service_time", "priority", "deadline"}},
+      {"[].task", {"id", "position", "demand", "service_time", "priority", "deadline", "release"}},
       {"[].obstacle", {"center", "radius", "blocks"}},
   }};
   return fields;
@@ -174,6 +174,7 @@ std::string events_to_json(const MissionEvents& events) {
                 {"service_time", e.task.service_time_s}};
         if (e.task.priority != 1.0) t["priority"] = e.task.priority;
         if (e.task.has_deadline()) t["deadline"] = e.task.deadline_s;
+        if (e.task.has_release()) t["release"] = e.task.release_s;
         o["task"] = std::move(t);
         break;
       }

@@ -31,6 +31,10 @@ std::optional<RouteClock> RouteClock::of(const Instance& instance, const Route& 
     const double a = stops->arc_m[s];
     const std::size_t task = stops->tasks[s];
     const double d = task == static_cast<std::size_t>(-1) ? type->turnaround_s : instance.tasks()[task].service_time_s;
+    // Early for a task's release, it takes the leg there slower and arrives at the release, as a speed
+    // profile that honours the release writes it (docs/formats.md, "Timing").
+    if (task != static_cast<std::size_t>(-1) && a / type->speed_mps + dwell < instance.tasks()[task].release_s)
+      dwell = instance.tasks()[task].release_s - a / type->speed_mps;
     knots.push_back({a, a / type->speed_mps + dwell});
     dwell += d;
     knots.push_back({a, a / type->speed_mps + dwell});

@@ -48,6 +48,7 @@ Task json_fields::read_task(const json& o, const std::string& path) {
          number_or(o, path, "service_time", 0.0)};
   t.priority = number_or(o, path, "priority", 1.0);
   t.deadline_s = number_or(o, path, "deadline", no_deadline);
+  t.release_s = number_or(o, path, "release", 0.0);
   return t;
 }
 
@@ -140,6 +141,7 @@ std::string scenario_to_json(const Instance& instance) {
                {"service_time", t.service_time_s}};
     if (t.priority != 1.0) task["priority"] = t.priority;
     if (t.has_deadline()) task["deadline"] = t.deadline_s;
+    if (t.has_release()) task["release"] = t.release_s;
     tasks.push_back(std::move(task));
   }
   root["tasks"] = tasks;

@@ -14,6 +14,7 @@ void SortieCutSearch::reset(const Instance& instance, const VehicleType& type, c
   type_ = &type;
   m_ = &m;
   latency_ = objective == Objective::latency;
+  releases_ = instance.has_release_times();
   objective_ = objective;
   max_sorties_ = static_cast<std::size_t>(std::max(type.sorties, 1));
   tasks_.clear();
@@ -53,6 +54,24 @@ void SortieCutSearch::insert_pareto(std::vector<std::size_t>& front, const Label
   std::erase_if(front, [&](std::size_t i) { return dominates(candidate, store_[i]); });
   store_.push_back(candidate);
   front.push_back(store_.size() - 1);
+}
+
+bool SortieCutSearch::time_sortie(std::size_t first, std::size_t last, double start, double& finish,
+                                  double& latency) const {
+  double clock = start;
+  latency = 0.0;
+  std::size_t at = 0;
+  for (std::size_t k = first; k <= last; ++k) {
+    const Task& task = instance_->tasks()[tasks_[k]];
+    clock += (*m_)(at, tasks_[k] + 1) / type_->speed_mps;
+    clock = std::max(clock, task.release_s);
+    if (!within_limit(clock, task.deadline_s)) return false;
+    latency += task.priority * clock;
+    clock += task.service_time_s;
+    at = tasks_[k] + 1;
+  }
+  finish = clock + (*m_)(at, 0) / type_->speed_mps;
+  return true;
 }
 
 void SortieCutSearch::push_back(std::size_t task_index) {
@@ -116,9 +135,17 @@ void SortieCutSearch::push_back(std::size_t task_index) {
         // when the slack test is close.
         if (start > s.latest_start + 1e-9 * std::max(1.0, std::abs(s.latest_start))) continue;
         Label next;
-        next.finish_s = start + s.duration;
         next.distance_m = parent.distance_m + s.length;
-        next.secondary = latency_ ? parent.secondary + s.weight * start + s.relative_latency : next.distance_m;
+        if (releases_) {
+          // A later start still never helps (waiting for a release only absorbs slack), so the labels'
+          // dominance holds; only the arithmetic of a sortie's times changes.
+          double latency = 0.0;
+          if (!time_sortie(s.start, j, start, next.finish_s, latency)) continue;
+          next.secondary = latency_ ? parent.secondary + latency : next.distance_m;
+        } else {
+          next.finish_s = start + s.duration;
+          next.secondary = latency_ ? parent.secondary + s.weight * start + s.relative_latency : next.distance_m;
+        }
         next.served = j + 1;
         next.parent = li;
         insert_pareto(target, next);

@@ -60,12 +60,17 @@ class SortieCutSearch {
     return fronts_[served * (max_sorties_ + 1) + sorties];
   }
   void insert_pareto(std::vector<std::size_t>& front, const Label& candidate);
+  // Tasks [first, last] as one sortie leaving the base at `start`, timed as schedule_sorties times them:
+  // false when one is reached after its deadline. With release times a sortie's arrivals are no longer
+  // its start plus offsets (an early vehicle waits), so labels are timed this way instead.
+  bool time_sortie(std::size_t first, std::size_t last, double start, double& finish, double& latency) const;
 
   const Instance* instance_ = nullptr;
   const VehicleType* type_ = nullptr;
   const DistanceMatrix* m_ = nullptr;
   Objective objective_ = Objective::makespan;
   bool latency_ = false;
+  bool releases_ = false;                   // some task is released after 0
   std::size_t max_sorties_ = 0;             // the type's count; 1: no labels (the route is timed as it is)
   std::vector<std::size_t> tasks_;
   // Row j: the sorties ending with task j that are kept, by start ascending, at [row_begin_[j], row_begin_[j + 1]).

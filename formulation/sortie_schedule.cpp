@@ -37,6 +37,7 @@ void schedule_sorties(const Instance& instance, const VehicleType& type, const D
       const double leg = m(at, tasks[next] + 1);
       length += leg;
       clock += leg / type.speed_mps;
+      clock = std::max(clock, task.release_s);  // early: it waits there (0 changes nothing)
       s.arrivals_s.push_back(clock);
       s.weighted_latency_s += task.priority * clock;
       if (!within_limit(clock, task.deadline_s)) ++s.late_tasks;

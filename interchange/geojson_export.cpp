@@ -59,6 +59,7 @@ std::string geojson_export(const Instance& instance, const Plan& plan, const Geo
     ojson props{{"role", "task"},         {"id", t.id},           {"demand", t.demand_kg},
                 {"service_time", t.service_time_s}, {"priority", t.priority}};
     if (t.has_deadline()) props["deadline"] = t.deadline_s;
+    if (t.has_release()) props["release"] = t.release_s;
     if (const auto v = vehicle_of(plan, t.id)) props["vehicle"] = *v;
     if (const auto a = arrival_of(plan, t.id)) props["arrival"] = *a;
     features.push_back(feature({{"type", "Point"}, {"coordinates", position(geo, t.position)}}, std::move(props)));

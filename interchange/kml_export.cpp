@@ -96,6 +96,7 @@ std::string kml_export(const Instance& instance, const Plan& plan, const Georefe
                                                           {"service_time", number(t.service_time_s)},
                                                           {"priority", number(t.priority)}};
     if (t.has_deadline()) data.emplace_back("deadline", number(t.deadline_s));
+    if (t.has_release()) data.emplace_back("release", number(t.release_s));
     if (const auto v = vehicle_of(plan, t.id)) data.emplace_back("vehicle", *v);
     if (const auto a = arrival_of(plan, t.id)) data.emplace_back("arrival", number(*a));
     w.placemark(t.id, "", w.point(t.position), data);

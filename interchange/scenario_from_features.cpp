@@ -190,6 +190,7 @@ ImportedScenario scenario_from_features(const std::vector<GeoFeature>& features,
       t.service_time_s = r.number(f, "service_time").value_or(0.0);
       t.priority = r.number(f, "priority").value_or(1.0);
       t.deadline_s = r.number(f, "deadline").value_or(no_deadline);
+      t.release_s = r.number(f, "release").value_or(0.0);
       d.tasks.push_back(std::move(t));
     } else if (roles[k] == "obstacle") {
       Obstacle o;

@@ -43,6 +43,8 @@ inline constexpr std::array scenario_refusals{
     // The medical mission fields (docs/formats.md).
     ScenarioRefusal{"NegativePriority", "tasks[1].priority", "must be >= 0, got -1"},
     ScenarioRefusal{"ZeroDeadline", "tasks[0].deadline", "must be > 0, got 0"},
+    ScenarioRefusal{"NegativeRelease", "tasks[1].release", "must be >= 0, got -5"},
+    ScenarioRefusal{"ReleaseAfterDeadline", "tasks[1].release", "500 s is after the task's deadline, 400 s"},
     ScenarioRefusal{"FractionalSorties", "vehicle_types[0].sorties", "expected an integer, got 2.5"},
     ScenarioRefusal{"ZeroSorties", "vehicle_types[1].sorties", "must be an integer between 1 and 1000, got 0"},
     ScenarioRefusal{"NegativeTurnaround", "vehicle_types[0].turnaround", "must be >= 0, got -30"},

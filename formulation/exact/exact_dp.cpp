@@ -297,6 +297,8 @@ std::string ExactDpOptions::invalid_reason() const {
 SolveResult solve_exact_dp(const Instance& instance, const TravelMatrices& travel, const ExactDpOptions& options) {
   if (const std::string why = options.invalid_reason(); !why.empty()) throw std::invalid_argument("exact DP: " + why);
   const std::size_t n = instance.num_tasks();
+  if (instance.has_release_times())
+    throw std::invalid_argument("exact DP: tasks released after 0 (tasks[].release) are not modelled");
   if (n > options.max_tasks)
     throw std::invalid_argument(fmt::format(
         "exact DP: {} tasks exceed the limit of {} (ExactDpOptions::max_tasks, at most {}; time grows as 3^n)", n,

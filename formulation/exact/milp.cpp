@@ -31,6 +31,11 @@ std::string milp_unsupported(const Instance& instance, Objective objective) {
       break;
     }
   for (const Task& task : instance.tasks())
+    if (task.has_release()) {
+      missing.push_back(fmt::format("release times ({} has one)", task.id));
+      break;
+    }
+  for (const Task& task : instance.tasks())
     if (task.has_deadline()) {
       missing.push_back(fmt::format("deadlines ({} has one)", task.id));
       break;

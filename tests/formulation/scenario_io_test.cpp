@@ -68,6 +68,8 @@ TEST(ScenarioRefusal, EmptyFleetHasNoVehicleTypes) { expect_refused("EmptyFleet"
 TEST(ScenarioRefusal, DemandExceedingEveryPayloadNamesTheTask) { expect_refused("DemandExceedsEveryPayload"); }
 TEST(ScenarioRefusal, NegativePriorityMustBeNonNegative) { expect_refused("NegativePriority"); }
 TEST(ScenarioRefusal, ZeroDeadlineMustBePositive) { expect_refused("ZeroDeadline"); }
+TEST(ScenarioRefusal, NegativeReleaseMustBeNonNegative) { expect_refused("NegativeRelease"); }
+TEST(ScenarioRefusal, ReleaseAfterTheDeadlineNamesBoth) { expect_refused("ReleaseAfterDeadline"); }
 TEST(ScenarioRefusal, FractionalSortiesMustBeAnInteger) { expect_refused("FractionalSorties"); }
 TEST(ScenarioRefusal, ZeroSortiesIsOutOfRange) { expect_refused("ZeroSorties"); }
 TEST(ScenarioRefusal, NegativeTurnaroundMustBeNonNegative) { expect_refused("NegativeTurnaround"); }
@@ -88,9 +90,21 @@ TEST(ScenarioMissionFields, ReadWriteAndReadAgainKeepThem) {
   EXPECT_EQ(again.vehicle_types()[0].turnaround_s, 60.0);
 }
 
+TEST(ScenarioMissionFields, AReleaseIsReadWrittenAndReadAgain) {
+  Instance::Data d = read_scenario(testing::test_data("validation/MissionScenario.json")).data();
+  d.tasks[1].release_s = 120.0;
+  const Instance first(d);
+  EXPECT_TRUE(first.has_release_times());
+  const std::string json = scenario_to_json(first);
+  EXPECT_NE(json.find("\"release\": 120"), std::string::npos) << json;
+  const Instance again = parse_scenario(json, "again.json");
+  EXPECT_EQ(again.tasks()[1].release_s, 120.0);
+  EXPECT_FALSE(again.tasks()[0].has_release());
+}
+
 TEST(ScenarioMissionFields, AScenarioOfThePapersModelIsWrittenWithoutThem) {
   const std::string json = scenario_to_json(read_scenario(scenario_fixture("Valid")));
-  for (const char* key : {"priority", "deadline", "sorties", "turnaround"}) EXPECT_EQ(json.find(key), std::string::npos) << key;
+  for (const char* key : {"priority", "deadline", "release", "sorties", "turnaround"}) EXPECT_EQ(json.find(key), std::string::npos) << key;
 }
 
 // A fixture added to the folder without an entry in the table would go untested.

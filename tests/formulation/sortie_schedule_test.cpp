@@ -125,8 +125,11 @@ std::optional<SortieSchedule> best_by_enumeration(const Instance& instance, cons
   return best;
 }
 
-TEST(SortieSchedule, BestCutEqualsTheBestOfEveryCut) {
-  Rng rng(7);
+// Random routes on the line scenario's type, each best cut against every cut enumerated; `releases`: some
+// tasks released after 0, so that an early vehicle waits.
+void expect_best_cut_is_best_of_every_cut(bool releases) {
+  Rng rng(releases ? 11 : 7);
+  int waits = 0;
   int feasible = 0, infeasible = 0;
   for (int trial = 0; trial < 300; ++trial) {
     Instance::Data d = line_data();
@@ -139,6 +142,7 @@ TEST(SortieSchedule, BestCutEqualsTheBestOfEveryCut) {
              rng.uniform(0, 20)};
       t.priority = rng.bernoulli(0.3) ? 9.0 : 1.0;
       if (rng.bernoulli(0.4)) t.deadline_s = rng.uniform(40, 400);
+      if (releases && rng.bernoulli(0.5)) t.release_s = std::min(rng.uniform(0, 250), t.deadline_s);
       d.tasks.push_back(t);
     }
     d.vehicle_types[0].sorties = 1 + rng.below(4);
@@ -160,11 +164,52 @@ TEST(SortieSchedule, BestCutEqualsTheBestOfEveryCut) {
       ++feasible;
       EXPECT_NEAR(route_objective(*got, objective), route_objective(*expected, objective), 1e-9)
           << "trial " << trial << " " << to_string(objective);
+      for (std::size_t i = 0; i < got->arrivals_s.size(); ++i) {
+        const Task& task = instance.tasks()[tasks[i]];
+        EXPECT_GE(got->arrivals_s[i], task.release_s) << "trial " << trial;
+        waits += got->arrivals_s[i] == task.release_s && task.has_release();
+      }
     }
   }
   // The random draws must exercise both outcomes, or the comparison proves little.
   EXPECT_GT(feasible, 100);
   EXPECT_GT(infeasible, 30);
+  if (releases) {
+    EXPECT_GT(waits, 50);  // arrivals held back to a release
+  }
+}
+
+TEST(SortieSchedule, BestCutEqualsTheBestOfEveryCut) { expect_best_cut_is_best_of_every_cut(false); }
+
+TEST(SortieSchedule, BestCutEqualsTheBestOfEveryCutWithReleaseTimes) { expect_best_cut_is_best_of_every_cut(true); }
+
+// A vehicle early for a release waits there: the arrival (service start) is the release, and everything
+// after it moves on from there.
+TEST(SortieSchedule, AnEarlyVehicleWaitsForTheRelease) {
+  Instance::Data d = line_data();
+  d.tasks[1].release_s = 40.0;  // B: reached at 25 s without it
+  d.tasks[2].deadline_s = 100.0;
+  const Instance instance(d);
+  EXPECT_TRUE(instance.has_release_times());
+  EXPECT_TRUE(instance.has_mission_timing());
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::euclidean);
+  const std::vector<std::size_t> tasks{0, 1, 2};
+  const std::vector<std::size_t> sizes{2, 1};
+  const SortieSchedule s = schedule_sorties(instance, instance.vehicle_types()[0], travel.air, tasks, sizes);
+  // A at 10 s; B reached at 25 s, served from 40 s to 45 s; back at 65 s; turnaround to 95 s; C at 105 s.
+  ASSERT_EQ(s.arrivals_s.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.arrivals_s[0], 10.0);
+  EXPECT_DOUBLE_EQ(s.arrivals_s[1], 40.0);
+  EXPECT_DOUBLE_EQ(s.arrivals_s[2], 105.0);
+  EXPECT_DOUBLE_EQ(s.duration_s, 120.0);
+  EXPECT_EQ(s.late_tasks, 1);  // C, due at 100 s: the wait made it late
+  // No cut of this order keeps C's deadline (one sortie is beyond the range); served first, C is in time.
+  EXPECT_FALSE(best_sortie_cut(instance, instance.vehicle_types()[0], travel.air, tasks, Objective::makespan));
+  const std::vector<std::size_t> c_first{2, 0, 1};
+  const auto cut = best_sortie_cut(instance, instance.vehicle_types()[0], travel.air, c_first, Objective::makespan);
+  ASSERT_TRUE(cut.has_value());
+  EXPECT_EQ(cut->late_tasks, 0);
+  EXPECT_GE(cut->arrivals_s[2], 40.0);
 }
 
 }  // namespace

@@ -81,5 +81,24 @@ TEST(RouteClock, FollowsWrittenTimesAndTheTypesReadyTime) {
   EXPECT_FALSE(RouteClock::of(line(), timed));
 }
 
+// B released at 150 s: the UAV, back from A's sortie and turned around at 70 s, would reach it at 90 s; it
+// takes the leg slower and arrives at the release, as the evaluator times it.
+TEST(RouteClock, ArrivesAtAReleaseAsTheEvaluatorDoes) {
+  Instance::Data d = line().data();
+  d.tasks[1].release_s = 150.0;
+  const Instance released(d);
+  const auto clock = RouteClock::of(released, two_sorties());
+  ASSERT_TRUE(clock);
+  const RouteMetrics m = evaluate_route(released, two_sorties());
+  ASSERT_EQ(m.arrivals_s.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.arrivals_s[0], 10.0);
+  EXPECT_DOUBLE_EQ(m.arrivals_s[1], 150.0);
+  EXPECT_DOUBLE_EQ(clock->time_at_arc(400.0), m.arrivals_s[1]);
+  EXPECT_DOUBLE_EQ(m.duration_s, 170.0);
+  EXPECT_DOUBLE_EQ(clock->end_s(), m.duration_s);
+  EXPECT_DOUBLE_EQ(clock->time_leaving_arc(200.0), 70.0);  // it still leaves the base after the turnaround
+  EXPECT_DOUBLE_EQ(clock->arc_at(110.0), 300.0);           // halfway to B, at a quarter of its speed
+}
+
 }  // namespace
 }  // namespace rescueplan::replanning
