@@ -60,6 +60,7 @@ void print_report(const Instance& instance, DistanceModel model, std::ostream& o
     // anyone get there in time?" answered before planning.
     std::string timing = std::isfinite(earliest[k]) ? fmt::format("  earliest {:7.1f} s", earliest[k]) : "";
     if (t.priority != 1.0) timing += fmt::format("  priority {:g}", t.priority);
+    if (t.has_release()) timing += fmt::format("  released {:g} s", t.release_s);
     if (t.has_deadline()) {
       const bool in_time = std::isfinite(earliest[k]) && within_limit(earliest[k], t.deadline_s);
       timing += fmt::format("  deadline {:g} s{}", t.deadline_s, in_time || !std::isfinite(earliest[k]) ? "" : "  CANNOT BE MET");

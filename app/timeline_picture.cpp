@@ -92,7 +92,7 @@ void draw(cairo_t* cr, const Instance& instance, const Plan& plan, const std::ve
       cairo_set_line_width(cr, 1.0);
       cairo_stroke(cr);
     }
-    // Arrivals as ticks; deadlines as red marks, joined to a late arrival.
+    // Arrivals as ticks; releases as grey marks below them; deadlines as red marks, joined to a late arrival.
     for (std::size_t i = 0; i < row.route->tasks.size() && i < m.arrivals_s.size(); ++i) {
       const Task& task = instance.tasks()[*instance.task_index(row.route->tasks[i])];
       const double a = m.arrivals_s[i];
@@ -101,6 +101,15 @@ void draw(cairo_t* cr, const Instance& instance, const Plan& plan, const std::ve
       cairo_move_to(cr, x(a), y + 2);
       cairo_line_to(cr, x(a), y + kRow - 2);
       cairo_stroke(cr);
+      if (task.has_release()) {
+        colour(cr, {0.45, 0.45, 0.45});
+        const double r = x(task.release_s);
+        cairo_move_to(cr, r - 4, y + kRow - 2);
+        cairo_line_to(cr, r + 4, y + kRow - 2);
+        cairo_line_to(cr, r, y + kRow - 9);
+        cairo_close_path(cr);
+        cairo_fill(cr);
+      }
       if (!task.has_deadline()) continue;
       colour(cr, {0.85, 0.0, 0.0});
       cairo_set_line_width(cr, 2.0);
@@ -161,6 +170,17 @@ void draw(cairo_t* cr, const Instance& instance, const Plan& plan, const std::ve
   cairo_fill(cr);
   colour(cr, {0, 0, 0});
   text(cr, lx + 28, ly, "sortie (gap: turnaround at the base)", 11.0);
+  if (instance.has_release_times()) {
+    lx += 240;
+    colour(cr, {0.45, 0.45, 0.45});
+    cairo_move_to(cr, lx - 4, ly + 2);
+    cairo_line_to(cr, lx + 4, ly + 2);
+    cairo_line_to(cr, lx, ly - 5);
+    cairo_close_path(cr);
+    cairo_fill(cr);
+    colour(cr, {0, 0, 0});
+    text(cr, lx + 10, ly, "release (known from)", 11.0);
+  }
 }
 
 }  // namespace

@@ -76,6 +76,12 @@ MissionEvent read_event(const json& e, const std::string& path, const Instance& 
       event.task_id = event.task.id;
       if (world.ids.count(event.task.id))
         throw InvalidInstance(join(path, "task.id"), "duplicate task id " + quote_input(event.task.id));
+      // A mission time, like every time here: one already past when the task becomes known is most likely a
+      // time counted from the event instead.
+      if (event.task.has_deadline() && event.task.deadline_s < event.time_s)
+        throw InvalidInstance(join(path, "task.deadline"),
+                              fmt::format("{:g} s is before the event's time, {:g} s (deadlines count from the mission's start)",
+                                          event.task.deadline_s, event.time_s));
       Instance::Data probe = world.data;
       probe.tasks.push_back(event.task);
       try {

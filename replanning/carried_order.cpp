@@ -1,5 +1,6 @@
 #include "replanning/carried_order.h"
 
+#include <algorithm>
 #include <limits>
 #include <numeric>
 
@@ -40,6 +41,7 @@ Flown fly(const std::vector<std::vector<double>>& d, const CarriedLeg& leg, cons
   for (std::size_t k : order) {
     f.length_m += d[at][k + 1];
     t += d[at][k + 1] / leg.speed_mps;
+    t = std::max(t, tasks[k].release_s);
     f.objective += tasks[k].priority * t;
     f.late[k] = !within_limit(t, tasks[k].deadline_s);
     t += tasks[k].service_time_s;
@@ -100,6 +102,10 @@ std::vector<std::size_t> carried_order(const KindGeometry& geometry, const Carri
   std::vector<std::size_t> planned(tasks.size());
   std::iota(planned.begin(), planned.end(), std::size_t{0});
   if (tasks.size() < 2 || tasks.size() > max_carried_exact) return planned;
+  // A wait for a release breaks the leg-by-leg sum the latency DP relies on.
+  if (objective == Objective::latency &&
+      std::any_of(tasks.begin(), tasks.end(), [&](const Task& t) { return t.release_s > leg.from_s; }))
+    return planned;
   const std::vector<std::vector<double>> d = distances(geometry, leg, tasks);
   const std::vector<std::size_t> best = best_order(d, leg, tasks, objective);
   if (best.size() != tasks.size()) return planned;

@@ -3,7 +3,8 @@
 // run's objective: weighted latency (the sum of priority x arrival), or the length of the way back to the
 // base through them (makespan, distance). Exact, by dynamic programming over the subsets of the tasks
 // (a leg's time weighs by the priorities of the tasks not yet reached, so the weighted latency adds up leg by
-// leg), for up to max_carried_exact tasks; more keep their planned order.
+// leg), for up to max_carried_exact tasks; more keep their planned order, and so do tasks released after
+// the vehicle may leave under the latency objective (a wait breaks that sum).
 //
 // The planned order is kept unless the best one is strictly better, flies within the range left in the
 // sortie (or no further than the planned one), and makes no task late that the planned order reaches in

@@ -50,6 +50,11 @@ class TimedPath {
     }
   }
   void wait_until(double t) { clock_ = std::max(clock_, t); }
+  // Reaches the last point no earlier than t (a task's release): the segment into it holds the wait.
+  void arrive_no_earlier_than(double t) {
+    if (times_.empty() || times_.back() >= t) return;
+    times_.back() = clock_ = t;
+  }
   void dwell(double s) { clock_ += s; }
   double clock() const { return clock_; }
   void set_clock(double t) { clock_ = t; }
@@ -236,6 +241,7 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
             continue;
           }
           p.follow(geometry::sample(*leg, geometry.field()), speed);
+          p.arrive_no_earlier_than(task.release_s);
           carried_arrivals.push_back({s.vehicle, id, p.clock()});
           p.dwell(task.service_time_s);
           sorties[s.vehicle].back().push_back(id);
@@ -360,19 +366,24 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
         p->set_clock(std::max(p->clock(), ready[s.vehicle]));
         // Walk the continuation's path; dwell where it meets its next stop (a task, the base between sorties).
         const std::vector<std::vector<std::string>> parts = sorties_of(*next);
-        std::vector<std::pair<geometry::Point, double>> stop_list;  // position, dwell
+        struct Stop {
+          geometry::Point position;
+          double dwell_s, release_s;
+        };
+        std::vector<Stop> stop_list;
         for (std::size_t k = 0; k < parts.size(); ++k) {
-          if (k > 0) stop_list.push_back({scenario.base(), type.turnaround_s});
+          if (k > 0) stop_list.push_back({scenario.base(), type.turnaround_s, 0.0});
           for (const std::string& id : parts[k]) {
             const Task& task = tasks_world.tasks()[*tasks_world.task_index(id)];
-            stop_list.push_back({task.position, task.service_time_s});
+            stop_list.push_back({task.position, task.service_time_s, task.release_s});
           }
         }
         std::size_t next_stop = 0;
         for (std::size_t i = 1; i < next->path.size(); ++i) {
           p->follow({p->at(), next->path[i]}, speed);
-          if (next_stop < stop_list.size() && geometry::distance(next->path[i], stop_list[next_stop].first) <= stop_tolerance_m) {
-            p->dwell(stop_list[next_stop].second);
+          if (next_stop < stop_list.size() && geometry::distance(next->path[i], stop_list[next_stop].position) <= stop_tolerance_m) {
+            p->arrive_no_earlier_than(stop_list[next_stop].release_s);
+            p->dwell(stop_list[next_stop].dwell_s);
             ++next_stop;
           }
         }

@@ -30,7 +30,7 @@ std::optional<double> earliest_arrival_alone(const GeometryProfiles& geometry, g
   std::optional<double> best;
   for (const VehicleType& v : types)
     if (const auto there = reach_alone(geometry, base, v, task)) {
-      const double at = v.ready_s + *there / v.speed_mps;
+      const double at = std::max(v.ready_s + *there / v.speed_mps, task.release_s);
       if (!best || at < *best) best = at;
     }
   return best;

@@ -1,5 +1,6 @@
 #include "replanning/simulate.h"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <set>
@@ -130,7 +131,9 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
   sim.no_replanning = without_replanning(scenario, events, sim.plans.front());
 
   // Offline: every event known at 0. Tasks cancelled are not asked for, tasks under an obstacle cannot be
-  // served, lost vehicles never take part, slowed ones are slow throughout.
+  // served, lost vehicles never take part, slowed ones are slow throughout. A new casualty still cannot be
+  // reached before it is found: its event's time is its release, so the baseline bounds what foresight buys,
+  // not what serving a casualty before it exists would.
   const EventTimeline tl = timeline_of(scenario, events);
   Instance::Data d = scenario.data();
   d.obstacles = tl.obstacles;
@@ -140,7 +143,9 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
     bool free = true;
     for (const Obstacle& o : d.obstacles)
       free = free && geometry::distance(tl.tasks[k].position, o.center) >= o.radius_m + d.safety_distance_m;
-    if (free) d.tasks.push_back(tl.tasks[k]);
+    if (!free) continue;
+    d.tasks.push_back(tl.tasks[k]);
+    d.tasks.back().release_s = std::max(d.tasks.back().release_s, tl.released_s[k]);
   }
   d.vehicle_types.clear();
   for (std::size_t v = 0; v < scenario.vehicles().size(); ++v) {
@@ -167,7 +172,8 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
     const Instance offline(std::move(d));
     pipeline::SolveOptions o = options;
     o.smoothing = pipeline::Smoothing::none;
-    const Plan p = pipeline::solve(offline, o).plan;
+    sim.offline_plan = pipeline::solve(offline, o).plan;
+    const Plan& p = sim.offline_plan;
     // Timed in its own instance (its vehicles slowed from 0); counted against every task still wanted at
     // the end, as the other two are.
     for (const Route& r : p.routes) {

@@ -38,6 +38,10 @@ struct Simulation {
   std::vector<SimulationStep> steps;
   Plan executed;            // == plans.back(): every replan keeps what was flown
   MissionFigures flown, no_replanning, offline;
+  // The offline baseline's plan, over its own instance (every event known at 0: one vehicle type per
+  // vehicle still flying, named after it; new tasks released at their event's time); empty when nothing
+  // could be planned.
+  Plan offline_plan;
 };
 
 // Throws like pipeline::solve and replan.

@@ -57,6 +57,7 @@ SmoothingInput smoothing_input(const Instance& instance, const Route& route, con
     std::string name;
     geometry::Point position;
     double service_s;
+    double release_s = 0.0;
   };
   std::vector<Stop> stops;
   const auto sorties = sorties_consistent(route) ? sorties_of(route) : std::vector<std::vector<std::string>>{route.tasks};
@@ -65,7 +66,8 @@ SmoothingInput smoothing_input(const Instance& instance, const Route& route, con
     for (const std::string& id : sorties[s]) {
       const auto k = instance.task_index(id);
       if (!k) throw std::invalid_argument(fmt::format("route of {}: unknown task \"{}\"", route.vehicle, id));
-      stops.push_back({"task " + id, instance.tasks()[*k].position, instance.tasks()[*k].service_time_s});
+      stops.push_back({"task " + id, instance.tasks()[*k].position, instance.tasks()[*k].service_time_s,
+                       instance.tasks()[*k].release_s});
     }
   }
   if (sorties.size() > 1) in.max_length_m = type.range_m * static_cast<double>(sorties.size());
@@ -83,6 +85,7 @@ SmoothingInput smoothing_input(const Instance& instance, const Route& route, con
       in.path[at] = stop.position;  // exactly the stop, so the smoother holds it there
       in.fixed_indices.push_back(at);
       in.service_times_s.push_back(stop.service_s);
+      if (instance.has_release_times()) in.earliest_arrivals_s.push_back(stop.release_s);
       segment = at;
       found = true;
     }
@@ -94,6 +97,10 @@ SmoothingInput smoothing_input(const Instance& instance, const Route& route, con
     throw std::invalid_argument(fmt::format("route of {}: the path must return to the base after its last task", route.vehicle));
   in.fixed_indices.push_back(in.path.size() - 1);
   in.service_times_s.push_back(0.0);
+  if (instance.has_release_times()) {
+    in.earliest_arrivals_s.insert(in.earliest_arrivals_s.begin(), 0.0);  // the start
+    in.earliest_arrivals_s.push_back(0.0);                               // the end
+  }
   return in;
 }
 

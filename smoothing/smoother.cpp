@@ -80,6 +80,10 @@ std::string SmoothingInput::invalid_reason() const {
   }
   if (!service_times_s.empty() && service_times_s.size() != fixed_indices.size())
     return "service_times_s must be empty or one per fixed point";
+  if (!earliest_arrivals_s.empty() && earliest_arrivals_s.size() != fixed_indices.size())
+    return "earliest_arrivals_s must be empty or one per fixed point";
+  for (double t : earliest_arrivals_s)
+    if (!std::isfinite(t)) return "earliest_arrivals_s must be finite";
   return {};
 }
 
@@ -198,7 +202,12 @@ SmoothingResult smooth_path(const SmoothingInput& input, const SmoothingOptions&
     std::vector<double> service(result.path.size(), 0.0);
     if (!input.service_times_s.empty())
       for (std::size_t k = 0; k < result.fixed_indices.size(); ++k) service[result.fixed_indices[k]] = input.service_times_s[k];
-    const SpeedProfile profile = compute_speed_profile(result.path, *input.speed, service);
+    std::vector<double> earliest;
+    if (!input.earliest_arrivals_s.empty()) {
+      earliest.assign(result.path.size(), 0.0);
+      for (std::size_t k = 0; k < result.fixed_indices.size(); ++k) earliest[result.fixed_indices[k]] = input.earliest_arrivals_s[k];
+    }
+    const SpeedProfile profile = compute_speed_profile(result.path, *input.speed, service, earliest);
     result.times_s = profile.times_s;
     result.duration_s = profile.duration_s;
   }

@@ -49,6 +49,8 @@ struct SmoothingInput {
   double max_length_m = std::numeric_limits<double>::infinity();
   std::optional<SpeedLimits> speed;          // when given, the result carries times
   std::vector<double> service_times_s;       // empty or one per fixed point, spent there before leaving
+  // Empty or one per fixed point: not reached before this time (a task's release, from the start at 0).
+  std::vector<double> earliest_arrivals_s;
 
   std::string invalid_reason() const;
 };

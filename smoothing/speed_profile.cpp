@@ -40,10 +40,12 @@ double segment_time(double s, double v0, double v1, double a, double vmax) {
 }  // namespace
 
 SpeedProfile compute_speed_profile(std::span<const geometry::Point> path, const SpeedLimits& limits,
-                                   std::span<const double> service_times_s) {
+                                   std::span<const double> service_times_s, std::span<const double> earliest_arrivals_s) {
   if (const std::string reason = limits.invalid_reason(); !reason.empty()) throw std::invalid_argument(reason);
   if (!service_times_s.empty() && service_times_s.size() != path.size())
     throw std::invalid_argument("service_times_s must be empty or have one entry per path point");
+  if (!earliest_arrivals_s.empty() && earliest_arrivals_s.size() != path.size())
+    throw std::invalid_argument("earliest_arrivals_s must be empty or have one entry per path point");
   const std::size_t n = path.size();
   SpeedProfile profile;
   profile.speeds_mps.assign(n, 0.0);
@@ -70,6 +72,7 @@ SpeedProfile compute_speed_profile(std::span<const geometry::Point> path, const 
     const double service = service_times_s.empty() ? 0.0 : std::max(0.0, service_times_s[i - 1]);
     profile.times_s[i] = profile.times_s[i - 1] + service +
                          segment_time(geometry::distance(path[i - 1], path[i]), v[i - 1], v[i], a, limits.cruise_speed_mps);
+    if (!earliest_arrivals_s.empty()) profile.times_s[i] = std::max(profile.times_s[i], earliest_arrivals_s[i]);
   }
   profile.duration_s = profile.times_s.back();
   return profile;

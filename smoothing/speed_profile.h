@@ -29,9 +29,12 @@ struct SpeedProfile {
 std::vector<double> vertex_curvatures(std::span<const geometry::Point> path);
 
 // `service_times_s` is empty or one per point: a vehicle stops at a point with a positive service time and
-// spends it there before leaving. The vehicle starts and ends at rest. Throws std::invalid_argument on bad
-// limits or a service list of the wrong size.
+// spends it there before leaving. The vehicle starts and ends at rest. `earliest_arrivals_s` is empty or one
+// per point: a point is not reached before that time (a task's release); an early vehicle spends the
+// difference on the segment into it, as if it waited just short of it. Throws std::invalid_argument on bad
+// limits or a list of the wrong size.
 SpeedProfile compute_speed_profile(std::span<const geometry::Point> path, const SpeedLimits& limits,
-                                   std::span<const double> service_times_s = {});
+                                   std::span<const double> service_times_s = {},
+                                   std::span<const double> earliest_arrivals_s = {});
 
 }  // namespace rescueplan::smoothing

@@ -172,12 +172,17 @@ void check_sorties(const Instance& instance, const Route& route, const VehicleTy
   }
 }
 
-// Arrivals against deadlines, and the reported arrivals against the recomputed ones.
+// Arrivals against releases and deadlines, and the reported arrivals against the recomputed ones. (Without
+// `times` the timing rule waits for a release; with them the speed profile must.)
 void check_arrivals(const Instance& instance, const Route& route, const RouteMetrics& m, const ValidationOptions& o,
                     Reporter& out) {
   if (!m.stops_located) return;
   for (std::size_t i = 0; i < route.tasks.size() && i < m.arrivals_s.size(); ++i) {
     const Task& task = instance.tasks()[*instance.task_index(route.tasks[i])];
+    if (m.arrivals_s[i] + o.absolute_tolerance < task.release_s)
+      out.violation(ViolationCode::task_before_release, route.vehicle, task.id, task.release_s - m.arrivals_s[i],
+                    fmt::format("{} is reached at {:.1f} s, before its release at {:g} s", task.id, m.arrivals_s[i],
+                                task.release_s));
     if (!within_limit(m.arrivals_s[i], task.deadline_s))
       out.violation(ViolationCode::deadline_missed, route.vehicle, task.id, m.arrivals_s[i] - task.deadline_s,
                     fmt::format("{} is reached at {:.1f} s, {:.1f} s after its deadline of {:g} s", task.id, m.arrivals_s[i],

@@ -30,7 +30,7 @@ enum class ViolationCode {
   sortie_not_closed,  // the path does not return to the base between two sorties
   sorties_invalid,    // the route's sorties do not concatenate to its tasks
   arrivals_mismatch,  // the reported arrivals are not the recomputed ones
-  task_before_release,  // a task reached before the event that made it known (validate --events)
+  task_before_release,  // a task reached before its release, or before the event that made it known (--events)
   moves_after_loss,     // a lost vehicle's route goes on after it was lost
   separation,  // a warning, never a violation
 };

@@ -1,6 +1,7 @@
 // The medical mission model through the whole pipeline: whatever the method and objective, a plan either
-// keeps every deadline, sortie count and per-sortie limit (the validator accepts it) or says it is
-// infeasible and why; it never claims feasibility it does not have.
+// keeps every deadline, release, sortie count and per-sortie limit (the validator accepts it) or says it is
+// infeasible and why; it never claims feasibility it does not have. mission-15-released is mission-15 with
+// five casualties known only from 400-1500 s.
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,7 @@ TEST_P(MissionPlan, IsValidOrSaysWhyNot) {
       for (std::size_t i = 0; i < r.tasks.size(); ++i) {
         const Task& task = instance.tasks()[*instance.task_index(r.tasks[i])];
         EXPECT_LE((*r.arrivals)[i], task.deadline_s * (1 + 1e-9)) << r.vehicle << " " << task.id;
+        EXPECT_GE((*r.arrivals)[i], task.release_s * (1 - 1e-9)) << r.vehicle << " " << task.id;
       }
     }
   } else {
@@ -55,13 +57,16 @@ TEST_P(MissionPlan, IsValidOrSaysWhyNot) {
 
 std::string name_of_case(const ::testing::TestParamInfo<Case>& info) {
   const auto& [file, allocation, objective, smoothing] = info.param;
-  const std::string stem = file.find("mission-15") != std::string::npos ? "Mission15" : "Fixture";
+  const std::string stem = file.find("released") != std::string::npos     ? "Mission15Released"
+                           : file.find("mission-15") != std::string::npos ? "Mission15"
+                                                                          : "Fixture";
   return stem + "_" + name_of(allocation) + "_" + to_string(objective) + "_" + name_of(smoothing);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     PaperMethods, MissionPlan,
-    ::testing::Combine(::testing::Values("tests/data/validation/MissionScenario.json", "tests/data/mission/mission-15.json"),
+    ::testing::Combine(::testing::Values("tests/data/validation/MissionScenario.json", "tests/data/mission/mission-15.json",
+                                         "tests/data/mission/mission-15-released.json"),
                        ::testing::Values(Allocation::constructive, Allocation::random, Allocation::kmeans, Allocation::ga,
                                          Allocation::ega, Allocation::memetic),
                        ::testing::Values(Objective::makespan, Objective::latency),

@@ -84,6 +84,10 @@ TEST(Events, RefusesMalformedEntriesNamingTheEntryAndTheField) {
   expect_refused(R"([{"time": 1, "type": "obstacle", "obstacle": {"center": [100, 100], "radius": -3}}])", "events[0].obstacle.radius");
   expect_refused(R"([{"time": 1, "type": "obstacle", "obstacle": {"center": [10, 10], "radius": 100}}])", "events[0].obstacle: covers the base");
   expect_refused(R"([{"time": 1, "type": "new_task"}])", "events[0].task: required field is missing");
+  expect_refused(R"([{"time": 600, "type": "new_task", "task": {"id": "N", "position": [10, 10], "deadline": 300}}])",
+                 "events[0].task.deadline: 300 s is before the event's time, 600 s");
+  expect_refused(R"([{"time": 1, "type": "new_task", "task": {"id": "N", "position": [10, 10], "release": -2}}])",
+                 "events[0].task.release: must be >= 0");
   expect_refused(R"([{"time": 1, "type": "cancel_task", "task": "T1", "time": 2}])", "duplicate");
 }
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "replanning/simulate.h"
 #include "replanning_fixture.h"
 #include "validation/event_rules.h"
@@ -39,6 +41,24 @@ TEST(Simulate, ItsExecutedMissionPassesValidateWithEvents) {
   // Each step after the new tasks serves them.
   EXPECT_EQ(sim.steps[0].before.failed, 1);
   EXPECT_EQ(sim.steps[0].after.failed, 0);
+}
+
+// The offline baseline knows every event at 0 but cannot serve a casualty before it is found: each new
+// task is reached no earlier than its event (N2, 4.1 km out, could be reached by 300 s from a start at 0).
+TEST(Simulate, TheOfflineBaselineReachesNewTasksOnlyOnceFound) {
+  const MissionEvents e = events(stream);
+  const Simulation sim = simulate(mission15(), e, quick_options());
+  std::map<std::string, double> found{{"N1", 200.0}, {"N2", 900.0}};
+  int seen = 0;
+  for (const Route& r : sim.offline_plan.routes) {
+    ASSERT_TRUE(r.arrivals.has_value());
+    for (std::size_t i = 0; i < r.tasks.size(); ++i)
+      if (const auto it = found.find(r.tasks[i]); it != found.end()) {
+        ++seen;
+        EXPECT_GE((*r.arrivals)[i], it->second) << r.tasks[i];
+      }
+  }
+  EXPECT_EQ(seen, 2);
 }
 
 TEST(Simulate, IsDeterministic) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "formulation/evaluate.h"
 #include "formulation/plan_io.h"
 #include "formulation/scenario_io.h"
 #include "smoothing/plan_smoothing.h"
@@ -23,6 +24,25 @@ TEST(PlanSmoothing, ThePlanIsTheSameOnOneThreadAndOnSeveral) {
   const std::string serial = plan_to_json(smooth_plan(instance, plan, one).plan);
   EXPECT_EQ(plan_to_json(smooth_plan(instance, plan, four).plan), serial);
   EXPECT_NE(plan_to_json(plan), serial);  // smoothing did change the paths
+}
+
+// The speed profile reaches a task no earlier than its release (the evaluator reads a timed route's
+// arrivals from its times), and what follows moves on from there.
+TEST(PlanSmoothing, ASmoothedRouteReachesATaskNoEarlierThanItsRelease) {
+  Instance::Data d = read_scenario("tests/data/validation/Scenario.json").data();
+  const Plan plan = read_plan("tests/data/validation/Valid.json");
+  const Instance free(d);
+  const Plan smoothed_free = smooth_plan(free, plan, {}).plan;
+  const RouteMetrics before = evaluate_route(free, smoothed_free.routes[1]);  // ugv-1: T3, T2
+  ASSERT_EQ(before.arrivals_s.size(), 2u);
+  d.tasks[*free.task_index("T2")].release_s = before.arrivals_s[1] + 100.0;
+  const Instance released(d);
+  const Plan smoothed = smooth_plan(released, plan, {}).plan;
+  const RouteMetrics after = evaluate_route(released, smoothed.routes[1]);
+  ASSERT_EQ(after.arrivals_s.size(), 2u);
+  EXPECT_DOUBLE_EQ(after.arrivals_s[0], before.arrivals_s[0]);
+  EXPECT_NEAR(after.arrivals_s[1], before.arrivals_s[1] + 100.0, 1e-6);
+  EXPECT_NEAR(after.duration_s, before.duration_s + 100.0, 1e-6);
 }
 
 TEST(PlanSmoothing, OfSeveralBadRoutesTheFirstInPlanOrderIsReported) {

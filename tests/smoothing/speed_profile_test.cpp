@@ -55,6 +55,22 @@ TEST(SpeedProfile, StraightLineTimeIsTrapezoid) {
   EXPECT_NEAR(profile.duration_s, 110.0, 1e-9);
 }
 
+// A point released later than the vehicle could reach it is reached at its release; the time after it
+// moves on by the same wait, and the rest of the path keeps its segment times.
+TEST(SpeedProfile, AnEarlyVehicleReachesAPointAtItsEarliestArrival) {
+  const std::vector<Point> path = {{0, 0}, {1000, 0}, {2000, 0}};
+  const std::vector<double> service = {0.0, 5.0, 0.0};
+  const SpeedProfile free = compute_speed_profile(path, {10.0, 1.0, 1.0}, service);
+  const std::vector<double> earliest = {0.0, free.times_s[1] + 40.0, 0.0};
+  const SpeedProfile held = compute_speed_profile(path, {10.0, 1.0, 1.0}, service, earliest);
+  EXPECT_DOUBLE_EQ(held.times_s[1], earliest[1]);
+  EXPECT_NEAR(held.times_s[2] - held.times_s[1], free.times_s[2] - free.times_s[1], 1e-9);
+  // Already late for it, nothing changes.
+  const std::vector<double> past = {0.0, free.times_s[1] - 1.0, 0.0};
+  EXPECT_EQ(compute_speed_profile(path, {10.0, 1.0, 1.0}, service, past).times_s, free.times_s);
+  EXPECT_THROW(compute_speed_profile(path, {10.0, 1.0, 1.0}, service, std::vector<double>{0.0}), std::invalid_argument);
+}
+
 TEST(SpeedProfile, RejectsBadLimits) {
   const std::vector<Point> path = {{0, 0}, {1, 0}};
   EXPECT_FALSE((SpeedLimits{0.0, 1.0, 1.0}).invalid_reason().empty());

@@ -64,6 +64,32 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, RouteFixture,
                                            "PathNotAtBase", "TaskNotOnPath", "OutOfBounds", "Clearance",
                                            "SummaryMismatch", "TimesInvalid"));
 
+// A route timed by its own `times` that reaches a task before the task's release breaks the release;
+// without times the timing rule waits, and the same route keeps it.
+TEST(RouteChecks, ATimedRouteThatReachesATaskBeforeItsReleaseBreaksIt) {
+  Instance::Data d = read_scenario(kDir + "Scenario.json").data();
+  const Instance free(d);
+  Route route = read_plan(kDir + "Valid.json").routes.front();  // uav-1: T1
+  const double arrival = evaluate_route(free, route).arrivals_s.at(0);
+  d.tasks[*free.task_index("T1")].release_s = arrival + 50.0;
+  const Instance released(d);
+  const auto has_release_violation = [](const ValidationReport& r) {
+    return std::any_of(r.violations.begin(), r.violations.end(), [](const Violation& v) {
+      return has_code(v, ViolationCode::task_before_release) && v.where == "T1" && std::abs(v.amount - 50.0) < 1e-6;
+    });
+  };
+  EXPECT_FALSE(has_release_violation(validate_route(released, route)));
+  EXPECT_NEAR(evaluate_route(released, route).arrivals_s.at(0), arrival + 50.0, 1e-9);
+  // The same path at the vehicle's speed, with its times written out: no wait in them.
+  const double speed = free.type_of_vehicle(route.vehicle)->speed_mps;
+  std::vector<double> times{0.0};
+  for (std::size_t i = 1; i < route.path.size(); ++i)
+    times.push_back(times.back() + geometry::distance(route.path[i - 1], route.path[i]) / speed);
+  route.times = times;
+  EXPECT_TRUE(has_release_violation(validate_route(released, route)));
+  EXPECT_FALSE(has_release_violation(validate_route(free, route)));
+}
+
 TEST(RouteSafety, AClearanceBreachIsLessSafeAndTheSameRouteIsNot) {
   const Instance instance = read_scenario(kDir + "Scenario.json");
   const Plan valid = read_plan(kDir + "Valid.json");
