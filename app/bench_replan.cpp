@@ -39,11 +39,11 @@ int run_replan_bench(const ReplanBenchOptions& o) {
   std::string csv =
       "stream,events,valid,replanned_latency_s,replanned_failed,no_replanning_latency_s,no_replanning_failed,"
       "offline_latency_s,offline_failed,replanned_over_offline,no_replanning_over_offline,mean_replan_wall_s,"
-      "max_replan_wall_s,violations\n";
-  double sum_ratio = 0.0, sum_ratio_none = 0.0, sum_wall = 0.0, max_wall = 0.0;
+      "max_replan_wall_s,violations,forced_delay_over_offline\n";
+  double sum_ratio = 0.0, sum_ratio_none = 0.0, sum_forced = 0.0, sum_wall = 0.0, max_wall = 0.0;
   int valid = 0, late_only = 0, ratios = 0, replans = 0, failed_none = 0, failed_replanned = 0;
   std::cout << fmt::format("{}: {} event streams from seed {}\n", scenario.name(), o.streams, o.seed);
-  std::cout << " stream  valid  replanned/offline  no-replan/offline  failed (replanned, no replanning, offline)  replan wall mean / max\n";
+  std::cout << " stream  valid  replanned/offline  no-replan/offline  forced/offline  failed (replanned, no replanning, offline)  replan wall mean / max\n";
   for (int k = 0; k < o.streams; ++k) {
     Rng rng(o.seed + static_cast<std::uint64_t>(k));
     const MissionEvents events = replanning::random_event_stream(scenario, first, rng);
@@ -71,21 +71,26 @@ int run_replan_bench(const ReplanBenchOptions& o) {
     const double off = sim.offline.weighted_latency_s;
     const double ratio = off > 0.0 ? sim.flown.weighted_latency_s / off : 0.0;
     const double ratio_none = off > 0.0 ? sim.no_replanning.weighted_latency_s / off : 0.0;
-    if (off > 0.0) sum_ratio += ratio, sum_ratio_none += ratio_none, ++ratios;
+    const double forced = off > 0.0 ? sim.forced_delay_s / off : 0.0;
+    if (off > 0.0) sum_ratio += ratio, sum_ratio_none += ratio_none, sum_forced += forced, ++ratios;
     failed_none += sim.no_replanning.failed;
     failed_replanned += sim.flown.failed;
-    std::cout << fmt::format(" {:6}  {:5}  {:17.3f}  {:17.3f}  {:3} {:3} {:3}{:37}{:.3f} / {:.3f} s\n", k + 1, ok ? "yes" : late ? "late" : "NO",
-                             ratio, ratio_none, sim.flown.failed, sim.no_replanning.failed, sim.offline.failed, "", mean, most);
-    csv += fmt::format("{},{},{},{:.3f},{},{:.3f},{},{:.3f},{},{:.5f},{:.5f},{:.6f},{:.6f},{}\n", k + 1, events.size(), ok ? 1 : 0,
-                       sim.flown.weighted_latency_s, sim.flown.failed, sim.no_replanning.weighted_latency_s,
+    std::cout << fmt::format(" {:6}  {:5}  {:17.3f}  {:17.3f}  {:14.3f}  {:3} {:3} {:3}{:37}{:.3f} / {:.3f} s\n", k + 1,
+                             ok ? "yes" : late ? "late" : "NO", ratio, ratio_none, forced, sim.flown.failed,
+                             sim.no_replanning.failed, sim.offline.failed, "", mean, most);
+    csv += fmt::format("{},{},{},{:.3f},{},{:.3f},{},{:.3f},{},{:.5f},{:.5f},{:.6f},{:.6f},{},{:.5f}\n", k + 1, events.size(),
+                       ok ? 1 : 0, sim.flown.weighted_latency_s, sim.flown.failed, sim.no_replanning.weighted_latency_s,
                        sim.no_replanning.failed, off, sim.offline.failed, ratio, ratio_none, mean, most,
-                       fmt::join(codes, "+"));
+                       fmt::join(codes, "+"), forced);
   }
   std::cout << fmt::format(
       "mean over {} streams: replanned latency {:.3f} x offline, no replanning {:.3f} x offline (over the tasks it "
-      "served; it failed {} task(s) in all, replanning {}); executed missions valid under their events: {} of {} "
-      "({} more only late, {} with other violations); {} replans, {:.3f} s mean, {:.3f} s max\n",
+      "served; it failed {} task(s) in all, replanning {}); of the replanned mission's excess, {:.3f} x offline is "
+      "forced (new tasks no vehicle could reach sooner from where the fleet stood at their event); executed missions "
+      "valid under their events: {} of {} ({} more only late, {} with other violations); {} replans, {:.3f} s mean, "
+      "{:.3f} s max\n",
       ratios, ratios ? sum_ratio / ratios : 0.0, ratios ? sum_ratio_none / ratios : 0.0, failed_none, failed_replanned,
+      ratios ? sum_forced / ratios : 0.0,
       valid, o.streams, late_only, o.streams - valid - late_only, replans, replans ? sum_wall / replans : 0.0, max_wall);
   if (!o.out.empty()) write_file_atomically(o.out, csv);
   return valid == o.streams ? 0 : 1;

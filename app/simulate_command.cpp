@@ -14,6 +14,7 @@
 #include "app/timeline_picture.h"
 #include "formulation/atomic_file.h"
 #include "formulation/plan_io.h"
+#include "formulation/scenario_io.h"
 #include "replanning/simulate.h"
 #include "validation/event_rules.h"
 
@@ -41,7 +42,7 @@ void add_simulate_command(CLI::App& app, Action& run) {
   CLI::App* cmd = app.add_subcommand("simulate", "fly a mission through its events, replanning at each, against two baselines");
   input->add_to(*cmd);
   cmd->add_option("--events", *events_path, "events file (docs/formats.md, \"Events\")")->required();
-  cmd->add_option("--out", *out, "run folder: executed.plan.json, plan-<k>.json, log.csv")->required();
+  cmd->add_option("--out", *out, "run folder: executed.plan.json, plan-<k>.json, log.csv, offline.scenario.json and offline.plan.json")->required();
   cmd->add_flag("--picture", *picture, "also draw the executed plan (executed.png) and its timeline (timeline.png)");
   add_method_options(*cmd, *options,
                      "seconds for each planning run, 0 for none: the plan at 0, each replan (the whole replan, its solves "
@@ -58,6 +59,10 @@ void add_simulate_command(CLI::App& app, Action& run) {
       std::filesystem::create_directories(dir);
       for (std::size_t k = 0; k < sim.plans.size(); ++k) write_plan(dir / fmt::format("plan-{}.json", k), sim.plans[k]);
       write_plan(dir / "executed.plan.json", sim.executed);
+      if (sim.offline_scenario) {
+        write_file_atomically(dir / "offline.scenario.json", scenario_to_json(*sim.offline_scenario));
+        write_plan(dir / "offline.plan.json", sim.offline_plan);
+      }
       std::string log = "step,time_s,events,replan_wall_s,kept,latency_before_s,makespan_before_s,late_before,failed_before,"
                         "latency_after_s,makespan_after_s,late_after,failed_after\n";
       for (std::size_t k = 0; k < sim.steps.size(); ++k) {
@@ -92,6 +97,10 @@ void add_simulate_command(CLI::App& app, Action& run) {
       std::cout << figures_line("replanned", sim.flown, sim.offline);
       std::cout << figures_line("no replanning", sim.no_replanning, sim.offline);
       std::cout << figures_line("offline", sim.offline, sim.offline);
+      if (sim.offline.weighted_latency_s > 0.0)
+        std::cout << fmt::format("  forced delay   {:12.1f} s ({:5.3f} x offline): new tasks no vehicle could reach sooner "
+                                 "from where the fleet stood at their event\n",
+                                 sim.forced_delay_s, sim.forced_delay_s / sim.offline.weighted_latency_s);
       std::cout << "run written to " << dir.string() << "\n";
       return verdict.valid() ? 0 : 1;
     };

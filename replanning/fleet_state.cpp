@@ -1,5 +1,6 @@
 #include "replanning/fleet_state.h"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 #include "formulation/evaluate.h"
@@ -24,10 +25,27 @@ VehicleState state_of(const Instance& instance, const Route& route, std::size_t 
     throw InputError(where + ": the route's times are malformed or its stops are not on its path, so where " +
                      route.vehicle + " is at a given time is not defined");
   const VehicleType& type = *instance.type_of_vehicle(route.vehicle);
-  const double arc = clock->arc_at(t);
+  double arc = clock->arc_at(t);
+  double dwell_end = 0.0;
+  if (route.times) {
+    // Written times (a speed profile's, or another tool's) may carry a stop's dwell, its service or the
+    // turnaround, into the segment after it: the vehicle is still at the stop until the dwell ends, not
+    // creeping on with the dwell cut short.
+    for (std::size_t k = stops->tasks.size(); k-- > 0;) {
+      if (stops->arc_m[k] > arc + same_place_m) continue;
+      const double dwell = stops->tasks[k] == base_stop ? type.turnaround_s : instance.tasks()[stops->tasks[k]].service_time_s;
+      const double end = clock->time_at_arc(stops->arc_m[k]) + dwell;
+      if (t < end) {
+        arc = stops->arc_m[k];
+        dwell_end = end;
+      }
+      break;
+    }
+  }
   const std::vector<double>& arcs = clock->vertex_arcs();
   for (std::size_t i = 0; i < arcs.size(); ++i) {
-    if (arcs[i] > arc + same_place_m) break;
+    // A dwell's end (the point again, later) not reached by t is not flown yet.
+    if (arcs[i] > arc + same_place_m || (route.times && i > 0 && (*route.times)[i] > t)) break;
     s.flown.push_back(route.path[i]);
     s.flown_times.push_back(route.times ? (*route.times)[i] : clock->time_at_arc(arcs[i]));
   }
@@ -36,7 +54,7 @@ VehicleState state_of(const Instance& instance, const Route& route, std::size_t 
     s.flown_times.push_back(std::min(t, clock->time_at_arc(arc)));
   }
   s.position = s.flown.back();
-  s.free_s = std::max(t, clock->time_leaving_arc(arc));
+  s.free_s = std::max({t, clock->time_leaving_arc(arc), dwell_end});
 
   // Which stops are behind it; the sortie it is on.
   bool moved = arc > same_place_m;

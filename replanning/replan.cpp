@@ -27,8 +27,9 @@ namespace rescueplan::replanning {
 namespace {
 
 // A path being continued point by point, with the time of each point. A dwell (service, turnaround, waiting
-// at the base until ready) is carried into the next point's time: the plan's times hold a task's arrival at
-// its vertex and the slower segment after it holds the dwell.
+// at the base until ready) is a zero-length segment: the point again, at the dwell's end, before the path
+// moves on. (Carried into the next segment, the vehicle would creep away during its turnaround, and a
+// replan then would find it out on its next sortie with the turnaround skipped.)
 class TimedPath {
  public:
   TimedPath(geometry::Polyline points, std::vector<double> times)
@@ -39,8 +40,12 @@ class TimedPath {
     times_.push_back(t);
     clock_ = t;
   }
-  // Follows `leg` (its first point is where the path is) at `speed`.
+  // Follows `leg` (its first point is where the path is) at `speed`, after the dwell pending there.
   void follow(const geometry::Polyline& leg, double speed) {
+    if (!times_.empty() && clock_ > times_.back()) {
+      points_.push_back(points_.back());
+      times_.push_back(clock_);
+    }
     for (std::size_t i = 1; i < leg.size(); ++i) {
       const double length = geometry::distance(points_.back(), leg[i]);
       if (length == 0.0) continue;

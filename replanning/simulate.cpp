@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "formulation/evaluate.h"
@@ -10,6 +11,7 @@
 #include "formulation/route_clock.h"
 #include "geometry/clearance.h"
 #include "pipeline/solve.h"
+#include "replanning/fleet_state.h"
 #include "replanning/replan.h"
 #include "replanning/servable.h"
 
@@ -25,6 +27,29 @@ struct Wanted {
   // Counts unless cancelled before `arrival` (a task served before its cancellation was served).
   bool counts(std::size_t k, double arrival) const { return !tl.cancelled_s[k] || arrival <= *tl.cancelled_s[k]; }
 };
+
+// The earliest any vehicle could reach `task`, found at `at_s`, from where the fleet stands then: a vehicle
+// at the base leaves when it is free, one out on a sortie flies straight home (dropping what it carries)
+// and turns around first; then straight to the task, at the speed it has at `at_s`. Only vehicles that can
+// carry the task and fly there and back in a straight line within their range, with a sortie left, count.
+// Straight lines, an optimistic speed and nothing owed at the base make it a floor: no replan from that
+// fleet reaches the task sooner. Nothing when no vehicle could.
+std::optional<double> earliest_reach_from(const Instance& scenario, const FleetState& fleet, const EventTimeline& tl,
+                                          const Task& task, double at_s) {
+  std::optional<double> best;
+  const double out_and_back = 2.0 * geometry::distance(scenario.base(), task.position);
+  for (const VehicleState& s : fleet.vehicles) {
+    if (tl.lost_s[s.vehicle] && *tl.lost_s[s.vehicle] <= at_s) continue;
+    const VehicleType& type = scenario.vehicle_types()[scenario.vehicles()[s.vehicle].type];
+    if (task.demand_kg > type.payload_kg || out_and_back > type.range_m || s.sorties_begun >= type.sorties) continue;
+    const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
+    const double ready = s.out ? at_s + geometry::distance(s.position, scenario.base()) / speed + type.turnaround_s
+                               : std::max(at_s, s.free_s);
+    const double there = std::max(ready + 0.5 * out_and_back / speed, task.release_s);
+    if (!best || there < *best) best = there;
+  }
+  return best;
+}
 
 }  // namespace
 
@@ -106,6 +131,7 @@ MissionFigures without_replanning(const Instance& scenario, const MissionEvents&
 
 Simulation simulate(const Instance& scenario, const MissionEvents& events, const pipeline::SolveOptions& options) {
   Simulation sim;
+  std::map<std::string, double>& earliest_reach = sim.earliest_reach_s;
   sim.plans.push_back(pipeline::solve(scenario, options).plan);
   for (std::size_t i = 0; i < events.size();) {
     const double t = events[i].time_s;
@@ -117,6 +143,13 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
     }
     MissionEvents known(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(i));
     step.before = figures_of(scenario, known, sim.plans.back());
+    {
+      const EventTimeline tl = timeline_of(scenario, known);
+      const FleetState fleet = fleet_state_at(with_all_tasks(scenario, tl), sim.plans.back(), t, tl, "plan");
+      for (const MissionEvent& e : known)
+        if (e.type == EventType::new_task && e.time_s == t)
+          if (const auto reach = earliest_reach_from(scenario, fleet, tl, e.task, t)) earliest_reach[e.task.id] = *reach;
+    }
     const auto started = pipeline::Clock::now();
     Replanned r = replan(scenario, known, sim.plans.back(), t, options, "plan", started);
     step.wall_s = std::chrono::duration<double>(pipeline::Clock::now() - started).count();
@@ -169,7 +202,7 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
     d.tasks = std::move(kept);
   }
   if (!d.vehicle_types.empty() && !d.tasks.empty()) {
-    const Instance offline(std::move(d));
+    const Instance& offline = sim.offline_scenario.emplace(std::move(d));
     pipeline::SolveOptions o = options;
     o.smoothing = pipeline::Smoothing::none;
     sim.offline_plan = pipeline::solve(offline, o).plan;
@@ -183,6 +216,8 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
         const Task& task = offline.tasks()[*offline.task_index(r.tasks[i])];
         ++sim.offline.served;
         sim.offline.weighted_latency_s += task.priority * m.arrivals_s[i];
+        if (const auto it = earliest_reach.find(task.id); it != earliest_reach.end())
+          sim.forced_delay_s += task.priority * std::max(0.0, it->second - m.arrivals_s[i]);
         sim.offline.late += m.arrivals_s[i] > task.deadline_s;
       }
     }

@@ -6,6 +6,8 @@
 //   const Simulation run = simulate(scenario, events, options);
 //   run.executed;   // one plan of what was really flown (validate_with_events accepts it when valid)
 
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,10 +40,18 @@ struct Simulation {
   std::vector<SimulationStep> steps;
   Plan executed;            // == plans.back(): every replan keeps what was flown
   MissionFigures flown, no_replanning, offline;
-  // The offline baseline's plan, over its own instance (every event known at 0: one vehicle type per
-  // vehicle still flying, named after it; new tasks released at their event's time); empty when nothing
-  // could be planned.
+  // The offline baseline's scenario (every event known at 0: one vehicle type per vehicle still flying,
+  // named after it; new tasks released at their event's time) and its plan; none when nothing could be
+  // planned.
+  std::optional<Instance> offline_scenario;
   Plan offline_plan;
+  // What foresight alone buys: over the new tasks, priority x how much later than the offline plan any
+  // vehicle could reach each from where the fleet stood at its event (a vehicle out flying straight home,
+  // dropping what it carries, turning around, then straight there). No replan from that fleet reaches
+  // those tasks sooner, so this much of the gap to the offline plan is the events', not the replans'.
+  double forced_delay_s = 0.0;
+  // Per new task (by id), that earliest reach at its event.
+  std::map<std::string, double> earliest_reach_s;
 };
 
 // Throws like pipeline::solve and replan.

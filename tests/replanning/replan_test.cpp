@@ -241,6 +241,51 @@ TEST(Replan, EveryAllocationMethodReplansToAValidPlan) {
   }
 }
 
+// Written times that carry a dwell into the segment after its stop (a speed profile's way): during the
+// service or the turnaround the vehicle is at the stop, and free only when the dwell ends.
+TEST(FleetState, TimesThatCarryADwellOnLeaveTheVehicleAtItsStopUntilTheDwellEnds) {
+  Instance::Data d;
+  d.name = "line";
+  d.bounds = {{-1000, -1000}, {1000, 1000}};
+  d.base = {0, 0};
+  VehicleType uav;
+  uav.name = "uav";
+  uav.count = 1;
+  uav.speed_mps = 10.0;
+  uav.range_m = 1e4;
+  uav.payload_kg = 10.0;
+  uav.sorties = 2;
+  uav.turnaround_s = 30.0;
+  d.vehicle_types = {uav};
+  d.tasks = {{"A", {100, 0}, 1.0, 20.0}, {"B", {0, 200}, 1.0, 0.0}};
+  const Instance instance(d);
+  Plan plan;
+  plan.scenario = "line";
+  Route r;
+  r.vehicle = "uav-1";
+  r.tasks = {"A", "B"};
+  r.sorties = {{"A"}, {"B"}};
+  r.path = {{0, 0}, {100, 0}, {0, 0}, {0, 200}, {0, 0}};
+  r.times = std::vector<double>{0, 10, 40, 90, 110};  // A at 10 s, served to 30 s; back at 40 s, turned around at 70 s
+  plan.routes = {r};
+  const EventTimeline tl = timeline_of(instance, {});
+  const VehicleState serving = fleet_state_at(instance, plan, 20.0, tl, "plan").vehicles.front();
+  EXPECT_TRUE(serving.out);
+  EXPECT_EQ(serving.position, (geometry::Point{100, 0}));
+  EXPECT_DOUBLE_EQ(serving.free_s, 30.0);
+  EXPECT_EQ(serving.flown.size(), 2u);
+  const VehicleState turning = fleet_state_at(instance, plan, 50.0, tl, "plan").vehicles.front();
+  EXPECT_FALSE(turning.out);
+  EXPECT_EQ(turning.position, (geometry::Point{0, 0}));
+  EXPECT_EQ(turning.sorties_begun, 1);
+  EXPECT_DOUBLE_EQ(turning.back_s, 40.0);
+  EXPECT_EQ(turning.later, (std::vector<std::string>{"B"}));
+  // Past the dwell it is on its way as the times say.
+  const VehicleState on = fleet_state_at(instance, plan, 80.0, tl, "plan").vehicles.front();
+  EXPECT_TRUE(on.out);
+  EXPECT_EQ(on.carried, (std::vector<std::string>{"B"}));
+}
+
 TEST(FleetState, SaysWhatEachVehicleHasDoneAndCarries) {
   const Plan& plan = mission15_plan();
   const EventTimeline tl = timeline_of(mission15(), {});

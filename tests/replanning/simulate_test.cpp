@@ -5,6 +5,8 @@
 
 #include <map>
 
+#include "formulation/evaluate.h"
+#include "formulation/route_clock.h"
 #include "replanning/simulate.h"
 #include "replanning_fixture.h"
 #include "validation/event_rules.h"
@@ -59,6 +61,37 @@ TEST(Simulate, TheOfflineBaselineReachesNewTasksOnlyOnceFound) {
       }
   }
   EXPECT_EQ(seen, 2);
+}
+
+// What the executed mission flew is physically possible: every turnaround at the base between two sorties
+// is held there (a replan during one once found the vehicle creeping out and skipped it), and no new task is
+// reached sooner than the earliest any vehicle could from where the fleet stood at its event.
+TEST(Simulate, TheExecutedMissionHoldsEachTurnaroundAndNoNewTaskBeatsItsEarliestReach) {
+  const MissionEvents e = events(stream);
+  const Simulation sim = simulate(mission15(), e, quick_options());
+  const Instance world = with_all_tasks(mission15(), timeline_of(mission15(), e));
+  int turnarounds = 0;
+  for (const Route& r : sim.executed.routes) {
+    const auto clock = RouteClock::of(world, r);
+    ASSERT_TRUE(clock) << r.vehicle;
+    const auto stops = stop_arcs(world, r);
+    ASSERT_TRUE(stops) << r.vehicle;
+    const double turnaround = world.type_of_vehicle(r.vehicle)->turnaround_s;
+    for (std::size_t k = 0; k < stops->tasks.size(); ++k) {
+      if (stops->tasks[k] != static_cast<std::size_t>(-1)) continue;
+      const double arc = stops->arc_m[k];
+      EXPECT_GE(clock->time_leaving_arc(arc) - clock->time_at_arc(arc), turnaround * (1 - 1e-9)) << r.vehicle << " at " << arc;
+      ++turnarounds;
+    }
+  }
+  EXPECT_GT(turnarounds, 0);
+  ASSERT_EQ(sim.earliest_reach_s.size(), 2u);
+  for (const Route& r : sim.executed.routes)
+    for (std::size_t i = 0; i < r.tasks.size(); ++i)
+      if (const auto it = sim.earliest_reach_s.find(r.tasks[i]); it != sim.earliest_reach_s.end()) {
+        EXPECT_GE((*r.arrivals)[i], it->second * (1 - 1e-9)) << r.tasks[i];
+      }
+  EXPECT_GE(sim.forced_delay_s, 0.0);
 }
 
 TEST(Simulate, IsDeterministic) {
