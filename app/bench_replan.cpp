@@ -86,7 +86,8 @@ int run_replan_bench(const ReplanBenchOptions& o) {
   std::cout << fmt::format(
       "mean over {} streams: replanned latency {:.3f} x offline, no replanning {:.3f} x offline (over the tasks it "
       "served; it failed {} task(s) in all, replanning {}); of the replanned mission's excess, {:.3f} x offline is "
-      "forced (new tasks no vehicle could reach sooner from where the fleet stood at their event); executed missions "
+      "forced (tasks new or orphaned by a loss that no vehicle could reach sooner from where the fleet stood at that "
+      "event); executed missions "
       "valid under their events: {} of {} ({} more only late, {} with other violations); {} replans, {:.3f} s mean, "
       "{:.3f} s max\n",
       ratios, ratios ? sum_ratio / ratios : 0.0, ratios ? sum_ratio_none / ratios : 0.0, failed_none, failed_replanned,

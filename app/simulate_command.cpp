@@ -98,8 +98,8 @@ void add_simulate_command(CLI::App& app, Action& run) {
       std::cout << figures_line("no replanning", sim.no_replanning, sim.offline);
       std::cout << figures_line("offline", sim.offline, sim.offline);
       if (sim.offline.weighted_latency_s > 0.0)
-        std::cout << fmt::format("  forced delay   {:12.1f} s ({:5.3f} x offline): new tasks no vehicle could reach sooner "
-                                 "from where the fleet stood at their event\n",
+        std::cout << fmt::format("  forced delay   {:12.1f} s ({:5.3f} x offline): tasks new or orphaned by a loss that no "
+                                 "vehicle could reach sooner from where the fleet stood at that event\n",
                                  sim.forced_delay_s, sim.forced_delay_s / sim.offline.weighted_latency_s);
       std::cout << "run written to " << dir.string() << "\n";
       return verdict.valid() ? 0 : 1;

@@ -144,11 +144,24 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
     MissionEvents known(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(i));
     step.before = figures_of(scenario, known, sim.plans.back());
     {
+      // The tasks this step puts in the pool: new ones, and what a lost vehicle had not reached.
       const EventTimeline tl = timeline_of(scenario, known);
-      const FleetState fleet = fleet_state_at(with_all_tasks(scenario, tl), sim.plans.back(), t, tl, "plan");
-      for (const MissionEvent& e : known)
-        if (e.type == EventType::new_task && e.time_s == t)
-          if (const auto reach = earliest_reach_from(scenario, fleet, tl, e.task, t)) earliest_reach[e.task.id] = *reach;
+      const Instance world = with_all_tasks(scenario, tl);
+      const FleetState fleet = fleet_state_at(world, sim.plans.back(), t, tl, "plan");
+      const auto floor_of = [&](const Task& task) {
+        if (const auto reach = earliest_reach_from(scenario, fleet, tl, task, t)) earliest_reach[task.id] = *reach;
+      };
+      for (const MissionEvent& e : known) {
+        if (e.time_s != t) continue;
+        if (e.type == EventType::new_task) floor_of(e.task);
+        if (e.type != EventType::vehicle_lost) continue;
+        const VehicleState& lost = fleet.vehicles[*scenario.vehicle_index(e.vehicle)];
+        for (const auto* ids : {&lost.carried, &lost.later})
+          for (const std::string& id : *ids) {
+            const std::size_t k = *world.task_index(id);
+            if (!tl.cancelled_s[k]) floor_of(world.tasks()[k]);
+          }
+      }
     }
     const auto started = pipeline::Clock::now();
     Replanned r = replan(scenario, known, sim.plans.back(), t, options, "plan", started);

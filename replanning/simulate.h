@@ -45,12 +45,13 @@ struct Simulation {
   // planned.
   std::optional<Instance> offline_scenario;
   Plan offline_plan;
-  // What foresight alone buys: over the new tasks, priority x how much later than the offline plan any
-  // vehicle could reach each from where the fleet stood at its event (a vehicle out flying straight home,
-  // dropping what it carries, turning around, then straight there). No replan from that fleet reaches
-  // those tasks sooner, so this much of the gap to the offline plan is the events', not the replans'.
+  // What foresight alone buys: over the tasks an event put in the pool (new ones, and those a lost vehicle
+  // had not reached), priority x how much later than the offline plan any vehicle could reach each from
+  // where the fleet stood at that event (a vehicle out flying straight home, dropping what it carries,
+  // turning around, then straight there). No replan from that fleet reaches those tasks sooner, so this
+  // much of the gap to the offline plan is the events', not the replans'.
   double forced_delay_s = 0.0;
-  // Per new task (by id), that earliest reach at its event.
+  // Per such task (by id), that earliest reach at its event.
   std::map<std::string, double> earliest_reach_s;
 };
 

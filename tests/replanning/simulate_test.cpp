@@ -85,7 +85,9 @@ TEST(Simulate, TheExecutedMissionHoldsEachTurnaroundAndNoNewTaskBeatsItsEarliest
     }
   }
   EXPECT_GT(turnarounds, 0);
-  ASSERT_EQ(sim.earliest_reach_s.size(), 2u);
+  // N1, N2, and what the lost uav-2 had not reached by 900 s.
+  ASSERT_GE(sim.earliest_reach_s.size(), 2u);
+  EXPECT_TRUE(sim.earliest_reach_s.count("N1") && sim.earliest_reach_s.count("N2"));
   for (const Route& r : sim.executed.routes)
     for (std::size_t i = 0; i < r.tasks.size(); ++i)
       if (const auto it = sim.earliest_reach_s.find(r.tasks[i]); it != sim.earliest_reach_s.end()) {
