@@ -7,6 +7,7 @@ add_library(rescueplan_heuristics STATIC
   genetic_algorithm.cpp
   genetic_options.cpp
   kmeans.cpp
+  mission_insertion.cpp
   memetic/circle_sector.h
   memetic/cost_evaluator.h
   memetic/crossover.cpp

@@ -13,6 +13,8 @@
 #include "formulation/obvious_infeasibility.h"
 #include "heuristics/genetic_algorithm.h"
 #include "heuristics/memetic/memetic.h"
+#include "heuristics/mission_insertion.h"
+#include "heuristics/route_score.h"
 #include "heuristics/random_allocation.h"
 
 namespace rescueplan::pipeline {
@@ -49,8 +51,20 @@ void cut_for_objective(const Context& c, SolveResult& r) {
 }
 
 void run_constructive(const Context& c, MethodRun& run) {
-  const ConstructiveResult made = constructive_assignment(c.instance, c.travel);
   SolveResult& r = run.result;
+  if (heuristics::needs_mission_timing(c.instance, c.options.objective)) {
+    // Timed routes: insertion by the run's objective under every rule, deadlines included.
+    const heuristics::MissionInsertion made = heuristics::mission_insertion(c.instance, c.travel, c.options.objective);
+    r.assignment.routes = made.routes;
+    cut_for_objective(c, r);
+    r.status = r.cost.feasible ? PlanStatus::feasible : PlanStatus::infeasible;
+    r.reason = r.cost.reason;
+    set_method(r.method, "allocation", std::string("constructive"));
+    set_method(r.method, "constructive.rule", std::string("mission insertion"));
+    if (made.forced > 0) set_method(r.method, "constructive.forced_tasks", static_cast<std::int64_t>(made.forced));
+    return;
+  }
+  const ConstructiveResult made = constructive_assignment(c.instance, c.travel);
   r.assignment.routes = made.routes;
   cut_for_objective(c, r);
   // The constructive pass checks one sortie per route and no deadlines; the cost of its cut routes decides.

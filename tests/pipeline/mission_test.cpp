@@ -73,6 +73,24 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(Smoothing::none, Smoothing::ceres)),
     name_of_case);
 
+// The greedy insertion under the mission model keeps every deadline where mission-15's fleet allows it
+// (the memetic and the DP show it does): the deadline-blind insertion it replaced reached T10 or T13 late.
+TEST(MissionPlan, TheConstructiveInsertionKeepsEveryDeadline) {
+  for (const char* file : {"tests/data/mission/mission-15.json", "tests/data/mission/mission-15-released.json"})
+    for (Objective objective : {Objective::latency, Objective::makespan}) {
+      const Instance instance = load_instance(file);
+      SolveOptions options;
+      options.allocation = Allocation::constructive;
+      options.objective = objective;
+      options.smoothing = Smoothing::none;
+      const Plan plan = solve(instance, options).plan;
+      EXPECT_EQ(plan.status, PlanStatus::feasible) << file << " " << to_string(objective) << ": " << plan.reason;
+      ASSERT_TRUE(plan.summary.late_tasks.has_value());
+      EXPECT_EQ(*plan.summary.late_tasks, 0) << file << " " << to_string(objective);
+      EXPECT_TRUE(validation::validate_plan(instance, plan).valid()) << file << " " << to_string(objective);
+    }
+}
+
 TEST(MissionPlan, SortiesReturnToTheBaseAndLatencyIsTheSumOfPriorityTimesArrival) {
   const Instance instance = load_instance("tests/data/validation/MissionScenario.json");
   SolveOptions options;
