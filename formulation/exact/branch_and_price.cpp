@@ -857,8 +857,6 @@ std::string branch_and_price_unsupported(const Instance& instance, Objective obj
   if (objective != Objective::distance)
     return fmt::format("branch-and-price minimises total distance, not {} (its bound: column-generation)",
                        to_string(objective));
-  if (instance.has_release_times() && instance.has_deadlines())
-    return "deadlines with tasks released after 0: the pricer times routes without waiting";
   if (instance.has_deadlines() && (instance.has_multiple_sorties() || instance.has_ready_times()))
     return "deadlines with several sorties or late-ready vehicles: the route master times every route from 0";
   return {};

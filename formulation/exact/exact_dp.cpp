@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
 #include <limits>
@@ -27,6 +28,14 @@ struct Key {
 bool operator<(const Key& a, const Key& b) {
   return a.distance < b.distance || (a.distance == b.distance && a.makespan < b.makespan);
 }
+// With a tolerance `tie` > 0: distances within tie (relative) of each other count as equal and the makespan
+// decides. Release times make such ties common (a task served at its release adds the same latency whichever
+// vehicle serves it, summed in another order), which the exact comparison would break by the rounding.
+bool before(const Key& a, const Key& b, double tie) {
+  if (tie == 0.0) return a < b;
+  const double tol = tie * std::max(1.0, std::abs(b.distance));
+  return a.distance < b.distance - tol || (a.distance <= b.distance + tol && a.makespan < b.makespan);
+}
 Key join(const Key& a, const Key& b) { return {a.distance + b.distance, std::max(a.makespan, b.makespan)}; }
 
 // routes[c * full + s]: the best way to serve exactly s with at most c routes of one type, each of duration
@@ -36,7 +45,7 @@ struct TypeTable {
   std::vector<TaskMask> choice;
 };
 
-TypeTable best_partitions(const TypeRoutes& type, std::size_t full, double limit) {
+TypeTable best_partitions(const TypeRoutes& type, std::size_t full, double limit, double tie) {
   const std::size_t levels = static_cast<std::size_t>(type.max_routes) + 1;
   TypeTable table{std::vector<Key>(levels * full), std::vector<TaskMask>(levels * full, 0)};
   for (std::size_t c = 0; c < levels; ++c) table.best[c * full] = {0.0, 0.0};
@@ -52,7 +61,7 @@ TypeTable best_partitions(const TypeRoutes& type, std::size_t full, double limit
         const std::size_t r = sub | low;
         if (type.duration_s[r] <= limit && prev[s ^ r].distance < inf) {
           const Key k = join({type.length_m[r], type.duration_s[r]}, prev[s ^ r]);
-          if (k < cur[s]) {
+          if (before(k, cur[s], tie)) {
             cur[s] = k;
             choice[s] = static_cast<TaskMask>(r);
           }
@@ -115,15 +124,16 @@ struct Partition {
   std::vector<std::vector<TaskMask>> routes;  // by type slot
 };
 
-// The lexicographically least (distance, makespan) partition with route durations at most `limit`.
-Partition best_partition(const std::vector<TypeRoutes>& types, std::size_t n, double limit) {
+// The lexicographically least (distance, makespan) partition with route durations at most `limit`, distances
+// within `tie` (relative) counted as equal (0: exact).
+Partition best_partition(const std::vector<TypeRoutes>& types, std::size_t n, double limit, double tie = 0.0) {
   const std::size_t full = std::size_t{1} << n;
   const std::size_t all = full - 1;
   std::vector<TypeTable> tables;
   std::vector<Key> best;                    // best[s]: types 0..k serve exactly s
   std::vector<std::vector<TaskMask>> split;  // split[k][s]: the part of s left to types before k
   for (std::size_t k = 0; k < types.size(); ++k) {
-    tables.push_back(best_partitions(types[k], full, limit));
+    tables.push_back(best_partitions(types[k], full, limit, tie));
     const Key* mine = &tables[k].best[static_cast<std::size_t>(types[k].max_routes) * full];
     split.emplace_back();
     if (k == 0) {
@@ -137,7 +147,7 @@ Partition best_partition(const std::vector<TypeRoutes>& types, std::size_t n, do
       for (std::size_t sub = s;; sub = (sub - 1) & s) {
         if (best[sub].distance < inf && mine[s ^ sub].distance < inf) {
           const Key key = join(best[sub], mine[s ^ sub]);
-          if (key < next[s]) {
+          if (before(key, next[s], tie)) {
             next[s] = key;
             split[k][s] = static_cast<TaskMask>(sub);
           }
@@ -267,7 +277,7 @@ void solve_mission(const Instance& instance, const TravelMatrices& travel, Objec
     limit = candidates[hi];
   }
   const std::vector<TypeRoutes> columns = columns_at(plans, limit, chosen);
-  const Partition best = best_partition(columns, n, limit);
+  const Partition best = best_partition(columns, n, limit, instance.has_release_times() ? 1e-12 : 0.0);
   if (best.key.distance == inf) return;
   result.assignment.sortie_sizes.assign(instance.vehicles().size(), {});
   for (std::size_t slot = 0; slot < columns.size(); ++slot) {
@@ -297,8 +307,6 @@ std::string ExactDpOptions::invalid_reason() const {
 SolveResult solve_exact_dp(const Instance& instance, const TravelMatrices& travel, const ExactDpOptions& options) {
   if (const std::string why = options.invalid_reason(); !why.empty()) throw std::invalid_argument("exact DP: " + why);
   const std::size_t n = instance.num_tasks();
-  if (instance.has_release_times())
-    throw std::invalid_argument("exact DP: tasks released after 0 (tasks[].release) are not modelled");
   if (n > options.max_tasks)
     throw std::invalid_argument(fmt::format(
         "exact DP: {} tasks exceed the limit of {} (ExactDpOptions::max_tasks, at most {}; time grows as 3^n)", n,

@@ -191,7 +191,7 @@ class Labelling {
         time += (*p_.matrix)(at, 0) / p_.speed_mps + p_.turnaround_s;
         at = 0;
       }
-      time += (*p_.matrix)(at, t + 1) / p_.speed_mps;
+      time = std::max(time + (*p_.matrix)(at, t + 1) / p_.speed_mps, (*p_.tasks)[t].release_s);
       latency += (*p_.tasks)[t].priority * time;
       time += (*p_.tasks)[t].service_time_s;
       at = t + 1;
@@ -524,7 +524,7 @@ double route_cost_if_feasible(const PricingProblem& p, const std::vector<std::si
   for (std::size_t t : tasks) {
     const Task& task = (*p.tasks)[t];
     length += (*p.matrix)(at, t + 1);
-    time += (*p.matrix)(at, t + 1) / p.speed_mps;
+    time = std::max(time + (*p.matrix)(at, t + 1) / p.speed_mps, task.release_s);
     latency += task.priority * time;
     if (!within(time, task.deadline_s)) return -1.0;
     time += task.service_time_s;

@@ -31,23 +31,10 @@ std::string milp_unsupported(const Instance& instance, Objective objective) {
       break;
     }
   for (const Task& task : instance.tasks())
-    if (task.has_release()) {
-      missing.push_back(fmt::format("release times ({} has one)", task.id));
-      break;
-    }
-  for (const Task& task : instance.tasks())
     if (task.has_deadline()) {
       missing.push_back(fmt::format("deadlines ({} has one)", task.id));
       break;
     }
-  // A common ready time shifts every route's finish alike and leaves the optimum where it is; different
-  // ones (vehicles back from a sortie at different times, in a replanned mission) the model cannot say.
-  if (objective == Objective::makespan)
-    for (const VehicleType& type : instance.vehicle_types())
-      if (type.count > 0 && type.ready_s != instance.vehicle_types().front().ready_s) {
-        missing.push_back("vehicles ready at different times");
-        break;
-      }
   if (missing.empty()) return {};
   std::string list;
   for (std::size_t i = 0; i < missing.size(); ++i)

@@ -45,8 +45,21 @@ class ModelBuilder {
 
 }  // namespace
 
+bool milp_times_from_ready(const Instance& instance, Objective objective) {
+  if (instance.has_release_times()) return true;
+  if (objective != Objective::makespan) return false;
+  const VehicleType* first = nullptr;
+  for (const VehicleType& type : instance.vehicle_types()) {
+    if (type.count <= 0) continue;
+    if (first != nullptr && type.ready_s != first->ready_s) return true;
+    if (first == nullptr) first = &type;
+  }
+  return false;
+}
+
 MilpModel build_milp_model(const Instance& instance, const TravelMatrices& travel, Objective objective) {
   MilpModel model;
+  const bool timed = milp_times_from_ready(instance, objective);
   const std::size_t n = instance.num_tasks();
   const auto& tasks = instance.tasks();
   std::vector<std::size_t>& types = model.types;
@@ -70,7 +83,14 @@ MilpModel build_milp_model(const Instance& instance, const TravelMatrices& trave
     total_service += t.service_time_s;
   }
   for (std::size_t k : types) slowest = std::min(slowest, instance.vehicle_types()[k].speed_mps);
-  const double time_bound = length_bound / slowest + total_service;
+  // Timed from the ready times with waits for releases, no time of a feasible plan exceeds the latest of
+  // them plus every leg and every service: the big-M rows stay valid.
+  double latest_start = 0.0;
+  if (timed) {
+    for (const Task& t : tasks) latest_start = std::max(latest_start, t.release_s);
+    for (std::size_t k : types) latest_start = std::max(latest_start, instance.vehicle_types()[k].ready_s);
+  }
+  const double time_bound = length_bound / slowest + total_service + latest_start;
 
   ModelBuilder b;
   for (std::size_t slot = 0; slot < types.size(); ++slot) {
@@ -91,6 +111,10 @@ MilpModel build_milp_model(const Instance& instance, const TravelMatrices& trave
     if (a.to != 0) entry[a.to] = std::min(entry[a.to], leg + tasks[a.to - 1].service_time_s);
     if (a.from != 0) exit[a.from] = std::min(exit[a.from], leg);
   }
+  // time[i] is the time leaving task i (its service done); with releases at least its release plus service
+  // (the vehicle waits there), together with the arc rows max(previous + leg, release) + service.
+  if (timed)
+    for (std::size_t i = 1; i <= n; ++i) entry[i] = std::max(entry[i], tasks[i - 1].release_s + tasks[i - 1].service_time_s);
   std::vector<int> order(n + 1), dist(n + 1), time(n + 1), load(n + 1);
   for (std::size_t i = 1; i <= n; ++i) {
     order[i] = b.add_column(1.0, static_cast<double>(n), 0.0, false);
@@ -157,7 +181,8 @@ MilpModel build_milp_model(const Instance& instance, const TravelMatrices& trave
     const double len = a.length_m;
     if (a.from == 0) {  // the first leg
       b.add_row({{dist[a.to], 1.0}, {a.column, -len}}, 0.0, inf);
-      b.add_row({{time[a.to], 1.0}, {a.column, -(len / type.speed_mps + tasks[a.to - 1].service_time_s)}}, 0.0, inf);
+      const double ready = timed ? type.ready_s : 0.0;
+      b.add_row({{time[a.to], 1.0}, {a.column, -(ready + len / type.speed_mps + tasks[a.to - 1].service_time_s)}}, 0.0, inf);
     } else if (a.to == 0) {  // the way home: range and makespan
       if (type.range_m < length_bound) b.add_row({{dist[a.from], 1.0}, {a.column, len + length_bound}}, -inf, type.range_m + length_bound);
       b.add_row({{makespan, 1.0}, {time[a.from], -1.0}, {a.column, -(len / type.speed_mps + time_bound)}}, -time_bound, inf);

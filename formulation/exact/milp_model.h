@@ -26,6 +26,12 @@ struct MilpModel {
   int makespan_column = -1;
 };
 
+// Whether the model times each route from its type's ready time and bounds each task's time by its release
+// (the waiting model): with release times, or for makespan with types ready at different times. Otherwise it
+// times routes from 0 as it always has (a common ready time shifts every finish alike; the distance does not
+// depend on it), which keeps those models, and CBC's runs on them, as they were.
+bool milp_times_from_ready(const Instance& instance, Objective objective);
+
 MilpModel build_milp_model(const Instance& instance, const TravelMatrices& travel, Objective objective);
 
 // The same model minimising the other objective with the first held at or below `held` (its optimum plus a

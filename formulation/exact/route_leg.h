@@ -22,9 +22,9 @@ inline double arc_penalty_of(const PricingProblem& p, std::size_t from, std::siz
 }
 
 // From node `at` to eligible task `task` (0-based): the label's load, length and time (leaving the task, its
-// service done) after the leg, and the arrival there. False when the leg, or every way back to the base, is
-// missing or forbidden, or when the payload, the task's deadline, the range or the duration limit breaks
-// (the way back measured by the closed matrix where the problem has one).
+// service done) after the leg, and the arrival there (no earlier than the task's release). False when the
+// leg, or every way back to the base, is missing or forbidden, or when the payload, the task's deadline, the
+// range or the duration limit breaks (the way back measured by the closed matrix where the problem has one).
 template <class Label>
 bool take_leg(const PricingProblem& p, std::size_t at, std::size_t task, Label& l, double& arrival) {
   const Task& t = (*p.tasks)[task];
@@ -35,7 +35,9 @@ bool take_leg(const PricingProblem& p, std::size_t at, std::size_t task, Label& 
     return false;
   l.load_kg += t.demand_kg;
   l.length_m += leg;
-  arrival = l.time_s + leg / p.speed_mps;
+  // Early for the task's release, the vehicle waits there: the arrival (service start) is the release. Every
+  // time stays a non-decreasing function of the label's time, so dominance on time is unchanged.
+  arrival = std::max(l.time_s + leg / p.speed_mps, t.release_s);
   l.time_s = arrival + t.service_time_s;
   return within(l.load_kg, p.payload_kg) && within(arrival, t.deadline_s) && within(l.length_m + back, p.range_m) &&
          within(l.time_s + back / p.speed_mps, p.duration_limit_s);

@@ -26,21 +26,61 @@ bool dominates(const SortieOption& a, const SortieOption& b) {
 }
 bool dominates(const PlanLabel& a, const PlanLabel& b) { return a.finish_s <= b.finish_s && a.cost <= b.cost; }
 
-// Inserts `candidate` into a Pareto front of indices into `store`, dropping those it dominates.
-template <class Label>
-void insert_pareto(std::vector<std::uint32_t>& front, std::vector<Label>& store, const Label& candidate) {
+// With release times (docs/exact.md, "Release times"), a sortie's times are no longer its start plus an
+// offset: from a start t >= t0 (the type's ready time, the earliest any sortie leaves), a time of the sortie
+// is max(t + offset, early), where `early` is that time for the start t0 (the releases it has waited for
+// push it beyond t0 + offset), and its weighted latency sum_i p_i max(t + c_i, E_i), convex with slope at
+// most the priority sum W. The base fields keep their meaning (offsets, slack); these add the early times.
+struct TimedSortieLabel : SortieLabel {
+  double early_s;          // the time leaving the last task (its service done) for the start t0
+  double early_latency_s;  // the weighted latency for the start t0
+};
+struct TimedSortieOption : SortieOption {
+  double early_s;  // back at the base, for the start t0
+  double early_latency_s;
+};
+
+// Every start t >= t0 (up to b's slack) times a no later than b and at no greater latency: offsets and early
+// times no greater (each time of a completion is then no later), and lat_a(t) <= lat_a(t0) + W (t - t0)
+// <= W t + C_b <= lat_b(t), where C_b = sum p_i c_i is b's latency offset (its asymptote's intercept).
+// Sufficient, not necessary: a front may keep more than it needs, never lose what it needs.
+bool dominates_timed(const SortieLabel& a, double early_a, double early_latency_a, const SortieLabel& b,
+                     double early_b, double weight, double t0, bool latency) {
+  return a.length_m <= b.length_m && a.time_s <= b.time_s && early_a <= early_b && a.slack_s >= b.slack_s &&
+         (!latency || early_latency_a - weight * t0 <= b.latency_s);
+}
+bool dominates(const TimedSortieLabel& a, const TimedSortieLabel& b, double weight, double t0, bool latency) {
+  return dominates_timed(a, a.early_s, a.early_latency_s, b, b.early_s, weight, t0, latency);
+}
+bool dominates(const TimedSortieOption& a, const TimedSortieOption& b, double t0, bool latency) {
+  return a.length_m <= b.length_m && a.duration_s <= b.duration_s && a.early_s <= b.early_s &&
+         a.slack_s >= b.slack_s && (!latency || a.early_latency_s - a.weight * t0 <= b.latency_s);
+}
+
+// Inserts `candidate` into a Pareto front of indices into `store`, dropping those it dominates by `dom`.
+template <class Label, class Dominates>
+void insert_pareto(std::vector<std::uint32_t>& front, std::vector<Label>& store, const Label& candidate,
+                   const Dominates& dom) {
   for (std::uint32_t i : front)
-    if (dominates(store[i], candidate)) return;
-  std::erase_if(front, [&](std::uint32_t i) { return dominates(candidate, store[i]); });
+    if (dom(store[i], candidate)) return;
+  std::erase_if(front, [&](std::uint32_t i) { return dom(candidate, store[i]); });
   store.push_back(candidate);
   front.push_back(static_cast<std::uint32_t>(store.size() - 1));
 }
+template <class Label>
+void insert_pareto(std::vector<std::uint32_t>& front, std::vector<Label>& store, const Label& candidate) {
+  insert_pareto(front, store, candidate, [](const Label& a, const Label& b) { return dominates(a, b); });
+}
 
-void insert_option(std::vector<SortieOption>& options, const SortieOption& candidate) {
-  for (const SortieOption& o : options)
-    if (dominates(o, candidate)) return;
-  std::erase_if(options, [&](const SortieOption& o) { return dominates(candidate, o); });
+template <class Option, class Dominates>
+void insert_option(std::vector<Option>& options, const Option& candidate, const Dominates& dom) {
+  for (const Option& o : options)
+    if (dom(o, candidate)) return;
+  std::erase_if(options, [&](const Option& o) { return dom(candidate, o); });
   options.push_back(candidate);
+}
+void insert_option(std::vector<SortieOption>& options, const SortieOption& candidate) {
+  insert_option(options, candidate, [](const SortieOption& a, const SortieOption& b) { return dominates(a, b); });
 }
 
 // The latest arrival a deadline admits in the DP: half the evaluator's tolerance above it (within_limit),
@@ -104,14 +144,138 @@ void build_sorties(const Instance& instance, const VehicleType& type, const Dist
     }
 }
 
+// Level 1 with release times: the same DP, each label also carrying its early times (TimedSortieLabel). A
+// label whose task is reached after its deadline even from the start t0 (a release past what the deadline
+// allows, with the waits before it) is dropped, as one whose slack is negative is.
+void build_timed_sorties(const Instance& instance, const VehicleType& type, const DistanceMatrix& m, bool latency,
+                         VehiclePlans::Store& store) {
+  const std::size_t n = instance.num_tasks();
+  const std::size_t full = std::size_t{1} << n;
+  const auto& tasks = instance.tasks();
+  const double t0 = type.ready_s;
+  std::vector<double> load(full, 0.0), weight(full, 0.0);
+  for (std::size_t s = 1; s < full; ++s) {
+    const std::size_t t = static_cast<std::size_t>(std::countr_zero(s));
+    load[s] = load[s & (s - 1)] + tasks[t].demand_kg;
+    weight[s] = weight[s & (s - 1)] + tasks[t].priority;
+  }
+  std::vector<std::vector<std::uint32_t>> fronts(full * n);
+  std::vector<TimedSortieLabel> labels;
+  std::vector<std::vector<TimedSortieOption>> options(full);
+  // Returns false when the task is late for every start.
+  const auto arrive = [&](TimedSortieLabel& l, std::size_t task, double leg) {
+    const Task& t = tasks[task];
+    l.length_m += leg;
+    l.time_s += leg / type.speed_mps;
+    l.early_s = std::max(l.early_s + leg / type.speed_mps, t.release_s);
+    l.slack_s = std::min(l.slack_s, latest_arrival(t) - l.time_s);
+    if (latency) {
+      l.latency_s += t.priority * l.time_s;
+      l.early_latency_s += t.priority * l.early_s;
+    }
+    l.time_s += t.service_time_s;
+    const bool in_time = l.early_s <= latest_arrival(t);
+    l.early_s += t.service_time_s;
+    l.last = static_cast<std::uint8_t>(task);
+    return in_time && l.slack_s >= 0.0;
+  };
+  const auto label_dominates = [&](std::size_t s) {
+    return [&, s](const TimedSortieLabel& a, const TimedSortieLabel& b) { return dominates(a, b, weight[s], t0, latency); };
+  };
+  const auto option_dominates = [&](const TimedSortieOption& a, const TimedSortieOption& b) {
+    return dominates(a, b, t0, latency);
+  };
+  for (std::size_t j = 0; j < n; ++j) {
+    const double leg = m(0, j + 1);
+    if (!(load[std::size_t{1} << j] <= type.payload_kg) || !std::isfinite(leg) || !(leg <= type.range_m)) continue;
+    TimedSortieLabel l{{0.0, 0.0, 0.0, inf, VehiclePlans::root, 0}, t0, 0.0};
+    const std::size_t s = std::size_t{1} << j;
+    if (arrive(l, j, leg)) insert_pareto(fronts[s * n + j], labels, l, label_dominates(s));
+  }
+  for (std::size_t s = 1; s < full; ++s)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!(s >> j & 1)) continue;
+      const std::vector<std::uint32_t> front = fronts[s * n + j];  // a copy: the store grows below
+      for (std::uint32_t li : front) {
+        const TimedSortieLabel from = labels[li];
+        const double back = m(j + 1, 0);
+        if (std::isfinite(back) && from.length_m + back <= type.range_m)
+          insert_option(options[s],
+                        {{from.length_m + back, from.time_s + back / type.speed_mps, from.latency_s, from.slack_s,
+                          weight[s], li},
+                         from.early_s + back / type.speed_mps, from.early_latency_s},
+                        option_dominates);
+        for (std::size_t k = 0; k < n; ++k) {
+          if (s >> k & 1) continue;
+          const std::size_t next = s | std::size_t{1} << k;
+          const double leg = m(j + 1, k + 1);
+          if (!(load[next] <= type.payload_kg) || !std::isfinite(leg) || !(from.length_m + leg <= type.range_m)) continue;
+          TimedSortieLabel l = from;
+          l.parent = li;
+          if (arrive(l, k, leg)) insert_pareto(fronts[next * n + k], labels, l, label_dominates(next));
+        }
+      }
+    }
+  // Level 2 times each option by walking its tasks from the actual start; only the base fields are kept.
+  store.sortie_labels.assign(labels.begin(), labels.end());
+  store.options.assign(full, {});
+  for (std::size_t s = 1; s < full; ++s) store.options[s].assign(options[s].begin(), options[s].end());
+}
+
+// The tasks of every option of every subset in visiting order, each option's at [begin, begin + |R|) of
+// `tasks` (level 2 with release times walks them).
+struct OptionOrders {
+  std::vector<std::vector<std::uint32_t>> begin;  // by mask, by option
+  std::vector<std::uint8_t> tasks;
+};
+OptionOrders option_orders(const VehiclePlans::Store& store) {
+  OptionOrders out;
+  out.begin.resize(store.options.size());
+  std::vector<std::uint8_t> reversed;
+  for (std::size_t s = 0; s < store.options.size(); ++s)
+    for (const SortieOption& o : store.options[s]) {
+      out.begin[s].push_back(static_cast<std::uint32_t>(out.tasks.size()));
+      reversed.clear();
+      for (std::uint32_t si = o.label; si != VehiclePlans::root; si = store.sortie_labels[si].parent)
+        reversed.push_back(store.sortie_labels[si].last);
+      out.tasks.insert(out.tasks.end(), reversed.rbegin(), reversed.rend());
+    }
+  return out;
+}
+
+// One sortie of `count` tasks leaving the base at `start`, timed as schedule_sorties times it (the same
+// additions in the same order): false when a task is reached after latest_arrival.
+bool walk_sortie(const Instance& instance, const VehicleType& type, const DistanceMatrix& m, const std::uint8_t* order,
+                 std::size_t count, double start, double& finish, double& latency) {
+  double clock = start;
+  latency = 0.0;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Task& task = instance.tasks()[order[i]];
+    clock += m(at, order[i] + 1u) / type.speed_mps;
+    clock = std::max(clock, task.release_s);
+    if (clock > latest_arrival(task)) return false;
+    latency += task.priority * clock;
+    clock += task.service_time_s;
+    at = order[i] + 1u;
+  }
+  finish = clock + m(at, 0) / type.speed_mps;
+  return true;
+}
+
 // Level 2: every plan of one vehicle of the type, over (tasks served, sorties flown).
-void build_plans(std::size_t n, const VehicleType& type, Objective objective,
-                 VehiclePlans::Store& store, TypePlans& out) {
+// `instance` and `m` non-null: release times, each (label, option) pair timed by walking the option's tasks
+// from its start (a sortie is then not its start plus offsets); the (finish, cost) dominance holds as it is,
+// every time being a non-decreasing function of the start.
+void build_plans(std::size_t n, const VehicleType& type, Objective objective, VehiclePlans::Store& store,
+                 TypePlans& out, const Instance* instance = nullptr, const DistanceMatrix* m = nullptr) {
   const std::size_t full = std::size_t{1} << n;
   const std::size_t all = full - 1;
   const std::size_t max_sorties = std::min<std::size_t>(static_cast<std::size_t>(type.sorties), n);
   const bool latency = objective == Objective::latency;
   auto& labels = store.plan_labels;
+  const bool timed = instance != nullptr;
+  const OptionOrders orders = timed ? option_orders(store) : OptionOrders{};
   std::vector<std::vector<std::uint32_t>> fronts(full * (max_sorties + 1));
   labels.push_back({0.0, 0.0, 0.0, VehiclePlans::root, 0, 0});
   fronts[0] = {0};
@@ -135,9 +299,17 @@ void build_plans(std::size_t n, const VehicleType& type, Objective objective,
             const SortieOption& o = options[oi];
             if (start > o.slack_s) continue;
             PlanLabel l;
-            l.finish_s = start + o.duration_s;
             l.distance_m = from.distance_m + o.length_m;
-            l.cost = latency ? from.cost + o.weight * start + o.latency_s : l.distance_m;
+            if (timed) {
+              double sortie_latency = 0.0;
+              if (!walk_sortie(*instance, type, *m, &orders.tasks[orders.begin[r][oi]],
+                               static_cast<std::size_t>(std::popcount(r)), start, l.finish_s, sortie_latency))
+                continue;
+              l.cost = latency ? from.cost + sortie_latency : l.distance_m;
+            } else {
+              l.finish_s = start + o.duration_s;
+              l.cost = latency ? from.cost + o.weight * start + o.latency_s : l.distance_m;
+            }
             l.parent = li;
             l.sortie = static_cast<TaskMask>(r);
             l.option = static_cast<std::uint32_t>(oi);
@@ -161,10 +333,23 @@ void build_plans(std::size_t n, const VehicleType& type, Objective objective,
       });
       for (const VehiclePlan& p : plans)
         if (out.plans[s].empty() || p.cost < out.plans[s].back().cost) out.plans[s].push_back(p);
-    } else {
+    } else if (!timed) {
       out.plans[s] = {*std::min_element(plans.begin(), plans.end(), [](const VehiclePlan& a, const VehiclePlan& b) {
         return a.cost < b.cost || (a.cost == b.cost && a.duration_s < b.duration_s);
       })};
+    } else {
+      // With releases, plans that differ in cost only by rounding are common (tasks served at their releases
+      // in either order, a sortie and its reverse), and their durations differ: the least duration among
+      // the plans within 1e-12 of the least cost, so that the tie-break does not fall to the rounding.
+      double least = inf;
+      for (const VehiclePlan& p : plans) least = std::min(least, p.cost);
+      const double tied = least + 1e-12 * std::max(1.0, std::abs(least));
+      const VehiclePlan* pick = nullptr;
+      for (const VehiclePlan& p : plans)
+        if (p.cost <= tied && (pick == nullptr || p.duration_s < pick->duration_s ||
+                               (p.duration_s == pick->duration_s && p.cost < pick->cost)))
+          pick = &p;
+      out.plans[s] = {*pick};
     }
   }
 }
@@ -182,11 +367,17 @@ VehiclePlans::VehiclePlans(const Instance& instance, const TravelMatrices& trave
     const VehicleType& type = instance.vehicle_types()[ti];
     if (type.count <= 0) continue;
     Store store;
-    build_sorties(instance, type, travel.of(type.kind), latency, store);
+    const DistanceMatrix& m = travel.of(type.kind);
     TypePlans plans;
     plans.type = ti;
     plans.max_vehicles = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(type.count), n_));
-    build_plans(n_, type, objective, store, plans);
+    if (instance.has_release_times()) {
+      build_timed_sorties(instance, type, m, latency, store);
+      build_plans(n_, type, objective, store, plans, &instance, &m);
+    } else {
+      build_sorties(instance, type, m, latency, store);
+      build_plans(n_, type, objective, store, plans);
+    }
     for (std::size_t s = 1; s < plans.plans.size(); ++s)
       if (!plans.plans[s].empty()) servable_ |= static_cast<TaskMask>(s);
     // The sortie labels' fronts are gone; the stores keep only what read_back follows.

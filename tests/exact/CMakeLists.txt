@@ -13,12 +13,16 @@ rescueplan_add_test(exact_tests
   gap_report_test.cpp
   labelling_pricer_test.cpp
   route_enumeration_test.cpp
+  release_times_test.cpp
   LIBS rescueplan::exact fmt::fmt nlohmann_json::nlohmann_json
   # The cross-checks over a hundred random scenarios and the 30/60-task bounds: tens of seconds each.
   SLOW Milp.AgreesWithDpAndBruteForceOnRandomScenarios
        BranchAndPrice.ProvesTheDpOptimumOnRandomScenarios
        ColumnGeneration.NeverExceedsTheOptimumAndDominatesTheBoundsItExtends
        ExactDpMission.MatchesBruteForceWithPrioritiesDeadlinesAndSorties
+       ReleaseTimes.ExactDpMatchesBruteForceForEveryObjective
+       ReleaseTimes.MilpAgreesWithTheDp
+       ReleaseTimes.BranchAndPriceProvesTheDpOptimumWithDeadlinesAndReleases
        LowerBounds.NeverExceedTheOptimum
        LowerBounds.NeverExceedTheMissionOptimum
        LowerBounds.WalkRelaxationNeverExceedsTheOptimumUnderTightRanges

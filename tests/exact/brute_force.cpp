@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <fmt/format.h>
 #include <limits>
 #include <numeric>
@@ -177,7 +178,13 @@ Case random_mission_case(std::uint64_t seed, std::size_t tasks, bool perturb) {
   return c;
 }
 
-MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices& travel) {
+MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices& travel, double tie_tolerance) {
+  // a before b: less by more than the tolerance, or tied within it and less in the tie-break.
+  const auto before = [tie_tolerance](double a, double a_tie, double b, double b_tie) {
+    if (tie_tolerance == 0.0) return a < b || (a == b && a_tie < b_tie);
+    const double tol = tie_tolerance * std::max(1.0, std::abs(b));
+    return a < b - tol || (a <= b + tol && a_tie < b_tie);
+  };
   const std::size_t n = instance.num_tasks();
   const auto& vehicles = instance.vehicles();
   const std::size_t v = vehicles.size();
@@ -194,7 +201,7 @@ MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices
       return std::pair(0.0, 0.0);
     };
     auto& slot = best.of[static_cast<int>(o)];
-    if (!slot || key(value) < key(*slot)) slot = value;
+    if (!slot || before(key(value).first, key(value).second, key(*slot).first, key(*slot).second)) slot = value;
   };
   std::vector<std::size_t> owner(n, 0);  // an odometer over v^n assignments
   for (;;) {
@@ -215,7 +222,7 @@ MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices
           for (const MissionValue& p : *front) {
             const double cost = o == Objective::distance ? p.distance_m : p.latency_s;
             const double best_cost = pick ? (o == Objective::distance ? pick->distance_m : pick->latency_s) : 0.0;
-            if (!pick || cost < best_cost || (cost == best_cost && p.makespan_s < pick->makespan_s)) pick = &p;
+            if (!pick || before(cost, p.makespan_s, best_cost, pick->makespan_s)) pick = &p;
           }
           total.makespan_s = std::max(total.makespan_s, pick->makespan_s);
           total.distance_m += pick->distance_m;
@@ -232,8 +239,7 @@ MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices
             const MissionValue* pick = nullptr;
             for (const MissionValue& p : *front)
               if (p.makespan_s <= limit.makespan_s &&
-                  (!pick || p.distance_m < pick->distance_m ||
-                   (p.distance_m == pick->distance_m && p.makespan_s < pick->makespan_s)))
+                  (!pick || before(p.distance_m, p.makespan_s, pick->distance_m, pick->makespan_s)))
                 pick = &p;
             if (!pick) {
               fits = false;

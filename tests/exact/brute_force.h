@@ -51,7 +51,10 @@ struct MissionValue {
 struct MissionOptima {
   std::optional<MissionValue> of[3];
 };
-MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices& travel);
+// `tie_tolerance` > 0: values within that relative tolerance count as tied and the tie-break decides
+// between them (with release times, plans that serve tasks at their releases in either order tie exactly,
+// and each method would otherwise break the tie by its own rounding).
+MissionOptima mission_brute_force(const Instance& instance, const TravelMatrices& travel, double tie_tolerance = 0.0);
 
 // `count` subset-row cuts on random triples of `eligible` (at least three tasks) out of n, every other one
 // with a limited memory (its three tasks and each other task with probability 0.4), the others with none;

@@ -81,14 +81,16 @@ TEST(Milp, RefusesWhatItDoesNotModelNamingIt) {
   d.tasks[2].deadline_s = 1e4;
   const testing::Case deadline{Instance(d), paper.travel};
   expect_refusal(deadline, Objective::makespan, "deadlines (T3 has one)");
-  // Vehicles ready at different times: the makespan model has no start times. A common one only shifts.
+  // Vehicles ready at different times and tasks released later: modelled (the routes timed from the ready
+  // times, with waits), for both objectives; a common ready time without releases only shifts every finish.
   d.tasks[2].deadline_s = no_deadline;
   d.vehicle_types[0].ready_s = 100.0;
   const testing::Case staggered{Instance(d), paper.travel};
-  expect_refusal(staggered, Objective::makespan, "vehicles ready at different times");
+  EXPECT_TRUE(milp_unsupported(staggered.instance, Objective::makespan).empty());
   EXPECT_TRUE(milp_unsupported(staggered.instance, Objective::distance).empty());
-  for (VehicleType& t : d.vehicle_types) t.ready_s = 100.0;
+  d.tasks[1].release_s = 300.0;
   EXPECT_TRUE(milp_unsupported(Instance(d), Objective::makespan).empty());
+  EXPECT_TRUE(milp_unsupported(Instance(d), Objective::distance).empty());
 }
 
 // Stopped by the node budget, not the clock: two runs give the same incumbent, bound and routes, and the
