@@ -7,13 +7,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "brute_force.h"
 #include "core/random.h"
 #include "formulation/exact/branch_and_price.h"
 #include "formulation/exact/column_generation.h"
 #include "formulation/exact/exact_dp.h"
+#include "formulation/exact/labelling_pricer.h"
 #include "formulation/exact/milp.h"
+#include "formulation/exact/ng_growth.h"
+#include "formulation/exact/pricing_slots.h"
 #include "formulation/sortie_schedule.h"
 
 namespace rescueplan::exact {
@@ -259,6 +263,94 @@ TEST(ReleaseTimes, ColumnGenerationLatencyBoundStaysBelowTheOptimum) {
   }
   EXPECT_GT(compared, 15);  // of 48 (25 when written)
   EXPECT_GT(raised, 10);    // (19)
+}
+
+// The pricer's two ways to time a route (its labels, route_cost_if_feasible) against schedule_sorties, on
+// every elementary one-sortie route of small scenarios with deadlines and releases: the same feasibility
+// (deadlines after the waits) and, under the latency cost, the same cost, also for the columns the labelling
+// returns. Column generation and branch-and-price rest on both.
+TEST(ReleaseTimes, PricerTimesRoutesAsTheScheduleDoes) {
+  int routes = 0, late_only_by_waiting = 0, columns = 0;
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    testing::Case c = testing::random_mission_case(seed, 3 + seed % 4, seed % 2 == 0);
+    Instance::Data d = c.instance.data();
+    for (VehicleType& t : d.vehicle_types) {
+      t.sorties = 1;
+      t.ready_s = seed % 3 == 0 ? 60.0 : 0.0;
+    }
+    c.instance = Instance(std::move(d));
+    const Instance plain = c.instance;
+    c.instance = with_releases(c, seed, 8.0);
+    std::vector<detail::TypeSlot> slots = detail::type_slots(c.instance, c.travel, 8, false);
+    for (detail::TypeSlot& slot : slots) {
+      const VehicleType& type = c.instance.vehicle_types()[slot.type];
+      detail::PricingProblem& p = slot.problem;
+      p.latency_cost = true;
+      p.start_s = type.ready_s;
+      const DistanceMatrix& m = c.travel.of(type.kind);
+      std::vector<std::size_t> route;
+      std::vector<bool> used(c.instance.num_tasks(), false);
+      const std::function<void()> grow = [&] {
+        for (std::size_t t : p.eligible) {
+          if (used[t]) continue;
+          route.push_back(t);
+          used[t] = true;
+          const SortieSchedule s = schedule_sorties(c.instance, type, m, route, {});
+          const double cost = detail::route_cost_if_feasible(p, route);
+          if (keeps_limits(type, s) && std::isfinite(s.distance_m)) {
+            ++routes;
+            EXPECT_NEAR(cost, s.weighted_latency_s, 1e-9 * std::max(1.0, s.weighted_latency_s)) << c.instance.name();
+          } else if (s.late_tasks > 0 && keeps_limits(type, schedule_sorties(plain, type, m, route, {}))) {
+            ++late_only_by_waiting;
+            EXPECT_LT(cost, 0.0) << c.instance.name();
+          }
+          grow();
+          used[t] = false;
+          route.pop_back();
+        }
+      };
+      grow();
+      // Duals high enough that every route prices negative: the columns returned carry their true latency.
+      const std::vector<double> duals(c.instance.num_tasks(), 1e7);
+      detail::PricingLimits limits;
+      limits.max_columns = 100000;
+      const detail::PricingResult r = detail::price_routes(p, slot.neighbourhoods, duals, limits);
+      for (const detail::RouteColumn& column : r.columns) {
+        if (!detail::elementary(column.tasks)) continue;
+        const SortieSchedule s = schedule_sorties(c.instance, type, m, column.tasks, {});
+        EXPECT_EQ(s.late_tasks, 0) << c.instance.name();
+        EXPECT_NEAR(column.cost, s.weighted_latency_s, 1e-9 * std::max(1.0, s.weighted_latency_s)) << c.instance.name();
+        ++columns;
+      }
+    }
+  }
+  EXPECT_GT(routes, 2000);               // (4153 when written)
+  EXPECT_GT(late_only_by_waiting, 25);   // routes a deadline rules out only because of a wait (46)
+  EXPECT_GT(columns, 1500);              // (3274)
+}
+
+// A release later than every travel time in the scenario (beyond the MILP's former big-M time bound): the
+// vehicle waits an hour, and the MILP's optimum is still the DP's.
+TEST(ReleaseTimes, MilpWaitsForAReleaseBeyondEveryTravelTime) {
+  for (std::uint64_t seed : {401, 402}) {
+    testing::Case c = testing::random_case(seed, 4, false);
+    Instance::Data d = c.instance.data();
+    d.tasks[1].release_s = 3600.0;
+    c.instance = Instance(std::move(d));
+    for (Objective o : {Objective::makespan, Objective::distance}) {
+      const SolveResult dp = solve_exact_dp(c.instance, c.travel, {o});
+      ASSERT_EQ(dp.status, PlanStatus::optimal) << dp.reason;
+      EXPECT_GT(dp.cost.makespan_s, 3600.0);
+      MilpOptions options;
+      options.objective = o;
+      options.max_nodes = 0;
+      const MilpResult milp = solve_milp(c.instance, c.travel, options);
+      ASSERT_EQ(milp.solve.status, PlanStatus::optimal) << c.instance.name() << ": " << milp.solve.reason;
+      EXPECT_NEAR(objective_value(milp.solve.cost, o), objective_value(dp.cost, o), 1e-6 * objective_value(dp.cost, o))
+          << c.instance.name() << " " << to_string(o);
+      EXPECT_NEAR(milp.solve.cost.makespan_s, dp.cost.makespan_s, 1e-5 * dp.cost.makespan_s) << c.instance.name();
+    }
+  }
 }
 
 }  // namespace
