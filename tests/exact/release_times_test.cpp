@@ -118,6 +118,23 @@ TEST(ReleaseTimes, ExactDpMatchesBruteForceForEveryObjective) {
   EXPECT_GT(tally.several_sorties, 15);
 }
 
+// Late releases on the tasks without a deadline and looser deadlines on the others: a wait then often makes
+// a later task late whatever the start, so that sortie labels die (a dead label must not dominate a live one).
+TEST(ReleaseTimes, ExactDpMatchesBruteForceWhenWaitsMakeLaterTasksLate) {
+  Tally tally;
+  for (std::uint64_t seed = 100; seed < 140; ++seed) {
+    testing::Case c = testing::random_mission_case(seed, 4 + seed % 4, seed % 2 == 0);
+    Instance::Data d = c.instance.data();
+    for (Task& t : d.tasks)
+      if (t.has_deadline()) t.deadline_s *= 1.5;
+    c.instance = Instance(std::move(d));
+    c.instance = with_releases(c, seed, 8.0);
+    expect_dp_matches_brute_force(c, tally);
+  }
+  EXPECT_GT(tally.feasible, 60);  // of 120 (78 when written)
+  EXPECT_GT(tally.binds, 30);     // (42)
+}
+
 // Latency without deadlines, one sortie each: the case where the sortie labels' latency test decides most.
 TEST(ReleaseTimes, ExactDpLatencyWithoutDeadlinesMatchesBruteForce) {
   Tally tally;
@@ -157,6 +174,52 @@ TEST(ReleaseTimes, ExactDpWaitsForALateRelease) {
   EXPECT_NEAR(r.cost.makespan_s, 140.0, 1e-9);
   const SolveResult m = solve_exact_dp(instance, travel, {Objective::makespan});
   EXPECT_NEAR(m.cost.makespan_s, 140.0, 1e-9);
+}
+
+// Three tasks on a line from the base, X at 100 m, Y at 200 m, Z at 300 m, one UAV at 10 m/s, one sortie;
+// X released at 100 s, Z at 300 s. The sortie X, Y, Z is shorter, earlier in its offsets and as early at Z
+// as Y, X, Z (both wait for Z to 300 s), but waits at X with Y still to serve.
+Instance three_on_a_line(double priority_y, double deadline_x, double deadline_y) {
+  Instance::Data d;
+  d.name = "three-on-a-line";
+  d.bounds = {{-1000.0, -1000.0}, {1000.0, 1000.0}};
+  d.base = {0.0, 0.0};
+  d.tasks.push_back({"X", {100.0, 0.0}, 1.0, 0.0, 1.0});
+  d.tasks.push_back({"Y", {200.0, 0.0}, 1.0, 0.0, priority_y});
+  d.tasks.push_back({"Z", {300.0, 0.0}, 1.0, 0.0, 1.0});
+  d.tasks[0].release_s = 100.0;
+  d.tasks[0].deadline_s = deadline_x;
+  d.tasks[1].deadline_s = deadline_y;
+  d.tasks[2].release_s = 300.0;
+  d.vehicle_types.push_back({"uav", VehicleKind::air, 1, 10.0, 5000.0, 4.0, 1.0, 0.0});
+  return Instance(std::move(d));
+}
+
+// Latency: X, Y, Z costs 100 + 9 x 110 + 300 = 1390, Y, X, Z 9 x 20 + 100 + 300 = 580 (the optimum). The
+// labels' offsets alone (sum p_i c_i: 220 against 260) would let X, Y, Z dominate; the latency at the
+// earliest start does not.
+TEST(ReleaseTimes, ExactDpLatencyDominanceCountsTheWaits) {
+  const Instance instance = three_on_a_line(9.0, no_deadline, no_deadline);
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::euclidean);
+  const SolveResult r = solve_exact_dp(instance, travel, {Objective::latency});
+  ASSERT_EQ(r.status, PlanStatus::optimal) << r.reason;
+  EXPECT_EQ(r.assignment.routes[0], (std::vector<std::size_t>{1, 0, 2}));
+  EXPECT_NEAR(r.cost.weighted_latency_s, 580.0, 1e-9);
+}
+
+// Y due at 50 s, X at 150 s: X, Y, Z reaches Y at 110 s whatever the start (its wait at X), so that sortie is
+// dead, and must not dominate Y, X, Z (the only order that serves all three: Z is released too late to come
+// before X or Y), though it is shorter and no later.
+TEST(ReleaseTimes, ExactDpDeadSortieDominatesNothing) {
+  const Instance instance = three_on_a_line(1.0, 150.0, 50.0);
+  const TravelMatrices travel = travel_matrices(instance, DistanceModel::euclidean);
+  for (Objective o : {Objective::makespan, Objective::distance, Objective::latency}) {
+    const SolveResult r = solve_exact_dp(instance, travel, {o});
+    ASSERT_EQ(r.status, PlanStatus::optimal) << to_string(o) << ": " << r.reason;
+    EXPECT_EQ(r.assignment.routes[0], (std::vector<std::size_t>{1, 0, 2})) << to_string(o);
+    EXPECT_NEAR(r.cost.total_distance_m, 800.0, 1e-9) << to_string(o);
+    EXPECT_NEAR(r.cost.makespan_s, 330.0, 1e-9) << to_string(o);
+  }
 }
 
 // Branch-and-price minimises distance with deadlines and releases (one sortie, vehicles ready at 0): where a
