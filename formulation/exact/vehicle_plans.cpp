@@ -44,13 +44,10 @@ struct TimedSortieOption : SortieOption {
 // times no greater (each time of a completion is then no later), and lat_a(t) <= lat_a(t0) + W (t - t0)
 // <= W t + C_b <= lat_b(t), where C_b = sum p_i c_i is b's latency offset (its asymptote's intercept).
 // Sufficient, not necessary: a front may keep more than it needs, never lose what it needs.
-bool dominates_timed(const SortieLabel& a, double early_a, double early_latency_a, const SortieLabel& b,
-                     double early_b, double weight, double t0, bool latency) {
-  return a.length_m <= b.length_m && a.time_s <= b.time_s && early_a <= early_b && a.slack_s >= b.slack_s &&
-         (!latency || early_latency_a - weight * t0 <= b.latency_s);
-}
+// `a` must be feasible for every start from t0 to its slack: labels late for every start are never stored.
 bool dominates(const TimedSortieLabel& a, const TimedSortieLabel& b, double weight, double t0, bool latency) {
-  return dominates_timed(a, a.early_s, a.early_latency_s, b, b.early_s, weight, t0, latency);
+  return a.length_m <= b.length_m && a.time_s <= b.time_s && a.early_s <= b.early_s && a.slack_s >= b.slack_s &&
+         (!latency || a.early_latency_s - weight * t0 <= b.latency_s);
 }
 bool dominates(const TimedSortieOption& a, const TimedSortieOption& b, double t0, bool latency) {
   return a.length_m <= b.length_m && a.duration_s <= b.duration_s && a.early_s <= b.early_s &&
@@ -146,7 +143,8 @@ void build_sorties(const Instance& instance, const VehicleType& type, const Dist
 
 // Level 1 with release times: the same DP, each label also carrying its early times (TimedSortieLabel). A
 // label whose task is reached after its deadline even from the start t0 (a release past what the deadline
-// allows, with the waits before it) is dropped, as one whose slack is negative is.
+// allows, with the waits before it) is dropped, as one whose slack is negative is; kept, it could dominate
+// a label that is feasible (tests/exact/release_times_test.cpp, ExactDpDeadSortieDominatesNothing).
 void build_timed_sorties(const Instance& instance, const VehicleType& type, const DistanceMatrix& m, bool latency,
                          VehiclePlans::Store& store) {
   const std::size_t n = instance.num_tasks();
