@@ -28,13 +28,19 @@ struct Key {
 bool operator<(const Key& a, const Key& b) {
   return a.distance < b.distance || (a.distance == b.distance && a.makespan < b.makespan);
 }
-// With a tolerance `tie` > 0: distances within tie (relative) of each other count as equal and the makespan
-// decides. Release times make such ties common (a task served at its release adds the same latency whichever
-// vehicle serves it, summed in another order), which the exact comparison would break by the rounding.
+// Tolerant: distances within `tie` (relative) of each other count as equal and the makespan decides. Release
+// times make such ties common (a task served at its release adds the same latency whichever vehicle serves
+// it, summed in another order), which the exact comparison would break by the rounding. A template
+// parameter, so that without releases the inner loops are the exact comparison alone, as fast as they were.
+template <bool Tolerant>
 bool before(const Key& a, const Key& b, double tie) {
-  if (tie == 0.0) return a < b;
-  const double tol = tie * std::max(1.0, std::abs(b.distance));
-  return a.distance < b.distance - tol || (a.distance <= b.distance + tol && a.makespan < b.makespan);
+  if constexpr (Tolerant) {
+    const double tol = tie * std::max(1.0, std::abs(b.distance));
+    return a.distance < b.distance - tol || (a.distance <= b.distance + tol && a.makespan < b.makespan);
+  } else {
+    (void)tie;
+    return a < b;
+  }
 }
 Key join(const Key& a, const Key& b) { return {a.distance + b.distance, std::max(a.makespan, b.makespan)}; }
 
@@ -45,6 +51,7 @@ struct TypeTable {
   std::vector<TaskMask> choice;
 };
 
+template <bool Tolerant>
 TypeTable best_partitions(const TypeRoutes& type, std::size_t full, double limit, double tie) {
   const std::size_t levels = static_cast<std::size_t>(type.max_routes) + 1;
   TypeTable table{std::vector<Key>(levels * full), std::vector<TaskMask>(levels * full, 0)};
@@ -61,7 +68,7 @@ TypeTable best_partitions(const TypeRoutes& type, std::size_t full, double limit
         const std::size_t r = sub | low;
         if (type.duration_s[r] <= limit && prev[s ^ r].distance < inf) {
           const Key k = join({type.length_m[r], type.duration_s[r]}, prev[s ^ r]);
-          if (before(k, cur[s], tie)) {
+          if (before<Tolerant>(k, cur[s], tie)) {
             cur[s] = k;
             choice[s] = static_cast<TaskMask>(r);
           }
@@ -126,6 +133,7 @@ struct Partition {
 
 // The lexicographically least (distance, makespan) partition with route durations at most `limit`, distances
 // within `tie` (relative) counted as equal (0: exact).
+template <bool Tolerant = false>
 Partition best_partition(const std::vector<TypeRoutes>& types, std::size_t n, double limit, double tie = 0.0) {
   const std::size_t full = std::size_t{1} << n;
   const std::size_t all = full - 1;
@@ -133,7 +141,7 @@ Partition best_partition(const std::vector<TypeRoutes>& types, std::size_t n, do
   std::vector<Key> best;                    // best[s]: types 0..k serve exactly s
   std::vector<std::vector<TaskMask>> split;  // split[k][s]: the part of s left to types before k
   for (std::size_t k = 0; k < types.size(); ++k) {
-    tables.push_back(best_partitions(types[k], full, limit, tie));
+    tables.push_back(best_partitions<Tolerant>(types[k], full, limit, tie));
     const Key* mine = &tables[k].best[static_cast<std::size_t>(types[k].max_routes) * full];
     split.emplace_back();
     if (k == 0) {
@@ -147,7 +155,7 @@ Partition best_partition(const std::vector<TypeRoutes>& types, std::size_t n, do
       for (std::size_t sub = s;; sub = (sub - 1) & s) {
         if (best[sub].distance < inf && mine[s ^ sub].distance < inf) {
           const Key key = join(best[sub], mine[s ^ sub]);
-          if (before(key, next[s], tie)) {
+          if (before<Tolerant>(key, next[s], tie)) {
             next[s] = key;
             split[k][s] = static_cast<TaskMask>(sub);
           }
@@ -277,7 +285,8 @@ void solve_mission(const Instance& instance, const TravelMatrices& travel, Objec
     limit = candidates[hi];
   }
   const std::vector<TypeRoutes> columns = columns_at(plans, limit, chosen);
-  const Partition best = best_partition(columns, n, limit, instance.has_release_times() ? 1e-12 : 0.0);
+  const Partition best = instance.has_release_times() ? best_partition<true>(columns, n, limit, 1e-12)
+                                                      : best_partition(columns, n, limit);
   if (best.key.distance == inf) return;
   result.assignment.sortie_sizes.assign(instance.vehicles().size(), {});
   for (std::size_t slot = 0; slot < columns.size(); ++slot) {

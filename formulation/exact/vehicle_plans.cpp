@@ -262,9 +262,11 @@ bool walk_sortie(const Instance& instance, const VehicleType& type, const Distan
 }
 
 // Level 2: every plan of one vehicle of the type, over (tasks served, sorties flown).
-// `instance` and `m` non-null: release times, each (label, option) pair timed by walking the option's tasks
-// from its start (a sortie is then not its start plus offsets); the (finish, cost) dominance holds as it is,
-// every time being a non-decreasing function of the start.
+// Timed: release times, each (label, option) pair timed by walking the option's tasks from its start (a
+// sortie is then not its start plus offsets) on `instance` and `m`; the (finish, cost) dominance holds as it
+// is, every time being a non-decreasing function of the start. A template parameter, so that without
+// releases the inner loop is what it was, as fast.
+template <bool Timed>
 void build_plans(std::size_t n, const VehicleType& type, Objective objective, VehiclePlans::Store& store,
                  TypePlans& out, const Instance* instance = nullptr, const DistanceMatrix* m = nullptr) {
   const std::size_t full = std::size_t{1} << n;
@@ -272,8 +274,7 @@ void build_plans(std::size_t n, const VehicleType& type, Objective objective, Ve
   const std::size_t max_sorties = std::min<std::size_t>(static_cast<std::size_t>(type.sorties), n);
   const bool latency = objective == Objective::latency;
   auto& labels = store.plan_labels;
-  const bool timed = instance != nullptr;
-  const OptionOrders orders = timed ? option_orders(store) : OptionOrders{};
+  const OptionOrders orders = Timed ? option_orders(store) : OptionOrders{};
   std::vector<std::vector<std::uint32_t>> fronts(full * (max_sorties + 1));
   labels.push_back({0.0, 0.0, 0.0, VehiclePlans::root, 0, 0});
   fronts[0] = {0};
@@ -298,7 +299,7 @@ void build_plans(std::size_t n, const VehicleType& type, Objective objective, Ve
             if (start > o.slack_s) continue;
             PlanLabel l;
             l.distance_m = from.distance_m + o.length_m;
-            if (timed) {
+            if constexpr (Timed) {
               double sortie_latency = 0.0;
               if (!walk_sortie(*instance, type, *m, &orders.tasks[orders.begin[r][oi]],
                                static_cast<std::size_t>(std::popcount(r)), start, l.finish_s, sortie_latency))
@@ -331,7 +332,7 @@ void build_plans(std::size_t n, const VehicleType& type, Objective objective, Ve
       });
       for (const VehiclePlan& p : plans)
         if (out.plans[s].empty() || p.cost < out.plans[s].back().cost) out.plans[s].push_back(p);
-    } else if (!timed) {
+    } else if constexpr (!Timed) {
       out.plans[s] = {*std::min_element(plans.begin(), plans.end(), [](const VehiclePlan& a, const VehiclePlan& b) {
         return a.cost < b.cost || (a.cost == b.cost && a.duration_s < b.duration_s);
       })};
@@ -371,10 +372,10 @@ VehiclePlans::VehiclePlans(const Instance& instance, const TravelMatrices& trave
     plans.max_vehicles = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(type.count), n_));
     if (instance.has_release_times()) {
       build_timed_sorties(instance, type, m, latency, store);
-      build_plans(n_, type, objective, store, plans, &instance, &m);
+      build_plans<true>(n_, type, objective, store, plans, &instance, &m);
     } else {
       build_sorties(instance, type, m, latency, store);
-      build_plans(n_, type, objective, store, plans);
+      build_plans<false>(n_, type, objective, store, plans);
     }
     for (std::size_t s = 1; s < plans.plans.size(); ++s)
       if (!plans.plans[s].empty()) servable_ |= static_cast<TaskMask>(s);
