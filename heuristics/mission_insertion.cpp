@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
-#include <optional>
 #include <utility>
 
+#include "formulation/sortie_cut_search.h"
 #include "formulation/sortie_schedule.h"
 #include "formulation/tolerance.h"
 #include "heuristics/routes.h"
@@ -42,6 +42,10 @@ MissionInsertion mission_insertion(const Instance& instance, const TravelMatrice
   std::vector<double> value(nv, 0.0), duration(nv, 0.0);
   double makespan = 0.0;
   std::vector<std::size_t> candidate;
+  // One search per vehicle tried, positions from the last: each candidate shares its route's tasks before
+  // the insertion point with the one before, whose labels the search keeps (sortie_cut_search.h).
+  SortieCutSearch search;
+  SortieSchedule cut;
   for (const std::size_t task : insertion_order(instance)) {
     // (key, vehicle, position, value, duration) of the best insertion that keeps every rule. The key is the
     // objective's growth; under the makespan the resulting makespan comes first.
@@ -58,21 +62,22 @@ MissionInsertion mission_insertion(const Instance& instance, const TravelMatrice
         tried_empty[k] = true;
       }
       if (!within_limit(instance.tasks()[task].demand_kg, type.payload_kg)) continue;
-      const DistanceMatrix& m = travel.of(type.kind);
-      for (std::size_t pos = 0; pos <= route.size(); ++pos) {
+      search.reset(instance, type, travel.of(type.kind), objective);
+      for (std::size_t pos = route.size() + 1; pos-- > 0;) {
         candidate.assign(route.begin(), route.end());
         candidate.insert(candidate.begin() + static_cast<std::ptrdiff_t>(pos), task);
-        const std::optional<SortieSchedule> cut = best_sortie_cut(instance, type, m, candidate, objective);
-        if (!cut) continue;
-        const double grown = route_objective(*cut, objective) - value[v];
+        search.assign(candidate);
+        if (!search.best(cut)) continue;
+        const double grown = route_objective(cut, objective) - value[v];
         const std::pair<double, double> key =
-            objective == Objective::makespan ? std::pair{std::max(makespan, cut->duration_s), grown} : std::pair{grown, cut->duration_s};
-        if (key < best_key) {
+            objective == Objective::makespan ? std::pair{std::max(makespan, cut.duration_s), grown} : std::pair{grown, cut.duration_s};
+        // Positions go from the last; on a tie the earlier position wins, as it did in ascending order.
+        if (key < best_key || (key == best_key && best_vehicle == v)) {
           best_key = key;
           best_vehicle = v;
           best_position = pos;
-          best_value = route_objective(*cut, objective);
-          best_duration = cut->duration_s;
+          best_value = route_objective(cut, objective);
+          best_duration = cut.duration_s;
         }
       }
     }
