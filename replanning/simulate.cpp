@@ -5,10 +5,12 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 
 #include "formulation/evaluate.h"
 #include "formulation/geometry_profiles.h"
 #include "formulation/route_clock.h"
+#include "formulation/tolerance.h"
 #include "geometry/clearance.h"
 #include "pipeline/solve.h"
 #include "replanning/fleet_state.h"
@@ -41,7 +43,9 @@ std::optional<double> earliest_reach_from(const Instance& scenario, const FleetS
   for (const VehicleState& s : fleet.vehicles) {
     if (tl.lost_s[s.vehicle] && *tl.lost_s[s.vehicle] <= at_s) continue;
     const VehicleType& type = scenario.vehicle_types()[scenario.vehicles()[s.vehicle].type];
-    if (task.demand_kg > type.payload_kg || out_and_back > type.range_m || s.sorties_begun >= type.sorties) continue;
+    if (!within_limit(task.demand_kg, type.payload_kg) || !within_limit(out_and_back, type.range_m) ||
+        s.sorties_begun >= type.sorties)
+      continue;
     const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
     const double ready = s.out ? at_s + geometry::distance(s.position, scenario.base()) / speed + type.turnaround_s
                                : std::max(at_s, s.free_s);
@@ -131,28 +135,30 @@ MissionFigures without_replanning(const Instance& scenario, const MissionEvents&
 
 Simulation simulate(const Instance& scenario, const MissionEvents& events, const pipeline::SolveOptions& options) {
   Simulation sim;
-  std::map<std::string, double>& earliest_reach = sim.earliest_reach_s;
   sim.plans.push_back(pipeline::solve(scenario, options).plan);
   for (std::size_t i = 0; i < events.size();) {
     const double t = events[i].time_s;
     SimulationStep step;
     step.at_s = t;
+    const std::size_t first = i;
     for (; i < events.size() && events[i].time_s == t; ++i) {
       if (!step.events.empty()) step.events += '+';
       step.events += to_string(events[i].type);
     }
     MissionEvents known(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(i));
     step.before = figures_of(scenario, known, sim.plans.back());
-    {
+    const std::span<const MissionEvent> now(events.data() + first, i - first);
+    if (std::any_of(now.begin(), now.end(), [](const MissionEvent& e) {
+          return e.type == EventType::new_task || e.type == EventType::vehicle_lost;
+        })) {
       // The tasks this step puts in the pool: new ones, and what a lost vehicle had not reached.
       const EventTimeline tl = timeline_of(scenario, known);
       const Instance world = with_all_tasks(scenario, tl);
       const FleetState fleet = fleet_state_at(world, sim.plans.back(), t, tl, "plan");
       const auto floor_of = [&](const Task& task) {
-        if (const auto reach = earliest_reach_from(scenario, fleet, tl, task, t)) earliest_reach[task.id] = *reach;
+        if (const auto reach = earliest_reach_from(scenario, fleet, tl, task, t)) sim.earliest_reach_s[task.id] = *reach;
       };
-      for (const MissionEvent& e : known) {
-        if (e.time_s != t) continue;
+      for (const MissionEvent& e : now) {
         if (e.type == EventType::new_task) floor_of(e.task);
         if (e.type != EventType::vehicle_lost) continue;
         const VehicleState& lost = fleet.vehicles[*scenario.vehicle_index(e.vehicle)];
@@ -229,7 +235,7 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
         const Task& task = offline.tasks()[*offline.task_index(r.tasks[i])];
         ++sim.offline.served;
         sim.offline.weighted_latency_s += task.priority * m.arrivals_s[i];
-        if (const auto it = earliest_reach.find(task.id); it != earliest_reach.end())
+        if (const auto it = sim.earliest_reach_s.find(task.id); it != sim.earliest_reach_s.end())
           sim.forced_delay_s += task.priority * std::max(0.0, it->second - m.arrivals_s[i]);
         sim.offline.late += m.arrivals_s[i] > task.deadline_s;
       }
