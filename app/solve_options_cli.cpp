@@ -106,6 +106,17 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o, const std:
                      "memetic: offspring of each island between exchanges of the best solution")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000}))
       ->capture_default_str();
+  command.add_option("--memetic-batch", o.memetic.offspring_batch,
+                     "memetic: offspring drawn from the population at once and educated in parallel "
+                     "(docs/heuristics.md, \"Offspring in batches\"); a seed gives the same plan for the same "
+                     "batch, whatever the number of threads")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  command.add_option("--memetic-threads", o.memetic.threads,
+                     "memetic: threads that educate a batch (0: one per offspring of a batch, within the "
+                     "machine's cores); changes the time, not the plan")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
   command.add_option("--cmaes-sigma", o.cmaes.sigma0, "CMA-ES initial step in key space")->capture_default_str();
 }
 

@@ -8,6 +8,8 @@ add_library(rescueplan_heuristics STATIC
   genetic_options.cpp
   kmeans.cpp
   mission_insertion.cpp
+  memetic/batch_runner.cpp
+  memetic/batch_runner.h
   memetic/circle_sector.h
   memetic/cost_evaluator.h
   memetic/crossover.cpp

@@ -11,7 +11,9 @@
 //                                          UGVs, 80 obstacles, seed 1), makespan (--distance: total distance): wall time, offspring, when
 //                                          the first offspring came
 // Seeds are 1..seeds; the Rng of a run is Rng(seed). --no-swap-star anywhere: the memetic without SWAP*;
-// --islands N anywhere: N islands in parallel (docs/heuristics.md, "Islands"); --offspring N: the x set and
+// --islands N anywhere: N islands in parallel (docs/heuristics.md, "Islands"); --batch N, --threads N:
+// offspring per batch and threads that educate it (docs/heuristics.md, "Offspring in batches"; the
+// defaults otherwise); --offspring N: the x set and
 // the mission scenarios stop after N offspring, not at time_s (a fixed amount of work, to time the search
 // under perf stat; mission then also prints the CPU seconds of the process per run; large then runs that
 // many offspring too); --fingerprint: x, mission and large also print, per run, to stderr, the offspring, the
@@ -58,6 +60,7 @@ const std::string benchmarks = std::string(std::getenv("RESCUEPLAN_SHARED") ? st
 // and the islands, which --islands N sets.
 bool use_swap_star = true;
 int islands = 1;
+int batch = 0, threads = -1;       // --batch N, --threads N: MemeticOptions::offspring_batch, threads (else defaults)
 std::int64_t fixed_offspring = 0;  // --offspring N: x, mission and large stop after N offspring instead of at time_s
 bool fingerprint = false;          // --fingerprint: print each run's fingerprint (below) to stderr
 Objective large_objective = Objective::makespan;  // --distance: large minimises total distance instead
@@ -65,6 +68,8 @@ MemeticOptions bench_options() {
   MemeticOptions o;
   o.swap_star = use_swap_star;
   o.islands = islands;
+  if (batch > 0) o.offspring_batch = batch;
+  if (threads >= 0) o.threads = threads;
   return o;
 }
 
@@ -466,6 +471,8 @@ int main(int argc, char** argv) {
   for (int k = 0; k < argc; ++k) {
     if (std::string(argv[k]) == "--no-swap-star") use_swap_star = false;
     else if (std::string(argv[k]) == "--islands" && k + 1 < argc) islands = std::stoi(argv[++k]);
+    else if (std::string(argv[k]) == "--batch" && k + 1 < argc) batch = std::stoi(argv[++k]);
+    else if (std::string(argv[k]) == "--threads" && k + 1 < argc) threads = std::stoi(argv[++k]);
     else if (std::string(argv[k]) == "--offspring" && k + 1 < argc) fixed_offspring = std::stoll(argv[++k]);
     else if (std::string(argv[k]) == "--fingerprint") fingerprint = true;
     else if (std::string(argv[k]) == "--distance") large_objective = Objective::distance;
@@ -484,7 +491,7 @@ int main(int argc, char** argv) {
   else if (mode == "x") x_set(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1001, argc > 5 ? std::stoi(argv[5]) : 0);
   else if (mode == "large") large(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1000);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--islands N] [--offspring N] [--fingerprint] [--distance]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--islands N] [--batch N] [--threads N] [--offspring N] [--fingerprint] [--distance]\n");
     return 2;
   }
   return 0;

@@ -21,9 +21,9 @@ PenaltyManager::PenaltyManager(const SearchData& data, const MemeticOptions& o) 
   load_weight_ = std::clamp(2.0 * unit_ * data.max_distance() / demand, 0.1 * unit_, 1e5 * unit_);
 }
 
-void PenaltyManager::record(const SearchSolution& s) {
-  load_ok_ += s.load_excess() <= 0.0;
-  range_ok_ += s.range_excess() <= 0.0;
+void PenaltyManager::record(bool load_ok, bool range_ok) {
+  load_ok_ += load_ok;
+  range_ok_ += range_ok;
   ++count_;
 }
 
@@ -40,7 +40,8 @@ void PenaltyManager::update() {
   load_ok_ = range_ok_ = count_ = 0;
 }
 
-Island::Island(const SearchData& data, const MemeticOptions& options, Rng& rng, Clock::time_point start)
+Island::Island(const SearchData& data, const MemeticOptions& options, Rng& rng, Clock::time_point start,
+               std::size_t threads)
     : data_(data),
       options_(options),
       rng_(rng),
@@ -52,6 +53,12 @@ Island::Island(const SearchData& data, const MemeticOptions& options, Rng& rng, 
       clock_(Termination::after_seconds(options.time_limit_s, start)),
       tour_(data.num_tasks()) {
   std::iota(tour_.begin(), tour_.end(), std::size_t{1});
+  threads = std::clamp<std::size_t>(threads, 1, static_cast<std::size_t>(options.offspring_batch));
+  if (options.offspring_batch > 1 && threads > 1) {
+    if (data.mission())
+      for (std::size_t t = 1; t < threads; ++t) thread_data_.push_back(data);
+    runner_.emplace(threads);
+  }
 }
 
 bool Island::stop() {
@@ -84,25 +91,93 @@ void Island::admit(std::unique_ptr<Individual> ind, const CostEvaluator& ce, boo
   population_.add(std::move(ind), ce);
 }
 
-// Local search, repair, and bookkeeping for one decoded tour.
-void Island::educate(const std::vector<std::size_t>& tour) {
-  const CostEvaluator ce = penalties_.evaluator(options_.objective, options_.tie_weight);
-  auto routes = split_giant_tour(data_, ce, tour);
-  if (!routes) return;
-  SearchSolution s(data_, *routes);
-  local_search(s, ce, ls_options_, rng_, clock_);
-  penalties_.record(s);
-  if (++educated_ % options_.penalty_update_interval == 0) penalties_.update();
-  std::vector<SearchSolution> outcomes{s};
-  if (!s.feasible() && rng_.bernoulli(options_.repair_probability)) {
+template <class OnSearched>
+std::vector<SearchSolution> Island::educate(const std::vector<std::size_t>& tour, const SearchData& data, Rng& rng,
+                                            const PenaltyManager& penalties, OnSearched on_searched) {
+  std::vector<SearchSolution> outcomes;
+  const CostEvaluator ce = penalties.evaluator(options_.objective, options_.tie_weight);
+  auto routes = split_giant_tour(data, ce, tour);
+  if (!routes) return outcomes;
+  SearchSolution s(data, *routes);
+  local_search(s, ce, ls_options_, rng, clock_);
+  on_searched(s);
+  outcomes.push_back(s);
+  if (!s.feasible() && rng.bernoulli(options_.repair_probability)) {
     SearchSolution repaired = s;
     for (double factor : {10.0, 100.0}) {
-      local_search(repaired, penalties_.evaluator(options_.objective, options_.tie_weight, factor), ls_options_, rng_, clock_);
+      local_search(repaired, penalties.evaluator(options_.objective, options_.tie_weight, factor), ls_options_, rng, clock_);
       if (repaired.feasible() || clock_({})) break;
     }
     if (repaired.feasible()) outcomes.push_back(std::move(repaired));
   }
+  return outcomes;
+}
+
+// Serial: the outcome is recorded, and the weights may be updated, before the repair is priced.
+void Island::educate_now(const std::vector<std::size_t>& tour) {
+  const CostEvaluator ce = penalties_.evaluator(options_.objective, options_.tie_weight);
+  std::vector<SearchSolution> outcomes = educate(tour, data_, rng_, penalties_, [&](const SearchSolution& s) {
+    penalties_.record(s);
+    if (++educated_ % options_.penalty_update_interval == 0) penalties_.update();
+  });
   for (const SearchSolution& o : outcomes) admit(std::make_unique<Individual>(o), ce, false);
+}
+
+// A batch: every draw from rng_ first, in a fixed order (parents, crossover, the offspring's own generator
+// seed, then a random tour of the initial population while some are left, and its seed), then the
+// educations apart, each on its own generator and the weights as the batch began, then the records and
+// admissions in the order drawn. Nothing a thread does reaches another job, so the outcome does not depend on
+// the number of threads or on which runs which job.
+void Island::evolve_batch() {
+  const PenaltyManager weights = penalties_;
+  const CostEvaluator ce = weights.evaluator(options_.objective, options_.tie_weight);
+  const std::size_t batch = static_cast<std::size_t>(options_.offspring_batch);
+  std::size_t used = 0;
+  auto next_job = [&]() -> Job& {
+    if (jobs_.size() <= used) jobs_.emplace_back();
+    return jobs_[used++];
+  };
+  for (std::size_t k = 0; k < batch && (k == 0 || !stop()); ++k) {
+    const Individual& p1 = population_.select_parent(ce, rng_);
+    const Individual& p2 = population_.select_parent(ce, rng_);
+    Job& child = next_job();
+    child.tour = order_crossover(p1.giant, p2.giant, rng_);
+    child.seed = rng_.next();
+    count_offspring();
+    if (random_left_ > 0) {
+      rng_.shuffle(tour_);
+      Job& random = next_job();
+      random.tour = tour_;
+      random.seed = rng_.next();
+      --random_left_;
+    }
+  }
+  auto run = [&](std::size_t j, std::size_t thread) {
+    Job& job = jobs_[j];
+    Rng rng(job.seed);
+    const SearchData& data = thread == 0 ? data_ : thread_data_.empty() ? data_ : thread_data_[thread - 1];
+    job.outcomes = educate(job.tour, data, rng, weights, [&](const SearchSolution& s) {
+      job.load_ok = s.load_excess() <= 0.0;
+      job.range_ok = s.range_excess() <= 0.0;
+    });
+  };
+  if (runner_) runner_->run(used, run);
+  else
+    for (std::size_t j = 0; j < used; ++j) run(j, 0);
+  for (std::size_t j = 0; j < used; ++j) {
+    Job& job = jobs_[j];
+    if (job.outcomes.empty()) continue;  // no split
+    penalties_.record(job.load_ok, job.range_ok);
+    if (++educated_ % options_.penalty_update_interval == 0) penalties_.update();
+    for (const SearchSolution& o : job.outcomes) admit(std::make_unique<Individual>(o), ce, false);
+    job.outcomes.clear();
+  }
+}
+
+void Island::count_offspring() {
+  if (++iterations_ == 1) first_offspring_s_ = elapsed();
+  ++since_best_;
+  ++since_restart_best_;
 }
 
 void Island::receive(const Individual& migrant) {
@@ -111,7 +186,7 @@ void Island::receive(const Individual& migrant) {
 
 void Island::educate_random() {
   rng_.shuffle(tour_);
-  educate(tour_);
+  educate_now(tour_);
   --random_left_;
 }
 
@@ -123,7 +198,7 @@ void Island::initialise(bool first_regardless) {
   random_left_ = options_.initial_individuals;
   const int batch = std::min(options_.initial_individuals, options_.initial_batch);
   for (int k = 0; k < batch && ((first_regardless && k == 0) || !stop()); ++k) {
-    educate(nearest_neighbour_tour(data_, rng_));
+    educate_now(nearest_neighbour_tour(data_, rng_));
     --random_left_;
   }
   while (population_.size() == 0 && random_left_ > 0 && !stop()) educate_random();  // no split yet
@@ -142,15 +217,17 @@ std::string Island::evolve(const Termination& termination) {
       initialise(nothing_yet);
     }
     if (population_.size() == 0 || stop()) break;
-    const CostEvaluator ce = penalties_.evaluator(options_.objective, options_.tie_weight);
-    const Individual& p1 = population_.select_parent(ce, rng_);
-    const Individual& p2 = population_.select_parent(ce, rng_);
-    const std::vector<std::size_t> child = order_crossover(p1.giant, p2.giant, rng_);
-    if (++iterations_ == 1) first_offspring_s_ = elapsed();
-    ++since_best_;
-    ++since_restart_best_;
-    educate(child);
-    if (random_left_ > 0 && !stop()) educate_random();
+    if (options_.offspring_batch > 1) {
+      evolve_batch();
+    } else {
+      const CostEvaluator ce = penalties_.evaluator(options_.objective, options_.tie_weight);
+      const Individual& p1 = population_.select_parent(ce, rng_);
+      const Individual& p2 = population_.select_parent(ce, rng_);
+      const std::vector<std::size_t> child = order_crossover(p1.giant, p2.giant, rng_);
+      count_offspring();
+      educate_now(child);
+      if (random_left_ > 0 && !stop()) educate_random();
+    }
     if (options_.restart_after > 0 && since_restart_best_ >= options_.restart_after) {
       population_.clear();
       restart_best_.reset();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/random.h"
+#include "heuristics/memetic/batch_runner.h"
 #include "formulation/termination.h"
 #include "heuristics/memetic/local_search.h"
 #include "heuristics/memetic/memetic_options.h"
@@ -33,7 +34,8 @@ class PenaltyManager {
   CostEvaluator evaluator(Objective objective, double tie_weight, double factor = 1.0) const {
     return CostEvaluator(objective, tie_weight, factor * load_weight_, factor * range_weight_);
   }
-  void record(const SearchSolution& s);
+  void record(const SearchSolution& s) { record(s.load_excess() <= 0.0, s.range_excess() <= 0.0); }
+  void record(bool load_ok, bool range_ok);
   void update();
 
  private:
@@ -45,9 +47,11 @@ class Island {
  public:
   using Clock = std::chrono::steady_clock;
 
-  // `data` and `rng` are the island's own (neither is shared between threads); `start` is when the run
-  // began, for the improvement times and the clock that bounds each local search.
-  Island(const SearchData& data, const MemeticOptions& options, Rng& rng, Clock::time_point start);
+  // `data` and `rng` are the island's own (neither is shared with another island); `start` is when the run
+  // began, for the improvement times and the clock that bounds each local search. `threads` educate each
+  // batch of offspring (MemeticOptions::offspring_batch); they change the time, not the plan.
+  Island(const SearchData& data, const MemeticOptions& options, Rng& rng, Clock::time_point start,
+         std::size_t threads = 1);
 
   // Generates offspring (after the initial population, on the first call) until `termination` holds for
   // {offspring, offspring since the best feasible improved}; returns its reason, or "no_split" when no
@@ -68,9 +72,17 @@ class Island {
 
  private:
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
-  void educate(const std::vector<std::size_t>& tour);
+  // The local search of one giant tour, and with probability repair_probability the repair of an infeasible
+  // outcome, priced by `penalties`; on_searched(outcome) runs between the two. The outcomes, the searched one
+  // first; none when the tour cannot be split.
+  template <class OnSearched>
+  std::vector<SearchSolution> educate(const std::vector<std::size_t>& tour, const SearchData& data, Rng& rng,
+                                      const PenaltyManager& penalties, OnSearched on_searched);
+  void educate_now(const std::vector<std::size_t>& tour);  // serial: records and admits as it goes
   void admit(std::unique_ptr<Individual> individual, const CostEvaluator& ce, bool migrant);
   void educate_random();
+  void count_offspring();
+  void evolve_batch();  // offspring_batch > 1: draws, educates apart, admits in order
   void initialise(bool first_regardless);  // true: the first tour is educated whatever the clock says
   bool stop();
 
@@ -96,6 +108,18 @@ class Island {
   std::vector<IslandImprovement> improvements_;
   std::vector<std::size_t> tour_;
   int random_left_ = 0;
+
+  // Batches: a job per giant tour; per thread its own copy of the data under the mission model (the route
+  // scorer and its cache are state; in the paper model the data is read only and shared).
+  struct Job {
+    std::vector<std::size_t> tour;
+    std::uint64_t seed = 0;
+    std::vector<SearchSolution> outcomes;
+    bool load_ok = false, range_ok = false;
+  };
+  std::vector<Job> jobs_;
+  std::vector<SearchData> thread_data_;  // threads 1.. (thread 0 reads data_)
+  std::optional<BatchRunner> runner_;
 };
 
 }  // namespace rescueplan::heuristics::memetic

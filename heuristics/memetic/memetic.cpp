@@ -191,7 +191,11 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   std::vector<std::unique_ptr<Island>> single;
   std::optional<Archipelago> archipelago;
   if (options.islands == 1) {
-    single.push_back(std::make_unique<Island>(data, options, rng, start));
+    // Threads for the batches: as many as a batch has offspring, within the hardware's, unless set.
+    const std::size_t hardware = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t threads = options.threads > 0 ? static_cast<std::size_t>(options.threads)
+                                                    : std::min<std::size_t>(options.offspring_batch, hardware);
+    single.push_back(std::make_unique<Island>(data, options, rng, start, threads));
     out.stop_reason = single.front()->evolve(run_termination(options, start));
   } else {
     archipelago.emplace(data, options, rng, start);

@@ -4,8 +4,9 @@
 // search of local_search.h under penalties with adaptive weights (cost_evaluator.h), with diversity
 // management (population.h) and restarts. Under the mission model (sorties, deadlines, latency) routes are
 // scored by their best sortie cut (mission_route.h). The population and its search are an Island
-// (island.h); with MemeticOptions::islands > 1 that many run in parallel and exchange their best.
-// docs/heuristics.md, "Memetic" and "Islands".
+// (island.h); it educates its offspring in batches, in parallel (MemeticOptions::offspring_batch), and
+// with MemeticOptions::islands > 1 that many run in parallel and exchange their best.
+// docs/heuristics.md, "Memetic", "Islands" and "Offspring in batches".
 
 #include <cstdint>
 #include <string>

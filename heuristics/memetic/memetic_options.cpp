@@ -28,6 +28,9 @@ std::string MemeticOptions::invalid_reason() const {
   if (!(repair_probability >= 0.0 && repair_probability <= 1.0)) return "repair_probability must be in [0, 1]";
   if (islands < 1 || islands > 64) return fmt::format("islands must be in [1, 64], got {}", islands);
   if (migration_interval < 1) return fmt::format("migration_interval must be >= 1, got {}", migration_interval);
+  if (offspring_batch < 1 || offspring_batch > 64)
+    return fmt::format("offspring_batch must be in [1, 64], got {}", offspring_batch);
+  if (threads < 0 || threads > 64) return fmt::format("threads must be in [0, 64] (0: automatic), got {}", threads);
   return "";
 }
 
@@ -53,6 +56,7 @@ void MemeticOptions::record(MethodRecord& method, const std::string& prefix) con
   set_method(method, prefix + "repair_probability", repair_probability);
   set_method(method, prefix + "islands", std::int64_t{islands});
   set_method(method, prefix + "migration_interval", migration_interval);
+  set_method(method, prefix + "offspring_batch", std::int64_t{offspring_batch});
 }
 
 MemeticOptions start_plan_options(MemeticOptions base, double budget_s) {

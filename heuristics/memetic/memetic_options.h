@@ -57,6 +57,16 @@ struct MemeticOptions {
   int islands = 1;
   std::int64_t migration_interval = 100;
 
+  // Offspring in batches (docs/heuristics.md, "Offspring in batches"): each batch draws offspring_batch
+  // offspring from the population as it stands, every draw from the island's generator in a fixed order
+  // (parents, crossover, then one generator seed per offspring for its local search), educates them apart,
+  // up to `threads` at once, and admits them in the order drawn. So the plan depends on offspring_batch and
+  // the seed, never on `threads`. offspring_batch = 1 is the serial search, draw for draw.
+  int offspring_batch = 2;
+  // Threads per island that educate a batch (0: one per offspring of a batch, at most the hardware's).
+  // With islands > 1 each island runs on one thread. Not recorded: it changes the time, not the plan.
+  int threads = 0;
+
   std::int64_t seed = -1;  // recorded only (the Rng passed in must come from it); -1: not recorded
 
   std::string invalid_reason() const;

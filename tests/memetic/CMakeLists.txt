@@ -1,6 +1,7 @@
 rescueplan_add_test(memetic_tests
   bounded_delta_test.cpp
   islands_test.cpp
+  offspring_batch_test.cpp
   local_search_test.cpp
   memetic_test.cpp
   mission_scoring_test.cpp
