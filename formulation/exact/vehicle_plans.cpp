@@ -76,9 +76,6 @@ void insert_option(std::vector<Option>& options, const Option& candidate, const 
   std::erase_if(options, [&](const Option& o) { return dom(candidate, o); });
   options.push_back(candidate);
 }
-void insert_option(std::vector<SortieOption>& options, const SortieOption& candidate) {
-  insert_option(options, candidate, [](const SortieOption& a, const SortieOption& b) { return dominates(a, b); });
-}
 
 // The latest arrival a deadline admits in the DP: half the evaluator's tolerance above it (within_limit),
 // so that a plan the DP keeps is never late by the evaluator's per-task sums, which round differently.
@@ -86,82 +83,50 @@ double latest_arrival(const Task& task) {
   return task.has_deadline() ? task.deadline_s + 0.5 * kLimitRelativeTolerance * std::abs(task.deadline_s) : inf;
 }
 
-// Level 1: every sortie option of every task subset for one type (docs/exact.md).
-void build_sorties(const Instance& instance, const VehicleType& type, const DistanceMatrix& m, bool latency,
-                   VehiclePlans::Store& store) {
-  const std::size_t n = instance.num_tasks();
-  const std::size_t full = std::size_t{1} << n;
-  const auto& tasks = instance.tasks();
-  std::vector<double> load(full, 0.0), weight(full, 0.0);
-  for (std::size_t s = 1; s < full; ++s) {
-    const std::size_t t = static_cast<std::size_t>(std::countr_zero(s));
-    load[s] = load[s & (s - 1)] + tasks[t].demand_kg;
-    weight[s] = weight[s & (s - 1)] + tasks[t].priority;
-  }
-  std::vector<std::vector<std::uint32_t>> fronts(full * n);
-  auto& labels = store.sortie_labels;
-  store.options.assign(full, {});
-  const auto arrive = [&](SortieLabel& l, std::size_t task, double leg) {
+// What both level-1 policies read: the tasks, the vehicle type, and whether latency is summed.
+struct SortieContext {
+  const std::vector<Task>& tasks;
+  const VehicleType& type;
+  bool latency;
+};
+
+// What level 1 keeps and compares without release times: a sortie's times are its start plus its offsets.
+struct PlainSorties : SortieContext {
+  using Label = SortieLabel;
+  using Option = SortieOption;
+
+  Label start() const { return {0.0, 0.0, 0.0, inf, VehiclePlans::root, 0}; }
+  // Returns false when the task is late for every start.
+  bool arrive(Label& l, std::size_t task, double leg) const {
     l.length_m += leg;
     l.time_s += leg / type.speed_mps;
     l.slack_s = std::min(l.slack_s, latest_arrival(tasks[task]) - l.time_s);
     if (latency) l.latency_s += tasks[task].priority * l.time_s;
     l.time_s += tasks[task].service_time_s;
     l.last = static_cast<std::uint8_t>(task);
-  };
-  for (std::size_t j = 0; j < n; ++j) {
-    const double leg = m(0, j + 1);
-    if (!(load[std::size_t{1} << j] <= type.payload_kg) || !std::isfinite(leg) || !(leg <= type.range_m)) continue;
-    SortieLabel l{0.0, 0.0, 0.0, inf, VehiclePlans::root, 0};
-    arrive(l, j, leg);
-    if (l.slack_s >= 0.0) insert_pareto(fronts[(std::size_t{1} << j) * n + j], labels, l);
+    return l.slack_s >= 0.0;
   }
-  for (std::size_t s = 1; s < full; ++s)
-    for (std::size_t j = 0; j < n; ++j) {
-      if (!(s >> j & 1)) continue;
-      const std::vector<std::uint32_t> front = fronts[s * n + j];  // a copy: the store grows below
-      for (std::uint32_t li : front) {
-        const SortieLabel from = labels[li];
-        const double back = m(j + 1, 0);
-        if (std::isfinite(back) && from.length_m + back <= type.range_m)
-          insert_option(store.options[s], {from.length_m + back, from.time_s + back / type.speed_mps, from.latency_s,
-                                           from.slack_s, weight[s], li});
-        for (std::size_t k = 0; k < n; ++k) {
-          if (s >> k & 1) continue;
-          const std::size_t next = s | std::size_t{1} << k;
-          const double leg = m(j + 1, k + 1);
-          // Legs are never negative, so a partial sortie beyond the range stays beyond it.
-          if (!(load[next] <= type.payload_kg) || !std::isfinite(leg) || !(from.length_m + leg <= type.range_m)) continue;
-          SortieLabel l = from;
-          l.parent = li;
-          arrive(l, k, leg);
-          if (l.slack_s >= 0.0) insert_pareto(fronts[next * n + k], labels, l);
-        }
-      }
-    }
-}
+  // Offsets alone decide: the mask's priority sum does not enter.
+  bool label_dominates(const Label& a, const Label& b, double /*weight*/) const { return dominates(a, b); }
+  bool option_dominates(const Option& a, const Option& b) const { return dominates(a, b); }
+  // `from` (label `li` of a mask of priority sum `weight`) flown back to the base over `back`.
+  Option close(const Label& from, std::uint32_t li, double back, double weight) const {
+    return {from.length_m + back, from.time_s + back / type.speed_mps, from.latency_s, from.slack_s, weight, li};
+  }
+};
 
-// Level 1 with release times: the same DP, each label also carrying its early times (TimedSortieLabel). A
-// label whose task is reached after its deadline even from the start t0 (a release past what the deadline
-// allows, with the waits before it) is dropped, as one whose slack is negative is; kept, it could dominate
-// a label that is feasible (tests/exact/release_times_test.cpp, ExactDpDeadSortieDominatesNothing).
-void build_timed_sorties(const Instance& instance, const VehicleType& type, const DistanceMatrix& m, bool latency,
-                         VehiclePlans::Store& store) {
-  const std::size_t n = instance.num_tasks();
-  const std::size_t full = std::size_t{1} << n;
-  const auto& tasks = instance.tasks();
-  const double t0 = type.ready_s;
-  std::vector<double> load(full, 0.0), weight(full, 0.0);
-  for (std::size_t s = 1; s < full; ++s) {
-    const std::size_t t = static_cast<std::size_t>(std::countr_zero(s));
-    load[s] = load[s & (s - 1)] + tasks[t].demand_kg;
-    weight[s] = weight[s & (s - 1)] + tasks[t].priority;
-  }
-  std::vector<std::vector<std::uint32_t>> fronts(full * n);
-  std::vector<TimedSortieLabel> labels;
-  std::vector<std::vector<TimedSortieOption>> options(full);
-  // Returns false when the task is late for every start.
-  const auto arrive = [&](TimedSortieLabel& l, std::size_t task, double leg) {
+// What level 1 keeps and compares with release times: each label also carries its early times
+// (TimedSortieLabel), and dominance holds for every start from the type's ready time t0.
+struct TimedSorties : SortieContext {
+  using Label = TimedSortieLabel;
+  using Option = TimedSortieOption;
+
+  Label start() const { return {{0.0, 0.0, 0.0, inf, VehiclePlans::root, 0}, type.ready_s, 0.0}; }
+  // Returns false when the task is late for every start. A label whose task is reached after its deadline
+  // even from the start t0 (a release past what the deadline allows, with the waits before it) is dropped,
+  // as one whose slack is negative is; kept, it could dominate a label that is feasible
+  // (tests/exact/release_times_test.cpp, ExactDpDeadSortieDominatesNothing).
+  bool arrive(Label& l, std::size_t task, double leg) const {
     const Task& t = tasks[task];
     l.length_m += leg;
     l.time_s += leg / type.speed_mps;
@@ -176,48 +141,84 @@ void build_timed_sorties(const Instance& instance, const VehicleType& type, cons
     l.early_s += t.service_time_s;
     l.last = static_cast<std::uint8_t>(task);
     return in_time && l.slack_s >= 0.0;
+  }
+  bool label_dominates(const Label& a, const Label& b, double weight) const {
+    return dominates(a, b, weight, type.ready_s, latency);
+  }
+  bool option_dominates(const Option& a, const Option& b) const { return dominates(a, b, type.ready_s, latency); }
+  Option close(const Label& from, std::uint32_t li, double back, double weight) const {
+    return {{from.length_m + back, from.time_s + back / type.speed_mps, from.latency_s, from.slack_s, weight, li},
+            from.early_s + back / type.speed_mps,
+            from.early_latency_s};
+  }
+};
+
+// Level 1: every sortie option of every task subset for one type (docs/exact.md), with or without release
+// times by `policy` (PlainSorties, TimedSorties): what a label carries, how a task is reached, what
+// dominates. A template, as build_plans is, so that without releases the loops are what they were, as fast.
+// Appends the labels to `labels`; options[s] gets the options of mask s.
+template <class Policy>
+void build_sorties(const Instance& instance, const VehicleType& type, const DistanceMatrix& m, const Policy& policy,
+                   std::vector<typename Policy::Label>& labels,
+                   std::vector<std::vector<typename Policy::Option>>& options) {
+  using Label = typename Policy::Label;
+  using Option = typename Policy::Option;
+  const std::size_t n = instance.num_tasks();
+  const std::size_t full = std::size_t{1} << n;
+  const auto& tasks = instance.tasks();
+  std::vector<double> load(full, 0.0), weight(full, 0.0);
+  for (std::size_t s = 1; s < full; ++s) {
+    const std::size_t t = static_cast<std::size_t>(std::countr_zero(s));
+    load[s] = load[s & (s - 1)] + tasks[t].demand_kg;
+    weight[s] = weight[s & (s - 1)] + tasks[t].priority;
+  }
+  std::vector<std::vector<std::uint32_t>> fronts(full * n);
+  options.assign(full, {});
+  // A label is compared only with those of its own front, whose mask s gives the priority sum.
+  const auto insert_label = [&](std::size_t s, std::size_t last, const Label& l) {
+    insert_pareto(fronts[s * n + last], labels, l,
+                  [&](const Label& a, const Label& b) { return policy.label_dominates(a, b, weight[s]); });
   };
-  const auto label_dominates = [&](std::size_t s) {
-    return [&, s](const TimedSortieLabel& a, const TimedSortieLabel& b) { return dominates(a, b, weight[s], t0, latency); };
-  };
-  const auto option_dominates = [&](const TimedSortieOption& a, const TimedSortieOption& b) {
-    return dominates(a, b, t0, latency);
-  };
+  const auto option_dominates = [&](const Option& a, const Option& b) { return policy.option_dominates(a, b); };
   for (std::size_t j = 0; j < n; ++j) {
     const double leg = m(0, j + 1);
     if (!(load[std::size_t{1} << j] <= type.payload_kg) || !std::isfinite(leg) || !(leg <= type.range_m)) continue;
-    TimedSortieLabel l{{0.0, 0.0, 0.0, inf, VehiclePlans::root, 0}, t0, 0.0};
-    const std::size_t s = std::size_t{1} << j;
-    if (arrive(l, j, leg)) insert_pareto(fronts[s * n + j], labels, l, label_dominates(s));
+    Label l = policy.start();
+    if (policy.arrive(l, j, leg)) insert_label(std::size_t{1} << j, j, l);
   }
   for (std::size_t s = 1; s < full; ++s)
     for (std::size_t j = 0; j < n; ++j) {
       if (!(s >> j & 1)) continue;
       const std::vector<std::uint32_t> front = fronts[s * n + j];  // a copy: the store grows below
       for (std::uint32_t li : front) {
-        const TimedSortieLabel from = labels[li];
+        const Label from = labels[li];
         const double back = m(j + 1, 0);
         if (std::isfinite(back) && from.length_m + back <= type.range_m)
-          insert_option(options[s],
-                        {{from.length_m + back, from.time_s + back / type.speed_mps, from.latency_s, from.slack_s,
-                          weight[s], li},
-                         from.early_s + back / type.speed_mps, from.early_latency_s},
-                        option_dominates);
+          insert_option(options[s], policy.close(from, li, back, weight[s]), option_dominates);
         for (std::size_t k = 0; k < n; ++k) {
           if (s >> k & 1) continue;
           const std::size_t next = s | std::size_t{1} << k;
           const double leg = m(j + 1, k + 1);
+          // Legs are never negative, so a partial sortie beyond the range stays beyond it.
           if (!(load[next] <= type.payload_kg) || !std::isfinite(leg) || !(from.length_m + leg <= type.range_m)) continue;
-          TimedSortieLabel l = from;
+          Label l = from;
           l.parent = li;
-          if (arrive(l, k, leg)) insert_pareto(fronts[next * n + k], labels, l, label_dominates(next));
+          if (policy.arrive(l, k, leg)) insert_label(next, k, l);
         }
       }
     }
-  // Level 2 times each option by walking its tasks from the actual start; only the base fields are kept.
+}
+
+// Level 1 with release times. Level 2 times each option by walking its tasks from the actual start; only
+// the base fields are kept.
+void build_timed_sorties(const Instance& instance, const VehicleType& type, const DistanceMatrix& m, bool latency,
+                         VehiclePlans::Store& store) {
+  std::vector<TimedSortieLabel> labels;
+  std::vector<std::vector<TimedSortieOption>> options;
+  build_sorties(instance, type, m, TimedSorties{{instance.tasks(), type, latency}}, labels, options);
   store.sortie_labels.assign(labels.begin(), labels.end());
-  store.options.assign(full, {});
-  for (std::size_t s = 1; s < full; ++s) store.options[s].assign(options[s].begin(), options[s].end());
+  store.options.assign(options.size(), {});
+  for (std::size_t s = 1; s < options.size(); ++s) store.options[s].assign(options[s].begin(), options[s].end());
 }
 
 // The tasks of every option of every subset in visiting order, each option's at [begin, begin + |R|) of
@@ -374,7 +375,8 @@ VehiclePlans::VehiclePlans(const Instance& instance, const TravelMatrices& trave
       build_timed_sorties(instance, type, m, latency, store);
       build_plans<true>(n_, type, objective, store, plans, &instance, &m);
     } else {
-      build_sorties(instance, type, m, latency, store);
+      build_sorties(instance, type, m, PlainSorties{{instance.tasks(), type, latency}}, store.sortie_labels,
+                    store.options);
       build_plans<false>(n_, type, objective, store, plans);
     }
     for (std::size_t s = 1; s < plans.plans.size(); ++s)
