@@ -133,10 +133,7 @@ void Island::evolve_batch() {
   const CostEvaluator ce = weights.evaluator(options_.objective, options_.tie_weight);
   const std::size_t batch = static_cast<std::size_t>(options_.offspring_batch);
   std::size_t used = 0;
-  auto next_job = [&]() -> Job& {
-    if (jobs_.size() <= used) jobs_.emplace_back();
-    return jobs_[used++];
-  };
+  auto next_job = [&]() -> Job& { return job(used++); };
   for (std::size_t k = 0; k < batch && (k == 0 || !stop()); ++k) {
     const Individual& p1 = population_.select_parent(ce, rng_);
     const Individual& p2 = population_.select_parent(ce, rng_);
@@ -152,10 +149,15 @@ void Island::evolve_batch() {
       --random_left_;
     }
   }
+  educate_jobs(used, weights);
+}
+
+// The jobs [0, used) educated apart, up to one per thread, then recorded and admitted in their order.
+void Island::educate_jobs(std::size_t used, const PenaltyManager& weights) {
   auto run = [&](std::size_t j, std::size_t thread) {
     Job& job = jobs_[j];
     Rng rng(job.seed);
-    const SearchData& data = thread == 0 ? data_ : thread_data_.empty() ? data_ : thread_data_[thread - 1];
+    const SearchData& data = thread == 0 || thread_data_.empty() ? data_ : thread_data_[thread - 1];
     job.outcomes = educate(job.tour, data, rng, weights, [&](const SearchSolution& s) {
       job.load_ok = s.load_excess() <= 0.0;
       job.range_ok = s.range_excess() <= 0.0;
@@ -164,6 +166,7 @@ void Island::evolve_batch() {
   if (runner_) runner_->run(used, run);
   else
     for (std::size_t j = 0; j < used; ++j) run(j, 0);
+  const CostEvaluator ce = weights.evaluator(options_.objective, options_.tie_weight);
   for (std::size_t j = 0; j < used; ++j) {
     Job& job = jobs_[j];
     if (job.outcomes.empty()) continue;  // no split
@@ -172,6 +175,11 @@ void Island::evolve_batch() {
     for (const SearchSolution& o : job.outcomes) admit(std::make_unique<Individual>(o), ce, false);
     job.outcomes.clear();
   }
+}
+
+Island::Job& Island::job(std::size_t k) {
+  if (jobs_.size() <= k) jobs_.resize(k + 1);
+  return jobs_[k];
 }
 
 void Island::count_offspring() {
@@ -193,13 +201,27 @@ void Island::educate_random() {
 // The initial giant tours of a (re)start: initial_batch nearest-neighbour tours before the first offspring,
 // then random ones, one after each offspring, so that at 1,000 tasks (half a second per search from a
 // random tour, a third of that from a nearest-neighbour one) the crossover starts within a second instead
-// of after the whole initial population.
+// of after the whole initial population. With batches of offspring the nearest-neighbour tours are one
+// batch too: all drawn first (each from its random task), then educated apart.
 void Island::initialise(bool first_regardless) {
   random_left_ = options_.initial_individuals;
   const int batch = std::min(options_.initial_individuals, options_.initial_batch);
-  for (int k = 0; k < batch && ((first_regardless && k == 0) || !stop()); ++k) {
-    educate_now(nearest_neighbour_tour(data_, rng_));
-    --random_left_;
+  if (options_.offspring_batch > 1) {
+    if (first_regardless || !stop()) {
+      for (int k = 0; k < batch; ++k) {
+        Job& j = job(static_cast<std::size_t>(k));
+        j.tour = nearest_neighbour_tour(data_, rng_);
+        j.seed = rng_.next();
+        --random_left_;
+      }
+      const PenaltyManager weights = penalties_;
+      educate_jobs(static_cast<std::size_t>(batch), weights);
+    }
+  } else {
+    for (int k = 0; k < batch && ((first_regardless && k == 0) || !stop()); ++k) {
+      educate_now(nearest_neighbour_tour(data_, rng_));
+      --random_left_;
+    }
   }
   while (population_.size() == 0 && random_left_ > 0 && !stop()) educate_random();  // no split yet
 }

@@ -83,6 +83,7 @@ class Island {
   void educate_random();
   void count_offspring();
   void evolve_batch();  // offspring_batch > 1: draws, educates apart, admits in order
+  void educate_jobs(std::size_t used, const PenaltyManager& weights);
   void initialise(bool first_regardless);  // true: the first tour is educated whatever the clock says
   bool stop();
 
@@ -117,6 +118,7 @@ class Island {
     std::vector<SearchSolution> outcomes;
     bool load_ok = false, range_ok = false;
   };
+  Job& job(std::size_t k);  // jobs_[k], made when missing
   std::vector<Job> jobs_;
   std::vector<SearchData> thread_data_;  // threads 1.. (thread 0 reads data_)
   std::optional<BatchRunner> runner_;
