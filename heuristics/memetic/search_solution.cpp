@@ -1,5 +1,6 @@
 #include "heuristics/memetic/search_solution.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -262,8 +263,28 @@ Routes SearchSolution::to_routes() const {
 }
 
 std::vector<std::size_t> SearchSolution::giant_tour() const {
+  // Routes by the polar angle of their tasks' barycentre around the base, as HGS-CVRP writes its giant tours:
+  // a stretch of the tour is then a sector of the map, so that the order crossover hands a child whole
+  // neighbourhoods of each parent, not stretches of routes that lie anywhere (vehicle order). Ties (every
+  // barycentre on the base, a scenario of distances without coordinates) keep vehicle order.
+  const Instance& instance = data_->instance();
+  const geometry::Point base = instance.base();
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t v = 0; v < routes_.size(); ++v) {
+    const SearchRoute& r = routes_[v];
+    if (r.empty()) continue;
+    double x = 0.0, y = 0.0;
+    for (std::size_t k = 1; k + 1 < r.nodes.size(); ++k) {
+      const geometry::Point p = instance.location(r.nodes[k]);
+      x += p.x - base.x;
+      y += p.y - base.y;
+    }
+    order.emplace_back(x == 0.0 && y == 0.0 ? 0.0 : std::atan2(y, x), v);
+  }
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::size_t> tour;
-  for (const SearchRoute& r : routes_) tour.insert(tour.end(), r.nodes.begin() + 1, r.nodes.end() - 1);
+  tour.reserve(data_->num_tasks());
+  for (const auto& [angle, v] : order) tour.insert(tour.end(), routes_[v].nodes.begin() + 1, routes_[v].nodes.end() - 1);
   return tour;
 }
 

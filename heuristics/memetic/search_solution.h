@@ -176,7 +176,8 @@ class SearchSolution {
  public:
   // 0-based task indices per vehicle: the heuristics' Routes.
   Routes to_routes() const;
-  // Task nodes in route order, routes in vehicle order: the giant tour.
+  // Task nodes in route order, routes by the polar angle of their barycentre around the base (ties in vehicle
+  // order): the giant tour the crossover works on.
   std::vector<std::size_t> giant_tour() const;
 
  private:
