@@ -1,6 +1,7 @@
 #include "heuristics/memetic/island.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <numeric>
 
@@ -53,6 +54,11 @@ Island::Island(const SearchData& data, const MemeticOptions& options, Rng& rng, 
       clock_(Termination::after_seconds(options.time_limit_s, start)),
       tour_(data.num_tasks()) {
   std::iota(tour_.begin(), tour_.end(), std::size_t{1});
+  if (data.num_types() == 1 && data.type_profile(0).payload_kg > 0.0) {
+    double demand = 0.0;
+    for (std::size_t t = 1; t <= data.num_tasks(); ++t) demand += data.demand(t);
+    bin_packing_routes_ = static_cast<std::size_t>(std::ceil(demand / data.type_profile(0).payload_kg - 1e-9));
+  }
   threads = std::clamp<std::size_t>(threads, 1, static_cast<std::size_t>(options.offspring_batch));
   if (options.offspring_batch > 1 && threads > 1) {
     if (data.mission())
@@ -92,11 +98,12 @@ void Island::admit(std::unique_ptr<Individual> ind, const CostEvaluator& ce, boo
 }
 
 template <class OnSearched>
-std::vector<SearchSolution> Island::educate(const std::vector<std::size_t>& tour, const SearchData& data, Rng& rng,
-                                            const PenaltyManager& penalties, OnSearched on_searched) {
+std::vector<SearchSolution> Island::educate(const std::vector<std::size_t>& tour, std::span<const std::size_t> caps,
+                                            const SearchData& data, Rng& rng, const PenaltyManager& penalties,
+                                            OnSearched on_searched) {
   std::vector<SearchSolution> outcomes;
   const CostEvaluator ce = penalties.evaluator(options_.objective, options_.tie_weight);
-  auto routes = split_giant_tour(data, ce, tour);
+  auto routes = split_giant_tour(data, ce, tour, default_exact_split_labels, caps);
   if (!routes) return outcomes;
   SearchSolution s(data, *routes);
   local_search(s, ce, ls_options_, rng, clock_);
@@ -114,9 +121,9 @@ std::vector<SearchSolution> Island::educate(const std::vector<std::size_t>& tour
 }
 
 // Serial: the outcome is recorded, and the weights may be updated, before the repair is priced.
-void Island::educate_now(const std::vector<std::size_t>& tour) {
+void Island::educate_now(const std::vector<std::size_t>& tour, std::span<const std::size_t> caps) {
   const CostEvaluator ce = penalties_.evaluator(options_.objective, options_.tie_weight);
-  std::vector<SearchSolution> outcomes = educate(tour, data_, rng_, penalties_, [&](const SearchSolution& s) {
+  std::vector<SearchSolution> outcomes = educate(tour, caps, data_, rng_, penalties_, [&](const SearchSolution& s) {
     penalties_.record(s);
     if (++educated_ % options_.penalty_update_interval == 0) penalties_.update();
   });
@@ -139,12 +146,14 @@ void Island::evolve_batch() {
     const Individual& p2 = population_.select_parent(ce, rng_);
     Job& child = next_job();
     child.tour = order_crossover(p1.giant, p2.giant, rng_);
+    child.caps = route_caps(p1);
     child.seed = rng_.next();
     count_offspring();
     if (random_left_ > 0) {
       rng_.shuffle(tour_);
       Job& random = next_job();
       random.tour = tour_;
+      random.caps.clear();
       random.seed = rng_.next();
       --random_left_;
     }
@@ -158,7 +167,7 @@ void Island::educate_jobs(std::size_t used, const PenaltyManager& weights) {
     Job& job = jobs_[j];
     Rng rng(job.seed);
     const SearchData& data = thread == 0 || thread_data_.empty() ? data_ : thread_data_[thread - 1];
-    job.outcomes = educate(job.tour, data, rng, weights, [&](const SearchSolution& s) {
+    job.outcomes = educate(job.tour, job.caps, data, rng, weights, [&](const SearchSolution& s) {
       job.load_ok = s.load_excess() <= 0.0;
       job.range_ok = s.range_excess() <= 0.0;
     });
@@ -182,6 +191,17 @@ Island::Job& Island::job(std::size_t k) {
   return jobs_[k];
 }
 
+// HGS-CVRP splits an offspring into at most as many routes as its first parent has, or the bin-packing
+// bound ceil(demand / capacity) when that is more: a split on the whole fleet may open routes that the local
+// search then has to empty one task at a time. For the total-distance objective on one vehicle type (HGS's
+// setting); elsewhere the fleet's counts alone (a mixed fleet's types, a makespan that wants more routes).
+std::vector<std::size_t> Island::route_caps(const Individual& parent) const {
+  if (data_.mission() || options_.objective != Objective::distance || data_.num_types() != 1) return {};
+  std::size_t routes = 0;
+  for (const auto& r : parent.routes) routes += !r.empty();
+  return {std::max(routes, bin_packing_routes_)};
+}
+
 void Island::count_offspring() {
   if (++iterations_ == 1) first_offspring_s_ = elapsed();
   ++since_best_;
@@ -194,7 +214,7 @@ void Island::receive(const Individual& migrant) {
 
 void Island::educate_random() {
   rng_.shuffle(tour_);
-  educate_now(tour_);
+  educate_now(tour_, {});
   --random_left_;
 }
 
@@ -211,6 +231,7 @@ void Island::initialise(bool first_regardless) {
       for (int k = 0; k < batch; ++k) {
         Job& j = job(static_cast<std::size_t>(k));
         j.tour = nearest_neighbour_tour(data_, rng_);
+        j.caps.clear();
         j.seed = rng_.next();
         --random_left_;
       }
@@ -219,7 +240,7 @@ void Island::initialise(bool first_regardless) {
     }
   } else {
     for (int k = 0; k < batch && ((first_regardless && k == 0) || !stop()); ++k) {
-      educate_now(nearest_neighbour_tour(data_, rng_));
+      educate_now(nearest_neighbour_tour(data_, rng_), {});
       --random_left_;
     }
   }
@@ -247,7 +268,7 @@ std::string Island::evolve(const Termination& termination) {
       const Individual& p2 = population_.select_parent(ce, rng_);
       const std::vector<std::size_t> child = order_crossover(p1.giant, p2.giant, rng_);
       count_offspring();
-      educate_now(child);
+      educate_now(child, route_caps(p1));
       if (random_left_ > 0 && !stop()) educate_random();
     }
     if (options_.restart_after > 0 && since_restart_best_ >= options_.restart_after) {

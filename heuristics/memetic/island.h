@@ -7,12 +7,13 @@
 #include <chrono>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/random.h"
-#include "heuristics/memetic/batch_runner.h"
 #include "formulation/termination.h"
+#include "heuristics/memetic/batch_runner.h"
 #include "heuristics/memetic/local_search.h"
 #include "heuristics/memetic/memetic_options.h"
 #include "heuristics/memetic/population.h"
@@ -76,9 +77,12 @@ class Island {
   // outcome, priced by `penalties`; on_searched(outcome) runs between the two. The outcomes, the searched one
   // first; none when the tour cannot be split.
   template <class OnSearched>
-  std::vector<SearchSolution> educate(const std::vector<std::size_t>& tour, const SearchData& data, Rng& rng,
-                                      const PenaltyManager& penalties, OnSearched on_searched);
-  void educate_now(const std::vector<std::size_t>& tour);  // serial: records and admits as it goes
+  std::vector<SearchSolution> educate(const std::vector<std::size_t>& tour, std::span<const std::size_t> caps,
+                                      const SearchData& data, Rng& rng, const PenaltyManager& penalties,
+                                      OnSearched on_searched);
+  // Serial: records and admits as it goes. `caps`: the split's routes per type (route_caps), or none.
+  void educate_now(const std::vector<std::size_t>& tour, std::span<const std::size_t> caps);
+  std::vector<std::size_t> route_caps(const Individual& parent) const;  // for an offspring of `parent` first
   void admit(std::unique_ptr<Individual> individual, const CostEvaluator& ce, bool migrant);
   void educate_random();
   void count_offspring();
@@ -109,11 +113,13 @@ class Island {
   std::vector<IslandImprovement> improvements_;
   std::vector<std::size_t> tour_;
   int random_left_ = 0;
+  std::size_t bin_packing_routes_ = 0;  // ceil(total demand / payload) on one vehicle type
 
   // Batches: a job per giant tour; per thread its own copy of the data under the mission model (the route
   // scorer and its cache are state; in the paper model the data is read only and shared).
   struct Job {
     std::vector<std::size_t> tour;
+    std::vector<std::size_t> caps;  // route_caps of its first parent; empty for a random or nearest-neighbour tour
     std::uint64_t seed = 0;
     std::vector<SearchSolution> outcomes;
     bool load_ok = false, range_ok = false;

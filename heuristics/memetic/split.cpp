@@ -252,7 +252,8 @@ double priced_bottleneck(const std::vector<Arc>& arcs, const std::vector<std::si
 
 std::optional<std::vector<std::vector<std::size_t>>> split_giant_tour(const SearchData& data, const CostEvaluator& ce,
                                                                       std::span<const std::size_t> tour,
-                                                                      std::size_t exact_state_limit) {
+                                                                      std::size_t exact_state_limit,
+                                                                      std::span<const std::size_t> route_caps) {
   const std::size_t n = tour.size();
   const std::size_t types = data.num_types();
   StateSpace st;
@@ -260,6 +261,7 @@ std::optional<std::vector<std::vector<std::size_t>>> split_giant_tour(const Sear
   st.stride.resize(types);
   for (std::size_t k = 0; k < types; ++k) {
     st.cap[k] = std::min<std::size_t>(static_cast<std::size_t>(data.type_count(k)), n);
+    if (k < route_caps.size()) st.cap[k] = std::min(st.cap[k], route_caps[k]);
     st.stride[k] = st.size;
     st.size *= st.cap[k] + 1;
   }

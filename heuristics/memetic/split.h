@@ -34,8 +34,10 @@ namespace rescueplan::heuristics::memetic {
 // split exists at all (a task no vehicle can reach, or fewer vehicles than a payload-soft split needs).
 inline constexpr std::size_t default_exact_split_labels = std::size_t{1} << 18;
 
+// `route_caps` (one per type, or empty): at most that many routes of each type, within its count.
 std::optional<std::vector<std::vector<std::size_t>>> split_giant_tour(const SearchData& data, const CostEvaluator& ce,
                                                                       std::span<const std::size_t> tour,
-                                                                      std::size_t exact_state_limit = default_exact_split_labels);
+                                                                      std::size_t exact_state_limit = default_exact_split_labels,
+                                                                      std::span<const std::size_t> route_caps = {});
 
 }  // namespace rescueplan::heuristics::memetic

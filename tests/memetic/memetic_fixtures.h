@@ -86,8 +86,9 @@ struct SplitValue {
 // total_distance: (sum of length + penalty, makespan), segments of more than one task loaded over twice the
 // payload excluded, as in the split.
 // feasible_only: every route within payload and range, for either objective.
+// `caps` (per type, or empty): at most that many routes of each type besides its count.
 inline SplitValue brute_force_split(const SearchData& data, const CostEvaluator& ce, const std::vector<std::size_t>& tour,
-                                    bool feasible_only = false) {
+                                    bool feasible_only = false, const std::vector<std::size_t>& caps = {}) {
   const std::size_t n = tour.size();
   const std::size_t types = data.num_types();
   SplitValue best;
@@ -109,6 +110,7 @@ inline SplitValue brute_force_split(const SearchData& data, const CostEvaluator&
         const std::size_t k = code % types;
         code /= types;
         if (++used[k] > data.type_count(k)) ok = false;
+        if (k < caps.size() && static_cast<std::size_t>(used[k]) > caps[k]) ok = false;
         const VehicleProfile& p = data.type_profile(k);
         const DistanceMatrix& m = *p.matrix;
         RouteStats st;

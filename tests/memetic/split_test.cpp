@@ -111,6 +111,49 @@ TEST(Split, TightCountsForceSharing) {
   EXPECT_GE(compared, 6);  // so that the test cannot pass by comparing nothing
 }
 
+TEST(Split, RouteCapsAreKeptAndTheSplitIsTheBestWithinThem) {
+  // The memetic caps an offspring's routes by its first parent's (island.cpp, route_caps): the split must keep
+  // the caps and be the best split that does, by the exact DP and by the priced one (label limit 0).
+  int compared = 0, binding = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const Instance inst = testing::small_instance(seed, 7, 3, 3);
+    const TravelMatrices tm = testing::euclidean(inst);
+    const SearchData data(inst, tm, 5);
+    const CostEvaluator ce = testing::evaluator(Objective::distance);
+    Rng rng(seed);
+    for (int trial = 0; trial < 5; ++trial) {
+      const std::vector<std::size_t> tour = random_tour(data, rng);
+      const std::vector<std::size_t> caps{1 + rng.below(std::uint64_t{2}), rng.below(std::uint64_t{3})};
+      const testing::SplitValue expected = brute_force_split(data, ce, tour, false, caps);
+      binding += brute_force_split(data, ce, tour).first < expected.first - 1e-9;
+      for (std::size_t limit : {default_exact_split_labels, std::size_t{0}}) {
+        const auto routes = split_giant_tour(data, ce, tour, limit, caps);
+        if (!std::isfinite(expected.first)) {
+          EXPECT_FALSE(routes.has_value()) << "seed " << seed << " trial " << trial;
+          continue;
+        }
+        if (!routes) {
+          EXPECT_EQ(limit, 0u) << "seed " << seed << " trial " << trial;  // the priced split may miss
+          continue;
+        }
+        expect_contiguous_pieces(tour, *routes, data);
+        std::vector<std::size_t> used(data.num_types(), 0);
+        for (std::size_t v = 0; v < routes->size(); ++v) used[data.vehicle(v).type] += !(*routes)[v].empty();
+        for (std::size_t k = 0; k < caps.size(); ++k) EXPECT_LE(used[k], caps[k]) << "seed " << seed << " type " << k;
+        const double got = value_of(data, ce, *routes).first;
+        if (limit == 0) {
+          EXPECT_GE(got, expected.first * (1 - 1e-9)) << "seed " << seed << " trial " << trial;
+        } else {
+          EXPECT_NEAR(got, expected.first, 1e-6 * expected.first) << "seed " << seed << " trial " << trial;
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 40);
+  EXPECT_GE(binding, 10);  // the caps change the best split often enough to be tested
+}
+
 // The priced split over positions (split.h), forced by a label limit of 0: it keeps the counts and is never
 // better than the exact split (a bug in either would show as "better than optimal"); with counts that do
 // not bind (as many vehicles per type as tasks) its first pass is the exact unlimited DP, so it is optimal.
