@@ -222,8 +222,8 @@ LocalSearchStats local_search(SearchSolution& s, const CostEvaluator& ce, const 
   for (std::size_t u = 1; u <= n; ++u) {
     neighbours[u] = s.data().neighbours(u);
     // Nearest first, each list shuffled with probability 1 / its length, as HGS-CVRP does: a search that
-    // tries the nearest neighbours first finds the good moves first, and with every list shuffled it applied
-    // about twice the moves per local search (X-n303: 1.85 times the CPU per offspring, and a worse gap).
+    // tries the nearest neighbours first finds the good moves first; with every list shuffled every search
+    // it took 1.85 times the CPU per offspring on X-n303, for a worse gap.
     if (!neighbours[u].empty() && rng.below(std::uint64_t{neighbours[u].size()}) == 0) rng.shuffle(neighbours[u]);
   }
   // As HGS-CVRP does, the pairs (u, v) whose two routes no move changed since u's last search are skipped:
