@@ -22,9 +22,9 @@ PenaltyManager::PenaltyManager(const SearchData& data, const MemeticOptions& o) 
   load_weight_ = std::clamp(2.0 * unit_ * data.max_distance() / demand, 0.1 * unit_, 1e5 * unit_);
 }
 
-void PenaltyManager::record(bool load_ok, bool range_ok) {
-  load_ok_ += load_ok;
-  range_ok_ += range_ok;
+void PenaltyManager::record(const Outcome& o) {
+  load_ok_ += o.load_ok;
+  range_ok_ += o.range_ok;
   ++count_;
 }
 
@@ -124,7 +124,7 @@ std::vector<SearchSolution> Island::educate(const std::vector<std::size_t>& tour
 void Island::educate_now(const std::vector<std::size_t>& tour, std::span<const std::size_t> caps) {
   const CostEvaluator ce = penalties_.evaluator(options_.objective, options_.tie_weight);
   std::vector<SearchSolution> outcomes = educate(tour, caps, data_, rng_, penalties_, [&](const SearchSolution& s) {
-    penalties_.record(s);
+    penalties_.record(PenaltyManager::Outcome::of(s));
     if (++educated_ % options_.penalty_update_interval == 0) penalties_.update();
   });
   for (const SearchSolution& o : outcomes) admit(std::make_unique<Individual>(o), ce, false);
@@ -167,10 +167,8 @@ void Island::educate_jobs(std::size_t used, const PenaltyManager& weights) {
     Job& job = jobs_[j];
     Rng rng(job.seed);
     const SearchData& data = thread == 0 || thread_data_.empty() ? data_ : thread_data_[thread - 1];
-    job.outcomes = educate(job.tour, job.caps, data, rng, weights, [&](const SearchSolution& s) {
-      job.load_ok = s.load_excess() <= 0.0;
-      job.range_ok = s.range_excess() <= 0.0;
-    });
+    job.outcomes = educate(job.tour, job.caps, data, rng, weights,
+                           [&](const SearchSolution& s) { job.searched = PenaltyManager::Outcome::of(s); });
   };
   if (runner_) runner_->run(used, run);
   else
@@ -179,7 +177,7 @@ void Island::educate_jobs(std::size_t used, const PenaltyManager& weights) {
   for (std::size_t j = 0; j < used; ++j) {
     Job& job = jobs_[j];
     if (job.outcomes.empty()) continue;  // no split
-    penalties_.record(job.load_ok, job.range_ok);
+    penalties_.record(job.searched);
     if (++educated_ % options_.penalty_update_interval == 0) penalties_.update();
     for (const SearchSolution& o : job.outcomes) admit(std::make_unique<Individual>(o), ce, false);
     job.outcomes.clear();

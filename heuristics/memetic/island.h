@@ -35,8 +35,12 @@ class PenaltyManager {
   CostEvaluator evaluator(Objective objective, double tie_weight, double factor = 1.0) const {
     return CostEvaluator(objective, tie_weight, factor * load_weight_, factor * range_weight_);
   }
-  void record(const SearchSolution& s) { record(s.load_excess() <= 0.0, s.range_excess() <= 0.0); }
-  void record(bool load_ok, bool range_ok);
+  // What the adaptation counts of one local-search outcome: whether it keeps payload, and range.
+  struct Outcome {
+    bool load_ok = false, range_ok = false;
+    static Outcome of(const SearchSolution& s) { return {s.load_excess() <= 0.0, s.range_excess() <= 0.0}; }
+  };
+  void record(const Outcome& o);
   void update();
 
  private:
@@ -122,7 +126,7 @@ class Island {
     std::vector<std::size_t> caps;  // route_caps of its first parent; empty for a random or nearest-neighbour tour
     std::uint64_t seed = 0;
     std::vector<SearchSolution> outcomes;
-    bool load_ok = false, range_ok = false;
+    PenaltyManager::Outcome searched;  // of the local search, before any repair
   };
   Job& job(std::size_t k);  // jobs_[k], made when missing
   std::vector<Job> jobs_;

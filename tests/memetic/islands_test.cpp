@@ -3,7 +3,6 @@
 // becomes the receiving island's best.
 
 #include <cstdint>
-#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -45,19 +44,16 @@ TEST(MemeticIslands, SameSeedAndIslandCountSameResult) {
 
 TEST(MemeticIslands, SameSeedSameResultUnderTheMissionModel) {
   // Each island keeps its own mission scorer and score cache; shared, the threads would race on them.
-  int checked = 0;
-  for (std::uint64_t seed = 1; seed <= 6 && checked < 3; ++seed) {
-    const std::optional<Instance> inst = testing::small_mission(seed, 9);
-    if (!inst) continue;
-    ++checked;
-    const TravelMatrices tm = testing::euclidean(*inst);
+  const auto missions = testing::small_missions(3, 9, 6);
+  EXPECT_EQ(missions.size(), 3u);
+  for (const auto& [seed, inst] : missions) {
+    const TravelMatrices tm = testing::euclidean(inst);
     Rng a(seed), b(seed);
-    const SolveResult ra = solve_memetic(*inst, tm, islands(Objective::latency, 2, 120), a);
-    const SolveResult rb = solve_memetic(*inst, tm, islands(Objective::latency, 2, 120), b);
+    const SolveResult ra = solve_memetic(inst, tm, islands(Objective::latency, 2, 120), a);
+    const SolveResult rb = solve_memetic(inst, tm, islands(Objective::latency, 2, 120), b);
     EXPECT_EQ(ra.assignment.routes, rb.assignment.routes) << "seed " << seed;
     EXPECT_EQ(ra.cost.weighted_latency_s, rb.cost.weighted_latency_s);
   }
-  EXPECT_EQ(checked, 3);
 }
 
 TEST(MemeticIslands, OffspringBudgetIsSharedExactly) {

@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "core/random.h"
@@ -48,6 +49,15 @@ inline std::optional<Instance> small_mission(std::uint64_t seed, int tasks) {
   } catch (const std::invalid_argument&) {
     return std::nullopt;
   }
+}
+
+// The first `count` small mission scenarios of generator seeds 1..max_seed (those the fleet can serve), each
+// with its seed.
+inline std::vector<std::pair<std::uint64_t, Instance>> small_missions(int count, int tasks, std::uint64_t max_seed) {
+  std::vector<std::pair<std::uint64_t, Instance>> out;
+  for (std::uint64_t seed = 1; seed <= max_seed && static_cast<int>(out.size()) < count; ++seed)
+    if (std::optional<Instance> inst = small_mission(seed, tasks)) out.emplace_back(seed, std::move(*inst));
+  return out;
 }
 
 // The default options stopped after `offspring` offspring and never by the clock, so that a run is the same

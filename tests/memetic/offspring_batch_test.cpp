@@ -65,19 +65,16 @@ TEST(OffspringBatch, TheThreadCountChangesNothingButTheTime) {
 TEST(OffspringBatch, TheThreadCountChangesNothingUnderTheMissionModel) {
   // Each thread scores routes on its own copy of the search data (the mission scorer and its cache are state);
   // whichever thread educates an offspring, its score is the same.
-  int checked = 0;
-  for (std::uint64_t seed = 1; seed <= 6 && checked < 3; ++seed) {
-    const std::optional<Instance> inst = testing::small_mission(seed, 9);
-    if (!inst) continue;
-    ++checked;
-    const TravelMatrices tm = testing::euclidean(*inst);
+  const auto missions = testing::small_missions(3, 9, 6);
+  EXPECT_EQ(missions.size(), 3u);
+  for (const auto& [seed, inst] : missions) {
+    const TravelMatrices tm = testing::euclidean(inst);
     Rng a(seed), b(seed);
-    const MemeticResult ra = run_memetic(*inst, tm, batched(Objective::latency, 2, 1, 80), a);
-    const MemeticResult rb = run_memetic(*inst, tm, batched(Objective::latency, 2, 2, 80), b);
+    const MemeticResult ra = run_memetic(inst, tm, batched(Objective::latency, 2, 1, 80), a);
+    const MemeticResult rb = run_memetic(inst, tm, batched(Objective::latency, 2, 2, 80), b);
     expect_same_run(ra, rb, "seed " + std::to_string(seed));
     EXPECT_EQ(a.next(), b.next());
   }
-  EXPECT_EQ(checked, 3);
 }
 
 TEST(OffspringBatch, TheBudgetHoldsExactlyWhenItIsNotAMultipleOfTheBatch) {
