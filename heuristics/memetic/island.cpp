@@ -148,6 +148,7 @@ void Island::evolve_batch() {
     child.tour = order_crossover(p1.giant, p2.giant, rng_);
     child.caps = route_caps(p1);
     child.seed = rng_.next();
+    child.random = false;
     count_offspring();
     if (random_left_ > 0) {
       rng_.shuffle(tour_);
@@ -155,6 +156,7 @@ void Island::evolve_batch() {
       random.tour = tour_;
       random.caps.clear();
       random.seed = rng_.next();
+      random.random = true;
       --random_left_;
     }
   }
@@ -170,8 +172,15 @@ void Island::educate_jobs(std::size_t used, const PenaltyManager& weights) {
     job.outcomes = educate(job.tour, job.caps, data, rng, weights,
                            [&](const SearchSolution& s) { job.searched = PenaltyManager::Outcome::of(s); });
   };
-  if (runner_) runner_->run(used, run);
-  else
+  if (runner_) {
+    // Which thread runs which job, and when, changes nothing, so the searches from random tours start
+    // first: from a random tour a search takes about twice as long as from an offspring (1,000 tasks), and a
+    // thread that ends early then takes a short job instead of waiting at the batch's end for a long one.
+    order_.resize(used);
+    std::iota(order_.begin(), order_.end(), std::size_t{0});
+    std::stable_partition(order_.begin(), order_.end(), [&](std::size_t j) { return jobs_[j].random; });
+    runner_->run(used, [&](std::size_t k, std::size_t thread) { run(order_[k], thread); });
+  } else
     for (std::size_t j = 0; j < used; ++j) run(j, 0);
   const CostEvaluator ce = weights.evaluator(options_.objective, options_.tie_weight);
   for (std::size_t j = 0; j < used; ++j) {
@@ -231,6 +240,7 @@ void Island::initialise(bool first_regardless) {
         j.tour = nearest_neighbour_tour(data_, rng_);
         j.caps.clear();
         j.seed = rng_.next();
+        j.random = false;
         --random_left_;
       }
       const PenaltyManager weights = penalties_;

@@ -125,11 +125,13 @@ class Island {
     std::vector<std::size_t> tour;
     std::vector<std::size_t> caps;  // route_caps of its first parent; empty for a random or nearest-neighbour tour
     std::uint64_t seed = 0;
+    bool random = false;  // a random tour: its search is the longest of a batch (educate_jobs)
     std::vector<SearchSolution> outcomes;
     PenaltyManager::Outcome searched;  // of the local search, before any repair
   };
   Job& job(std::size_t k);  // jobs_[k], made when missing
   std::vector<Job> jobs_;
+  std::vector<std::size_t> order_;  // educate_jobs: the order the threads take the jobs in
   std::vector<SearchData> thread_data_;  // threads 1.. (thread 0 reads data_)
   std::optional<BatchRunner> runner_;
 };
