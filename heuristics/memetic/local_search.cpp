@@ -37,26 +37,32 @@ class Search {
     return stats.stopped;
   }
 
-  // One improving move involving task u and its neighbour v, applied; false when none. As HGS-CVRP does, u
-  // (or u and its successor, either way round) goes after v, and before v only where v is first in its route
-  // (after the base): "before v" is "after v's predecessor", which u's search reaches when that predecessor
-  // is among u's neighbours. Trying u before every v, and a third task in the or-opt, cost 18 % of the CPU
-  // per offspring on X-n303 and found nothing the others did not (docs/BENCHMARKS.md).
+  // One improving move involving task u and its neighbour v, applied; false when none. In the paper model,
+  // as HGS-CVRP does, u (or u and its successor, either way round) goes after v, and before v only where v
+  // is first in its route (after the base): "before v" is "after v's predecessor", which u's search reaches
+  // when that predecessor is among u's neighbours. Trying u before every v, and a third task in the or-opt,
+  // cost a sixth to a fifth of the CPU per offspring on the X set for gaps within the seeds' spread. The
+  // mission model keeps both: there the narrower search was worse at the same offspring count (mission-60,
+  // replanning mission-15; docs/BENCHMARKS.md, "HGS's pair moves only").
   bool try_pair(std::size_t u, std::size_t v) {
     std::size_t ru = s_.route_of(u), i = s_.position_of(u), rv = s_.route_of(v), j = s_.position_of(v);
+    const bool wide = s_.data().mission();
     if (attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j, threshold_); },
                 [&] { relocate_.apply(s_, ru, i, rv, j); }))
       return true;
-    if (j == 1 && attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, 0, threshold_); },
-                          [&] { relocate_.apply(s_, ru, i, rv, 0); }))
+    if ((wide || j == 1) && attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j - 1, threshold_); },
+                                    [&] { relocate_.apply(s_, ru, i, rv, j - 1); }))
       return true;
     if (attempt(ru, rv, [&] { return swap_.evaluate(s_, ce_, ru, i, rv, j, threshold_); }, [&] { swap_.apply(s_, ru, i, rv, j); }))
       return true;
-    if (OrOpt::valid(s_, ru, i, 2, rv, j))  // once for both directions
+    for (std::size_t len : {std::size_t{2}, std::size_t{3}}) {
+      if (len == 3 && !wide) break;
+      if (!OrOpt::valid(s_, ru, i, len, rv, j)) continue;  // once for both directions
       for (bool rev : {false, true})
-        if (attempt(ru, rv, [&] { return oropt_.evaluate(s_, ce_, ru, i, 2, rv, j, rev, threshold_); },
-                    [&] { oropt_.apply(s_, ru, i, 2, rv, j, rev); }))
+        if (attempt(ru, rv, [&] { return oropt_.evaluate(s_, ce_, ru, i, len, rv, j, rev, threshold_); },
+                    [&] { oropt_.apply(s_, ru, i, len, rv, j, rev); }))
           return true;
+    }
     if (ru == rv) {
       if (i < j && attempt(ru, ru, [&] { return two_opt_.evaluate(s_, ce_, ru, i + 1, j, threshold_); },
                            [&] { two_opt_.apply(s_, ru, i + 1, j); }))
