@@ -176,10 +176,10 @@ void Island::educate_jobs(std::size_t used, const PenaltyManager& weights) {
     // Which thread runs which job, and when, changes nothing, so the searches from random tours start
     // first: from a random tour a search takes about twice as long as from an offspring (1,000 tasks), and a
     // thread that ends early then takes a short job instead of waiting at the batch's end for a long one.
-    order_.resize(used);
-    std::iota(order_.begin(), order_.end(), std::size_t{0});
-    std::stable_partition(order_.begin(), order_.end(), [&](std::size_t j) { return jobs_[j].random; });
-    runner_->run(used, [&](std::size_t k, std::size_t thread) { run(order_[k], thread); });
+    std::vector<std::size_t> order(used);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_partition(order.begin(), order.end(), [&](std::size_t j) { return jobs_[j].random; });
+    runner_->run(used, [&](std::size_t k, std::size_t thread) { run(order[k], thread); });
   } else
     for (std::size_t j = 0; j < used; ++j) run(j, 0);
   const CostEvaluator ce = weights.evaluator(options_.objective, options_.tie_weight);

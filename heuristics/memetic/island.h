@@ -131,7 +131,6 @@ class Island {
   };
   Job& job(std::size_t k);  // jobs_[k], made when missing
   std::vector<Job> jobs_;
-  std::vector<std::size_t> order_;  // educate_jobs: the order the threads take the jobs in
   std::vector<SearchData> thread_data_;  // threads 1.. (thread 0 reads data_)
   std::optional<BatchRunner> runner_;
 };

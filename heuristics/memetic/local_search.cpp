@@ -50,8 +50,9 @@ class Search {
     if (attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j, threshold_); },
                 [&] { relocate_.apply(s_, ru, i, rv, j); }))
       return true;
-    if ((wide || j == 1) && attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j - 1, threshold_); },
-                                    [&] { relocate_.apply(s_, ru, i, rv, j - 1); }))
+    if ((wide || j == 1) &&
+        attempt(ru, rv, [&] { return relocate_.evaluate(s_, ce_, ru, i, rv, j - 1, threshold_); },
+                [&] { relocate_.apply(s_, ru, i, rv, j - 1); }))
       return true;
     if (attempt(ru, rv, [&] { return swap_.evaluate(s_, ce_, ru, i, rv, j, threshold_); }, [&] { swap_.apply(s_, ru, i, rv, j); }))
       return true;
