@@ -82,6 +82,9 @@ struct VehicleType {
   double min_turn_radius_m = 0.0;  // 0: no limit
   int sorties = 1;                 // base-to-base trips per vehicle; range and payload hold per sortie
   double turnaround_s = 0.0;       // time at the base between two sorties (battery swap, reload)
+  // Leaves the base on every sortie with its whole payload of supplies, not only its sortie's: what its
+  // tasks leave over can serve a casualty found while it is out (replanning/; docs/replanning.md).
+  bool spare_supplies = false;
   // When the type's vehicles are first at the base, ready to leave: 0 in a scenario; later in the remaining
   // problem of a replanned mission, where a vehicle becomes free only once it is back (replanning/).
   double ready_s = 0.0;

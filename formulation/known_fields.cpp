@@ -10,7 +10,7 @@ const KnownFields& scenario_fields() {
       {"tasks[]", {"id", "position", "demand", "service_time", "priority", "deadline", "release"}},
       {"vehicle_types[]",
        {"name", "kind", "count", "speed", "range", "payload", "energy_per_meter", "min_turn_radius", "sorties",
-        "turnaround"}},
+        "turnaround", "spare_supplies"}},
   }};
   return fields;
 }

@@ -99,6 +99,11 @@ Instance::Data read_data(const json& root, const std::string& default_name) {
       t.sorties = static_cast<int>(sorties);
     }
     t.turnaround_s = number_or(v, path, "turnaround", 0.0);
+    if (const json* m = member(v, "spare_supplies")) {
+      if (!m->is_boolean())
+        throw InvalidInstance(join(path, "spare_supplies"), "expected true or false, got " + m->dump());
+      t.spare_supplies = m->get<bool>();
+    }
     d.vehicle_types.push_back(std::move(t));
   }
   return d;
@@ -152,6 +157,7 @@ std::string scenario_to_json(const Instance& instance) {
                {"min_turn_radius", v.min_turn_radius_m}};
     if (v.sorties != 1) type["sorties"] = v.sorties;
     if (v.turnaround_s != 0.0) type["turnaround"] = v.turnaround_s;
+    if (v.spare_supplies) type["spare_supplies"] = true;
     types.push_back(std::move(type));
   }
   root["vehicle_types"] = types;

@@ -31,6 +31,7 @@ nlohmann::ordered_json fleet_to_json(const std::vector<VehicleType>& fleet) {
                                 {"energy_per_meter", v.energy_per_meter}, {"min_turn_radius", v.min_turn_radius_m}};
     if (v.sorties != 1) type["sorties"] = v.sorties;
     if (v.turnaround_s != 0.0) type["turnaround"] = v.turnaround_s;
+    if (v.spare_supplies) type["spare_supplies"] = true;
     types.push_back(std::move(type));
   }
   return types;

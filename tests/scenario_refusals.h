@@ -48,6 +48,7 @@ inline constexpr std::array scenario_refusals{
     ScenarioRefusal{"FractionalSorties", "vehicle_types[0].sorties", "expected an integer, got 2.5"},
     ScenarioRefusal{"ZeroSorties", "vehicle_types[1].sorties", "must be an integer between 1 and 1000, got 0"},
     ScenarioRefusal{"NegativeTurnaround", "vehicle_types[0].turnaround", "must be >= 0, got -30"},
+    ScenarioRefusal{"SpareSuppliesNotABoolean", "vehicle_types[1].spare_supplies", "expected true or false, got \"yes\""},
     // Hostile inputs (docs/robustness.md).
     ScenarioRefusal{"DuplicateKeyRadius", "obstacles[0].radius", "duplicate key"},
     ScenarioRefusal{"DuplicateKeyTasks", "tasks", "duplicate key"},

@@ -73,6 +73,19 @@ TEST(ScenarioRefusal, ReleaseAfterTheDeadlineNamesBoth) { expect_refused("Releas
 TEST(ScenarioRefusal, FractionalSortiesMustBeAnInteger) { expect_refused("FractionalSorties"); }
 TEST(ScenarioRefusal, ZeroSortiesIsOutOfRange) { expect_refused("ZeroSorties"); }
 TEST(ScenarioRefusal, NegativeTurnaroundMustBeNonNegative) { expect_refused("NegativeTurnaround"); }
+TEST(ScenarioRefusal, SpareSuppliesMustBeABoolean) { expect_refused("SpareSuppliesNotABoolean"); }
+
+TEST(ScenarioMissionFields, SpareSuppliesAreReadWrittenOnlyWhereSetAndReadAgain) {
+  Instance::Data d = read_scenario(testing::test_data("validation/MissionScenario.json")).data();
+  EXPECT_FALSE(d.vehicle_types[0].spare_supplies);
+  EXPECT_EQ(scenario_to_json(Instance(d)).find("spare_supplies"), std::string::npos);
+  d.vehicle_types[0].spare_supplies = true;
+  const std::string json = scenario_to_json(Instance(d));
+  EXPECT_NE(json.find("\"spare_supplies\": true"), std::string::npos) << json;
+  const Instance again = parse_scenario(json, "again.json");
+  EXPECT_TRUE(again.vehicle_types()[0].spare_supplies);
+  for (std::size_t k = 1; k < again.vehicle_types().size(); ++k) EXPECT_FALSE(again.vehicle_types()[k].spare_supplies);
+}
 
 TEST(ScenarioMissionFields, ReadWriteAndReadAgainKeepThem) {
   const Instance first = read_scenario(testing::test_data("validation/MissionScenario.json"));
@@ -104,7 +117,7 @@ TEST(ScenarioMissionFields, AReleaseIsReadWrittenAndReadAgain) {
 
 TEST(ScenarioMissionFields, AScenarioOfThePapersModelIsWrittenWithoutThem) {
   const std::string json = scenario_to_json(read_scenario(scenario_fixture("Valid")));
-  for (const char* key : {"priority", "deadline", "release", "sorties", "turnaround"}) EXPECT_EQ(json.find(key), std::string::npos) << key;
+  for (const char* key : {"priority", "deadline", "release", "sorties", "turnaround", "spare_supplies"}) EXPECT_EQ(json.find(key), std::string::npos) << key;
 }
 
 // A fixture added to the folder without an entry in the table would go untested.
