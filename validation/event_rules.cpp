@@ -7,6 +7,7 @@
 
 #include "formulation/evaluate.h"
 #include "formulation/route_clock.h"
+#include "formulation/tolerance.h"
 #include "geometry/clearance.h"
 
 namespace rescueplan::validation {
@@ -97,11 +98,31 @@ ValidationReport validate_with_events(const Instance& scenario, const MissionEve
         }
       }
 
-    // Arrivals against when each task was known and whether it was still wanted.
+    // Arrivals against when each task was known and whether it was still wanted; and a sortie that left the
+    // base before a task was known carries no supplies for it (a task that needs none aside), unless its type
+    // leaves with its whole payload.
     const std::vector<double> arrivals = evaluate_route(world, route).arrivals_s;
+    const std::vector<std::vector<std::string>> sorties = sorties_of(route);
+    // When each task's sortie left the base: the end of the dwell at its last base visit before the
+    // sortie's first task (the clock reads either way of writing a dwell).
+    std::vector<double> left_base;
+    for (std::size_t s = 0, first = 0; s < sorties.size() && first < arrivals.size(); first += sorties[s++].size()) {
+      const double first_arc = clock->arc_at(arrivals[first]);
+      double base_arc = 0.0;
+      for (std::size_t i = 0; i < arcs.size() && arcs[i] <= first_arc; ++i)
+        if (geometry::distance(route.path[i], world.base()) <= stop_tolerance_m) base_arc = arcs[i];
+      left_base.insert(left_base.end(), sorties[s].size(), clock->time_leaving_arc(base_arc));
+    }
     for (std::size_t i = 0; i < arrivals.size() && i < route.tasks.size(); ++i) {
       const auto k = world.task_index(route.tasks[i]);
       if (!k) continue;
+      if (!type.spare_supplies && world.tasks()[*k].demand_kg > 0.0 && i < left_base.size() && tl.released_s[*k] > left_base[i] + opt.absolute_tolerance &&
+          arrivals[i] + opt.absolute_tolerance >= tl.released_s[*k])
+        report.violations.push_back({std::string(to_string(ViolationCode::supplies_not_aboard)), route.vehicle, route.tasks[i],
+                                     tl.released_s[*k] - left_base[i],
+                                     fmt::format("{} became known at {:g} s, after the sortie serving it left the base at {:.1f} s: "
+                                                 "its supplies are not aboard ({} does not load spare supplies)",
+                                                 route.tasks[i], tl.released_s[*k], left_base[i], type.name)});
       if (arrivals[i] + opt.absolute_tolerance < tl.released_s[*k])
         report.violations.push_back({std::string(to_string(ViolationCode::task_before_release)), route.vehicle, route.tasks[i],
                                      tl.released_s[*k] - arrivals[i],

@@ -6,7 +6,7 @@
 namespace rescueplan::validation {
 namespace {
 
-constexpr std::array<std::pair<ViolationCode, std::string_view>, 22> kNames{{
+constexpr std::array<std::pair<ViolationCode, std::string_view>, 23> kNames{{
     {ViolationCode::task_missing, "task-missing"},
     {ViolationCode::task_duplicated, "task-duplicated"},
     {ViolationCode::task_unknown, "task-unknown"},
@@ -27,6 +27,7 @@ constexpr std::array<std::pair<ViolationCode, std::string_view>, 22> kNames{{
     {ViolationCode::sorties_invalid, "sorties-invalid"},
     {ViolationCode::arrivals_mismatch, "arrivals-mismatch"},
     {ViolationCode::task_before_release, "task-before-release"},
+    {ViolationCode::supplies_not_aboard, "supplies-not-aboard"},
     {ViolationCode::moves_after_loss, "moves-after-loss"},
     {ViolationCode::separation, "separation"},
 }};

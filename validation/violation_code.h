@@ -32,6 +32,7 @@ enum class ViolationCode {
   arrivals_mismatch,  // the reported arrivals are not the recomputed ones
   task_before_release,  // a task reached before its release, or before the event that made it known (--events)
   moves_after_loss,     // a lost vehicle's route goes on after it was lost
+  supplies_not_aboard,  // (--events) a new task served on a sortie that left before it was known, without spare supplies
   separation,  // a warning, never a violation
 };
 

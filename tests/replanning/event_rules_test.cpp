@@ -61,21 +61,26 @@ TEST(EventRules, ALostVehicleMayNotGoOnButNeedNotReturn) {
   EXPECT_FALSE(has(replanned.report, ViolationCode::path_not_at_base));
 }
 
-TEST(EventRules, ANewTaskIsNotReachedBeforeItIsKnown) {
-  // A "new" task at the position of a scenario task would be refused; use a point on a route's path.
+// mission-15's plan with a task "N1" (0.5 kg), known at `known_s`, served on the first route's way at `at_s` (the point
+// added to the path on its segment, so nothing else moves; N1 after the tasks reached by then).
+struct ServedOnTheWay {
+  MissionEvents events;
+  Plan plan;
+  std::string vehicle;
+};
+ServedOnTheWay served_on_the_way(double at_s, double known_s) {
   const Route& r = mission15_plan().routes.front();
   const auto clock = RouteClock::of(mission15(), r);
-  const geometry::Point p = clock->point_at(clock->arc_at(200.0));
-  const auto e = events(fmt::format(R"([{{"time": 900, "type": "new_task", "task": {{"id": "N1", "position": [{}, {}]}}}}])", p.x, p.y));
-  // A plan that "serves" N1 on its way at 200 s, before it was known at 900 s: the point is added to the
-  // path (on its segment, so nothing else moves) and N1 to the tasks after those reached by then.
-  Plan cheat = mission15_plan();
-  const double arc = clock->arc_at(200.0);
+  const double arc = clock->arc_at(at_s);
+  const geometry::Point p = clock->point_at(arc);
+  ServedOnTheWay out{events(fmt::format(R"([{{"time": {}, "type": "new_task", "task": {{"id": "N1", "position": [{}, {}], "demand": 0.5}}}}])",
+                                        known_s, p.x, p.y)),
+                     mission15_plan(), r.vehicle};
   const auto stops = stop_arcs(mission15(), r);
   std::size_t tasks_before = 0;
   for (std::size_t s = 0; s < stops->tasks.size(); ++s)
     tasks_before += stops->arc_m[s] < arc && stops->tasks[s] != static_cast<std::size_t>(-1);
-  for (Route& route : cheat.routes)
+  for (Route& route : out.plan.routes)
     if (route.vehicle == r.vehicle) {
       std::size_t i = 0;
       while (clock->vertex_arcs()[i] < arc) ++i;
@@ -84,9 +89,31 @@ TEST(EventRules, ANewTaskIsNotReachedBeforeItIsKnown) {
       route.sorties.clear();
       route.arrivals.reset();
     }
-  const EventTimeline tl = timeline_of(mission15(), e);
-  cheat = with_recomputed_metrics(with_all_tasks(mission15(), tl), cheat);
-  EXPECT_TRUE(has(validation::validate_with_events(mission15(), e, cheat), ViolationCode::task_before_release, r.vehicle));
+  out.plan = with_recomputed_metrics(with_all_tasks(mission15(), timeline_of(mission15(), out.events)), out.plan);
+  return out;
+}
+
+TEST(EventRules, ANewTaskIsNotReachedBeforeItIsKnown) {
+  // A plan that "serves" N1 on its way at 200 s, before it was known at 900 s.
+  const ServedOnTheWay cheat = served_on_the_way(200.0, 900.0);
+  const validation::ValidationReport report = validation::validate_with_events(mission15(), cheat.events, cheat.plan);
+  EXPECT_TRUE(has(report, ViolationCode::task_before_release, cheat.vehicle));
+  EXPECT_FALSE(has(report, ViolationCode::supplies_not_aboard)) << "one violation for one fault";
+}
+
+// N1, found at 100 s, served at 200 s by a vehicle whose sortie left the base at 0: it carries N1's supplies
+// only if its type leaves with its whole payload.
+TEST(EventRules, ANewTaskOnASortieThatLeftBeforeItWasKnownNeedsSpareSupplies) {
+  const ServedOnTheWay late_kit = served_on_the_way(200.0, 100.0);
+  const validation::ValidationReport report = validation::validate_with_events(mission15(), late_kit.events, late_kit.plan);
+  EXPECT_TRUE(has(report, ViolationCode::supplies_not_aboard, late_kit.vehicle));
+  EXPECT_FALSE(has(report, ViolationCode::task_before_release));
+  const validation::ValidationReport spare = validation::validate_with_events(testing::mission15_spare(), late_kit.events, late_kit.plan);
+  EXPECT_FALSE(has(spare, ViolationCode::supplies_not_aboard));
+  EXPECT_FALSE(has(spare, ViolationCode::task_before_release));  // (its payload may be exceeded: not this rule)
+  // Known before the sortie left (at 0): its supplies were loaded.
+  const ServedOnTheWay known = served_on_the_way(200.0, 0.0);
+  EXPECT_FALSE(has(validation::validate_with_events(mission15(), known.events, known.plan), ViolationCode::supplies_not_aboard));
 }
 
 TEST(EventRules, ASlowedVehicleMayNotKeepItsSpeed) {

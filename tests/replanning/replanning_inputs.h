@@ -17,6 +17,16 @@ inline const Instance& mission15() {
   return instance;
 }
 
+// The same scenario with every vehicle type leaving the base with its whole payload (spare_supplies).
+inline const Instance& mission15_spare() {
+  static const Instance instance = [] {
+    Instance::Data d = mission15().data();
+    for (VehicleType& t : d.vehicle_types) t.spare_supplies = true;
+    return Instance(std::move(d));
+  }();
+  return instance;
+}
+
 inline MissionEvents events(const std::string& json) { return parse_events(json, "events.json", mission15()); }
 
 }  // namespace rescueplan::replanning::testing
