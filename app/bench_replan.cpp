@@ -30,11 +30,18 @@ struct ReplanBenchOptions {
   std::uint64_t seed = 1;
   std::string out;
   std::string events_dir;
+  bool spare_supplies = false;
   pipeline::SolveOptions choice;
 };
 
 int run_replan_bench(const ReplanBenchOptions& o) {
-  const Instance scenario = o.input.load();
+  const Instance scenario = [&] {
+    Instance loaded = o.input.load();
+    if (!o.spare_supplies) return loaded;
+    Instance::Data d = loaded.data();
+    for (VehicleType& t : d.vehicle_types) t.spare_supplies = true;
+    return Instance(std::move(d));
+  }();
   const Plan first = pipeline::solve(scenario, o.choice).plan;
   std::string csv =
       "stream,events,valid,replanned_latency_s,replanned_failed,no_replanning_latency_s,no_replanning_failed,"
@@ -107,6 +114,9 @@ void add_bench_replan_command(CLI::App& bench, Action& run) {
   cmd->add_option("--stream-seed", o->seed, "seed of the first stream")->capture_default_str();
   cmd->add_option("--out", o->out, "CSV, one row per stream");
   cmd->add_option("--events-dir", o->events_dir, "folder to write each stream's events file into (to rerun one with simulate)");
+  cmd->add_flag("--spare-supplies", o->spare_supplies,
+                "every vehicle type leaves the base with its whole payload (vehicle_types[].spare_supplies), as if the "
+                "scenario said so: the same event streams, served also from what vehicles out carry spare");
   add_method_options(*cmd, o->choice);
   cmd->callback([&run, o] {
     run = [o] {

@@ -3,6 +3,7 @@ add_library(rescueplan_replanning STATIC
   carried_order.cpp
   event_streams.cpp
   fleet_state.cpp
+  pickups.cpp
   remaining_solve.cpp
   replan.cpp
   servable.cpp

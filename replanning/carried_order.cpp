@@ -97,6 +97,24 @@ std::vector<std::size_t> best_order(const std::vector<std::vector<double>>& d, c
 
 }  // namespace
 
+CarriedFlight fly_carried(const KindGeometry& geometry, const CarriedLeg& leg, const std::vector<Task>& tasks,
+                          const std::vector<std::size_t>& order) {
+  const std::vector<std::vector<double>> d = distances(geometry, leg, tasks);
+  CarriedFlight f;
+  f.arrival_s.assign(tasks.size(), inf);
+  double t = leg.from_s;
+  std::size_t at = 0;
+  for (std::size_t k : order) {
+    f.length_m += d[at][k + 1];
+    t = std::max(t + d[at][k + 1] / leg.speed_mps, tasks[k].release_s);
+    f.arrival_s[k] = t;
+    t += tasks[k].service_time_s;
+    at = k + 1;
+  }
+  f.length_m += d[at][tasks.size() + 1];
+  return f;
+}
+
 std::vector<std::size_t> carried_order(const KindGeometry& geometry, const CarriedLeg& leg, const std::vector<Task>& tasks,
                                        Objective objective) {
   std::vector<std::size_t> planned(tasks.size());

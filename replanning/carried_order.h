@@ -29,6 +29,15 @@ struct CarriedLeg {
   double range_left_m = 0.0;  // of the sortie it is out on
 };
 
+// A flight from `leg.from` through `tasks` in `order` and home: when it reaches each task (its service starts
+// then; indexed like `tasks`, +infinity where there is no way) and how far it flies in all.
+struct CarriedFlight {
+  std::vector<double> arrival_s;
+  double length_m = 0.0;
+};
+CarriedFlight fly_carried(const KindGeometry& geometry, const CarriedLeg& leg, const std::vector<Task>& tasks,
+                          const std::vector<std::size_t>& order);
+
 // A permutation of `tasks` (indices into it): the order to serve them in. `geometry` is the vehicle
 // kind's on the map in force; every task must be reachable from `leg.from` on it.
 std::vector<std::size_t> carried_order(const KindGeometry& geometry, const CarriedLeg& leg, const std::vector<Task>& tasks,

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <set>
 #include <tuple>
 
@@ -19,6 +20,7 @@
 #include "pipeline/solve.h"
 #include "replanning/carried_order.h"
 #include "replanning/fleet_state.h"
+#include "replanning/pickups.h"
 #include "replanning/remaining_solve.h"
 #include "replanning/servable.h"
 #include "validation/event_rules.h"
@@ -172,15 +174,23 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
   };
 
   // One replan: each out vehicle finishes its sortie with what it carries but `handed_over`, which joins
-  // the remaining problem. With `candidates`, lists the carried tasks worth trying to hand over; without
-  // `solve`, stops there.
+  // the remaining problem, and serves what `pickups` gives it from its spare supplies. With `probe`, lists
+  // the carried tasks worth trying to hand over and the pick-ups worth trying; without `solve`, stops there.
   struct CarriedArrival {
     std::size_t vehicle;
     std::string task;
     double arrival_s;
   };
-  const auto attempt = [&](const std::set<std::string>& handed_over, const pipeline::SolveOptions& attempt_options,
-                           std::vector<std::string>* candidates, bool solve) {
+  struct PickupPlan {
+    std::map<std::size_t, std::vector<std::string>> aboard;  // per vehicle taking any: what it serves, in order
+    std::set<std::string> taken;                              // the pool's tasks they take
+  };
+  struct Probe {
+    std::vector<std::string> candidates;
+    PickupPlan pickups;
+  };
+  const auto attempt = [&](const std::set<std::string>& handed_over, const PickupPlan& pickups,
+                           const pipeline::SolveOptions& attempt_options, Probe* probe, bool solve) {
     Replanned a;
     std::vector<CarriedArrival> carried_arrivals;
     // Each vehicle's route so far, continued to the end of the sortie it is out on.
@@ -190,6 +200,7 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     std::vector<int> sorties_left(fleet.vehicles.size(), 0);
     std::vector<std::string> pool_ids;
     std::vector<std::string> notes(fleet.vehicles.size());
+    std::vector<OutVehicle> spare_out;  // the probe's: out vehicles with spare supplies
     for (const VehicleState& s : fleet.vehicles) {
       const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
       const VehicleType& type = scenario.vehicle_types()[vehicle.type];
@@ -233,7 +244,35 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
           aboard.push_back(task);
         }
         const CarriedLeg from_here{p.at(), p.clock(), scenario.base(), speed, type.range_m - sortie_flown_m(p.points(), scenario.base())};
-        const std::vector<std::size_t> order = carried_order(geometry, from_here, aboard, options.objective);
+        if (probe && type.spare_supplies) {
+          // What its sortie has not used: its payload less the tasks reached on it and those it will serve
+          // (a cancelled or handed-over task's supplies stay aboard, spare).
+          double used = 0.0;
+          if (!s.sorties.empty())
+            for (const std::string& id : s.sorties.back()) used += tasks_world.tasks()[*tasks_world.task_index(id)].demand_kg;
+          for (const Task& t : aboard) used += t.demand_kg;
+          spare_out.push_back({s.vehicle, &geometry, from_here, aboard, type.payload_kg - used});
+        }
+        std::vector<std::size_t> order;
+        if (const auto given = pickups.aboard.find(s.vehicle); given != pickups.aboard.end()) {
+          // The order the pick-ups were priced in, less what this replan hands over.
+          std::set<std::string> carried;
+          for (const Task& t : aboard) carried.insert(t.id);
+          aboard.clear();
+          for (const std::string& id : given->second) {
+            const Task& task = tasks_world.tasks()[*tasks_world.task_index(id)];
+            if (carried.count(id)) {
+              aboard.push_back(task);
+            } else if (pickups.taken.count(id) && geometry.paths().distance(p.at(), task.position)) {
+              aboard.push_back(task);
+              notes[s.vehicle] += (notes[s.vehicle].empty() ? "" : "; ") + fmt::format("serves {} from its spare supplies from {:g} s", id, at_s);
+            }
+          }
+          order.resize(aboard.size());
+          std::iota(order.begin(), order.end(), std::size_t{0});
+        } else {
+          order = carried_order(geometry, from_here, aboard, options.objective);
+        }
         if (!std::is_sorted(order.begin(), order.end()))
           notes[s.vehicle] += (notes[s.vehicle].empty() ? "" : "; ") + fmt::format("serves what it carries in a new order from {:g} s", at_s);
         for (std::size_t k : order) {
@@ -268,6 +307,7 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     for (const Route& r : plan.routes) planned.insert(r.tasks.begin(), r.tasks.end());
     for (const Task& t : tl.tasks)
       if (!planned.count(t.id) && wanted(t.id)) pool_ids.push_back(t.id);
+    std::erase_if(pool_ids, [&](const std::string& id) { return pickups.taken.count(id) > 0; });
 
     // The remaining problem: one vehicle type per vehicle that can fly another sortie.
     Instance::Data rest = scenario.data();
@@ -293,15 +333,25 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     // A carried task another vehicle could reach sooner, alone from the base when it is next ready, is a
     // candidate to hand over: its carrier then comes back sooner (it is handed over only where the whole
     // plan's objective says so).
-    if (candidates)
+    if (probe)
       for (const CarriedArrival& c : carried_arrivals) {
         std::vector<VehicleType> others;
         for (const VehicleType& t : rest.vehicle_types)
           if (t.name != scenario.vehicles()[c.vehicle].name) others.push_back(t);
         const Task& task = tasks_world.tasks()[*tasks_world.task_index(c.task)];
         const std::optional<double> sooner = earliest_arrival_alone(map_geometry, rest.base, others, task);
-        if (sooner && *sooner < c.arrival_s && within_limit(*sooner, task.deadline_s)) candidates->push_back(c.task);
+        if (sooner && *sooner < c.arrival_s && within_limit(*sooner, task.deadline_s)) probe->candidates.push_back(c.task);
       }
+    if (probe && !spare_out.empty()) {
+      std::vector<Task> pool;
+      for (const std::string& id : pool_ids) pool.push_back(tasks_world.tasks()[*tasks_world.task_index(id)]);
+      const std::vector<Pickups> chosen = choose_pickups(spare_out, pool, map_geometry, rest.base, rest.vehicle_types, options.objective);
+      for (std::size_t k = 0; k < chosen.size(); ++k) {
+        if (chosen[k].taken.empty()) continue;
+        probe->pickups.aboard[spare_out[k].vehicle] = chosen[k].aboard;
+        probe->pickups.taken.insert(chosen[k].taken.begin(), chosen[k].taken.end());
+      }
+    }
     if (!solve) return a;
     a.remaining_tasks = rest.tasks.size();
     a.ready_vehicles = rest_vehicle.size();
@@ -416,34 +466,54 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     return a;
   };
 
-  // Handing tasks over is tried where some carried task is a candidate; the better replan is kept (valid
-  // first, then fewer failed tasks, then the objective). Under a time limit both replans count from
-  // `started` (each solve's time_limit_s is its deadline less `started`): the one without hand-over ends
-  // halfway through what is left, the one with hand-over at the replan's deadline, and is tried only if a
-  // quarter of the limit is left: a search that overran its half (the memetic's first population is not
-  // cut short) leaves no time for a second replan.
-  std::vector<std::string> candidates;
-  attempt({}, options, &candidates, false);
+  // Serving pool tasks from spare supplies, and handing carried tasks over, are each tried where the probe
+  // finds some worth it; the better replan is kept (valid first, then fewer failed tasks, then the
+  // objective), the hand-over on top of the better of the first two. Under a time limit every replan counts
+  // from `started` (each solve's time_limit_s is its deadline less `started`): with k replans to try, the
+  // i-th ends at i/k of what was left after the probe, the last at the replan's deadline; a later one is
+  // tried only if a quarter of the limit is left: a search that overran its share (the memetic's first
+  // population is not cut short) leaves no time for another.
+  Probe probe;
+  attempt({}, {}, options, &probe, false);
   const bool timed = options.time_limit_s > 0.0;
   const auto spent_s = [&] { return std::chrono::duration<double>(pipeline::Clock::now() - started).count(); };
-  pipeline::SolveOptions each = options;
-  if (!candidates.empty() && timed) {
-    const double spent = spent_s();
-    each.time_limit_s = spent + std::max(options.time_limit_s - spent, 0.0) / 2.0;
+  const std::size_t tries = 1 + !probe.pickups.taken.empty() + !probe.candidates.empty();
+  const double spent_at_probe = spent_s();
+  const auto options_for = [&](std::size_t i) {
+    pipeline::SolveOptions each = options;
+    if (timed && i < tries)
+      each.time_limit_s = spent_at_probe + std::max(options.time_limit_s - spent_at_probe, 0.0) * static_cast<double>(i) /
+                                              static_cast<double>(tries);
+    return each;
+  };
+  const auto time_left = [&] { return !timed || options.time_limit_s - spent_s() >= 0.25 * options.time_limit_s; };
+  const auto rank = [&](const Replanned& r) {
+    return std::make_tuple(!r.report.valid(), r.failed.size(), plan_objective(r.plan, options.objective));
+  };
+  const auto say_picked_up = [](Replanned& r, const PickupPlan& pickups) {
+    if (pickups.taken.empty()) return;
+    set_method(r.plan.method, "replan.picked_up", static_cast<std::int64_t>(pickups.taken.size()));
+    for (const std::string& id : pickups.taken)
+      r.warnings.push_back(fmt::format("{} is served from the spare supplies of a vehicle out on a sortie", id));
+  };
+  std::size_t tried = 1;
+  Replanned chosen = attempt({}, {}, options_for(tried), nullptr, true);
+  PickupPlan pickups;
+  if (!probe.pickups.taken.empty() && time_left()) {
+    Replanned picking = attempt({}, probe.pickups, options_for(++tried), nullptr, true);
+    if (rank(picking) < rank(chosen)) {
+      say_picked_up(picking, probe.pickups);
+      chosen = std::move(picking);
+      pickups = probe.pickups;
+    }
   }
-  Replanned chosen = attempt({}, each, nullptr, true);
-  if (timed && !candidates.empty()) {
-    each.time_limit_s = options.time_limit_s;
-    if (options.time_limit_s - spent_s() < 0.25 * options.time_limit_s) candidates.clear();
-  }
-  if (!candidates.empty()) {
-    Replanned handing = attempt(std::set<std::string>(candidates.begin(), candidates.end()), each, nullptr, true);
-    const auto rank = [&](const Replanned& r) {
-      return std::make_tuple(!r.report.valid(), r.failed.size(), plan_objective(r.plan, options.objective));
-    };
+  if (!probe.candidates.empty() && time_left()) {
+    Replanned handing = attempt(std::set<std::string>(probe.candidates.begin(), probe.candidates.end()), pickups,
+                                options_for(++tried), nullptr, true);
     if (rank(handing) < rank(chosen)) {
-      set_method(handing.plan.method, "replan.handed_over", static_cast<std::int64_t>(candidates.size()));
-      for (const std::string& id : candidates)
+      say_picked_up(handing, pickups);
+      set_method(handing.plan.method, "replan.handed_over", static_cast<std::int64_t>(probe.candidates.size()));
+      for (const std::string& id : probe.candidates)
         handing.warnings.push_back(fmt::format("{} is handed over by the vehicle carrying it: another serves it sooner", id));
       chosen = std::move(handing);
     }

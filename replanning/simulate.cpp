@@ -30,27 +30,42 @@ struct Wanted {
   bool counts(std::size_t k, double arrival) const { return !tl.cancelled_s[k] || arrival <= *tl.cancelled_s[k]; }
 };
 
+// The supplies the tasks `ids` used (every task known to `world`).
+double used_kg(const Instance& world, const std::vector<std::string>& ids) {
+  double kg = 0.0;
+  for (const std::string& id : ids) kg += world.tasks()[*world.task_index(id)].demand_kg;
+  return kg;
+}
+
 // The earliest any vehicle could reach `task`, found at `at_s`, from where the fleet stands then: a vehicle
 // at the base leaves when it is free, one out on a sortie flies straight home (dropping what it carries)
 // and turns around first; then straight to the task, at the speed it has at `at_s`. Only vehicles that can
 // carry the task and fly there and back in a straight line within their range, with a sortie left, count.
-// Straight lines, an optimistic speed and nothing owed at the base make it a floor: no replan from that
-// fleet reaches the task sooner. Nothing when no vehicle could.
-std::optional<double> earliest_reach_from(const Instance& scenario, const FleetState& fleet, const EventTimeline& tl,
+// A vehicle out whose type loads spare supplies may also fly straight there from where it is, if what its
+// sortie has not used carries the task (all it carries dropped, no range spent). Straight lines, an
+// optimistic speed and nothing owed at the base make it a floor: no replan from that fleet reaches the task
+// sooner. Nothing when no vehicle could. `world` knows every task of the fleet's sorties.
+std::optional<double> earliest_reach_from(const Instance& world, const FleetState& fleet, const EventTimeline& tl,
                                           const Task& task, double at_s) {
   std::optional<double> best;
-  const double out_and_back = 2.0 * geometry::distance(scenario.base(), task.position);
+  const auto consider = [&](double there) {
+    there = std::max(there, task.release_s);
+    if (!best || there < *best) best = there;
+  };
+  const double out_and_back = 2.0 * geometry::distance(world.base(), task.position);
   for (const VehicleState& s : fleet.vehicles) {
     if (tl.lost_s[s.vehicle] && *tl.lost_s[s.vehicle] <= at_s) continue;
-    const VehicleType& type = scenario.vehicle_types()[scenario.vehicles()[s.vehicle].type];
+    const VehicleType& type = world.vehicle_types()[world.vehicles()[s.vehicle].type];
+    const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
+    if (s.out && type.spare_supplies && !s.sorties.empty() &&
+        within_limit(task.demand_kg, type.payload_kg - used_kg(world, s.sorties.back())))
+      consider(std::max(at_s, s.free_s) + geometry::distance(s.position, task.position) / speed);
     if (!within_limit(task.demand_kg, type.payload_kg) || !within_limit(out_and_back, type.range_m) ||
         s.sorties_begun >= type.sorties)
       continue;
-    const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
-    const double ready = s.out ? at_s + geometry::distance(s.position, scenario.base()) / speed + type.turnaround_s
+    const double ready = s.out ? at_s + geometry::distance(s.position, world.base()) / speed + type.turnaround_s
                                : std::max(at_s, s.free_s);
-    const double there = std::max(ready + 0.5 * out_and_back / speed, task.release_s);
-    if (!best || there < *best) best = there;
+    consider(ready + 0.5 * out_and_back / speed);
   }
   return best;
 }
@@ -156,7 +171,7 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
       const Instance world = with_all_tasks(scenario, tl);
       const FleetState fleet = fleet_state_at(world, sim.plans.back(), t, tl, "plan");
       const auto floor_of = [&](const Task& task) {
-        if (const auto reach = earliest_reach_from(scenario, fleet, tl, task, t)) sim.earliest_reach_s[task.id] = *reach;
+        if (const auto reach = earliest_reach_from(world, fleet, tl, task, t)) sim.earliest_reach_s[task.id] = *reach;
       };
       for (const MissionEvent& e : now) {
         if (e.type == EventType::new_task) floor_of(e.task);

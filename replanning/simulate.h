@@ -48,7 +48,8 @@ struct Simulation {
   // What foresight alone buys: over the tasks an event put in the pool (new ones, and those a lost vehicle
   // had not reached), priority x how much later than the offline plan any vehicle could reach each from
   // where the fleet stood at that event (a vehicle out flying straight home, dropping what it carries,
-  // turning around, then straight there). No replan from that fleet reaches those tasks sooner, so this
+  // turning around, then straight there; one whose type loads spare supplies also straight from where it
+  // is, when its sortie's unused supplies carry the task). No replan from that fleet reaches those tasks sooner, so this
   // much of the gap to the offline plan is the events', not the replans'.
   double forced_delay_s = 0.0;
   // Per such task (by id), that earliest reach at its event.

@@ -6,14 +6,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
+#include "formulation/evaluate.h"
 #include "formulation/route_clock.h"
 #include "pipeline/methods.h"
 #include "replanning/fleet_state.h"
 #include "replanning/replan.h"
 #include "replanning_fixture.h"
 #include "validation/event_rules.h"
+#include "validation/violation_code.h"
 
 namespace rescueplan::replanning {
 namespace {
@@ -124,6 +127,51 @@ TEST(Replan, ALostVehicleStopsWhereItIsAndOthersTakeItsTasks) {
   }
   // Its first task had a deadline only it could meet: the others serve it late, and the plan says so.
   for (const Violation& v : r.report.violations) EXPECT_EQ(v.code, "deadline-missed") << validation::format_violation(v);
+}
+
+// A casualty found just ahead of a UGV out on its first sortie: with spare supplies aboard it serves the
+// casualty on the way, in that sortie, sooner than any replan without them can; without them the casualty
+// waits for a vehicle from the base, and the validator refuses the spare plan for a fleet that loads only
+// its sorties' supplies.
+TEST(Replan, AVehicleOutWithSpareSuppliesServesACasualtyFoundAheadOfIt) {
+  const Plan& plan = mission15_plan();
+  const Route* ugv = nullptr;
+  for (const Route& r : plan.routes)
+    if (r.vehicle.starts_with("ugv") && !r.tasks.empty()) ugv = &r;
+  ASSERT_NE(ugv, nullptr);
+  const auto clock = RouteClock::of(mission15(), *ugv);
+  const auto stops = stop_arcs(mission15(), *ugv);
+  const double first_stop = stops->arc_m.front();  // its first task
+  const double t = std::round(clock->time_at_arc(0.5 * first_stop));
+  const double ahead = clock->arc_at(t) + 0.1 * first_stop;
+  const geometry::Point p = clock->point_at(ahead);
+  const MissionEvents e = events(fmt::format(
+      R"([{{"time": {}, "type": "new_task", "task": {{"id": "N1", "position": [{}, {}], "demand": 0.5, "service_time": 30, "priority": 9}}}}])",
+      t, p.x, p.y));
+  const auto arrival_of = [](const Plan& pl, const std::string& id) -> std::pair<std::string, double> {
+    for (const Route& r : pl.routes)
+      for (std::size_t i = 0; i < r.tasks.size(); ++i)
+        if (r.tasks[i] == id) return {r.vehicle, (*r.arrivals)[i]};
+    return {"", -1.0};
+  };
+  const Replanned spare = replan(testing::mission15_spare(), e, plan, t, quick_options());
+  const Replanned none = replan(mission15(), e, plan, t, quick_options());
+  ASSERT_TRUE(spare.report.valid()) << spare.plan.reason;
+  ASSERT_TRUE(none.report.valid()) << none.plan.reason;
+  const auto [by, at] = arrival_of(spare.plan, "N1");
+  const auto [by_none, at_none] = arrival_of(none.plan, "N1");
+  EXPECT_EQ(by, ugv->vehicle);
+  EXPECT_LT(at, at_none);
+  EXPECT_LT(at, clock->time_at_arc(first_stop) + 60.0) << "served on the way to its first task, not after a return";
+  EXPECT_NE(find_method(spare.plan.method, "replan.picked_up"), nullptr);
+  EXPECT_TRUE(std::any_of(spare.warnings.begin(), spare.warnings.end(),
+                          [](const std::string& w) { return w.find("N1 is served from the spare supplies") != std::string::npos; }));
+  expect_flown_part_kept(mission15(), plan, spare.plan, t);
+  // The same plan for a fleet without spare supplies: N1's supplies were not aboard.
+  const validation::ValidationReport strict = validation::validate_with_events(mission15(), e, spare.plan);
+  EXPECT_TRUE(std::any_of(strict.violations.begin(), strict.violations.end(), [](const Violation& v) {
+    return validation::has_code(v, validation::ViolationCode::supplies_not_aboard) && v.where == "N1";
+  }));
 }
 
 TEST(Replan, ASlowedVehicleDrivesAtItsReducedSpeed) {

@@ -96,6 +96,25 @@ TEST(Simulate, TheExecutedMissionHoldsEachTurnaroundAndNoNewTaskBeatsItsEarliest
   EXPECT_GE(sim.forced_delay_s, 0.0);
 }
 
+// With spare supplies aboard, a vehicle out may serve a casualty from where it is: the floor allows for it
+// (lower than without them at the first event, where both runs stand on the same plan), the executed
+// mission still never beats it, and it passes validate --events for that fleet.
+TEST(Simulate, WithSpareSuppliesTheExecutedMissionIsValidAndNoNewTaskBeatsItsEarliestReach) {
+  const MissionEvents e = events(stream);
+  const Simulation spare = simulate(testing::mission15_spare(), e, quick_options());
+  const Simulation strict = simulate(mission15(), e, quick_options());
+  const validation::ValidationReport verdict = validation::validate_with_events(testing::mission15_spare(), e, spare.executed);
+  EXPECT_TRUE(verdict.valid()) << (verdict.valid() ? "" : validation::format_violation(verdict.violations.front()));
+  EXPECT_EQ(spare.flown.failed, 0);
+  ASSERT_TRUE(spare.earliest_reach_s.count("N1") && strict.earliest_reach_s.count("N1"));
+  EXPECT_LT(spare.earliest_reach_s.at("N1"), strict.earliest_reach_s.at("N1"));
+  for (const Route& r : spare.executed.routes)
+    for (std::size_t i = 0; i < r.tasks.size(); ++i)
+      if (const auto it = spare.earliest_reach_s.find(r.tasks[i]); it != spare.earliest_reach_s.end()) {
+        EXPECT_GE((*r.arrivals)[i], it->second * (1 - 1e-9)) << r.tasks[i];
+      }
+}
+
 TEST(Simulate, IsDeterministic) {
   const MissionEvents e = events(stream);
   const Simulation a = simulate(mission15(), e, quick_options());
