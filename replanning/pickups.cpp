@@ -23,9 +23,8 @@ std::optional<Pickup> try_pickup(const OutVehicle& v, const Task& task, Objectiv
   if (!v.geometry->paths().distance(v.leg.from, task.position)) return std::nullopt;
   Pickup p{v.aboard, 0.0, 0.0};
   p.aboard.push_back(task);
-  std::vector<std::size_t> planned(v.aboard.size());
-  std::iota(planned.begin(), planned.end(), std::size_t{0});
-  const CarriedFlight before = fly_carried(*v.geometry, v.leg, v.aboard, planned);
+  // Against the flight it makes without the task: what it carries, in the order a replan would choose.
+  const CarriedFlight before = fly_carried(*v.geometry, v.leg, v.aboard, carried_order(*v.geometry, v.leg, v.aboard, objective));
   const std::vector<std::size_t> order = carried_order(*v.geometry, v.leg, p.aboard, objective);
   const CarriedFlight after = fly_carried(*v.geometry, v.leg, p.aboard, order);
   if (!within_limit(after.length_m, v.leg.range_left_m)) return std::nullopt;
