@@ -38,9 +38,10 @@ void print_report(const Instance& instance, DistanceModel model, std::ostream& o
                      blocks_all, blocks_ground);
   out << "  fleet\n";
   for (const VehicleType& t : instance.vehicle_types())
-    out << fmt::format("    {:<10} {:>3} x {:<6} {:7.2f} km/h  range {:<10} payload {}{}\n", t.name, t.count,
+    out << fmt::format("    {:<10} {:>3} x {:<6} {:7.2f} km/h  range {:<10} payload {}{}{}\n", t.name, t.count,
                        to_string(t.kind), t.speed_mps * 3.6, limit(t.range_m, "m"), limit(t.payload_kg, "kg"),
-                       t.sorties > 1 ? fmt::format("  {} sorties, turnaround {:g} s", t.sorties, t.turnaround_s) : "");
+                       t.sorties > 1 ? fmt::format("  {} sorties, turnaround {:g} s", t.sorties, t.turnaround_s) : "",
+                       t.spare_supplies ? "  spare supplies" : "");
 
   const auto servable = servable_types(instance, travel);
   out << fmt::format("  who can serve each task alone (payload, and the {} round trip within range):\n",
