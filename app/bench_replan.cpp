@@ -48,7 +48,7 @@ int run_replan_bench(const ReplanBenchOptions& o) {
       "offline_latency_s,offline_failed,replanned_over_offline,no_replanning_over_offline,mean_replan_wall_s,"
       "max_replan_wall_s,violations,forced_delay_over_offline\n";
   double sum_ratio = 0.0, sum_ratio_none = 0.0, sum_forced = 0.0, sum_wall = 0.0, max_wall = 0.0;
-  int valid = 0, late_only = 0, ratios = 0, replans = 0, failed_none = 0, failed_replanned = 0;
+  int valid = 0, late_only = 0, ratios = 0, replans = 0, failed_none = 0, failed_replanned = 0, picked_up = 0, handed_over = 0;
   std::cout << fmt::format("{}: {} event streams from seed {}\n", scenario.name(), o.streams, o.seed);
   std::cout << " stream  valid  replanned/offline  no-replan/offline  forced/offline  failed (replanned, no replanning, offline)  replan wall mean / max\n";
   for (int k = 0; k < o.streams; ++k) {
@@ -69,6 +69,8 @@ int run_replan_bench(const ReplanBenchOptions& o) {
     late_only += late;
     double mean = 0.0, most = 0.0;
     for (const replanning::SimulationStep& s : sim.steps) {
+      picked_up += static_cast<int>(s.picked_up.size());
+      handed_over += static_cast<int>(s.handed_over.size());
       mean += s.wall_s / static_cast<double>(sim.steps.size());
       most = std::max(most, s.wall_s);
       sum_wall += s.wall_s;
@@ -96,10 +98,11 @@ int run_replan_bench(const ReplanBenchOptions& o) {
       "forced (tasks new or orphaned by a loss that no vehicle could reach sooner from where the fleet stood at that "
       "event); executed missions "
       "valid under their events: {} of {} ({} more only late, {} with other violations); {} replans, {:.3f} s mean, "
-      "{:.3f} s max\n",
+      "{:.3f} s max; {} task(s) served from spare supplies, {} handed over\n",
       ratios, ratios ? sum_ratio / ratios : 0.0, ratios ? sum_ratio_none / ratios : 0.0, failed_none, failed_replanned,
       ratios ? sum_forced / ratios : 0.0,
-      valid, o.streams, late_only, o.streams - valid - late_only, replans, replans ? sum_wall / replans : 0.0, max_wall);
+      valid, o.streams, late_only, o.streams - valid - late_only, replans, replans ? sum_wall / replans : 0.0, max_wall,
+      picked_up, handed_over);
   if (!o.out.empty()) write_file_atomically(o.out, csv);
   return valid == o.streams ? 0 : 1;
 }

@@ -64,11 +64,11 @@ void add_simulate_command(CLI::App& app, Action& run) {
         write_plan(dir / "offline.plan.json", sim.offline_plan);
       }
       std::string log = "step,time_s,events,replan_wall_s,kept,latency_before_s,makespan_before_s,late_before,failed_before,"
-                        "latency_after_s,makespan_after_s,late_after,failed_after\n";
+                        "latency_after_s,makespan_after_s,late_after,failed_after,picked_up,handed_over\n";
       for (std::size_t k = 0; k < sim.steps.size(); ++k) {
         const replanning::SimulationStep& s = sim.steps[k];
-        log += fmt::format("{},{:g},{},{:.6f},{},{},{}\n", k + 1, s.at_s, s.events, s.wall_s, s.kept ? 1 : 0,
-                           figures_csv(s.before), figures_csv(s.after));
+        log += fmt::format("{},{:g},{},{:.6f},{},{},{},{},{}\n", k + 1, s.at_s, s.events, s.wall_s, s.kept ? 1 : 0,
+                           figures_csv(s.before), figures_csv(s.after), s.picked_up.size(), s.handed_over.size());
       }
       write_file_atomically(dir / "log.csv", log);
       const validation::ValidationReport verdict = validation::validate_with_events(scenario, events, sim.executed);

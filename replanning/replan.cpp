@@ -492,9 +492,8 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
   };
   const auto say_picked_up = [](Replanned& r, const PickupPlan& pickups) {
     if (pickups.taken.empty()) return;
+    r.picked_up.assign(pickups.taken.begin(), pickups.taken.end());
     set_method(r.plan.method, "replan.picked_up", static_cast<std::int64_t>(pickups.taken.size()));
-    for (const std::string& id : pickups.taken)
-      r.warnings.push_back(fmt::format("{} is served from the spare supplies of a vehicle out on a sortie", id));
   };
   std::size_t tried = 1;
   Replanned chosen = attempt({}, {}, options_for(tried), nullptr, true);
@@ -512,9 +511,8 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
                                 options_for(++tried), nullptr, true);
     if (rank(handing) < rank(chosen)) {
       say_picked_up(handing, pickups);
+      handing.handed_over = probe.candidates;
       set_method(handing.plan.method, "replan.handed_over", static_cast<std::int64_t>(probe.candidates.size()));
-      for (const std::string& id : probe.candidates)
-        handing.warnings.push_back(fmt::format("{} is handed over by the vehicle carrying it: another serves it sooner", id));
       chosen = std::move(handing);
     }
   }
@@ -537,6 +535,12 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
   } else {
     out.plan = std::move(replanned);
     out.report = std::move(report);
+    out.picked_up = chosen.picked_up;
+    out.handed_over = chosen.handed_over;
+    for (const std::string& id : out.picked_up)
+      out.warnings.push_back(fmt::format("{} is served from the spare supplies of a vehicle out on a sortie", id));
+    for (const std::string& id : out.handed_over)
+      out.warnings.push_back(fmt::format("{} is handed over by the vehicle carrying it: another serves it sooner", id));
   }
   // The verdict under the events decides the status; a certificate of the plan at time 0 proves nothing now.
   out.plan.violations = out.report.violations;

@@ -30,6 +30,8 @@ struct Replanned {
   bool kept = false;                    // the plan as it was (still valid, no worse)
   std::vector<std::string> failed;      // tasks wanted at T that no vehicle can serve
   std::vector<std::string> warnings;    // for a person: a vehicle leaving an obstacle, a task dropped
+  std::vector<std::string> picked_up;   // pool tasks served from the spare supplies of vehicles out
+  std::vector<std::string> handed_over; // carried tasks handed over to another vehicle
   std::size_t remaining_tasks = 0;      // the remaining problem's size
   std::size_t ready_vehicles = 0;
 };

@@ -190,6 +190,8 @@ Simulation simulate(const Instance& scenario, const MissionEvents& events, const
     step.kept = r.kept;
     step.after = figures_of(scenario, known, r.plan);
     step.warnings = std::move(r.warnings);
+    step.picked_up = std::move(r.picked_up);
+    step.handed_over = std::move(r.handed_over);
     sim.plans.push_back(std::move(r.plan));
     sim.steps.push_back(std::move(step));
   }

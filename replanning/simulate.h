@@ -33,6 +33,7 @@ struct SimulationStep {
   bool kept = false;    // the plan as it was still held
   MissionFigures before, after;  // the plan in force before and after, as planned
   std::vector<std::string> warnings;  // the replan's (Replanned::warnings): tasks left out or served late, named
+  std::vector<std::string> picked_up, handed_over;  // the replan's (Replanned::picked_up, handed_over)
 };
 
 struct Simulation {

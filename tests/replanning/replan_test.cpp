@@ -164,6 +164,8 @@ TEST(Replan, AVehicleOutWithSpareSuppliesServesACasualtyFoundAheadOfIt) {
   EXPECT_LT(at, at_none);
   EXPECT_LT(at, clock->time_at_arc(first_stop) + 60.0) << "served on the way to its first task, not after a return";
   EXPECT_NE(find_method(spare.plan.method, "replan.picked_up"), nullptr);
+  EXPECT_EQ(spare.picked_up, std::vector<std::string>{"N1"});
+  EXPECT_TRUE(none.picked_up.empty());
   EXPECT_TRUE(std::any_of(spare.warnings.begin(), spare.warnings.end(),
                           [](const std::string& w) { return w.find("N1 is served from the spare supplies") != std::string::npos; }));
   expect_flown_part_kept(mission15(), plan, spare.plan, t);
