@@ -201,6 +201,7 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     std::vector<std::string> pool_ids;
     std::vector<std::string> notes(fleet.vehicles.size());
     std::vector<OutVehicle> spare_out;  // the probe's: out vehicles with spare supplies
+    std::set<std::string> picked;       // pool tasks an out vehicle serves from its spare supplies
     for (const VehicleState& s : fleet.vehicles) {
       const Vehicle& vehicle = scenario.vehicles()[s.vehicle];
       const VehicleType& type = scenario.vehicle_types()[vehicle.type];
@@ -265,6 +266,7 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
               aboard.push_back(task);
             } else if (pickups.taken.count(id) && geometry.paths().distance(p.at(), task.position)) {
               aboard.push_back(task);
+              picked.insert(id);
               notes[s.vehicle] += (notes[s.vehicle].empty() ? "" : "; ") + fmt::format("serves {} from its spare supplies from {:g} s", id, at_s);
             }
           }
@@ -307,7 +309,7 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     for (const Route& r : plan.routes) planned.insert(r.tasks.begin(), r.tasks.end());
     for (const Task& t : tl.tasks)
       if (!planned.count(t.id) && wanted(t.id)) pool_ids.push_back(t.id);
-    std::erase_if(pool_ids, [&](const std::string& id) { return pickups.taken.count(id) > 0; });
+    std::erase_if(pool_ids, [&](const std::string& id) { return picked.count(id) > 0; });
 
     // The remaining problem: one vehicle type per vehicle that can fly another sortie.
     Instance::Data rest = scenario.data();
