@@ -6,6 +6,7 @@ rescueplan_add_test(replanning_tests
   simulate_test.cpp
   remaining_solve_test.cpp
   carried_order_test.cpp
+  pickups_test.cpp
   LIBS rescueplan::replanning fmt::fmt
 )
 
