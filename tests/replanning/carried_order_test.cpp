@@ -12,30 +12,12 @@
 #include "formulation/geometry_profiles.h"
 #include "replanning/replan.h"
 #include "replanning/carried_order.h"
+#include "open_map.h"
 
 namespace rescueplan::replanning {
 namespace {
 
-// An open map; the vehicle at (1000, 0) at 10 m/s, the base at the origin.
-struct OpenMap {
-  Instance instance = [] {
-    Instance::Data d;
-    d.name = "open";
-    d.bounds = {{-10000, -10000}, {10000, 10000}};
-    d.base = {0, 0};
-    VehicleType uav;
-    uav.name = "uav";
-    uav.count = 1;
-    uav.speed_mps = 10.0;
-    uav.range_m = 1e5;
-    uav.payload_kg = 10.0;
-    d.vehicle_types = {uav};
-    return Instance(d);
-  }();
-  GeometryProfiles profiles{instance};
-  const KindGeometry& air() const { return profiles.of(VehicleKind::air); }
-  CarriedLeg leg(double range_left_m) const { return {{1000, 0}, 0.0, {0, 0}, 10.0, range_left_m}; }
-};
+using testing::OpenMap;
 
 Task task(const std::string& id, geometry::Point at, double priority, double deadline_s = no_deadline) {
   Task t{id, at, 1.0, 0.0};

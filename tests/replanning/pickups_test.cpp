@@ -4,31 +4,15 @@
 
 #include <gtest/gtest.h>
 
-#include "formulation/geometry_profiles.h"
 #include "replanning/pickups.h"
+#include "open_map.h"
 
 namespace rescueplan::replanning {
 namespace {
 
-// An open map, the base at the origin; the vehicle out at (5000, 0) at 10 m/s carrying A (priority 1) at
-// (6000, 0), with 2 kg spare; a drone at the base ready at `ready_s`, at 20 m/s.
-struct OutOnAnOpenMap {
-  Instance instance = [] {
-    Instance::Data d;
-    d.name = "open";
-    d.bounds = {{-20000, -20000}, {20000, 20000}};
-    d.base = {0, 0};
-    VehicleType uav;
-    uav.name = "uav";
-    uav.count = 1;
-    uav.speed_mps = 10.0;
-    uav.range_m = 1e5;
-    uav.payload_kg = 10.0;
-    d.vehicle_types = {uav};
-    return Instance(d);
-  }();
-  GeometryProfiles profiles{instance};
-
+// The open map (open_map.h); the vehicle out at (5000, 0) at 10 m/s carrying A (priority 1) at (6000, 0),
+// with 2 kg spare; a drone at the base ready at `ready_s`, at 20 m/s.
+struct OutOnAnOpenMap : testing::OpenMap {
   static Task task(const std::string& id, geometry::Point at, double demand_kg, double priority, double deadline_s = no_deadline) {
     Task t{id, at, demand_kg, 0.0};
     t.priority = priority;
@@ -36,7 +20,7 @@ struct OutOnAnOpenMap {
     return t;
   }
   OutVehicle out(double range_left_m = 1e5, double a_deadline_s = no_deadline) const {
-    return {0, &profiles.of(VehicleKind::air), {{5000, 0}, 0.0, {0, 0}, 10.0, range_left_m},
+    return {0, &air(), {{5000, 0}, 0.0, {0, 0}, 10.0, range_left_m},
             {task("A", {6000, 0}, 1.0, 1.0, a_deadline_s)}, 2.0};
   }
   std::vector<VehicleType> drone_ready_at(double ready_s) const {
