@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/number_checks.h"
 #include "app/output_files.h"
 #include "app/scenario_input.h"
 #include "app/solve_options_cli.h"
@@ -48,14 +49,14 @@ void add_gap_command(CLI::App& app, Action& run) {
       ->capture_default_str();
   cmd->add_option("--format", *format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
   cmd->add_option("--milp-time-limit", settings->milp_time_limit_s, "seconds for CBC")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number)
       ->capture_default_str();
   cmd->add_option("--bnp-time-limit", settings->bnp_time_limit_s, "seconds for branch-and-price")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number)
       ->capture_default_str();
   cmd->add_option("--cg-time-limit", settings->column_generation_time_limit_s,
                   "seconds for the column-generation bound, 0 to leave it out")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number)
       ->capture_default_str();
   cmd->callback([&run, input, settings, methods, format] {
     run = [input, settings, methods, format] {

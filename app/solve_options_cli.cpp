@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "app/number_checks.h"
 #include "app/seed_option.h"
 #include "pipeline/methods.h"
 
@@ -41,7 +42,7 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o, const std:
   command.add_option("--rrt-iterations", o.rrt.iterations, "RRT*: iterations per leg (reproducible); 0: use --rrt-time")
       ->capture_default_str();
   command.add_option("--rrt-time", o.rrt.time_budget_s, "RRT*: seconds per leg when --rrt-iterations is 0 (not reproducible)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number)
       ->capture_default_str();
   command
       .add_option_function<std::string>(
@@ -59,7 +60,7 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o, const std:
       ->check(CLI::IsMember({"geodesic", "euclidean"}))
       ->default_str(o.distances == DistanceModel::euclidean ? "euclidean" : "geodesic");
   add_seed_option(command, o.seed);
-  command.add_option("--time-limit", o.time_limit_s, time_limit_help)->check(CLI::NonNegativeNumber);
+  command.add_option("--time-limit", o.time_limit_s, time_limit_help)->check(non_negative_number);
   // The GA and the EGA keep their own defaults (docs/heuristics.md); an option given sets both.
   const auto both = [&o](auto field) {
     return [&o, field](const auto& value) {
@@ -87,11 +88,11 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o, const std:
   command.add_option("--alpha", o.ega.alpha, "EGA mutation decay: mu(g) = mu0 exp(-alpha g / G)")->capture_default_str();
   command.add_option("--elite", o.ega.elite_percent, "EGA elite share E, percent")->capture_default_str();
   command.add_option("--memetic-iterations", o.memetic.max_iterations, "memetic: offspring before it stops")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number)
       ->capture_default_str();
   command.add_option("--memetic-stall", o.memetic.max_iterations_no_improvement,
                      "memetic: offspring without improvement before it stops")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number)
       ->capture_default_str();
   command.add_option("--memetic-swap-star", o.memetic.swap_star,
                      "memetic: SWAP* between routes (true/false; never under the mission model, docs/heuristics.md)")
@@ -123,11 +124,11 @@ void add_method_options(CLI::App& command, pipeline::SolveOptions& o, const std:
 void add_smoothing_options(CLI::App& command, smoothing::PlanSmoothingOptions& options) {
   command.add_option("--smooth-spacing", options.smoothing.spacing_m, "smoothing: waypoint spacing, m")->capture_default_str();
   command.add_option("--accel", options.longitudinal_accel_mps2, "speed profile: longitudinal acceleration limit, m/s^2")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(positive_number)->capture_default_str();
   command.add_option("--lateral-accel", options.lateral_accel_mps2, "speed profile: lateral acceleration limit, m/s^2")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(positive_number)->capture_default_str();
   command.add_option("--air-turn-radius", options.air_min_turn_radius_m, "smoothing: turning radius limit for air vehicles, m")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(non_negative_number)->capture_default_str();
 }
 
 void add_smoothing_choice(CLI::App& command, pipeline::SolveOptions& options) {

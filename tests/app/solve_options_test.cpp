@@ -119,6 +119,28 @@ TEST_F(SolveOptions, IslandCountsAndMigrationIntervalsOutOfRangeAreRefused) {
   EXPECT_TRUE(files_in_dir().empty());
 }
 
+// A count or limit out of range is refused with a sentence that says what it must be, not CLI11's range
+// printed in full ("Value 0 not in range 0.000000 to 1797693134862315...").
+TEST_F(SolveOptions, NumbersOutOfRangeAreRefusedSayingWhatTheyMustBe) {
+  struct Bad {
+    std::vector<std::string> option;
+    std::string says;
+  };
+  for (const Bad& bad : std::vector<Bad>{{{"--memetic-iterations", "0"}, "--memetic-iterations: must be above 0, got 0"},
+                                         {{"--memetic-stall", "-3"}, "--memetic-stall: must be above 0, got -3"},
+                                         {{"--time-limit", "-1"}, "--time-limit: must be 0 or above, got -1"},
+                                         {{"--time-limit", "1e999"}, "--time-limit: expected a finite number, got 1e999"},
+                                         {{"--rrt-time", "soon"}, "--rrt-time: expected a finite number, got soon"}}) {
+    std::vector<std::string> args{"solve", kSmall, "--allocation", "memetic", "--out", (dir / "plan.json").string()};
+    args.insert(args.end(), bad.option.begin(), bad.option.end());
+    const Result s = rescueplan(args);
+    EXPECT_EQ(s.exit_code, 2) << bad.says;
+    EXPECT_NE(s.err.find(bad.says), std::string::npos) << s.err;
+    EXPECT_EQ(s.err.find("not in range"), std::string::npos) << s.err;
+  }
+  EXPECT_TRUE(files_in_dir().empty());
+}
+
 TEST_F(SolveOptions, SeedsOutsideZeroToTwoToTheSixtyFourAreRefused) {
   for (const char* bad : {"-1", "18446744073709551616", "1e23", "1.5", "", "+3", " 7"}) {
     const Result s = rescueplan({"solve", kSmall, "--seed", bad, "--out", (dir / "plan.json").string()});
