@@ -107,6 +107,10 @@ ValidationReport validate_with_events(const Instance& scenario, const MissionEve
     // sortie's first task (the clock reads either way of writing a dwell).
     std::vector<double> left_base;
     for (std::size_t s = 0, first = 0; s < sorties.size() && first < arrivals.size(); first += sorties[s++].size()) {
+      if (!std::isfinite(arrivals[first])) {  // not timed: nothing to check against
+        left_base.insert(left_base.end(), sorties[s].size(), std::numeric_limits<double>::infinity());
+        continue;
+      }
       const double first_arc = clock->arc_at(arrivals[first]);
       double base_arc = 0.0;
       for (std::size_t i = 0; i < arcs.size() && arcs[i] <= first_arc; ++i)
