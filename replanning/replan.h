@@ -5,7 +5,8 @@
 // inside one), then returns to the base; every other task still wanted (new ones included, those of lost
 // vehicles and of sorties not begun) forms the remaining problem, an ordinary instance whose vehicles are
 // ready when they are next at the base, with the sorties they have left and their current speed. Any
-// allocation method solves it; its routes continue each vehicle's route.
+// allocation method solves it; its routes continue each vehicle's route. A vehicle out whose type loads
+// spare supplies may also serve pool tasks on its way home (pickups.h), where the whole plan is better so.
 //
 // The plan as it was is kept instead whenever it is still valid and no worse, so that replanning with nothing
 // new never makes a mission worse.
