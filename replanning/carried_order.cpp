@@ -26,6 +26,24 @@ std::vector<std::vector<double>> distances(const KindGeometry& geometry, const C
   return d;
 }
 
+// The walk both ask for: the arrivals (in `order`) and the length, home included.
+CarriedFlight walk(const std::vector<std::vector<double>>& d, const CarriedLeg& leg, const std::vector<Task>& tasks,
+                   const std::vector<std::size_t>& order) {
+  CarriedFlight f;
+  f.arrival_s.assign(tasks.size(), inf);
+  double t = leg.from_s;
+  std::size_t at = 0;
+  for (std::size_t k : order) {
+    f.length_m += d[at][k + 1];
+    t = std::max(t + d[at][k + 1] / leg.speed_mps, tasks[k].release_s);
+    f.arrival_s[k] = t;
+    t += tasks[k].service_time_s;
+    at = k + 1;
+  }
+  f.length_m += d[at][tasks.size() + 1];
+  return f;
+}
+
 struct Flown {
   double objective = 0.0;
   double length_m = 0.0;
@@ -34,20 +52,14 @@ struct Flown {
 
 Flown fly(const std::vector<std::vector<double>>& d, const CarriedLeg& leg, const std::vector<Task>& tasks,
           const std::vector<std::size_t>& order, Objective objective) {
+  const CarriedFlight w = walk(d, leg, tasks, order);
   Flown f;
-  double t = leg.from_s;
-  std::size_t at = 0;
+  f.length_m = w.length_m;
   f.late.assign(tasks.size(), false);
   for (std::size_t k : order) {
-    f.length_m += d[at][k + 1];
-    t += d[at][k + 1] / leg.speed_mps;
-    t = std::max(t, tasks[k].release_s);
-    f.objective += tasks[k].priority * t;
-    f.late[k] = !within_limit(t, tasks[k].deadline_s);
-    t += tasks[k].service_time_s;
-    at = k + 1;
+    f.objective += tasks[k].priority * w.arrival_s[k];
+    f.late[k] = !within_limit(w.arrival_s[k], tasks[k].deadline_s);
   }
-  f.length_m += d[at][tasks.size() + 1];
   if (objective != Objective::latency) f.objective = f.length_m;
   return f;
 }
@@ -99,20 +111,7 @@ std::vector<std::size_t> best_order(const std::vector<std::vector<double>>& d, c
 
 CarriedFlight fly_carried(const KindGeometry& geometry, const CarriedLeg& leg, const std::vector<Task>& tasks,
                           const std::vector<std::size_t>& order) {
-  const std::vector<std::vector<double>> d = distances(geometry, leg, tasks);
-  CarriedFlight f;
-  f.arrival_s.assign(tasks.size(), inf);
-  double t = leg.from_s;
-  std::size_t at = 0;
-  for (std::size_t k : order) {
-    f.length_m += d[at][k + 1];
-    t = std::max(t + d[at][k + 1] / leg.speed_mps, tasks[k].release_s);
-    f.arrival_s[k] = t;
-    t += tasks[k].service_time_s;
-    at = k + 1;
-  }
-  f.length_m += d[at][tasks.size() + 1];
-  return f;
+  return walk(distances(geometry, leg, tasks), leg, tasks, order);
 }
 
 std::vector<std::size_t> carried_order(const KindGeometry& geometry, const CarriedLeg& leg, const std::vector<Task>& tasks,
