@@ -95,6 +95,13 @@ VehicleState state_of(const Instance& instance, const Route& route, std::size_t 
 
 }  // namespace
 
+double used_on_open_sortie_kg(const Instance& instance, const VehicleState& s) {
+  double kg = 0.0;
+  if (s.out && !s.sorties.empty())
+    for (const std::string& id : s.sorties.back()) kg += instance.tasks()[*instance.task_index(id)].demand_kg;
+  return kg;
+}
+
 FleetState fleet_state_at(const Instance& instance, const Plan& plan, double at_s, const EventTimeline& timeline,
                           const std::string& source) {
   FleetState fleet;

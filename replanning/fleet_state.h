@@ -34,6 +34,11 @@ struct FleetState {
   std::vector<std::string> reached;    // every task reached by T
 };
 
+// The supplies (kg) the tasks reached on the sortie `s` is out on used (0 when it is not out); `instance`
+// knows those tasks. What a vehicle that loads spare supplies has left is its payload less this, less what
+// it still carries for its sortie.
+double used_on_open_sortie_kg(const Instance& instance, const VehicleState& s);
+
 // `instance` must know every task and vehicle of `plan`. Throws InputError naming the route when a route's
 // times are malformed or its stops are not on its path (nothing then says where the vehicle is).
 // The states point into `plan`, which must outlive them. A vehicle lost before T is where it was lost, with what it had reached by then.

@@ -248,9 +248,7 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
         if (probe && type.spare_supplies) {
           // What its sortie has not used: its payload less the tasks reached on it and those it will serve
           // (a cancelled or handed-over task's supplies stay aboard, spare).
-          double used = 0.0;
-          if (!s.sorties.empty())
-            for (const std::string& id : s.sorties.back()) used += tasks_world.tasks()[*tasks_world.task_index(id)].demand_kg;
+          double used = used_on_open_sortie_kg(tasks_world, s);
           for (const Task& t : aboard) used += t.demand_kg;
           spare_out.push_back({s.vehicle, &geometry, from_here, aboard, type.payload_kg - used});
         }

@@ -30,13 +30,6 @@ struct Wanted {
   bool counts(std::size_t k, double arrival) const { return !tl.cancelled_s[k] || arrival <= *tl.cancelled_s[k]; }
 };
 
-// The supplies the tasks `ids` used (every task known to `world`).
-double used_kg(const Instance& world, const std::vector<std::string>& ids) {
-  double kg = 0.0;
-  for (const std::string& id : ids) kg += world.tasks()[*world.task_index(id)].demand_kg;
-  return kg;
-}
-
 // The earliest any vehicle could reach `task`, found at `at_s`, from where the fleet stands then: a vehicle
 // at the base leaves when it is free, one out on a sortie flies straight home (dropping what it carries)
 // and turns around first; then straight to the task, at the speed it has at `at_s`. Only vehicles that can
@@ -57,8 +50,7 @@ std::optional<double> earliest_reach_from(const Instance& world, const FleetStat
     if (tl.lost_s[s.vehicle] && *tl.lost_s[s.vehicle] <= at_s) continue;
     const VehicleType& type = world.vehicle_types()[world.vehicles()[s.vehicle].type];
     const double speed = type.speed_mps * tl.factor_at(s.vehicle, at_s);
-    if (s.out && type.spare_supplies && !s.sorties.empty() &&
-        within_limit(task.demand_kg, type.payload_kg - used_kg(world, s.sorties.back())))
+    if (s.out && type.spare_supplies && within_limit(task.demand_kg, type.payload_kg - used_on_open_sortie_kg(world, s)))
       consider(std::max(at_s, s.free_s) + geometry::distance(s.position, task.position) / speed);
     if (!within_limit(task.demand_kg, type.payload_kg) || !within_limit(out_and_back, type.range_m) ||
         s.sorties_begun >= type.sorties)
