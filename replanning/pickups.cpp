@@ -18,13 +18,21 @@ struct Pickup {
   double cost_s = 0.0;
 };
 
-std::optional<Pickup> try_pickup(const OutVehicle& v, const Task& task, Objective objective) {
-  if (!within_limit(task.demand_kg, v.spare_kg)) return std::nullopt;
-  if (!v.geometry->paths().distance(v.leg.from, task.position)) return std::nullopt;
+// What needs no flight: the spare supplies carry the task and some way leads there.
+bool can_take(const OutVehicle& v, const Task& task) {
+  return within_limit(task.demand_kg, v.spare_kg) && v.geometry->paths().distance(v.leg.from, task.position).has_value();
+}
+
+// Its flight without a pick-up: what it carries, in the order a replan would choose.
+CarriedFlight flight_without(const OutVehicle& v, Objective objective) {
+  return fly_carried(*v.geometry, v.leg, v.aboard, carried_order(*v.geometry, v.leg, v.aboard, objective));
+}
+
+// The pick-up of `task` (can_take) against `before`, its flight without it; nothing when it breaks the range
+// left or makes a task late that was on time.
+std::optional<Pickup> price_pickup(const OutVehicle& v, const CarriedFlight& before, const Task& task, Objective objective) {
   Pickup p{v.aboard, 0.0, 0.0};
   p.aboard.push_back(task);
-  // Against the flight it makes without the task: what it carries, in the order a replan would choose.
-  const CarriedFlight before = fly_carried(*v.geometry, v.leg, v.aboard, carried_order(*v.geometry, v.leg, v.aboard, objective));
   const std::vector<std::size_t> order = carried_order(*v.geometry, v.leg, p.aboard, objective);
   const CarriedFlight after = fly_carried(*v.geometry, v.leg, p.aboard, order);
   if (!within_limit(after.length_m, v.leg.range_left_m)) return std::nullopt;
@@ -44,11 +52,13 @@ std::optional<Pickup> try_pickup(const OutVehicle& v, const Task& task, Objectiv
 }  // namespace
 
 std::vector<Pickups> choose_pickups(const std::vector<OutVehicle>& out, const std::vector<Task>& pool,
-                                                     const GeometryProfiles& map, geometry::Point base,
-                                                     const std::vector<VehicleType>& ready, Objective objective) {
+                                    const GeometryProfiles& map, geometry::Point base,
+                                    const std::vector<VehicleType>& ready, Objective objective) {
   std::vector<Pickups> taken(out.size());
   if (out.empty()) return taken;
   std::vector<OutVehicle> state = out;
+  // Per vehicle, its flight without a pick-up: the same for every task until it takes one.
+  std::vector<std::optional<CarriedFlight>> before(out.size());
   std::vector<std::size_t> by_priority(pool.size());
   std::iota(by_priority.begin(), by_priority.end(), std::size_t{0});
   std::stable_sort(by_priority.begin(), by_priority.end(),
@@ -59,7 +69,9 @@ std::vector<Pickups> choose_pickups(const std::vector<OutVehicle>& out, const st
     std::optional<std::size_t> best;
     std::optional<Pickup> best_pickup;
     for (std::size_t v = 0; v < state.size(); ++v) {
-      std::optional<Pickup> p = try_pickup(state[v], task, objective);
+      if (!can_take(state[v], task)) continue;
+      if (!before[v]) before[v] = flight_without(state[v], objective);
+      std::optional<Pickup> p = price_pickup(state[v], *before[v], task, objective);
       if (!p || (from_base && !(p->arrival_s < *from_base))) continue;
       // Under weighted latency the task's gain against the base's earliest reach (which no busy fleet beats)
       // must outweigh the delay to what the vehicle carries.
@@ -69,6 +81,7 @@ std::vector<Pickups> choose_pickups(const std::vector<OutVehicle>& out, const st
     if (!best) continue;
     state[*best].aboard = std::move(best_pickup->aboard);
     state[*best].spare_kg -= task.demand_kg;
+    before[*best].reset();
     taken[*best].taken.push_back(task.id);
   }
   for (std::size_t v = 0; v < state.size(); ++v)

@@ -35,7 +35,7 @@ struct Pickups {
 // One per entry of `out`. `ready` are the vehicle types of the remaining problem (one per ready vehicle,
 // with its ready time): the alternative.
 std::vector<Pickups> choose_pickups(const std::vector<OutVehicle>& out, const std::vector<Task>& pool,
-                                                     const GeometryProfiles& map, geometry::Point base,
-                                                     const std::vector<VehicleType>& ready, Objective objective);
+                                    const GeometryProfiles& map, geometry::Point base,
+                                    const std::vector<VehicleType>& ready, Objective objective);
 
 }  // namespace rescueplan::replanning
