@@ -7,7 +7,6 @@
 
 #include "formulation/evaluate.h"
 #include "formulation/route_clock.h"
-#include "formulation/tolerance.h"
 #include "geometry/clearance.h"
 
 namespace rescueplan::validation {
@@ -102,20 +101,17 @@ ValidationReport validate_with_events(const Instance& scenario, const MissionEve
     // base before a task was known carries no supplies for it (a task that needs none aside), unless its type
     // leaves with its whole payload.
     const std::vector<double> arrivals = evaluate_route(world, route).arrivals_s;
-    const std::vector<std::vector<std::string>> sorties = sorties_of(route);
-    // When each task's sortie left the base: the end of the dwell at its last base visit before the
-    // sortie's first task (the clock reads either way of writing a dwell).
+    // When each task's sortie left the base: the end of the dwell where it began (the path's start, or the
+    // base stop before it, as the evaluator places its stops; the clock reads either way of writing a dwell).
     std::vector<double> left_base;
-    for (std::size_t s = 0, first = 0; s < sorties.size() && first < arrivals.size(); first += sorties[s++].size()) {
-      if (!std::isfinite(arrivals[first])) {  // not timed: nothing to check against
-        left_base.insert(left_base.end(), sorties[s].size(), std::numeric_limits<double>::infinity());
-        continue;
+    if (const std::optional<StopArcs> stops = stop_arcs(world, route)) {
+      double left = clock->time_leaving_arc(0.0);
+      for (std::size_t k = 0; k < stops->tasks.size(); ++k) {
+        if (stops->tasks[k] == static_cast<std::size_t>(-1))
+          left = clock->time_leaving_arc(stops->arc_m[k]);
+        else
+          left_base.push_back(left);
       }
-      const double first_arc = clock->arc_at(arrivals[first]);
-      double base_arc = 0.0;
-      for (std::size_t i = 0; i < arcs.size() && arcs[i] <= first_arc; ++i)
-        if (geometry::distance(route.path[i], world.base()) <= stop_tolerance_m) base_arc = arcs[i];
-      left_base.insert(left_base.end(), sorties[s].size(), clock->time_leaving_arc(base_arc));
     }
     for (std::size_t i = 0; i < arrivals.size() && i < route.tasks.size(); ++i) {
       const auto k = world.task_index(route.tasks[i]);
