@@ -115,6 +115,16 @@ ojson point_json(Point p) { return ojson::array({p.x, p.y}); }
 
 }  // namespace
 
+nlohmann::ordered_json json_fields::vehicle_type_json(const VehicleType& v) {
+  ojson type{{"name", v.name}, {"kind", to_string(v.kind)}, {"count", v.count}, {"speed", v.speed_mps},
+             {"range", v.range_m}, {"payload", v.payload_kg}, {"energy_per_meter", v.energy_per_meter},
+             {"min_turn_radius", v.min_turn_radius_m}};
+  if (v.sorties != 1) type["sorties"] = v.sorties;
+  if (v.turnaround_s != 0.0) type["turnaround"] = v.turnaround_s;
+  if (v.spare_supplies) type["spare_supplies"] = true;
+  return type;
+}
+
 Instance parse_scenario(const std::string& text, const std::string& source) {
   const json root = parse_text(text, source, &scenario_fields());
   try {
@@ -151,15 +161,7 @@ std::string scenario_to_json(const Instance& instance) {
   }
   root["tasks"] = tasks;
   ojson types = ojson::array();
-  for (const VehicleType& v : instance.vehicle_types()) {
-    ojson type{{"name", v.name}, {"kind", to_string(v.kind)}, {"count", v.count}, {"speed", v.speed_mps},
-               {"range", v.range_m}, {"payload", v.payload_kg}, {"energy_per_meter", v.energy_per_meter},
-               {"min_turn_radius", v.min_turn_radius_m}};
-    if (v.sorties != 1) type["sorties"] = v.sorties;
-    if (v.turnaround_s != 0.0) type["turnaround"] = v.turnaround_s;
-    if (v.spare_supplies) type["spare_supplies"] = true;
-    types.push_back(std::move(type));
-  }
+  for (const VehicleType& v : instance.vehicle_types()) types.push_back(json_fields::vehicle_type_json(v));
   root["vehicle_types"] = types;
   require_finite_numbers(root, "scenario");
   return root.dump(2) + "\n";

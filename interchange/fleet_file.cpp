@@ -4,6 +4,7 @@
 #include "formulation/input_error.h"
 #include "formulation/json_document.h"
 #include "formulation/scenario_io.h"
+#include "formulation/scenario_objects.h"
 
 namespace rescueplan::interchange {
 
@@ -25,15 +26,7 @@ std::vector<VehicleType> read_fleet(const std::filesystem::path& path) {
 
 nlohmann::ordered_json fleet_to_json(const std::vector<VehicleType>& fleet) {
   nlohmann::ordered_json types = nlohmann::ordered_json::array();
-  for (const VehicleType& v : fleet) {
-    nlohmann::ordered_json type{{"name", v.name}, {"kind", to_string(v.kind)}, {"count", v.count},
-                                {"speed", v.speed_mps}, {"range", v.range_m}, {"payload", v.payload_kg},
-                                {"energy_per_meter", v.energy_per_meter}, {"min_turn_radius", v.min_turn_radius_m}};
-    if (v.sorties != 1) type["sorties"] = v.sorties;
-    if (v.turnaround_s != 0.0) type["turnaround"] = v.turnaround_s;
-    if (v.spare_supplies) type["spare_supplies"] = true;
-    types.push_back(std::move(type));
-  }
+  for (const VehicleType& v : fleet) types.push_back(json_fields::vehicle_type_json(v));
   return types;
 }
 
