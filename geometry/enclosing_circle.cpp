@@ -3,6 +3,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Min_circle_2.h>
 #include <CGAL/Min_circle_2_traits_2.h>
+#include <CGAL/Random.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -24,12 +25,15 @@ Disc smallest_enclosing_disc(std::span<const Point> points) {
   std::vector<Kernel::Point_2> cgal_points;
   cgal_points.reserve(points.size());
   for (const Point& p : points) cgal_points.emplace_back(p.x, p.y);
-  // Randomised (Welzl) with CGAL's default random source seeded fixed: the result is the unique smallest
-  // circle whatever the order, so determinism does not hang on it.
-  const MinCircle mc(cgal_points.begin(), cgal_points.end(), true);
+  // Welzl's algorithm, randomised with a source seeded here: CGAL's default one is seeded by the clock.
+  CGAL::Random random(1);
+  const MinCircle mc(cgal_points.begin(), cgal_points.end(), true, random);
   const auto& circle = mc.circle();
-  const Point center{CGAL::to_double(circle.center().x()), CGAL::to_double(circle.center().y())};
-  double radius = std::sqrt(CGAL::to_double(circle.squared_radius()));
+  // The circle is unique, but the double that approximates its lazy exact centre depends on the order the
+  // points were visited in: round the exact values instead, so that the result depends on the set only.
+  const Point center{CGAL::to_double(CGAL::exact(circle.center().x())),
+                     CGAL::to_double(CGAL::exact(circle.center().y()))};
+  double radius = std::sqrt(CGAL::to_double(CGAL::exact(circle.squared_radius())));
   // Rounding the centre may move it by an ulp: grow the radius until every point is inside in doubles.
   for (const Point& p : points) radius = std::max(radius, distance(p, center));
   return {center, radius};

@@ -1,5 +1,6 @@
 // The smallest enclosing disc (CGAL's Min_circle_2) that replaces an obstacle polygon.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -82,6 +83,27 @@ TEST(SmallestEnclosingDisc, MatchesBruteForceOnSmallRandomSets) {
     std::vector<Point> points(2 + trial % 10);
     for (Point& p : points) p = {coord(rng), coord(rng)};
     EXPECT_NEAR(smallest_enclosing_disc(points).radius, brute_force_radius(points), 1e-9);
+  }
+}
+
+// The disc comes from an exact centre rounded to doubles. It was the lazy number's approximation, which
+// depends on the order Welzl's algorithm visits the points, drawn from CGAL's default random source (seeded
+// by the clock and advanced by every call): an imported GeoJSON circle's centre and radius changed in their
+// last digits from one second to the next. Now the exact values are rounded: the set decides, not the order.
+TEST(SmallestEnclosingDisc, IsTheSameToTheBitWhateverTheOrderOfRandomPoints) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> coord(-700.0, 700.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Point> points(3 + trial % 12);
+    for (Point& p : points) p = {coord(rng), coord(rng)};
+    const Disc first = smallest_enclosing_disc(points);
+    for (int order = 0; order < 10; ++order) {
+      std::shuffle(points.begin(), points.end(), rng);
+      const Disc again = smallest_enclosing_disc(points);
+      ASSERT_EQ(again.center.x, first.center.x) << "trial " << trial << ", order " << order;
+      ASSERT_EQ(again.center.y, first.center.y) << "trial " << trial << ", order " << order;
+      ASSERT_EQ(again.radius, first.radius) << "trial " << trial << ", order " << order;
+    }
   }
 }
 
