@@ -17,6 +17,7 @@ option(RESCUEPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 include(cmake/Dependencies.cmake)
 include(cmake/Sanitizers.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/SolverModules.cmake)
 
 # Modules in data-flow order; each links only modules before it.
 add_subdirectory(core)

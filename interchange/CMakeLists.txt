@@ -9,7 +9,6 @@ add_library(rescueplan_interchange STATIC
   geojson_import.cpp
   georeference.cpp
   kml_export.cpp
-  kml_import.cpp
   mission_files.cpp
   mission_items.cpp
   path_thinning.cpp
@@ -20,5 +19,16 @@ add_library(rescueplan::interchange ALIAS rescueplan_interchange)
 target_include_directories(rescueplan_interchange PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(rescueplan_interchange
   PUBLIC rescueplan::formulation rescueplan::geometry nlohmann_json::nlohmann_json
-  PRIVATE PROJ::proj LibXml2::LibXml2 fmt::fmt)
+  PRIVATE fmt::fmt)
 rescueplan_warnings(rescueplan_interchange)
+
+# PROJ and the KML reader (libxml2): a solver part, loaded by the executable when first used
+# (cmake/SolverModules.cmake).
+rescueplan_solver_part(geodata rescueplan_interchange_geodata
+  SOURCES projection.cpp kml_import.cpp
+  MODULE_SOURCES geodata_module.cpp
+  STUB_SOURCES geodata_module_stubs.cpp
+  LIBRARIES fmt::fmt nlohmann_json::nlohmann_json PROJ::proj LibXml2::LibXml2
+  DEPENDS rescueplan::formulation rescueplan::geometry
+  CALLS rescueplan_interchange)
+rescueplan_use_solver_part(rescueplan_interchange rescueplan_interchange_geodata)

@@ -21,6 +21,10 @@ struct LatLon {
   double lon_deg = 0.0;
 };
 
+namespace detail {
+struct Projection;  // PROJ's objects (projection.h)
+}  // namespace detail
+
 // The PROJ string of the projection for `origin`.
 std::string projection_definition(const GeoOrigin& origin);
 
@@ -40,9 +44,11 @@ class Georeference {
   Point to_local(LatLon geographic) const;
 
  private:
-  struct Proj;
+  struct Close {
+    void operator()(detail::Projection* projection) const noexcept;
+  };
   GeoOrigin origin_;
-  std::unique_ptr<Proj> proj_;
+  std::unique_ptr<detail::Projection, Close> proj_;
 };
 
 // The geodesic distance in metres between two points on the WGS84 ellipsoid (PROJ's geod_inverse).

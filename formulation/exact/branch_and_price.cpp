@@ -834,34 +834,6 @@ BranchAndPriceResult Search::run() {
 
 }  // namespace
 
-std::string BranchAndPriceOptions::invalid_reason() const {
-  if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
-  if (ng_size < 1 || ng_size > 32) return fmt::format("ng_size must be in 1..32, got {}", ng_size);
-  if (ng_max_size < 1 || ng_max_size > 32) return fmt::format("ng_max_size must be in 1..32, got {}", ng_max_size);
-  if (cuts_per_round < 1) return "cuts_per_round must be >= 1";
-  if (max_subset_row_cuts > detail::max_subset_rows)
-    return fmt::format("at most {} subset-row cuts, got {}", detail::max_subset_rows, max_subset_row_cuts);
-  if (primal_heuristic_nodes < 0) return fmt::format("primal heuristic nodes must be >= 0, got {}", primal_heuristic_nodes);
-  return {};
-}
-
-std::string BranchAndPriceResult::summary() const {
-  return fmt::format("{}, cost {:.4f}, bound {:.4f} (root {:.4f}, {:.4f} before cuts), {} nodes, {} open, {} cuts "
-                     "({} subset-row), {} routes, {} enumerations ({} nodes closed, up to {} routes), {} ng growths, {:.2f} s",
-                     to_string(solve.status), solve.cost.total_distance_m, bound, root_bound, root_bound_without_cuts,
-                     nodes, open_nodes, cuts, subset_row_cuts, columns, enumerations, enumerated_nodes,
-                     enumerated_routes, ng_growths, solve.runtime_s);
-}
-
-std::string branch_and_price_unsupported(const Instance& instance, Objective objective) {
-  if (objective != Objective::distance)
-    return fmt::format("branch-and-price minimises total distance, not {} (its bound: column-generation)",
-                       to_string(objective));
-  if (instance.has_deadlines() && (instance.has_multiple_sorties() || instance.has_ready_times()))
-    return "deadlines with several sorties or late-ready vehicles: the route master times every route from 0";
-  return {};
-}
-
 BranchAndPriceResult solve_branch_and_price(const Instance& instance, const TravelMatrices& travel,
                                             const BranchAndPriceOptions& options, const Assignment* start) {
   if (const std::string why = options.invalid_reason(); !why.empty())

@@ -165,26 +165,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-}  // namespace
-
-std::string ColumnGenerationOptions::invalid_reason() const {
-  if (!(time_limit_s > 0.0)) return fmt::format("time limit must be > 0, got {}", time_limit_s);
-  if (ng_size < 1 || ng_size > 32) return fmt::format("ng_size must be in 1..32, got {}", ng_size);
-  if (ng_max_size < 1 || ng_max_size > 32) return fmt::format("ng_max_size must be in 1..32, got {}", ng_max_size);
-  if (heuristic_labels_per_task < 1) return "heuristic_labels_per_task must be >= 1";
-  if (max_columns_per_type < 1) return "max_columns_per_type must be >= 1";
-  return {};
-}
-
-std::string ColumnGenerationResult::summary() const {
-  return fmt::format("bound {:.4f}, LP {:.4f}, {}, {} master solves, {} exact rounds, {} routes{}{}, {:.2f} s", bound,
-                     lp_value, converged ? "converged" : "not converged", iterations, exact_rounds, columns,
-                     lp_checks > 0 ? fmt::format(", {} duration limits", lp_checks) : std::string(),
-                     ng_growths > 0 ? fmt::format(", {} ng growths", ng_growths) : std::string(), runtime_s);
-}
-
-namespace {
-
 // The least sum of route costs over the master: route lengths, or (latency) each route's priority-weighted
 // arrivals timed from 0.
 ColumnGenerationResult cost_bound(const Instance& instance, const TravelMatrices& travel,

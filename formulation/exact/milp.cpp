@@ -13,35 +13,6 @@
 
 namespace rescueplan::exact {
 
-std::string MilpOptions::invalid_reason() const {
-  if (!(time_limit_s >= 0.0) || !std::isfinite(time_limit_s))
-    return fmt::format("time_limit_s must be >= 0 (0: none), got {}", time_limit_s);
-  if (max_nodes < 0) return fmt::format("max_nodes must be >= 0 (0: none), got {}", max_nodes);
-  if (seed < 0) return fmt::format("seed must be >= 0, got {}", seed);
-  if (log_level < 0) return fmt::format("log_level must be >= 0, got {}", log_level);
-  return {};
-}
-
-std::string milp_unsupported(const Instance& instance, Objective objective) {
-  std::vector<std::string> missing;
-  if (objective == Objective::latency) missing.push_back("the latency objective");
-  for (const VehicleType& type : instance.vehicle_types())
-    if (type.sorties > 1 && type.count > 0) {
-      missing.push_back(fmt::format("several sorties per vehicle ({} may fly {})", type.name, type.sorties));
-      break;
-    }
-  for (const Task& task : instance.tasks())
-    if (task.has_deadline()) {
-      missing.push_back(fmt::format("deadlines ({} has one)", task.id));
-      break;
-    }
-  if (missing.empty()) return {};
-  std::string list;
-  for (std::size_t i = 0; i < missing.size(); ++i)
-    list += (i == 0 ? "" : i + 1 == missing.size() ? " and " : ", ") + missing[i];
-  return "the compact MILP does not model " + list + "; use the exact DP (--allocation exact) instead";
-}
-
 MilpResult solve_milp(const Instance& instance, const TravelMatrices& travel, const MilpOptions& options) {
   if (const std::string why = options.invalid_reason(); !why.empty()) throw std::invalid_argument("MILP: " + why);
   if (const std::string why = milp_unsupported(instance, options.objective); !why.empty())

@@ -7,6 +7,7 @@ rescueplan_add_test(app_tests
   hostile_input_test.cpp
   pipeline_test.cpp
   solve_options_test.cpp
+  solver_modules_test.cpp
   LIBS rescueplan::formulation nlohmann_json::nlohmann_json
   DEPENDS rescueplan
   # Whole solve/gap/bench runs of every method, a minute or so each on a loaded machine.

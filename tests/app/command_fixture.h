@@ -65,8 +65,11 @@ class Command : public ::testing::Test {
     fs::remove_all(captured);
   }
 
-  Result rescueplan(const std::vector<std::string>& args) const {
-    std::string command = quoted(RESCUEPLAN_BINARY);
+  Result rescueplan(const std::vector<std::string>& args) const { return run(RESCUEPLAN_BINARY, args); }
+
+  // The same for another copy of the binary.
+  Result run(const std::string& binary, const std::vector<std::string>& args) const {
+    std::string command = quoted(binary);
     for (const std::string& a : args) command.append(" ").append(quoted(a));
     command.append(" >").append(quoted((captured / "stdout").string()));
     command.append(" 2>").append(quoted((captured / "stderr").string()));
