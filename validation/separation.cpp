@@ -208,4 +208,19 @@ std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vect
   return pairs;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> pairs_to_compare(const std::vector<const TimedPath*>& paths,
+                                                                  geometry::Point base, double base_zone_m,
+                                                                  double threshold_m) {
+  // close_approaches walks both paths once: all pairs cost about paths x points piece visits.
+  constexpr std::size_t all_pairs_work = 50'000;
+  std::size_t points = 0;
+  for (const TimedPath* p : paths) points += p->points.size();
+  if (paths.size() * points > all_pairs_work) return candidate_pairs(paths, base, base_zone_m, threshold_m);
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    for (std::size_t j = i + 1; j < paths.size(); ++j)
+      if (!paths[i]->points.empty() && !paths[j]->points.empty()) pairs.emplace_back(i, j);
+  return pairs;
+}
+
 }  // namespace rescueplan::validation

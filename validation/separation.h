@@ -40,4 +40,12 @@ std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const std::vect
                                                                  geometry::Point base, double base_zone_m,
                                                                  double threshold_m);
 
+// The pairs the validator compares with close_approaches: every pair (i < j) while the paths are few and
+// short, where walking each pair costs less than cutting every path into grid pieces (whose number grows
+// with the paths' length, not their points: a replan of 12 routes spent a quarter of its time there), else
+// candidate_pairs. Either way a superset of the pairs that come closer than `threshold_m`.
+std::vector<std::pair<std::size_t, std::size_t>> pairs_to_compare(const std::vector<const TimedPath*>& paths,
+                                                                  geometry::Point base, double base_zone_m,
+                                                                  double threshold_m);
+
 }  // namespace rescueplan::validation

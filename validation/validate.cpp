@@ -340,7 +340,7 @@ ValidationReport validate_plan(const Instance& instance, const Plan& plan, const
       return instance.vehicle_types()[instance.vehicles()[*instance.vehicle_index(r->vehicle)].type].kind;
     };
     // In the order of the pairs (i, j), i < j, as comparing every pair would report them.
-    for (const auto& [i, j] : candidate_pairs(paths, instance.base(), zone, instance.safety_distance_m())) {
+    for (const auto& [i, j] : pairs_to_compare(paths, instance.base(), zone, instance.safety_distance_m())) {
       if (kind(timed[i].first) != kind(timed[j].first)) continue;
       for (const Approach& a : close_approaches(timed[i].second, timed[j].second, instance.base(), zone,
                                                 instance.safety_distance_m()))

@@ -116,5 +116,22 @@ TEST(Separation, VehiclesFarApartOrApartInTimeAreNoCandidates) {
   EXPECT_EQ(candidate_pairs(crossing, {0, 0}, 100, 50), (std::vector<std::pair<std::size_t, std::size_t>>{{0, 1}}));
 }
 
+// A few short paths: every pair (cheaper than the grid); many long ones: the grid's candidates.
+TEST(Separation, PairsToCompareAreEveryPairOfAFewPathsAndTheGridsOfMany) {
+  Rng rng(23);
+  std::vector<TimedPath> few;
+  for (int k = 0; k < 4; ++k) few.push_back(random_flight(rng, {rng.uniform(-2000, 2000), 0.0}));
+  std::vector<const TimedPath*> paths;
+  for (const TimedPath& f : few) paths.push_back(&f);
+  const std::vector<std::pair<std::size_t, std::size_t>> all{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  EXPECT_EQ(pairs_to_compare(paths, {0, 0}, 100, 50), all);
+
+  std::vector<TimedPath> many;
+  while (many.size() < 300) many.push_back(random_flight(rng, {rng.uniform(-2000, 2000), 0.0}));
+  paths.clear();
+  for (const TimedPath& f : many) paths.push_back(&f);
+  EXPECT_EQ(pairs_to_compare(paths, {0, 0}, 100, 50), candidate_pairs(paths, {0, 0}, 100, 50));
+}
+
 }  // namespace
 }  // namespace rescueplan::validation
