@@ -1,6 +1,10 @@
 // rescueplan: plan medical-rescue missions for a mixed fleet of UAVs and UGVs.
 
+#include <algorithm>
 #include <iostream>
+#include <iterator>
+#include <string_view>
+#include <utility>
 
 #include "app/commands.h"
 #include "app/output_files.h"
@@ -11,19 +15,22 @@ int main(int argc, char** argv) {
   CLI::App app{"rescueplan: task allocation, exact bounds and safe paths for UAV/UGV rescue missions"};
   app.require_subcommand(1);
   app::Action run;
-  app::add_generate_command(app, run);
-  app::add_bench_command(app, run);
-  app::add_check_command(app, run);
-  app::add_distances_command(app, run);
-  app::add_export_command(app, run);
-  app::add_import_command(app, run);
-  app::add_gap_command(app, run);
-  app::add_replan_command(app, run);
-  app::add_simulate_command(app, run);
-  app::add_smooth_command(app, run);
-  app::add_solve_command(app, run);
-  app::add_validate_command(app, run);
-  app::add_view_command(app, run);
+  using AddCommand = void (*)(CLI::App&, app::Action&);
+  constexpr std::pair<const char*, AddCommand> commands[] = {
+      {"generate", app::add_generate_command}, {"bench", app::add_bench_command},
+      {"check", app::add_check_command},       {"distances", app::add_distances_command},
+      {"export", app::add_export_command},     {"import", app::add_import_command},
+      {"gap", app::add_gap_command},           {"replan", app::add_replan_command},
+      {"simulate", app::add_simulate_command}, {"smooth", app::add_smooth_command},
+      {"solve", app::add_solve_command},       {"validate", app::add_validate_command},
+      {"view", app::add_view_command},
+  };
+  // Building every command's options costs more than a quick command itself (2 ms of a 13 ms replan):
+  // a command named first is built alone; anything else (help, a mistake) sees them all.
+  const auto named = std::find_if(std::begin(commands), std::end(commands),
+                                  [&](const auto& c) { return argc > 1 && std::string_view(argv[1]) == c.first; });
+  for (const auto& [name, add] : commands)
+    if (named == std::end(commands) || named->first == name) add(app, run);
   app::refuse_empty_output_paths(app);
   try {
     app.parse(argc, argv);
