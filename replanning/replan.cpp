@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -175,7 +177,8 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
 
   // One replan: each out vehicle finishes its sortie with what it carries but `handed_over`, which joins
   // the remaining problem, and serves what `pickups` gives it from its spare supplies. With `probe`, lists
-  // the carried tasks worth trying to hand over and the pick-ups worth trying; without `solve`, stops there.
+  // the carried tasks worth trying to hand over and the pick-ups worth trying, before its own solve, whose
+  // options `attempt_options` gives then (the time split depends on what the probe found).
   struct CarriedArrival {
     std::size_t vehicle;
     std::string task;
@@ -190,7 +193,7 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     PickupPlan pickups;
   };
   const auto attempt = [&](const std::set<std::string>& handed_over, const PickupPlan& pickups,
-                           const pipeline::SolveOptions& attempt_options, Probe* probe, bool solve) {
+                           const std::function<pipeline::SolveOptions()>& attempt_options, Probe* probe) {
     Replanned a;
     std::vector<CarriedArrival> carried_arrivals;
     // Each vehicle's route so far, continued to the end of the sortie it is out on.
@@ -352,7 +355,6 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
         probe->pickups.taken.insert(chosen[k].taken.begin(), chosen[k].taken.end());
       }
     }
-    if (!solve) return a;
     a.remaining_tasks = rest.tasks.size();
     a.ready_vehicles = rest_vehicle.size();
 
@@ -388,7 +390,7 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     }
     if (!rest.tasks.empty() && !rest_vehicle.empty()) {
       const Instance residual(std::move(rest));
-      pipeline::SolveOptions o = attempt_options;
+      pipeline::SolveOptions o = attempt_options();
       o.smoothing = pipeline::Smoothing::none;
       o.certificate = false;  // reset below: a bound on the remaining problem proves nothing about the mission
       // The residual's obstacles are the map's: its graphs are not built again.
@@ -472,18 +474,24 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
   // from `started` (each solve's time_limit_s is its deadline less `started`): with k replans to try, the
   // i-th ends at i/k of what was left after the probe, the last at the replan's deadline; a later one is
   // tried only if a quarter of the limit is left: a search that overran its share (the memetic's first
-  // population is not cut short) leaves no time for another.
+  // population is not cut short) leaves no time for another. The plain replan is also the probe: its
+  // continuations tell which pick-ups and hand-overs to try.
   Probe probe;
-  attempt({}, {}, options, &probe, false);
   const bool timed = options.time_limit_s > 0.0;
   const auto spent_s = [&] { return std::chrono::duration<double>(pipeline::Clock::now() - started).count(); };
-  const std::size_t tries = 1 + !probe.pickups.taken.empty() + !probe.candidates.empty();
-  const double spent_at_probe = spent_s();
+  std::size_t tries = 1;
+  std::optional<double> spent_at_probe;
+  const auto probed = [&] {  // once the probe's part of the plain replan is done, before its solve
+    if (spent_at_probe) return;
+    tries = 1 + !probe.pickups.taken.empty() + !probe.candidates.empty();
+    spent_at_probe = spent_s();
+  };
   const auto options_for = [&](std::size_t i) {
+    probed();
     pipeline::SolveOptions each = options;
     if (timed && i < tries)
-      each.time_limit_s = spent_at_probe + std::max(options.time_limit_s - spent_at_probe, 0.0) * static_cast<double>(i) /
-                                              static_cast<double>(tries);
+      each.time_limit_s = *spent_at_probe + std::max(options.time_limit_s - *spent_at_probe, 0.0) *
+                                                static_cast<double>(i) / static_cast<double>(tries);
     return each;
   };
   const auto time_left = [&] { return !timed || options.time_limit_s - spent_s() >= 0.25 * options.time_limit_s; };
@@ -496,10 +504,11 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
     set_method(r.plan.method, "replan.picked_up", static_cast<std::int64_t>(pickups.taken.size()));
   };
   std::size_t tried = 1;
-  Replanned chosen = attempt({}, {}, options_for(tried), nullptr, true);
+  Replanned chosen = attempt({}, {}, [&] { return options_for(1); }, &probe);
+  probed();
   PickupPlan pickups;
   if (!probe.pickups.taken.empty() && time_left()) {
-    Replanned picking = attempt({}, probe.pickups, options_for(++tried), nullptr, true);
+    Replanned picking = attempt({}, probe.pickups, [&, i = ++tried] { return options_for(i); }, nullptr);
     if (rank(picking) < rank(chosen)) {
       say_picked_up(picking, probe.pickups);
       chosen = std::move(picking);
@@ -508,7 +517,7 @@ Replanned replan(const Instance& scenario, const MissionEvents& all_events, cons
   }
   if (!probe.candidates.empty() && time_left()) {
     Replanned handing = attempt(std::set<std::string>(probe.candidates.begin(), probe.candidates.end()), pickups,
-                                options_for(++tried), nullptr, true);
+                                [&, i = ++tried] { return options_for(i); }, nullptr);
     if (rank(handing) < rank(chosen)) {
       say_picked_up(handing, pickups);
       handing.handed_over = probe.candidates;
