@@ -32,7 +32,7 @@ const void* load_table(const char* name, std::size_t size, const char* needs) {
     const char* reason = dlerror();
     throw std::runtime_error("cannot load " + what + " from " + file.string() + ": " +
                              (reason != nullptr ? reason : "unknown reason") +
-                             " (it is built beside the executable with it; rebuild the project)");
+                             " (the build writes it beside the executable: copy it with the executable, or rebuild)");
   }
   // Kept loaded to the end: its functions and objects may be in use anywhere.
   const auto function = reinterpret_cast<TableFunction>(dlsym(handle, kTableSymbol));
