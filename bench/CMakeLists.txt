@@ -32,5 +32,7 @@ rescueplan_warnings(rrt_bench)
 
 add_executable(replan_bench replanning/replan_bench.cpp)
 target_link_libraries(replan_bench PRIVATE rescueplan::replanning benchmark::benchmark)
-target_compile_definitions(replan_bench PRIVATE RESCUEPLAN_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(replan_bench PRIVATE RESCUEPLAN_PROJECT_DIR="${PROJECT_SOURCE_DIR}"
+                           RESCUEPLAN_BINARY="$<TARGET_FILE:rescueplan>")
+add_dependencies(replan_bench rescueplan)  # the command-line benchmarks run it
 rescueplan_warnings(replan_bench)
