@@ -61,6 +61,7 @@ const std::string benchmarks = std::string(std::getenv("RESCUEPLAN_SHARED") ? st
 bool use_swap_star = true;
 int islands = 1;
 int batch = 0, threads = -1;       // --batch N, --threads N: MemeticOptions::offspring_batch, threads (else defaults)
+std::int64_t restart_after = -1;    // --restart-after N: MemeticOptions::restart_after (else the default)
 std::int64_t fixed_offspring = 0;  // --offspring N: x, mission and large stop after N offspring instead of at time_s
 bool fingerprint = false;          // --fingerprint: print each run's fingerprint (below) to stderr
 Objective large_objective = Objective::makespan;  // --distance: large minimises total distance instead
@@ -70,6 +71,7 @@ MemeticOptions bench_options() {
   o.islands = islands;
   if (batch > 0) o.offspring_batch = batch;
   if (threads >= 0) o.threads = threads;
+  if (restart_after >= 0) o.restart_after = restart_after;
   return o;
 }
 
@@ -473,6 +475,7 @@ int main(int argc, char** argv) {
     else if (std::string(argv[k]) == "--islands" && k + 1 < argc) islands = std::stoi(argv[++k]);
     else if (std::string(argv[k]) == "--batch" && k + 1 < argc) batch = std::stoi(argv[++k]);
     else if (std::string(argv[k]) == "--threads" && k + 1 < argc) threads = std::stoi(argv[++k]);
+    else if (std::string(argv[k]) == "--restart-after" && k + 1 < argc) restart_after = std::stoll(argv[++k]);
     else if (std::string(argv[k]) == "--offspring" && k + 1 < argc) fixed_offspring = std::stoll(argv[++k]);
     else if (std::string(argv[k]) == "--fingerprint") fingerprint = true;
     else if (std::string(argv[k]) == "--distance") large_objective = Objective::distance;
@@ -491,7 +494,7 @@ int main(int argc, char** argv) {
   else if (mode == "x") x_set(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1001, argc > 5 ? std::stoi(argv[5]) : 0);
   else if (mode == "large") large(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1000);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--islands N] [--batch N] [--threads N] [--offspring N] [--fingerprint] [--distance]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--islands N] [--batch N] [--threads N] [--restart-after N] [--offspring N] [--fingerprint] [--distance]\n");
     return 2;
   }
   return 0;
