@@ -11,10 +11,11 @@ namespace {
 
 class SolverModules : public Command {
  protected:
-  // The executable copied into the test's folder, with the given modules beside it and no others.
-  std::string alone_with(const std::vector<std::string>& modules) const {
+  // The executable copied into a folder of its own in the build tree (where programs may run, which a
+  // temporary folder need not allow), with the given modules beside it and no others.
+  std::string alone_with(const std::vector<std::string>& modules) {
     const fs::path built = RESCUEPLAN_BINARY;
-    const fs::path folder = dir / "bin";
+    folder = built.parent_path().parent_path() / "solver-modules-test" / dir.filename();
     fs::create_directories(folder);
     fs::copy_file(built, folder / "rescueplan", fs::copy_options::overwrite_existing);
     for (const std::string& m : modules)
@@ -22,6 +23,11 @@ class SolverModules : public Command {
                     fs::copy_options::overwrite_existing);
     return (folder / "rescueplan").string();
   }
+  void TearDown() override {
+    if (!folder.empty()) fs::remove_all(folder);
+    Command::TearDown();
+  }
+  fs::path folder;
   const std::string scenario = scenario_fixture("Valid").string();
 };
 
@@ -53,7 +59,7 @@ TEST_F(SolverModules, AMissingModuleIsNamedAndNothingIsWritten) {
   const Result r = run(binary, {"solve", scenario, "--allocation", "milp", "--smooth", "none", "--out", plan});
   EXPECT_EQ(r.exit_code, 3);  // an installation fault, not bad input
   EXPECT_NE(r.err.find("cannot load the exact module (CBC, CLP and Ipopt"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find((dir / "bin" / "rescueplan-exact.so").string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find((folder / "rescueplan-exact.so").string()), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(plan));
   const std::string given = (dir / "given.json").string();
   ASSERT_EQ(rescueplan({"solve", scenario, "--allocation", "constructive", "--smooth", "none", "--out", given}).exit_code, 0);
