@@ -9,10 +9,9 @@
 
 namespace rescueplan::app {
 
-inline constexpr const char* kPicturesModuleName = "pictures";
-inline constexpr const char* kPicturesModuleNeeds = "cairo, for pictures";
-
 struct PicturesModule {
+  static constexpr const char* name = "pictures";
+  static constexpr const char* needs = "cairo, for pictures";
   decltype(&app::bar_chart) bar_chart;
   decltype(&app::line_chart) line_chart;
   decltype(&app::draw_plan) draw_plan;

@@ -23,10 +23,11 @@ using TableFunction = const void* (*)(std::size_t* size);
 // loader's reason.
 const void* load_table(const char* name, std::size_t size, const char* needs);
 
-// The table of module NAME, loaded on the first call (thread-safe).
+// The table of the module whose entry points `Table` holds, loaded on the first call (thread-safe). A table
+// type names its module and what it brings: `static constexpr const char* name`, `needs`.
 template <class Table>
-const Table& table(const char* name, const char* needs) {
-  static const Table* const loaded = static_cast<const Table*>(load_table(name, sizeof(Table), needs));
+const Table& table() {
+  static const Table* const loaded = static_cast<const Table*>(load_table(Table::name, sizeof(Table), Table::needs));
   return *loaded;
 }
 

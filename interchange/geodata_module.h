@@ -8,10 +8,9 @@
 
 namespace rescueplan::interchange {
 
-inline constexpr const char* kGeodataModuleName = "geodata";
-inline constexpr const char* kGeodataModuleNeeds = "PROJ and libxml2, for WGS84 positions and KML";
-
 struct GeodataModule {
+  static constexpr const char* name = "geodata";
+  static constexpr const char* needs = "PROJ and libxml2, for WGS84 positions and KML";
   decltype(&detail::open_projection) open_projection;
   decltype(&detail::close_projection) close_projection;
   decltype(&detail::project_inverse) project_inverse;

@@ -6,10 +6,9 @@
 
 namespace rescueplan::paths {
 
-inline constexpr const char* kRrtModuleName = "rrt";
-inline constexpr const char* kRrtModuleNeeds = "OMPL, for Informed-RRT* paths";
-
 struct RrtModule {
+  static constexpr const char* name = "rrt";
+  static constexpr const char* needs = "OMPL, for Informed-RRT* paths";
   decltype(&paths::informed_rrt_star) informed_rrt_star;
 };
 

@@ -6,8 +6,7 @@ namespace rescueplan::paths {
 
 geometry::Polyline informed_rrt_star(const geometry::ObstacleField& field, const geometry::Box& box, geometry::Point a,
                                      geometry::Point b, const RrtOptions& options, LegReport& report) {
-  return solver_module::table<RrtModule>(kRrtModuleName, kRrtModuleNeeds)
-      .informed_rrt_star(field, box, a, b, options, report);
+  return solver_module::table<RrtModule>().informed_rrt_star(field, box, a, b, options, report);
 }
 
 }  // namespace rescueplan::paths

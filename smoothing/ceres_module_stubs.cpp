@@ -6,8 +6,7 @@ namespace rescueplan::smoothing::detail {
 
 CeresRun solve_with_ceres(WaypointProblem& problem, std::vector<geometry::Point>& waypoints,
                           std::span<const geometry::Disc> discs, double margin, const SmoothingOptions& options) {
-  return solver_module::table<CeresModule>(kCeresModuleName, kCeresModuleNeeds)
-      .solve_with_ceres(problem, waypoints, discs, margin, options);
+  return solver_module::table<CeresModule>().solve_with_ceres(problem, waypoints, discs, margin, options);
 }
 
 }  // namespace rescueplan::smoothing::detail

@@ -6,8 +6,7 @@ namespace rescueplan::smoothing {
 
 CrossCheckResult cross_check_with_ipopt(const SmoothingInput& input, const SmoothingOptions& options,
                                         const CrossCheckOptions& check) {
-  return solver_module::table<IpoptModule>(kIpoptModuleName, kIpoptModuleNeeds)
-      .cross_check_with_ipopt(input, options, check);
+  return solver_module::table<IpoptModule>().cross_check_with_ipopt(input, options, check);
 }
 
 }  // namespace rescueplan::smoothing

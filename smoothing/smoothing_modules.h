@@ -8,15 +8,15 @@
 
 namespace rescueplan::smoothing {
 
-inline constexpr const char* kCeresModuleName = "ceres";
-inline constexpr const char* kCeresModuleNeeds = "Ceres with SuiteSparse, for smoothing";
 struct CeresModule {
+  static constexpr const char* name = "ceres";
+  static constexpr const char* needs = "Ceres with SuiteSparse, for smoothing";
   decltype(&detail::solve_with_ceres) solve_with_ceres;
 };
 
-inline constexpr const char* kIpoptModuleName = "ipopt";
-inline constexpr const char* kIpoptModuleNeeds = "Ipopt, for the smoothing cross-check";
 struct IpoptModule {
+  static constexpr const char* name = "ipopt";
+  static constexpr const char* needs = "Ipopt, for the smoothing cross-check";
   decltype(&smoothing::cross_check_with_ipopt) cross_check_with_ipopt;
 };
 

@@ -11,10 +11,9 @@
 
 namespace rescueplan::exact {
 
-inline constexpr const char* kExactModuleName = "exact";
-inline constexpr const char* kExactModuleNeeds = "CBC, CLP and Ipopt, for the MILP, the LP bounds and branch-and-price";
-
 struct ExactModule {
+  static constexpr const char* name = "exact";
+  static constexpr const char* needs = "CBC, CLP and Ipopt, for the MILP, the LP bounds and branch-and-price";
   decltype(&exact::solve_milp) solve_milp;
   decltype(&exact::column_generation_distance_bound) column_generation_distance_bound;
   decltype(&exact::column_generation_latency_bound) column_generation_latency_bound;
