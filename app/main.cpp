@@ -27,10 +27,10 @@ int main(int argc, char** argv) {
   };
   // Building every command's options costs more than a quick command itself (2 ms of a 13 ms replan):
   // a command named first is built alone; anything else (help, a mistake) sees them all.
-  const auto named = std::find_if(std::begin(commands), std::end(commands),
-                                  [&](const auto& c) { return argc > 1 && std::string_view(argv[1]) == c.first; });
+  const std::string_view first = argc > 1 ? argv[1] : "";
+  const bool named = std::any_of(std::begin(commands), std::end(commands), [&](const auto& c) { return first == c.first; });
   for (const auto& [name, add] : commands)
-    if (named == std::end(commands) || named->first == name) add(app, run);
+    if (!named || first == name) add(app, run);
   app::refuse_empty_output_paths(app);
   try {
     app.parse(argc, argv);
