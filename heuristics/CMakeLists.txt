@@ -26,6 +26,7 @@ add_library(rescueplan_heuristics STATIC
   memetic/resequence_route.cpp
   memetic/search_data.cpp
   memetic/search_solution.cpp
+  memetic/spatial_order.cpp
   memetic/split.cpp
   memetic/swap_star.cpp
   memetic/swap_tasks.cpp

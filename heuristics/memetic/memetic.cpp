@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "heuristics/memetic/island.h"
+#include "heuristics/memetic/spatial_order.h"
 #include "heuristics/route_score.h"
 #include "heuristics/solve_result.h"
 
@@ -175,18 +176,14 @@ class Archipelago {
   std::vector<std::unique_ptr<Island>> islands_;
 };
 
-}  // namespace
-
-MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel, const MemeticOptions& options, Rng& rng) {
-  if (std::string why = options.invalid_reason(); !why.empty()) throw std::invalid_argument("memetic: " + why);
-  const auto start = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-
+// The search itself, on the instance as given: the chosen routes (task indices) into `routes`, the rest of
+// the result but its SolveResult into `out`. False when no giant tour could be split onto the fleet.
+bool search(const Instance& instance, const TravelMatrices& travel, const MemeticOptions& options, Rng& rng,
+            Clock::time_point start, MemeticResult& out, Routes& routes, MethodRecord& method) {
   const std::optional<Objective> mission =
       needs_mission_timing(instance, options.objective) ? std::optional(options.objective) : std::nullopt;
   const SearchData data(instance, travel, options.granular_neighbours, mission);
 
-  MemeticResult out;
   // One island runs in this thread on the caller's generator, as the solver did before islands existed.
   std::vector<std::unique_ptr<Island>> single;
   std::optional<Archipelago> archipelago;
@@ -208,18 +205,40 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   out.restarts = found.restarts;
   const Individual* chosen = found.chosen;
 
-  MethodRecord method;
   set_method(method, "allocation", std::string("memetic"));
   options.record(method, "memetic.");
   set_method(method, "stop_reason", out.stop_reason);
   set_method(method, "memetic.iterations", out.iterations);
   set_method(method, "memetic.restarts", std::int64_t{out.restarts});
 
-  Routes routes(instance.vehicles().size());
+  routes.assign(instance.vehicles().size(), {});
   if (chosen)
     for (std::size_t v = 0; v < routes.size(); ++v)
       for (std::size_t node : chosen->routes[v]) routes[v].push_back(node - 1);
-  const std::string context = chosen ? "" : "memetic: no giant tour could be split onto the fleet";
+  return chosen != nullptr;
+}
+
+}  // namespace
+
+MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel, const MemeticOptions& options, Rng& rng) {
+  if (std::string why = options.invalid_reason(); !why.empty()) throw std::invalid_argument("memetic: " + why);
+  const auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+
+  MemeticResult out;
+  Routes routes;
+  MethodRecord method;
+  bool split = false;
+  if (instance.num_tasks() >= spatial_order_min_tasks) {
+    const std::vector<std::size_t> order = hilbert_order(instance);
+    const Reordered copy = reorder_tasks(instance, travel, order);
+    split = search(copy.instance, copy.travel, options, rng, start, out, routes, method);
+    for (auto& route : routes)
+      for (std::size_t& t : route) t = order[t];
+  } else {
+    split = search(instance, travel, options, rng, start, out, routes, method);
+  }
+  const std::string context = split ? "" : "memetic: no giant tour could be split onto the fleet";
   out.result = make_solve_result(instance, travel, std::move(routes), std::move(method), elapsed(), context, options.objective);
   if (out.result.status == PlanStatus::infeasible && out.stop_reason == "time_limit") out.result.status = PlanStatus::timeout;
   return out;

@@ -10,6 +10,7 @@ rescueplan_add_test(memetic_tests
   or_opt_test.cpp
   relocate_test.cpp
   resequence_route_test.cpp
+  spatial_order_test.cpp
   split_test.cpp
   swap_star_test.cpp
   swap_tasks_test.cpp
