@@ -64,6 +64,7 @@ int batch = 0, threads = -1;       // --batch N, --threads N: MemeticOptions::of
 std::int64_t restart_after = -1;    // --restart-after N: MemeticOptions::restart_after (else the default)
 std::int64_t fixed_offspring = 0;  // --offspring N: x, mission and large stop after N offspring instead of at time_s
 bool fingerprint = false;          // --fingerprint: print each run's fingerprint (below) to stderr
+bool curve = false;                // --curve: print each run's improvements (print_curve) to stderr
 Objective large_objective = Objective::makespan;  // --distance: large minimises total distance instead
 MemeticOptions bench_options() {
   MemeticOptions o;
@@ -107,6 +108,15 @@ void print_fingerprint(const std::string& label, int seed, const memetic::Memeti
                label.c_str(), seed, static_cast<long long>(m.iterations), m.restarts, m.result.cost.total_distance_m,
                m.result.cost.makespan_s, m.result.cost.weighted_latency_s, static_cast<unsigned long long>(routes.h),
                static_cast<unsigned long long>(curve.h), m.curve.size());
+}
+
+// With --curve, every improvement of the best feasible solution: when it came (offspring, seconds) and its
+// distance, so that two searches can be set side by side over the whole run and not at its end alone.
+void print_curve(const std::string& label, int seed, const memetic::MemeticResult& m) {
+  if (!curve) return;
+  for (const memetic::CurvePoint& p : m.curve)
+    std::fprintf(stderr, "curve %s seed=%d offspring=%lld time=%.2f distance=%.17g\n", label.c_str(), seed,
+                 static_cast<long long>(p.iteration), p.time_s, p.total_distance_m);
 }
 
 // A gap of -1e-13 % is rounding in the sums, not a run below the optimum; print it as 0.
@@ -417,6 +427,7 @@ void x_set(int seeds, double time_s, int max_n, int min_n) {
       Rng rng(static_cast<std::uint64_t>(seed));
       const memetic::MemeticResult m = memetic::run_memetic(inst, tm, o, rng);
       print_fingerprint(name, seed, m);
+      print_curve(name, seed, m);
       const double v = m.result.cost.total_distance_m;
       s.mean += v / seeds;
       s.best = std::min(s.best, v);
@@ -478,6 +489,7 @@ int main(int argc, char** argv) {
     else if (std::string(argv[k]) == "--restart-after" && k + 1 < argc) restart_after = std::stoll(argv[++k]);
     else if (std::string(argv[k]) == "--offspring" && k + 1 < argc) fixed_offspring = std::stoll(argv[++k]);
     else if (std::string(argv[k]) == "--fingerprint") fingerprint = true;
+    else if (std::string(argv[k]) == "--curve") curve = true;
     else if (std::string(argv[k]) == "--distance") large_objective = Objective::distance;
     else args.push_back(argv[k]);
   }
@@ -494,7 +506,7 @@ int main(int argc, char** argv) {
   else if (mode == "x") x_set(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1001, argc > 5 ? std::stoi(argv[5]) : 0);
   else if (mode == "large") large(seeds, time_s, argc > 4 ? std::stoi(argv[4]) : 1000);
   else {
-    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--islands N] [--batch N] [--threads N] [--restart-after N] [--offspring N] [--fingerprint] [--distance]\n");
+    std::fprintf(stderr, "usage: memetic_bench small|paper|cvrp|mtsp|mission|x|large [seeds] [time_s] [size] [--no-swap-star] [--islands N] [--batch N] [--threads N] [--restart-after N] [--offspring N] [--fingerprint] [--curve] [--distance]\n");
     return 2;
   }
   return 0;
