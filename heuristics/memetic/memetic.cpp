@@ -178,11 +178,13 @@ class Archipelago {
 
 // The search itself, on the instance as given: the chosen routes (task indices) into `routes`, the rest of
 // the result but its SolveResult into `out`. False when no giant tour could be split onto the fleet.
+// `tie_rank`: SearchData's.
 bool search(const Instance& instance, const TravelMatrices& travel, const MemeticOptions& options, Rng& rng,
-            Clock::time_point start, MemeticResult& out, Routes& routes, MethodRecord& method) {
+            Clock::time_point start, MemeticResult& out, Routes& routes, MethodRecord& method,
+            std::span<const std::size_t> tie_rank = {}) {
   const std::optional<Objective> mission =
       needs_mission_timing(instance, options.objective) ? std::optional(options.objective) : std::nullopt;
-  const SearchData data(instance, travel, options.granular_neighbours, mission);
+  const SearchData data(instance, travel, options.granular_neighbours, mission, tie_rank);
 
   // One island runs in this thread on the caller's generator, as the solver did before islands existed.
   std::vector<std::unique_ptr<Island>> single;
@@ -232,7 +234,11 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   if (instance.num_tasks() >= spatial_order_min_tasks) {
     const std::vector<std::size_t> order = hilbert_order(instance);
     const Reordered copy = reorder_tasks(instance, travel, order);
-    split = search(copy.instance, copy.travel, options, rng, start, out, routes, method);
+    // Equally close neighbours in the order of the instance's own numbering, so that the copy's neighbour
+    // lists are the instance's, renumbered: by the curve's index every tie leaned one way along the curve.
+    std::vector<std::size_t> tie_rank(order.size() + 1, 0);
+    for (std::size_t k = 0; k < order.size(); ++k) tie_rank[k + 1] = order[k] + 1;
+    split = search(copy.instance, copy.travel, options, rng, start, out, routes, method, tie_rank);
     for (auto& route : routes)
       for (std::size_t& t : route) t = order[t];
   } else {

@@ -5,11 +5,12 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <tuple>
 
 namespace rescueplan::heuristics::memetic {
 
 SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours,
-                       std::optional<Objective> mission)
+                       std::optional<Objective> mission, std::span<const std::size_t> tie_rank)
     : instance_(&instance), mission_(mission) {
   const std::size_t n = instance.num_tasks();
   demand_.assign(n + 1, 0.0);
@@ -62,14 +63,14 @@ SearchData::SearchData(const Instance& instance, const TravelMatrices& travel, i
   const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(std::max(neighbours, 0)), n > 0 ? n - 1 : 0);
   // The k nearest by (closeness, index): each closeness computed once and only the k kept sorted, which made
   // this a third of a second at 1,000 tasks with a full sort that recomputed both per comparison.
-  std::vector<std::pair<double, std::size_t>> others;
+  std::vector<std::tuple<double, std::size_t, std::size_t>> others;  // closeness, tie rank, node
   for (std::size_t i = 1; i <= n; ++i) {
     others.clear();
     for (std::size_t j = 1; j <= n; ++j)
-      if (j != i) others.emplace_back(closeness(i, j), j);
+      if (j != i) others.emplace_back(closeness(i, j), tie_rank.empty() ? j : tie_rank[j], j);
     std::partial_sort(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(k), others.end());
     neighbours_[i].reserve(k);
-    for (std::size_t q = 0; q < k; ++q) neighbours_[i].push_back(others[q].second);
+    for (std::size_t q = 0; q < k; ++q) neighbours_[i].push_back(std::get<2>(others[q]));
   }
 
   if (mission_) {

@@ -34,8 +34,10 @@ class SearchData {
   // `neighbours`: per task, that many nearest other tasks by the smaller of the kinds' distances.
   // `mission`: the objective when routes are timed by the mission model (heuristics/route_score.h,
   // needs_mission_timing): each route is then scored by its best cut into sorties (mission_route.h).
+  // `tie_rank`: per node, what orders equally close neighbours (empty: the node's own index), so that a
+  // search of a renumbered copy (spatial_order.h) takes ties as the instance's own numbering does.
   SearchData(const Instance& instance, const TravelMatrices& travel, int neighbours,
-             std::optional<Objective> mission = std::nullopt);
+             std::optional<Objective> mission = std::nullopt, std::span<const std::size_t> tie_rank = {});
 
   const Instance& instance() const { return *instance_; }
   bool mission() const { return mission_.has_value(); }

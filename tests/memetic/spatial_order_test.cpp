@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "heuristics/memetic/memetic.h"
+#include "heuristics/memetic/search_data.h"
 #include "memetic_fixtures.h"
 
 namespace rescueplan::heuristics::memetic {
@@ -80,9 +81,36 @@ TEST(SpatialOrder, ReorderedCopyListsTasksAndDistancesInThatOrder) {
   EXPECT_EQ(copy.instance.vehicles().size(), inst.vehicles().size());
 }
 
+// On a grid most neighbours are tied; given the instance's own numbering as the ranks of ties, the
+// renumbered copy's neighbour lists are the instance's, renumbered. By the copy's own indices they are not.
+TEST(SpatialOrder, TiesAmongNeighboursAreTakenAsTheInstanceNumbersThem) {
+  std::vector<geometry::Point> points;
+  for (int k = 0; k < 64; ++k) {
+    const int cell = (k * 37) % 64;
+    points.push_back({10.0 * (cell % 8), 10.0 * (cell / 8)});
+  }
+  const Instance inst = with_positions(testing::small_instance(1, 5, 2, 1), points);
+  const TravelMatrices tm = testing::euclidean(inst);
+  const std::vector<std::size_t> order = hilbert_order(inst);
+  const Reordered copy = reorder_tasks(inst, tm, order);
+  std::vector<std::size_t> rank(order.size() + 1, 0), node_of(order.size() + 1, 0);
+  for (std::size_t k = 0; k < order.size(); ++k) rank[k + 1] = node_of[k + 1] = order[k] + 1;
+  const SearchData original(inst, tm, 6), ranked(copy.instance, copy.travel, 6, std::nullopt, rank),
+      own(copy.instance, copy.travel, 6);
+  std::size_t differ = 0;
+  for (std::size_t k = 1; k <= order.size(); ++k) {
+    std::vector<std::size_t> back, own_back;
+    for (std::size_t v : ranked.neighbours(k)) back.push_back(node_of[v]);
+    for (std::size_t v : own.neighbours(k)) own_back.push_back(node_of[v]);
+    EXPECT_EQ(back, original.neighbours(node_of[k])) << "node " << k;
+    differ += own_back != original.neighbours(node_of[k]);
+  }
+  EXPECT_GT(differ, 0u);
+}
+
 // From spatial_order_min_tasks tasks the memetic searches the renumbered copy: its plan is the plan of the
-// copy (whose own order is already the curve's) with the tasks numbered back, and a valid plan of the
-// instance.
+// copy (whose own order is already the curve's, and whose distances have no ties) with the tasks numbered
+// back, and a valid plan of the instance.
 TEST(SpatialOrder, TheMemeticOnALargeInstanceIsTheSearchOfTheRenumberedCopy) {
   const Instance inst = testing::small_instance(5, static_cast<int>(spatial_order_min_tasks) + 20, 70, 35);
   const TravelMatrices tm = testing::euclidean(inst);
