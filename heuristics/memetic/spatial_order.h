@@ -4,9 +4,9 @@
 // them, the members of one route lie anywhere in a row, so each read is a cache line of its own; at 1,000
 // tasks a matrix is 8 MB, beyond the core's cache, and SWAP*'s insertion loop waited on memory most of its
 // time. Numbered along a Hilbert curve through their positions, tasks that are close in the plane are close
-// in the rows, and a route's legs share cache lines. The search runs on the renumbered copy and its routes
-// are numbered back; its plans are those of a search of the same instance with the tasks listed in that
-// order.
+// in the rows, and a route's legs share cache lines. The search runs on the renumbered copy, with ties
+// among equally close neighbours ranked by the instance's own numbering (SearchData's tie_rank), and its
+// routes are numbered back (run_memetic). The copy's matrices are a second n x n pair for the run's length.
 
 #include <cstddef>
 #include <span>
