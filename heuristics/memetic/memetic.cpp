@@ -176,12 +176,11 @@ class Archipelago {
   std::vector<std::unique_ptr<Island>> islands_;
 };
 
-// The search itself, on the instance as given: the chosen routes (task indices) into `routes`, the rest of
-// the result but its SolveResult into `out`. False when no giant tour could be split onto the fleet.
-// `tie_rank`: SearchData's.
-bool search(const Instance& instance, const TravelMatrices& travel, const MemeticOptions& options, Rng& rng,
-            Clock::time_point start, MemeticResult& out, Routes& routes, MethodRecord& method,
-            std::span<const std::size_t> tie_rank = {}) {
+// The search itself, on the instance as given: the chosen routes (task indices), or nothing when no giant tour
+// could be split onto the fleet; the curve, counts and stop reason into `out`. `tie_rank`: SearchData's.
+std::optional<Routes> search(const Instance& instance, const TravelMatrices& travel, const MemeticOptions& options,
+                             Rng& rng, Clock::time_point start, MemeticResult& out,
+                             std::span<const std::size_t> tie_rank = {}) {
   const std::optional<Objective> mission =
       needs_mission_timing(instance, options.objective) ? std::optional(options.objective) : std::nullopt;
   const SearchData data(instance, travel, options.granular_neighbours, mission, tie_rank);
@@ -205,19 +204,11 @@ bool search(const Instance& instance, const TravelMatrices& travel, const Memeti
   out.iterations = found.iterations;
   out.first_offspring_s = found.first_offspring_s;
   out.restarts = found.restarts;
-  const Individual* chosen = found.chosen;
-
-  set_method(method, "allocation", std::string("memetic"));
-  options.record(method, "memetic.");
-  set_method(method, "stop_reason", out.stop_reason);
-  set_method(method, "memetic.iterations", out.iterations);
-  set_method(method, "memetic.restarts", std::int64_t{out.restarts});
-
-  routes.assign(instance.vehicles().size(), {});
-  if (chosen)
-    for (std::size_t v = 0; v < routes.size(); ++v)
-      for (std::size_t node : chosen->routes[v]) routes[v].push_back(node - 1);
-  return chosen != nullptr;
+  if (!found.chosen) return std::nullopt;
+  Routes routes(instance.vehicles().size());
+  for (std::size_t v = 0; v < routes.size(); ++v)
+    for (std::size_t node : found.chosen->routes[v]) routes[v].push_back(node - 1);
+  return routes;
 }
 
 }  // namespace
@@ -228,23 +219,27 @@ MemeticResult run_memetic(const Instance& instance, const TravelMatrices& travel
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
   MemeticResult out;
-  Routes routes;
-  MethodRecord method;
-  bool split = false;
+  std::optional<Routes> found;
   if (instance.num_tasks() >= spatial_order_min_tasks) {
-    const std::vector<std::size_t> order = hilbert_order(instance);
-    const Reordered copy = reorder_tasks(instance, travel, order);
+    const Reordered copy = reorder_tasks(instance, travel, hilbert_order(instance));
     // Equally close neighbours in the order of the instance's own numbering, so that the copy's neighbour
     // lists are the instance's, renumbered: by the curve's index every tie leaned one way along the curve.
-    std::vector<std::size_t> tie_rank(order.size() + 1, 0);
-    for (std::size_t k = 0; k < order.size(); ++k) tie_rank[k + 1] = order[k] + 1;
-    split = search(copy.instance, copy.travel, options, rng, start, out, routes, method, tie_rank);
-    for (auto& route : routes)
-      for (std::size_t& t : route) t = order[t];
+    found = search(copy.instance, copy.travel, options, rng, start, out, copy.original_node);
+    if (found)
+      for (auto& route : *found)
+        for (std::size_t& t : route) t = copy.original_node[t + 1] - 1;
   } else {
-    split = search(instance, travel, options, rng, start, out, routes, method);
+    found = search(instance, travel, options, rng, start, out);
   }
-  const std::string context = split ? "" : "memetic: no giant tour could be split onto the fleet";
+
+  MethodRecord method;
+  set_method(method, "allocation", std::string("memetic"));
+  options.record(method, "memetic.");
+  set_method(method, "stop_reason", out.stop_reason);
+  set_method(method, "memetic.iterations", out.iterations);
+  set_method(method, "memetic.restarts", std::int64_t{out.restarts});
+  const std::string context = found ? "" : "memetic: no giant tour could be split onto the fleet";
+  Routes routes = found ? std::move(*found) : Routes(instance.vehicles().size());
   out.result = make_solve_result(instance, travel, std::move(routes), std::move(method), elapsed(), context, options.objective);
   if (out.result.status == PlanStatus::infeasible && out.stop_reason == "time_limit") out.result.status = PlanStatus::timeout;
   return out;

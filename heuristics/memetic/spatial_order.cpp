@@ -68,7 +68,8 @@ Reordered reorder_tasks(const Instance& instance, const TravelMatrices& travel, 
   std::vector<std::size_t> node_of(order.size() + 1, 0);
   for (std::size_t k = 0; k < order.size(); ++k) node_of[k + 1] = order[k] + 1;
   if (data.fixed_distances) data.fixed_distances->matrix = reorder(data.fixed_distances->matrix, node_of);
-  return {Instance(std::move(data)), {reorder(travel.air, node_of), reorder(travel.ground, node_of)}};
+  TravelMatrices matrices{reorder(travel.air, node_of), reorder(travel.ground, node_of)};
+  return {Instance(std::move(data)), std::move(matrices), std::move(node_of)};
 }
 
 }  // namespace rescueplan::heuristics::memetic

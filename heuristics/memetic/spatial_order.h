@@ -30,6 +30,7 @@ std::vector<std::size_t> hilbert_order(const Instance& instance);
 struct Reordered {
   Instance instance;
   TravelMatrices travel;
+  std::vector<std::size_t> original_node;  // per node of the copy (0 the base), the original's node
 };
 Reordered reorder_tasks(const Instance& instance, const TravelMatrices& travel, std::span<const std::size_t> order);
 

@@ -73,6 +73,8 @@ TEST(SpatialOrder, ReorderedCopyListsTasksAndDistancesInThatOrder) {
   ASSERT_EQ(copy.instance.num_tasks(), inst.num_tasks());
   auto node = [&](std::size_t k) { return k == 0 ? 0 : order[k - 1] + 1; };
   for (std::size_t k = 0; k < order.size(); ++k) EXPECT_EQ(copy.instance.tasks()[k].id, inst.tasks()[order[k]].id);
+  ASSERT_EQ(copy.original_node.size(), order.size() + 1);
+  for (std::size_t i = 0; i <= order.size(); ++i) EXPECT_EQ(copy.original_node[i], node(i));
   for (std::size_t i = 0; i <= order.size(); ++i)
     for (std::size_t j = 0; j <= order.size(); ++j) {
       EXPECT_EQ(copy.travel.air(i, j), tm.air(node(i), node(j)));
