@@ -19,7 +19,10 @@
 // many offspring too); --fingerprint: x, mission and large also print, per run, to stderr, the offspring, the
 // result's exact costs and a hash of its routes and of its best-so-far curve (without the times), so that
 // a change meant to keep the search's trajectory can be checked with cmp on a fixed amount of work;
-// --distance: large minimises total distance (a mixed fleet under that objective), not the makespan.
+// --curve: x also prints, per run, to stderr, every improvement of the best feasible solution (offspring,
+// seconds, distance), to compare two searches over the whole run; --restart-after N:
+// MemeticOptions::restart_after; --distance: large minimises total distance (a mixed fleet under that
+// objective), not the makespan.
 
 #include <algorithm>
 #include <chrono>
