@@ -89,8 +89,10 @@ TEST_F(WholeCommandTimeLimit, TheMemeticWithoutSmoothingEndsWithinTheLimit) {
 TEST_F(TimeLimit, MemeticStopsAtTheLimit) {
   const double limit_s = 3.0;
   const std::string plan = (dir / "plan.json").string();
-  const double wall_s = timed({"solve", kFeasible30, "--allocation", "memetic", "--time-limit", "3", "--smooth",
-                               "none", "--out", plan});
+  // Only the limit may stop it: a quick machine makes the default stall (4,000 offspring without a better
+  // plan) on these 30 tasks in under 3 s, and the run then ends by that instead.
+  const double wall_s = timed({"solve", kFeasible30, "--allocation", "memetic", "--time-limit", "3", "--memetic-iterations",
+                               "100000000", "--memetic-stall", "100000000", "--smooth", "none", "--out", plan});
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_LE(wall_s, 1.1 * limit_s + setup_allowance_s);
   const json p = json::parse(slurp(plan));
