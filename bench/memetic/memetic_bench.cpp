@@ -10,7 +10,8 @@
 //   memetic_bench large [seeds] [time_s] [tasks] a generated scenario (tasks, 0.32 x tasks UAVs, 0.16 x tasks
 //                                          UGVs, 80 obstacles, seed 1), makespan (--distance: total distance): wall time, offspring, when
 //                                          the first offspring came
-// Seeds are 1..seeds; the Rng of a run is Rng(seed). --no-swap-star anywhere: the memetic without SWAP*;
+// Seeds are 1..seeds (--first-seed N: the x set's are N..N + seeds - 1, to add seeds to a table); the Rng
+// of a run is Rng(seed). --no-swap-star anywhere: the memetic without SWAP*;
 // --islands N anywhere: N islands in parallel (docs/heuristics.md, "Islands"); --batch N, --threads N:
 // offspring per batch and threads that educate it (docs/heuristics.md, "Offspring in batches"; the
 // defaults otherwise); --offspring N: the x set and
@@ -64,6 +65,7 @@ const std::string benchmarks = std::string(std::getenv("RESCUEPLAN_SHARED") ? st
 bool use_swap_star = true;
 int islands = 1;
 int batch = 0, threads = -1;       // --batch N, --threads N: MemeticOptions::offspring_batch, threads (else defaults)
+int first_seed = 1;                 // --first-seed N: the x set's seeds are N..N + seeds - 1
 std::int64_t restart_after = -1;    // --restart-after N: MemeticOptions::restart_after (else the default)
 std::int64_t fixed_offspring = 0;  // --offspring N: x, mission and large stop after N offspring instead of at time_s
 bool fingerprint = false;          // --fingerprint: print each run's fingerprint (below) to stderr
@@ -418,7 +420,7 @@ void x_set(int seeds, double time_s, int max_n, int min_n) {
     const double bk = known.at(std::string(name) + "/cvrp/unlimited");
     Stats s;
     double offspring = 0.0;
-    for (int seed = 1; seed <= seeds; ++seed) {
+    for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       MemeticOptions o = bench_options();
       o.objective = Objective::distance;
       o.time_limit_s = time_s;
@@ -489,6 +491,7 @@ int main(int argc, char** argv) {
     else if (std::string(argv[k]) == "--islands" && k + 1 < argc) islands = std::stoi(argv[++k]);
     else if (std::string(argv[k]) == "--batch" && k + 1 < argc) batch = std::stoi(argv[++k]);
     else if (std::string(argv[k]) == "--threads" && k + 1 < argc) threads = std::stoi(argv[++k]);
+    else if (std::string(argv[k]) == "--first-seed" && k + 1 < argc) first_seed = std::stoi(argv[++k]);
     else if (std::string(argv[k]) == "--restart-after" && k + 1 < argc) restart_after = std::stoll(argv[++k]);
     else if (std::string(argv[k]) == "--offspring" && k + 1 < argc) fixed_offspring = std::stoll(argv[++k]);
     else if (std::string(argv[k]) == "--fingerprint") fingerprint = true;
