@@ -79,6 +79,11 @@ class Search {
       if (attempt(ru, rv, [&] { return two_opt_star_.evaluate(s_, ce_, ru, i - 1, rv, j - 1, threshold_); },
                   [&] { two_opt_star_.apply(s_, ru, i - 1, rv, j - 1); }))
         return true;
+      // u followed by v, both heads reversed into one route and both tails into the other (two_opt_star.h).
+      // The paper model's: its O(1) change is exact there; the mission model re-scores every try.
+      if (!wide && attempt(ru, rv, [&] { return two_opt_star_.evaluate_reversed(s_, ce_, ru, i, rv, j, threshold_); },
+                           [&] { two_opt_star_.apply_reversed(s_, ru, i, rv, j); }))
+        return true;
     }
     return false;
   }

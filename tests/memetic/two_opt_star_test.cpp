@@ -21,5 +21,30 @@ TEST(TwoOptStar, EvaluateEqualsCostChangeOfApply) {
   });
 }
 
+// The reversed form, the same way: every position pair of random routes, across the two kinds.
+TEST(TwoOptStar, ReversedEvaluateEqualsCostChangeOfApply) {
+  testing::check_evaluate_matches_apply([](SearchSolution& s, const CostEvaluator& ce, Rng& rng) -> std::optional<double> {
+    const std::size_t ru = rng.below(std::uint64_t{s.num_routes()});
+    const std::size_t rv = rng.below(std::uint64_t{s.num_routes()});
+    if (ru == rv) return std::nullopt;
+    const std::size_t i = rng.below(std::uint64_t{s.route(ru).size() + 1});
+    const std::size_t j = rng.below(std::uint64_t{s.route(rv).size() + 1});
+    const double delta = TwoOptStar{}.evaluate_reversed(s, ce, ru, i, rv, j);
+    TwoOptStar{}.apply_reversed(s, ru, i, rv, j);
+    return delta;
+  });
+}
+
+// It joins u to v: route ru ends ..., u, v, v's predecessors, and route rv starts with ru's last task.
+TEST(TwoOptStar, ReversedJoinsTheTwoTasksAndReversesBothHalves) {
+  const Instance inst = testing::small_instance(3, 8, 3, 2);
+  const TravelMatrices tm = testing::euclidean(inst);
+  const SearchData data(inst, tm, 4);
+  SearchSolution s(data, {{1, 2, 3, 4}, {5, 6, 7, 8}, {}, {}, {}});
+  TwoOptStar{}.apply_reversed(s, 0, 2, 1, 3);  // u = 2, v = 7
+  EXPECT_EQ(s.tasks_of(0), (std::vector<std::size_t>{1, 2, 7, 6, 5}));
+  EXPECT_EQ(s.tasks_of(1), (std::vector<std::size_t>{4, 3, 8}));
+}
+
 }  // namespace
 }  // namespace rescueplan::heuristics::memetic
