@@ -182,7 +182,8 @@ TEST(LocalSearch, RunningTotalsMatchAFreshSolutionAfterManyMoves) {
 // The local search skips pairs whose routes no move changed since the task's last search (local_search.h);
 // under makespan a change of the longest routes elsewhere can make a rejected move improving, so the skip
 // also waits for the three longest routes to stand still. At the end no Relocate or SwapTasks move between
-// a task and one of its neighbours may improve the makespan cost: the search stopped at a true local optimum.
+// a task and one of its neighbours may improve the makespan cost (the moves the paper model tries: u after v,
+// u before v where v is first, the swap): the search stopped at a true local optimum.
 TEST(LocalSearch, MakespanSearchEndsWithNoImprovingGranularMove) {
   int checked = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
@@ -201,7 +202,11 @@ TEST(LocalSearch, MakespanSearchEndsWithNoImprovingGranularMove) {
         for (std::size_t v : data.neighbours(u)) {
           const std::size_t ru = s.route_of(u), i = s.position_of(u), rv = s.route_of(v), j = s.position_of(v);
           EXPECT_GE(Relocate{}.evaluate(s, ce, ru, i, rv, j), threshold) << "seed " << seed << " u " << u << " v " << v;
-          EXPECT_GE(Relocate{}.evaluate(s, ce, ru, i, rv, j - 1), threshold) << "seed " << seed << " u " << u << " v " << v;
+          // Before v only where v is first: elsewhere that is "after v's predecessor", tried only when the
+          // predecessor is one of u's neighbours (local_search.cpp, try_pair).
+          if (j == 1) {
+            EXPECT_GE(Relocate{}.evaluate(s, ce, ru, i, rv, j - 1), threshold) << "seed " << seed << " u " << u << " v " << v;
+          }
           EXPECT_GE(SwapTasks{}.evaluate(s, ce, ru, i, rv, j), threshold) << "seed " << seed << " u " << u << " v " << v;
           ++checked;
         }
