@@ -84,6 +84,16 @@ class Search {
       if (!wide && attempt(ru, rv, [&] { return two_opt_star_.evaluate_reversed(s_, ce_, ru, i, rv, j, threshold_); },
                            [&] { two_opt_star_.apply_reversed(s_, ru, i, rv, j); }))
         return true;
+      // Where v is first, both forms once more with v's predecessor, the base, in v's place (as HGS-CVRP
+      // does): u ends its route and v's route leaves the base into u's tail, reversed or not, then runs on.
+      if (!wide && j == 1) {
+        if (attempt(ru, rv, [&] { return two_opt_star_.evaluate_reversed(s_, ce_, ru, i, rv, 0, threshold_); },
+                    [&] { two_opt_star_.apply_reversed(s_, ru, i, rv, 0); }))
+          return true;
+        if (attempt(ru, rv, [&] { return two_opt_star_.evaluate(s_, ce_, ru, i, rv, 0, threshold_); },
+                    [&] { two_opt_star_.apply(s_, ru, i, rv, 0); }))
+          return true;
+      }
     }
     return false;
   }

@@ -183,7 +183,7 @@ TEST(LocalSearch, RunningTotalsMatchAFreshSolutionAfterManyMoves) {
 // under makespan a change of the longest routes elsewhere can make a rejected move improving, so the skip
 // also waits for the three longest routes to stand still. At the end no Relocate or SwapTasks move between
 // a task and one of its neighbours may improve the makespan cost (the moves the paper model tries: u after v,
-// u before v where v is first, the swap): the search stopped at a true local optimum.
+// u before v where v is first, the swap, the 2-opt* forms): the search stopped at a true local optimum.
 TEST(LocalSearch, MakespanSearchEndsWithNoImprovingGranularMove) {
   int checked = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
@@ -208,6 +208,15 @@ TEST(LocalSearch, MakespanSearchEndsWithNoImprovingGranularMove) {
             EXPECT_GE(Relocate{}.evaluate(s, ce, ru, i, rv, j - 1), threshold) << "seed " << seed << " u " << u << " v " << v;
           }
           EXPECT_GE(SwapTasks{}.evaluate(s, ce, ru, i, rv, j), threshold) << "seed " << seed << " u " << u << " v " << v;
+          if (ru != rv) {  // both 2-opt* forms, and with the base in v's place where v is first
+            EXPECT_GE(TwoOptStar{}.evaluate(s, ce, ru, i, rv, j), threshold) << "seed " << seed << " u " << u << " v " << v;
+            EXPECT_GE(TwoOptStar{}.evaluate(s, ce, ru, i - 1, rv, j - 1), threshold) << "seed " << seed << " u " << u << " v " << v;
+            EXPECT_GE(TwoOptStar{}.evaluate_reversed(s, ce, ru, i, rv, j), threshold) << "seed " << seed << " u " << u << " v " << v;
+            if (j == 1) {
+              EXPECT_GE(TwoOptStar{}.evaluate(s, ce, ru, i, rv, 0), threshold) << "seed " << seed << " u " << u << " v " << v;
+              EXPECT_GE(TwoOptStar{}.evaluate_reversed(s, ce, ru, i, rv, 0), threshold) << "seed " << seed << " u " << u << " v " << v;
+            }
+          }
           ++checked;
         }
     }
