@@ -181,9 +181,9 @@ TEST(LocalSearch, RunningTotalsMatchAFreshSolutionAfterManyMoves) {
 
 // The local search skips pairs whose routes no move changed since the task's last search (local_search.h);
 // under makespan a change of the longest routes elsewhere can make a rejected move improving, so the skip
-// also waits for the three longest routes to stand still. At the end no Relocate or SwapTasks move between
-// a task and one of its neighbours may improve the makespan cost (the moves the paper model tries: u after v,
-// u before v where v is first, the swap, the 2-opt* forms): the search stopped at a true local optimum.
+// also waits for the three longest routes to stand still. At the end no move between a task and one of its
+// neighbours of those the paper model tries (u after v, u before v where v is first, the swap, the 2-opt*
+// forms) may improve the makespan cost: the search stopped at a true local optimum.
 TEST(LocalSearch, MakespanSearchEndsWithNoImprovingGranularMove) {
   int checked = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
