@@ -17,22 +17,34 @@ class TwoOptStar {
  public:
   // Change of cost; when it is not below `limit`, any value not below it may be returned instead.
   double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
-                  std::size_t j, double limit = no_limit) const;
-  void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const;
+                  std::size_t j, double limit = no_limit) const {
+    return change(s, ce, ru, i, rv, j, false, limit);
+  }
+  void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {
+    make(s, ru, i, rv, j, false);
+  }
   // The reversed form, same arguments.
   double evaluate_reversed(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
-                           std::size_t rv, std::size_t j, double limit = no_limit) const;
-  void apply_reversed(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const;
+                           std::size_t rv, std::size_t j, double limit = no_limit) const {
+    return change(s, ce, ru, i, rv, j, true, limit);
+  }
+  void apply_reversed(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {
+    make(s, ru, i, rv, j, true);
+  }
 
  private:
+  double change(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
+                std::size_t j, bool reversed, double limit) const;
+  void make(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j, bool reversed) const;
+
   mutable std::vector<std::size_t> ta_, tb_;  // apply's routes, kept so that their storage is reused
 };
 
 // Inline: the local search evaluates millions of moves, almost all rejected, and a call with this many
 // arguments cost about as much as the evaluation's own arithmetic.
 
-inline double TwoOptStar::evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
-                            std::size_t rv, std::size_t j, double limit) const {
+inline double TwoOptStar::change(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
+                                 std::size_t rv, std::size_t j, bool reversed, double limit) const {
   if (ru == rv) return 0.0;
   const SearchRoute& a = s.route(ru);
   const SearchRoute& b = s.route(rv);
@@ -40,34 +52,24 @@ inline double TwoOptStar::evaluate(const SearchSolution& s, const CostEvaluator&
   const DistanceMatrix& ma = a.matrix();
   const DistanceMatrix& mb = b.matrix();
   RouteStats sa, sb;
-  sa.length_m = a.fwd[i] + ma(a.nodes[i], b.nodes[j + 1]) + b.segment_length(j + 1, lb, ma, false);
-  sb.length_m = b.fwd[j] + mb(b.nodes[j], a.nodes[i + 1]) + a.segment_length(i + 1, la, mb, false);
+  if (reversed) {  // ru: a's head, then b's head backwards; rv: a's tail backwards, then b's tail
+    sa.length_m = a.fwd[i] + ma(a.nodes[i], b.nodes[j]) + b.segment_length(0, j, ma, true);
+    sb.length_m = a.segment_length(i + 1, la, mb, true) + mb(a.nodes[i + 1], b.nodes[j + 1]) +
+                  b.segment_length(j + 1, lb, mb, false);
+  } else {  // the tails exchanged
+    sa.length_m = a.fwd[i] + ma(a.nodes[i], b.nodes[j + 1]) + b.segment_length(j + 1, lb, ma, false);
+    sb.length_m = b.fwd[j] + mb(b.nodes[j], a.nodes[i + 1]) + a.segment_length(i + 1, la, mb, false);
+  }
   // Most moves are settled by their lengths alone, before the loads are summed.
   if (const double bound = s.settling_bound(ce, limit, ru, sa.length_m, rv, sb.length_m); !std::isnan(bound)) return bound;
-  sa.load_kg = a.load[i] + b.segment_load(j + 1, lb);
-  sb.load_kg = b.load[j] + a.segment_load(i + 1, la);
-  sa.service_s = a.service[i] + b.segment_service(j + 1, lb);
-  sb.service_s = b.service[j] + a.segment_service(i + 1, la);
+  // Route ru keeps a's head and takes b's head (reversed form) or b's tail; rv has the other two parts.
+  const double b_head_load = b.load[j], b_tail_load = b.segment_load(j + 1, lb);
+  const double b_head_service = b.service[j], b_tail_service = b.segment_service(j + 1, lb);
+  sa.load_kg = a.load[i] + (reversed ? b_head_load : b_tail_load);
+  sb.load_kg = a.segment_load(i + 1, la) + (reversed ? b_tail_load : b_head_load);
+  sa.service_s = a.service[i] + (reversed ? b_head_service : b_tail_service);
+  sb.service_s = a.segment_service(i + 1, la) + (reversed ? b_tail_service : b_head_service);
   return s.delta(ce, ru, sa, rv, sb);  // the bound above did not settle it
-}
-
-inline double TwoOptStar::evaluate_reversed(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru,
-                                           std::size_t i, std::size_t rv, std::size_t j, double limit) const {
-  if (ru == rv) return 0.0;
-  const SearchRoute& a = s.route(ru);
-  const SearchRoute& b = s.route(rv);
-  const std::size_t la = a.nodes.size() - 1, lb = b.nodes.size() - 1;  // index of the closing base
-  const DistanceMatrix& ma = a.matrix();
-  const DistanceMatrix& mb = b.matrix();
-  RouteStats sa, sb;
-  sa.length_m = a.fwd[i] + ma(a.nodes[i], b.nodes[j]) + b.segment_length(0, j, ma, true);
-  sb.length_m = a.segment_length(i + 1, la, mb, true) + mb(a.nodes[i + 1], b.nodes[j + 1]) + b.segment_length(j + 1, lb, mb, false);
-  if (const double bound = s.settling_bound(ce, limit, ru, sa.length_m, rv, sb.length_m); !std::isnan(bound)) return bound;
-  sa.load_kg = a.load[i] + b.load[j];
-  sb.load_kg = a.segment_load(i + 1, la) + b.segment_load(j + 1, lb);
-  sa.service_s = a.service[i] + b.service[j];
-  sb.service_s = a.segment_service(i + 1, la) + b.segment_service(j + 1, lb);
-  return s.delta(ce, ru, sa, rv, sb);
 }
 
 }  // namespace rescueplan::heuristics::memetic

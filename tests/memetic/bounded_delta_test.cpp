@@ -62,24 +62,16 @@ std::vector<std::pair<const char*, MoveMaker>> operators() {
       return TwoOpt{}.evaluate(x, ce, r, i, j, limit);
     };
   });
-  out.emplace_back("2-opt*", [](const SearchSolution& s, Rng& rng) -> Evaluation {
-    const std::size_t ru = rng.below(std::uint64_t{s.num_routes()});
-    const std::size_t rv = rng.below(std::uint64_t{s.num_routes()});
-    const std::size_t i = rng.below(std::uint64_t{s.route(ru).size() + 1});
-    const std::size_t j = rng.below(std::uint64_t{s.route(rv).size() + 1});
-    return [=](const SearchSolution& x, const CostEvaluator& ce, double limit) {
-      return TwoOptStar{}.evaluate(x, ce, ru, i, rv, j, limit);
-    };
-  });
-  out.emplace_back("2-opt* reversed", [](const SearchSolution& s, Rng& rng) -> Evaluation {
-    const std::size_t ru = rng.below(std::uint64_t{s.num_routes()});
-    const std::size_t rv = rng.below(std::uint64_t{s.num_routes()});
-    const std::size_t i = rng.below(std::uint64_t{s.route(ru).size() + 1});
-    const std::size_t j = rng.below(std::uint64_t{s.route(rv).size() + 1});
-    return [=](const SearchSolution& x, const CostEvaluator& ce, double limit) {
-      return TwoOptStar{}.evaluate_reversed(x, ce, ru, i, rv, j, limit);
-    };
-  });
+  for (bool reversed : {false, true})
+    out.emplace_back(reversed ? "2-opt* reversed" : "2-opt*", [reversed](const SearchSolution& s, Rng& rng) -> Evaluation {
+      const std::size_t ru = rng.below(std::uint64_t{s.num_routes()});
+      const std::size_t rv = rng.below(std::uint64_t{s.num_routes()});
+      const std::size_t i = rng.below(std::uint64_t{s.route(ru).size() + 1});
+      const std::size_t j = rng.below(std::uint64_t{s.route(rv).size() + 1});
+      return [=](const SearchSolution& x, const CostEvaluator& ce, double limit) {
+        return reversed ? TwoOptStar{}.evaluate_reversed(x, ce, ru, i, rv, j, limit) : TwoOptStar{}.evaluate(x, ce, ru, i, rv, j, limit);
+      };
+    });
   out.emplace_back("transfer", [](const SearchSolution& s, Rng& rng) -> Evaluation {
     const auto [ru, i] = testing::random_task(s, rng);
     const std::size_t rv = rng.below(std::uint64_t{s.num_routes()});

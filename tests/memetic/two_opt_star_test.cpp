@@ -7,32 +7,39 @@
 namespace rescueplan::heuristics::memetic {
 namespace {
 
-// Tails moved between a UAV and a UGV are measured by the receiving kind's matrix.
-TEST(TwoOptStar, EvaluateEqualsCostChangeOfApply) {
-  testing::check_evaluate_matches_apply([](SearchSolution& s, const CostEvaluator& ce, Rng& rng) -> std::optional<double> {
+// Every position pair of random routes, across the two kinds: tails moved between a UAV and a UGV are
+// measured by the receiving kind's matrix.
+void expect_evaluate_matches_apply(bool reversed) {
+  testing::check_evaluate_matches_apply([reversed](SearchSolution& s, const CostEvaluator& ce, Rng& rng) -> std::optional<double> {
     const std::size_t ru = rng.below(std::uint64_t{s.num_routes()});
     const std::size_t rv = rng.below(std::uint64_t{s.num_routes()});
     if (ru == rv) return std::nullopt;
     const std::size_t i = rng.below(std::uint64_t{s.route(ru).size() + 1});
     const std::size_t j = rng.below(std::uint64_t{s.route(rv).size() + 1});
-    const double delta = TwoOptStar{}.evaluate(s, ce, ru, i, rv, j);
-    TwoOptStar{}.apply(s, ru, i, rv, j);
+    const TwoOptStar move;
+    const double delta = reversed ? move.evaluate_reversed(s, ce, ru, i, rv, j) : move.evaluate(s, ce, ru, i, rv, j);
+    if (reversed) {
+      move.apply_reversed(s, ru, i, rv, j);
+    } else {
+      move.apply(s, ru, i, rv, j);
+    }
     return delta;
   });
 }
 
-// The reversed form, the same way: every position pair of random routes, across the two kinds.
-TEST(TwoOptStar, ReversedEvaluateEqualsCostChangeOfApply) {
-  testing::check_evaluate_matches_apply([](SearchSolution& s, const CostEvaluator& ce, Rng& rng) -> std::optional<double> {
-    const std::size_t ru = rng.below(std::uint64_t{s.num_routes()});
-    const std::size_t rv = rng.below(std::uint64_t{s.num_routes()});
-    if (ru == rv) return std::nullopt;
-    const std::size_t i = rng.below(std::uint64_t{s.route(ru).size() + 1});
-    const std::size_t j = rng.below(std::uint64_t{s.route(rv).size() + 1});
-    const double delta = TwoOptStar{}.evaluate_reversed(s, ce, ru, i, rv, j);
-    TwoOptStar{}.apply_reversed(s, ru, i, rv, j);
-    return delta;
-  });
+TEST(TwoOptStar, EvaluateEqualsCostChangeOfApply) { expect_evaluate_matches_apply(false); }
+
+TEST(TwoOptStar, ReversedEvaluateEqualsCostChangeOfApply) { expect_evaluate_matches_apply(true); }
+
+// The tails exchanged: route ru ends ..., u, v's successors, and route rv ..., v, u's successors.
+TEST(TwoOptStar, ExchangesTheTails) {
+  const Instance inst = testing::small_instance(3, 8, 3, 2);
+  const TravelMatrices tm = testing::euclidean(inst);
+  const SearchData data(inst, tm, 4);
+  SearchSolution s(data, {{1, 2, 3, 4}, {5, 6, 7, 8}, {}, {}, {}});
+  TwoOptStar{}.apply(s, 0, 2, 1, 3);  // u = 2, v = 7
+  EXPECT_EQ(s.tasks_of(0), (std::vector<std::size_t>{1, 2, 8}));
+  EXPECT_EQ(s.tasks_of(1), (std::vector<std::size_t>{5, 6, 7, 3, 4}));
 }
 
 // It joins u to v: route ru ends ..., u, v, v's predecessors, and route rv starts with ru's last task.
