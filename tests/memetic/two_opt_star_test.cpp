@@ -31,24 +31,27 @@ TEST(TwoOptStar, EvaluateEqualsCostChangeOfApply) { expect_evaluate_matches_appl
 
 TEST(TwoOptStar, ReversedEvaluateEqualsCostChangeOfApply) { expect_evaluate_matches_apply(true); }
 
-// The tails exchanged: route ru ends ..., u, v's successors, and route rv ..., v, u's successors.
-TEST(TwoOptStar, ExchangesTheTails) {
+// Two routes of four tasks on a small instance; the moves below join u = 2 (route 0, position 2) and
+// v = 7 (route 1, position 3).
+class TwoRoutes : public ::testing::Test {
+ protected:
   const Instance inst = testing::small_instance(3, 8, 3, 2);
   const TravelMatrices tm = testing::euclidean(inst);
-  const SearchData data(inst, tm, 4);
-  SearchSolution s(data, {{1, 2, 3, 4}, {5, 6, 7, 8}, {}, {}, {}});
-  TwoOptStar{}.apply(s, 0, 2, 1, 3);  // u = 2, v = 7
+  const SearchData data{inst, tm, 4};
+  SearchSolution s{data, {{1, 2, 3, 4}, {5, 6, 7, 8}, {}, {}, {}}};
+};
+
+// The tails exchanged: route ru ends ..., u, v's successors, and route rv ..., v, u's successors.
+TEST_F(TwoRoutes, TailExchange) {
+  TwoOptStar{}.apply(s, 0, 2, 1, 3);
   EXPECT_EQ(s.tasks_of(0), (std::vector<std::size_t>{1, 2, 8}));
   EXPECT_EQ(s.tasks_of(1), (std::vector<std::size_t>{5, 6, 7, 3, 4}));
 }
 
-// It joins u to v: route ru ends ..., u, v, v's predecessors, and route rv starts with ru's last task.
-TEST(TwoOptStar, ReversedJoinsTheTwoTasksAndReversesBothHalves) {
-  const Instance inst = testing::small_instance(3, 8, 3, 2);
-  const TravelMatrices tm = testing::euclidean(inst);
-  const SearchData data(inst, tm, 4);
-  SearchSolution s(data, {{1, 2, 3, 4}, {5, 6, 7, 8}, {}, {}, {}});
-  TwoOptStar{}.apply_reversed(s, 0, 2, 1, 3);  // u = 2, v = 7
+// The reversed form joins u to v: route ru ends ..., u, v, v's predecessors, and route rv starts with ru's
+// last task.
+TEST_F(TwoRoutes, ReversedJoinsTheTwoTasksAndReversesBothHalves) {
+  TwoOptStar{}.apply_reversed(s, 0, 2, 1, 3);
   EXPECT_EQ(s.tasks_of(0), (std::vector<std::size_t>{1, 2, 7, 6, 5}));
   EXPECT_EQ(s.tasks_of(1), (std::vector<std::size_t>{4, 3, 8}));
 }
