@@ -42,4 +42,13 @@ class DistanceMatrix {
   std::vector<double> values_;
 };
 
+// The matrix with its points listed in `order` (indices into m): entry (i, j) is m(order[i], order[j]), for
+// a permutation or a selection of m's points.
+inline DistanceMatrix permuted(const DistanceMatrix& m, std::span<const std::size_t> order) {
+  DistanceMatrix out(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = 0; j < order.size(); ++j) out(i, j) = m(order[i], order[j]);
+  return out;
+}
+
 }  // namespace rescueplan

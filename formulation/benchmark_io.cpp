@@ -328,10 +328,7 @@ Instance read_benchmark(const std::filesystem::path& path, const BenchmarkOption
   std::vector<std::size_t> order{depot};
   for (std::size_t i = 0; i < n; ++i)
     if (i != depot) order.push_back(i);
-  DistanceMatrix reordered(n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) reordered(i, j) = fixed.matrix(order[i], order[j]);
-  fixed.matrix = std::move(reordered);
+  fixed.matrix = permuted(fixed.matrix, order);
 
   Instance::Data d;
   d.name = header(raw, "NAME", path.stem().string());

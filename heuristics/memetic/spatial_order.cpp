@@ -28,13 +28,6 @@ std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y) {
   return d;
 }
 
-DistanceMatrix reorder(const DistanceMatrix& m, std::span<const std::size_t> node_of) {
-  DistanceMatrix out(m.size());
-  for (std::size_t i = 0; i < m.size(); ++i)
-    for (std::size_t j = 0; j < m.size(); ++j) out(i, j) = m(node_of[i], node_of[j]);
-  return out;
-}
-
 }  // namespace
 
 std::vector<std::size_t> hilbert_order(const Instance& instance) {
@@ -67,8 +60,8 @@ Reordered reorder_tasks(const Instance& instance, const TravelMatrices& travel, 
   for (std::size_t t : order) data.tasks.push_back(instance.tasks()[t]);
   std::vector<std::size_t> node_of(order.size() + 1, 0);
   for (std::size_t k = 0; k < order.size(); ++k) node_of[k + 1] = order[k] + 1;
-  if (data.fixed_distances) data.fixed_distances->matrix = reorder(data.fixed_distances->matrix, node_of);
-  TravelMatrices matrices{reorder(travel.air, node_of), reorder(travel.ground, node_of)};
+  if (data.fixed_distances) data.fixed_distances->matrix = permuted(data.fixed_distances->matrix, node_of);
+  TravelMatrices matrices{permuted(travel.air, node_of), permuted(travel.ground, node_of)};
   return {Instance(std::move(data)), std::move(matrices), std::move(node_of)};
 }
 
