@@ -18,7 +18,7 @@ class TwoOptStar {
   // Change of cost; when it is not below `limit`, any value not below it may be returned instead.
   double evaluate(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
                   std::size_t j, double limit = no_limit) const {
-    return change(s, ce, ru, i, rv, j, false, limit);
+    return change<false>(s, ce, ru, i, rv, j, limit);
   }
   void apply(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {
     make(s, ru, i, rv, j, false);
@@ -26,15 +26,18 @@ class TwoOptStar {
   // The reversed form, same arguments.
   double evaluate_reversed(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
                            std::size_t rv, std::size_t j, double limit = no_limit) const {
-    return change(s, ce, ru, i, rv, j, true, limit);
+    return change<true>(s, ce, ru, i, rv, j, limit);
   }
   void apply_reversed(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j) const {
     make(s, ru, i, rv, j, true);
   }
 
  private:
+  // A template, so that each form is compiled without the other's branches: with the form a run-time flag
+  // the X-n401 search took 2.5 % more CPU.
+  template <bool reversed>
   double change(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i, std::size_t rv,
-                std::size_t j, bool reversed, double limit) const;
+                std::size_t j, double limit) const;
   void make(SearchSolution& s, std::size_t ru, std::size_t i, std::size_t rv, std::size_t j, bool reversed) const;
 
   mutable std::vector<std::size_t> ta_, tb_;  // apply's routes, kept so that their storage is reused
@@ -43,8 +46,9 @@ class TwoOptStar {
 // Inline: the local search evaluates millions of moves, almost all rejected, and a call with this many
 // arguments cost about as much as the evaluation's own arithmetic.
 
+template <bool reversed>
 inline double TwoOptStar::change(const SearchSolution& s, const CostEvaluator& ce, std::size_t ru, std::size_t i,
-                                 std::size_t rv, std::size_t j, bool reversed, double limit) const {
+                                 std::size_t rv, std::size_t j, double limit) const {
   if (ru == rv) return 0.0;
   const SearchRoute& a = s.route(ru);
   const SearchRoute& b = s.route(rv);
@@ -52,7 +56,7 @@ inline double TwoOptStar::change(const SearchSolution& s, const CostEvaluator& c
   const DistanceMatrix& ma = a.matrix();
   const DistanceMatrix& mb = b.matrix();
   RouteStats sa, sb;
-  if (reversed) {  // ru: a's head, then b's head backwards; rv: a's tail backwards, then b's tail
+  if constexpr (reversed) {  // ru: a's head, then b's head backwards; rv: a's tail backwards, then b's tail
     sa.length_m = a.fwd[i] + ma(a.nodes[i], b.nodes[j]) + b.segment_length(0, j, ma, true);
     sb.length_m = a.segment_length(i + 1, la, mb, true) + mb(a.nodes[i + 1], b.nodes[j + 1]) +
                   b.segment_length(j + 1, lb, mb, false);
